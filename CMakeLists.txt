@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.25)
+project(foilx VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(FOILX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FOILX_WERROR "Treat warnings as errors" OFF)
+option(BUILD_SHARED_LIBS "Build libfoilx as a shared library" ON)
+
+find_package(FLINT REQUIRED)
+find_package(Arb REQUIRED)
+find_package(Calcium REQUIRED)
+find_package(GSL 2.7 REQUIRED)
+find_package(PLplot REQUIRED)
+find_package(OpenMP COMPONENTS C)
+
+add_compile_options(-Wall -Wextra)
+add_compile_definitions(_XOPEN_SOURCE=700 FOILX_VERSION="${PROJECT_VERSION}")
+if(FOILX_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(FOILX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# One library from the pipeline's modules; each directory is globbed so that
+# adding a file needs no edit here.
+file(GLOB FOILX_LIB_SOURCES CONFIGURE_DEPENDS
+  src/*.c poly/*.c continuation/*.c)
+list(FILTER FOILX_LIB_SOURCES EXCLUDE REGEX "/src/(main|cmd_[^/]*)\\.c$")
+file(GLOB FOILX_PUBLIC_HEADERS CONFIGURE_DEPENDS src/*.h poly/*.h continuation/*.h)
+list(FILTER FOILX_PUBLIC_HEADERS EXCLUDE REGEX "/src/cmd[^/]*\\.h$")
+
+add_library(foilx ${FOILX_LIB_SOURCES})
+set_target_properties(foilx PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
+  OUTPUT_NAME foilx)
+target_include_directories(foilx PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>"
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/poly>"
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/continuation>"
+  "$<INSTALL_INTERFACE:include/foilx>")
+target_link_libraries(foilx PUBLIC Calcium::Calcium Arb::Arb FLINT::FLINT GSL::gsl GSL::gslcblas
+  PLplot::PLplot m)
+if(OpenMP_C_FOUND)
+  target_link_libraries(foilx PUBLIC OpenMP::OpenMP_C)
+endif()
+
+file(GLOB FOILX_CMD_SOURCES CONFIGURE_DEPENDS src/main.c src/cmd_*.c)
+add_executable(foilx_cli ${FOILX_CMD_SOURCES})
+set_target_properties(foilx_cli PROPERTIES OUTPUT_NAME foilx)
+target_link_libraries(foilx_cli PRIVATE foilx)
+
+# Benchmarks: one program per bench/b_*.c (not tests; run by hand, see notes/performance.md).
+file(GLOB FOILX_BENCHES CONFIGURE_DEPENDS bench/b_*.c)
+foreach(src ${FOILX_BENCHES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE foilx)
+endforeach()
+
+include(GNUInstallDirs)
+set_target_properties(foilx_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS foilx foilx_cli
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${FOILX_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/foilx)
+configure_file(cmake/foilx.pc.in ${CMAKE_CURRENT_BINARY_DIR}/foilx.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/foilx.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,23 @@
+# FindFLINT: locate FLINT 2.x (headers under <flint/...>).
+# Defines FLINT_FOUND, FLINT_VERSION, FLINT_INCLUDE_DIR, FLINT_LIBRARY and the imported
+# target FLINT::FLINT (which carries GMP and MPFR).
+find_path(FLINT_INCLUDE_DIR NAMES flint/flint.h)
+find_library(FLINT_LIBRARY NAMES flint)
+find_library(FLINT_GMP_LIBRARY NAMES gmp)
+find_library(FLINT_MPFR_LIBRARY NAMES mpfr)
+if(FLINT_INCLUDE_DIR AND EXISTS "${FLINT_INCLUDE_DIR}/flint/flint.h")
+  file(STRINGS "${FLINT_INCLUDE_DIR}/flint/flint.h" _flint_ver REGEX "^#define __FLINT_VERSION[ \t]|^#define __FLINT_RELEASE[ \t]|^#define FLINT_VERSION[ \t]")
+  string(REGEX MATCH "\"([0-9.]+)\"" _m "${_flint_ver}")
+  set(FLINT_VERSION "${CMAKE_MATCH_1}")
+endif()
+include(FindPackageHandleStandardArgs)
+find_package_handle_standard_args(FLINT REQUIRED_VARS FLINT_LIBRARY FLINT_INCLUDE_DIR
+  FLINT_GMP_LIBRARY FLINT_MPFR_LIBRARY VERSION_VAR FLINT_VERSION)
+if(FLINT_FOUND AND NOT TARGET FLINT::FLINT)
+  add_library(FLINT::FLINT UNKNOWN IMPORTED)
+  set_target_properties(FLINT::FLINT PROPERTIES
+    IMPORTED_LOCATION "${FLINT_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${FLINT_INCLUDE_DIR}"
+    INTERFACE_LINK_LIBRARIES "${FLINT_MPFR_LIBRARY};${FLINT_GMP_LIBRARY}")
+endif()
+mark_as_advanced(FLINT_INCLUDE_DIR FLINT_LIBRARY FLINT_GMP_LIBRARY FLINT_MPFR_LIBRARY)

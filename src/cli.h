@@ -1,0 +1,78 @@
+/* Command-line option parsing shared by every foilx command.
+   Errors are one line on stderr naming the bad value; parse errors also print
+   the command's help. Functions return status codes; nothing here exits. */
+#ifndef FOILX_CLI_H
+#define FOILX_CLI_H
+
+#include <flint/fmpq.h>
+#include "params.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define CLI_MAX_OPTS 64
+#define FOILX_EXIT_USAGE 2
+
+typedef struct
+{
+    const char *name;  /* without the leading "--" */
+    const char *arg;   /* metavariable, or NULL for a flag */
+    const char *help;
+}
+cli_opt;
+
+typedef struct
+{
+    const char *cmd;     /* e.g. "equilibria" */
+    const char *usage;   /* synopsis and description printed by --help */
+    const cli_opt *opts;
+    int nopts;
+    const char *value[CLI_MAX_OPTS];
+    int given[CLI_MAX_OPTS];
+}
+cli_struct;
+
+typedef cli_struct cli_t[1];
+
+/* Parses argv[1..argc-1] (argv[0] is the command name). Returns 0 on
+   success, 1 when --help was printed (exit 0), FOILX_EXIT_USAGE on a usage
+   error (message and help printed to stderr). */
+int cli_parse(cli_t c, const char *cmd, const char *usage, const cli_opt *opts,
+              int argc, char **argv);
+void cli_print_help(const cli_t c, FILE *fp);
+
+int cli_has(const cli_t c, const char *name);
+const char *cli_str(const cli_t c, const char *name, const char *def);
+
+/* Each returns 1 on success, 0 after printing a one-line error naming the
+   bad value. Absent options take def (a string parsed as the option's value). */
+int cli_rational(fmpq_t res, const cli_t c, const char *name, const char *def);
+int cli_long(long *res, const cli_t c, const char *name, long def, long lo, long hi);
+int cli_double(double *res, const cli_t c, const char *name, double def);
+/* "lo:hi" with lo < hi, exact rationals. */
+int cli_range(fmpq_t lo, fmpq_t hi, const cli_t c, const char *name, const char *def);
+/* One of the '|'-separated words in choices, e.g. "text|json|csv|latex". */
+int cli_choice(const char **res, const cli_t c, const char *name, const char *def,
+               const char *choices);
+
+/* Reads --a --q1 --q2 --R --rho --m (paper defaults (2.1)) and validates them. */
+int cli_params(foilx_params_t p, const cli_t c);
+
+/* Options for the six model parameters, to splice into option tables. */
+#define CLI_PARAM_OPTS \
+    { "a", "A", "half the distance between the sources (default 2)" }, \
+    { "q1", "Q", "intensity of the left source at (-a, 0) (default 5)" }, \
+    { "q2", "Q", "intensity of the right source at (a, 0) (default 1)" }, \
+    { "R", "R", "radius of the foil (default 1)" }, \
+    { "rho", "RHO", "fluid density (default 1)" }, \
+    { "m", "M", "mass of the foil (default 1)" }
+
+/* Prints "foilx CMD: message" as one line on stderr; returns FOILX_EXIT_USAGE. */
+int cli_error(const cli_t c, const char *fmt, ...);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

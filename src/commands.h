@@ -1,0 +1,20 @@
+/* The foilx commands: one cmd_*.c file each, all called as
+   cmd_NAME(argc, argv) with argv[0] the command name; each returns the
+   process exit status (0 success, 2 bad input, 1 other failure). */
+#ifndef FOILX_COMMANDS_H
+#define FOILX_COMMANDS_H
+
+/* model */
+int cmd_eval(int argc, char **argv);
+
+/* exact systems and certified equilibria (poly/) */
+
+/* continuation, bifurcations, dipole (continuation/) */
+
+/* dynamics and figures */
+
+/* paper audit */
+
+/* main job */
+
+#endif

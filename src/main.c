@@ -1,0 +1,75 @@
+#include <stdio.h>
+#include <string.h>
+#include <flint/flint.h>
+#include <gsl/gsl_errno.h>
+#include "commands.h"
+#include "output.h"
+
+typedef struct
+{
+    const char *name;
+    int (*run)(int argc, char **argv);
+    const char *summary;
+}
+command;
+
+static const command commands[] = {
+    /* model */
+    { "eval", cmd_eval, "certified U, grad U and Hess U at a point" },
+
+    /* exact systems and certified equilibria */
+
+    /* continuation, bifurcations, dipole */
+
+    /* dynamics and figures */
+
+    /* paper audit */
+
+    /* main job */
+
+    { NULL, NULL, NULL }
+};
+
+static void usage(FILE *fp)
+{
+    fprintf(fp,
+            "Usage: foilx COMMAND [OPTIONS]\n\n"
+            "foilx: certified equilibria, bifurcations and dynamics of a balanced circular\n"
+            "foil between two fixed point sources in an ideal fluid (Artemova & Lagunov, 2025).\n\n"
+            "Commands:\n");
+    for (const command *c = commands; c->name != NULL; c++)
+        fprintf(fp, "  %-12s %s\n", c->name, c->summary);
+    fprintf(fp, "\n'foilx COMMAND --help' describes a command; 'foilx --version' prints the version.\n");
+}
+
+int main(int argc, char **argv)
+{
+    int status = 2;
+    gsl_set_error_handler_off();
+    foilx_signals_install();
+    if (argc < 2)
+    {
+        usage(stderr);
+        return 2;
+    }
+    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help"))
+    {
+        usage(stdout);
+        return 0;
+    }
+    if (!strcmp(argv[1], "--version"))
+    {
+        printf("foilx %s (FLINT %s, Arb %s)\n", FOILX_VERSION, FLINT_VERSION, arb_version);
+        return 0;
+    }
+    for (const command *c = commands; c->name != NULL; c++)
+        if (!strcmp(argv[1], c->name))
+        {
+            status = c->run(argc - 1, argv + 1);
+            flint_cleanup();
+            return status;
+        }
+    fprintf(stderr, "foilx: unknown command '%s'\n", argv[1]);
+    usage(stderr);
+    return 2;
+}
