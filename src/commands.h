@@ -16,5 +16,6 @@ int cmd_eval(int argc, char **argv);
 /* paper audit */
 
 /* main job */
+int cmd_reproduce(int argc, char **argv);
 
 #endif

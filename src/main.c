@@ -26,6 +26,7 @@ static const command commands[] = {
     /* paper audit */
 
     /* main job */
+    { "reproduce", cmd_reproduce, "the main job: the paper's results into ./out" },
 
     { NULL, NULL, NULL }
 };

@@ -1,0 +1,31 @@
+/* The main job's interface for the commands that contribute to it. A job
+   writes its files under r->outdir (each through foilx_outfile, so each file
+   is whole or absent) and lists them with reproduce_add_file. */
+#ifndef FOILX_CMD_REPRODUCE_H
+#define FOILX_CMD_REPRODUCE_H
+
+#include <stdio.h>
+
+typedef struct
+{
+    const char *outdir;
+    FILE *index;      /* the Markdown index being assembled (in memory) */
+    int nfiles;
+}
+reproduce_struct;
+
+typedef reproduce_struct reproduce_t[1];
+
+/* Joins outdir and name into buf. */
+void reproduce_path(char *buf, size_t len, const reproduce_t r, const char *name);
+/* Lists a written file in the index with a one-line description (Markdown). */
+void reproduce_add_file(reproduce_t r, const char *name, const char *description);
+/* Adds a Markdown paragraph (caption, parameters used) to the index. */
+void reproduce_add_text(reproduce_t r, const char *fmt, ...);
+/* Embeds a written image in the index with its caption. */
+void reproduce_add_figure(reproduce_t r, const char *name, const char *caption);
+
+/* Jobs: each returns 0 on success. One per module, defined in its cmd_*.c. */
+int reproduce_equilibria(reproduce_t r);
+
+#endif
