@@ -26,6 +26,15 @@ void reproduce_add_text(reproduce_t r, const char *fmt, ...);
 void reproduce_add_figure(reproduce_t r, const char *name, const char *caption);
 
 /* Jobs: each returns 0 on success. One per module, defined in its cmd_*.c. */
+
+/* exact systems and certified equilibria */
 int reproduce_equilibria(reproduce_t r);
+
+/* continuation, bifurcations, dipole */
+
+/* dynamics and figures */
+
+/* paper audit */
+
 
 #endif
