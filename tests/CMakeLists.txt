@@ -16,8 +16,15 @@ foreach(src ${FOILX_CLI_TESTS})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endforeach()
 
+if(FOILX_SANITIZE)
+  get_property(_all_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${_all_tests} PROPERTIES ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  set(FOILX_CONSUMER_FLAGS "-fsanitize=address,undefined")
+endif()
+
 # The installed package is usable: install into a scratch prefix and build a
 # consumer through pkg-config.
 add_test(NAME installed_pkgconfig
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/installed/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/installed)
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/installed/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/installed "${FOILX_CONSUMER_FLAGS}")
 set_tests_properties(installed_pkgconfig PROPERTIES TIMEOUT 600)
