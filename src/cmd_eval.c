@@ -21,12 +21,30 @@ static const cli_opt opts[] = {
     { NULL, NULL, NULL }
 };
 
+/* Each ball's radius is below 2^-bits times the largest magnitude among the
+   values (so exact zeros, e.g. U_y on the axis, count as accurate). */
 static int accurate(arb_srcptr v, int n, slong bits)
 {
+    arb_t scale, t;
+    int ok = 1;
+    arb_init(scale); arb_init(t);
     for (int i = 0; i < n; i++)
-        if (!arb_is_finite(v + i) || arb_rel_accuracy_bits(v + i) < bits)
-            return 0;
-    return 1;
+    {
+        if (!arb_is_finite(v + i))
+            ok = 0;
+        arb_get_abs_ubound_arf(arb_midref(t), v + i, 30);
+        if (arf_cmp(arb_midref(t), arb_midref(scale)) > 0)
+            arf_set(arb_midref(scale), arb_midref(t));
+    }
+    arf_mul_2exp_si(arb_midref(scale), arb_midref(scale), -bits);
+    for (int i = 0; ok && i < n; i++)
+    {
+        arf_set_mag(arb_midref(t), arb_radref(v + i));
+        if (arf_cmp(arb_midref(t), arb_midref(scale)) > 0)
+            ok = 0;
+    }
+    arb_clear(scale); arb_clear(t);
+    return ok;
 }
 
 int cmd_eval(int argc, char **argv)
