@@ -10,6 +10,7 @@ int cmd_eval(int argc, char **argv);
 /* exact systems and certified equilibria (poly/) */
 
 /* continuation, bifurcations, dipole (continuation/) */
+int cmd_continue(int argc, char **argv);
 
 /* dynamics and figures */
 

@@ -20,6 +20,7 @@ static const command commands[] = {
     /* exact systems and certified equilibria */
 
     /* continuation, bifurcations, dipole */
+    { "continue", cmd_continue, "numerical continuation of the equilibria in a, q1 or q2 (heuristic)" },
 
     /* dynamics and figures */
 

@@ -1,0 +1,186 @@
+/* Continuation (heuristic) checked against closed forms and invariants:
+   every continued point is an equilibrium (grad U = 0 relative to the size
+   of the terms), for q1 = q2 the fold lies at a = sqrt(2) R and the
+   pitchfork at a = sqrt(1 + sqrt(2)) R (computed here independently), the
+   points on x = 0 satisfy the quartic y^4 - 2R^2y^2 + R^4 + 2R^2a^2 - a^4 = 0
+   of Sec. 2.1, and all five equilibria are followed; a side branch meeting
+   the pitchfork first still yields every branch through it. */
+#include <math.h>
+#include <string.h>
+#include "harness.h"
+#include "cont.h"
+
+static void run(cont_result_t r, const char *q1, const char *q2, const char *R, double lo, double hi, int seeds,
+                model_d_t M)
+{
+    foilx_params_t p;
+    foilx_params_init(p);
+    foilx_params_set_str(p, "q1", q1);
+    foilx_params_set_str(p, "q2", q2);
+    foilx_params_set_str(p, "R", R);
+    model_d_init(M, p);
+    cont_opts_t o;
+    cont_opts_init(o);
+    o->lo = lo;
+    o->hi = hi;
+    o->seed_samples = seeds;
+    cont_result_init(r);
+    cont_d_run(r, M, NULL, 0, 0, o);
+    foilx_params_clear(p);
+}
+
+/* max |grad U| / scale over all points, scale = |q1|^2 + |q2|^2 times rho/(4 pi R) */
+static double worst_residual(const cont_result_t r, const model_d_t M)
+{
+    double w = 0;
+    for (slong i = 0; i < r->nbranch; i++)
+        for (slong j = 0; j < r->br[i].n; j++)
+        {
+            const cont_point_struct *p = r->br[i].pt + j;
+            model_d_t N;
+            double g[2], u[3] = { p->x, p->y, p->lambda };
+            cont_d_model_at(N, M, CONT_PARAM_A, p->lambda);
+            model_d_eval(NULL, g, NULL, N, u[0], u[1]);
+            double scale = N->c * (N->q1 * N->q1 + N->q2 * N->q2 + fabs(N->q1 * N->q2)) / N->R;
+            w = fmax(w, fmax(fabs(g[0]), fabs(g[1])) / scale);
+        }
+    return w;
+}
+
+static void check_equal_sources(const char *Rs, double R, double lo, double hi, int seeds)
+{
+    cont_result_t r;
+    model_d_t M;
+    run(r, "1", "1", Rs, lo, hi, seeds, M);
+    double afold = sqrt(2.0) * R, apitch = sqrt(1 + sqrt(2.0)) * R;
+    int nfold = 0, npitch = 0, nother = 0;
+    for (slong i = 0; i < r->nspecial; i++)
+    {
+        const cont_special_struct *s = r->sp + i;
+        if (s->kind == CONT_SP_FOLD)
+        {
+            nfold++;
+            TEST_CHECK(s->refined && fabs(s->lambda - afold) <= 1e-12 && fabs(s->dlambda) <= 1e-12,
+                       "R=%s fold at a=%.17g, expected sqrt(2)R=%.17g", Rs, s->lambda, afold);
+            TEST_CHECK(fabs(s->x) < 1e-12 && fabs(fabs(s->y) - R) < 1e-9, "fold at (%g,%g), expected (0,+-R)", s->x, s->y);
+        }
+        else if (s->kind == CONT_SP_PITCHFORK_Y)
+        {
+            npitch++;
+            TEST_CHECK(s->refined && fabs(s->lambda - apitch) <= 1e-12 && fabs(s->dlambda) <= 1e-12,
+                       "R=%s pitchfork at a=%.17g, expected sqrt(1+sqrt2)R=%.17g", Rs, s->lambda, apitch);
+            TEST_CHECK(s->x == 0 && s->y == 0, "pitchfork at (%g,%g)", s->x, s->y);
+        }
+        else if (s->kind == CONT_SP_BRANCH_POINT || s->kind == CONT_SP_PITCHFORK_X || s->kind == CONT_SP_STALLED)
+            nother++;
+    }
+    TEST_CHECK(nfold == 2, "R=%s: %d folds (expected the pair at (0,+-R))", Rs, nfold);
+    TEST_CHECK(npitch == 1, "R=%s: %d pitchforks", Rs, npitch);
+    TEST_CHECK(nother == 0, "R=%s: %d unexpected special points", Rs, nother);
+    TEST_CHECK(r->nbranch == 5, "R=%s: %ld half-branches, expected 5", Rs, (long) r->nbranch);
+    double w = worst_residual(r, M);
+    TEST_CHECK(w < 1e-10, "R=%s: relative |grad U| up to %g", Rs, w);
+    /* points off the x-axis lie on x = 0 and solve the quartic */
+    double worst_q = 0;
+    for (slong i = 0; i < r->nbranch; i++)
+        for (slong j = 0; j < r->br[i].n; j++)
+        {
+            const cont_point_struct *p = r->br[i].pt + j;
+            if (p->y == 0)
+            {
+                TEST_CHECK(fabs(p->x) < 1e-12, "axis point off x=0: (%g, 0) at a=%g", p->x, p->lambda);
+                continue;
+            }
+            double a2 = p->lambda * p->lambda, y2 = p->y * p->y, R2 = R * R;
+            double q = y2 * y2 - 2 * R2 * y2 + R2 * R2 + 2 * R2 * a2 - a2 * a2;
+            worst_q = fmax(worst_q, fabs(q) / (a2 * a2 + y2 * y2 + R2 * R2));
+            TEST_CHECK(fabs(p->x) < 1e-12, "off-axis point with x=%g at a=%g", p->x, p->lambda);
+        }
+    TEST_CHECK(worst_q < 1e-9, "R=%s: quartic residual %g", Rs, worst_q);
+    /* count at a witness in each regime: 1, 5, 3 */
+    double wit[3] = { 0.5 * (R + afold), 0.5 * (afold + apitch), 0.5 * (apitch + hi) };
+    int expect[3] = { 1, 5, 3 };
+    for (int k = 0; k < 3; k++)
+    {
+        if (wit[k] < lo)
+            continue;
+        int n = 0;
+        for (slong i = 0; i < r->nbranch; i++)
+            for (slong j = 0; j + 1 < r->br[i].n; j++)
+            {
+                double l0 = r->br[i].pt[j].lambda, l1 = r->br[i].pt[j + 1].lambda;
+                n += (l0 - wit[k]) * (l1 - wit[k]) < 0;
+            }
+        TEST_CHECK(n == expect[k], "R=%s: %d branch crossings at a=%g, expected %d", Rs, n, wit[k], expect[k]);
+    }
+    cont_result_clear(r);
+}
+
+int main(void)
+{
+    check_equal_sources("1", 1.0, 1.01, 3, 5);
+    check_equal_sources("3/2", 1.5, 1.6, 4, 5);
+    /* a pitchfork met from a side branch: the only seed is (0, y2) at a = 1.45
+       on the branch that dies in the pitchfork; the three other half-branches
+       at the pitchfork must be followed from there */
+    {
+        foilx_params_t p;
+        model_d_t M;
+        foilx_params_init(p);
+        foilx_params_set_str(p, "q1", "1");
+        foilx_params_set_str(p, "q2", "1");
+        model_d_init(M, p);
+        cont_opts_t o;
+        cont_opts_init(o);
+        o->lo = 1.45;
+        o->hi = 3;
+        o->seed_samples = 1;
+        double a = 1.45, y2 = sqrt(1 - sqrt(a * a * a * a - 2 * a * a)), seed[2] = { 0, y2 };
+        TEST_CHECK(cont_d_newton_fixed(seed, M, CONT_PARAM_A, a, 1e-14), "seed Newton");
+        cont_result_t r;
+        cont_result_init(r);
+        cont_d_run(r, M, seed, 1, 0, o);
+        int npitch = 0, side = 0, axis_up = 0;
+        for (slong i = 0; i < r->nspecial; i++)
+            if (r->sp[i].kind == CONT_SP_PITCHFORK_Y)
+            {
+                npitch++;
+                side = strstr(r->sp[i].note, "side") != NULL;
+                TEST_CHECK(fabs(r->sp[i].lambda - sqrt(1 + sqrt(2.0))) <= 1e-12, "pitchfork at %.17g", r->sp[i].lambda);
+            }
+        for (slong i = 0; i < r->nbranch; i++)
+        {
+            const cont_point_struct *q = r->br[i].pt + r->br[i].n - 1;
+            axis_up += q->y == 0 && q->lambda == 3;
+        }
+        TEST_CHECK(npitch == 1 && side, "pitchfork from the side branch: %d found, side=%d", npitch, side);
+        TEST_CHECK(r->nbranch == 5, "%ld half-branches, expected 5", (long) r->nbranch);
+        TEST_CHECK(axis_up == 1, "the axis branch beyond the pitchfork was not followed");
+        cont_result_clear(r);
+        foilx_params_clear(p);
+    }
+    /* q1 != q2: still equilibria everywhere, pitchfork on the axis */
+    {
+        cont_result_t r;
+        model_d_t M;
+        run(r, "5", "1", "1", 1.01, 5, 5, M);
+        double w = worst_residual(r, M);
+        TEST_CHECK(w < 1e-10, "(5,1): relative |grad U| up to %g", w);
+        int npitch = 0;
+        for (slong i = 0; i < r->nspecial; i++)
+            if (r->sp[i].kind == CONT_SP_PITCHFORK_Y)
+            {
+                npitch++;
+                TEST_CHECK(r->sp[i].refined && r->sp[i].dlambda <= 1e-12, "(5,1) pitchfork not refined");
+                /* at the pitchfork U_yy = 0 on the axis */
+                model_d_t N;
+                double hess[3];
+                cont_d_model_at(N, M, CONT_PARAM_A, r->sp[i].lambda);
+                model_d_eval(NULL, NULL, hess, N, r->sp[i].x, 0);
+                TEST_CHECK(fabs(hess[2]) < 1e-12 * (fabs(hess[0]) + 1), "U_yy = %g at the pitchfork", hess[2]);
+            }
+        TEST_CHECK(npitch == 1, "(5,1): %d pitchforks", npitch);
+        cont_result_clear(r);
+    }
+    return foilx_test_finish("t_cont_branches");
+}
