@@ -11,6 +11,7 @@ int cmd_eval(int argc, char **argv);
 
 /* continuation, bifurcations, dipole (continuation/) */
 int cmd_continue(int argc, char **argv);
+int cmd_dipole(int argc, char **argv);
 
 /* dynamics and figures */
 

@@ -21,6 +21,7 @@ static const command commands[] = {
 
     /* continuation, bifurcations, dipole */
     { "continue", cmd_continue, "numerical continuation of the equilibria in a, q1 or q2 (heuristic)" },
+    { "dipole", cmd_dipole, "the dipole limit: certified circular orbits, r(k)" },
 
     /* dynamics and figures */
 
