@@ -12,6 +12,8 @@ int cmd_eval(int argc, char **argv);
 /* continuation, bifurcations, dipole (continuation/) */
 int cmd_continue(int argc, char **argv);
 int cmd_dipole(int argc, char **argv);
+int cmd_bifurcation(int argc, char **argv);
+int cmd_diagram(int argc, char **argv);
 
 /* dynamics and figures */
 

@@ -22,6 +22,8 @@ static const command commands[] = {
     /* continuation, bifurcations, dipole */
     { "continue", cmd_continue, "numerical continuation of the equilibria in a, q1 or q2 (heuristic)" },
     { "dipole", cmd_dipole, "the dipole limit: certified circular orbits, r(k)" },
+    { "bifurcation", cmd_bifurcation, "certified critical values of a and counts on every interval" },
+    { "diagram", cmd_diagram, "bifurcation diagram of the equilibria against a (figure)" },
 
     /* dynamics and figures */
 

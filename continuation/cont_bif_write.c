@@ -1,0 +1,142 @@
+/* Text, JSON and LaTeX output of the certified bifurcation table. */
+#include <string.h>
+#include "cont_bif.h"
+#include "output.h"
+
+static char *q_str(const fmpq_t q)
+{
+    return fmpq_get_str(NULL, 10, q);
+}
+
+static void types_text(char *buf, size_t n, const bif_count_struct *c)
+{
+    snprintf(buf, n, "%ld saddle, %ld maximum, %ld minimum%s", (long) c->n_saddle, (long) c->n_max,
+             (long) c->n_min, c->n_type_undecided ? ", some undecided" : "");
+}
+
+static void cell_bounds(char *l, char *u, size_t n, const bif_table_t T, slong i, const foilx_params_t p,
+                        const char *lo, const char *hi)
+{
+    (void) p;
+    if (i == 0)
+        snprintf(l, n, "%s", lo);
+    else
+        snprintf(l, n, "c%ld", (long) i);
+    if (i == T->ncrit)
+        snprintf(u, n, "%s", hi);
+    else
+        snprintf(u, n, "c%ld", (long) i + 1);
+}
+
+void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, const char *format)
+{
+    const char *lo_s = "lo", *hi_s = "hi";
+    char l[32], u[32], ty[128];
+    (void) lo_s; (void) hi_s;
+    if (!strcmp(format, "json"))
+    {
+        fprintf(fp, "{\n  \"q1\": \"%s\", \"q2\": \"%s\", \"R\": \"%s\", \"exact\": true,\n", p->q1_text, p->q2_text, p->R_text);
+        fprintf(fp, "  \"status\": \"%s\", \"reason\": ", T->status == BIF_OK ? "certified" : "undecided");
+        foilx_json_string(fp, T->reason);
+        fprintf(fp, ",\n  \"critical_polynomials\": %ld, \"seconds\": %.3f,\n  \"critical_values\": [\n", (long) T->npolys, T->seconds);
+        for (slong i = 0; i < T->ncrit; i++)
+        {
+            const bif_critical_struct *c = T->crit + i;
+            char *pol = fmpz_poly_get_str_pretty(c->poly, "a"), *m = foilx_arb_mid_str(c->value, 20);
+            char *ql = q_str(c->lo), *qh = q_str(c->hi);
+            fprintf(fp, "    {\"name\": \"c%ld\", \"polynomial\": \"%s\", \"interval\": [\"%s\", \"%s\"], \"value\": \"%s\", \"closed_form\": ",
+                    (long) i + 1, pol, ql, qh, m);
+            foilx_json_string(fp, c->closed);
+            fprintf(fp, ", \"origin\": ");
+            foilx_json_string(fp, c->origin);
+            fprintf(fp, ", \"count_left\": %ld, \"count_right\": %ld}%s\n",
+                    (long) (T->cell[i].count.n_axis + T->cell[i].count.n_off),
+                    (long) (T->cell[i + 1].count.n_axis + T->cell[i + 1].count.n_off), i + 1 < T->ncrit ? "," : "");
+            flint_free(pol); flint_free(m); flint_free(ql); flint_free(qh);
+        }
+        fprintf(fp, "  ],\n  \"cells\": [\n");
+        for (slong i = 0; i < T->ncell; i++)
+        {
+            const bif_count_struct *c = &T->cell[i].count;
+            char *w = q_str(T->cell[i].witness);
+            cell_bounds(l, u, sizeof l, T, i, p, "lo", "hi");
+            fprintf(fp, "    {\"from\": \"%s\", \"to\": \"%s\", \"witness\": \"%s\", \"status\": \"%s\", \"count\": %ld, "
+                        "\"on_axis\": %ld, \"off_axis\": %ld, \"off_axis_on_x0\": %ld, \"saddle\": %ld, \"maximum\": %ld, "
+                        "\"minimum\": %ld, \"type_undecided\": %ld}%s\n",
+                    l, u, w, c->status == BIF_OK ? "certified" : "undecided", (long) (c->n_axis + c->n_off),
+                    (long) c->n_axis, (long) c->n_off, (long) c->n_off_x0, (long) c->n_saddle, (long) c->n_max,
+                    (long) c->n_min, (long) c->n_type_undecided, i + 1 < T->ncell ? "," : "");
+            flint_free(w);
+        }
+        fprintf(fp, "  ]");
+        if (T->claim_checked)
+        {
+            fprintf(fp, ",\n  \"claim_only_axes\": {\"proven\": %s, \"certificate\": ", T->claim_proven ? "true" : "false");
+            foilx_json_string(fp, T->claim_text);
+            fprintf(fp, "}");
+        }
+        fprintf(fp, "\n}\n");
+        return;
+    }
+    if (!strcmp(format, "latex"))
+    {
+        fprintf(fp, "%% foilx bifurcation: q1=%s, q2=%s, R=%s (exact); status %s\n", p->q1_text, p->q2_text, p->R_text,
+                T->status == BIF_OK ? "certified" : "undecided");
+        fprintf(fp, "\\begin{tabular}{llll}\n\\hline\ncell & witness $a$ & equilibria & types (of $U$)\\\\\n\\hline\n");
+        for (slong i = 0; i < T->ncell; i++)
+        {
+            const bif_count_struct *c = &T->cell[i].count;
+            char *w = q_str(T->cell[i].witness);
+            cell_bounds(l, u, sizeof l, T, i, p, "a_{\\min}", "a_{\\max}");
+            types_text(ty, sizeof ty, c);
+            fprintf(fp, "$(%s, %s)$ & $%s$ & %ld%s & %s\\\\\n", l, u, w, (long) (c->n_axis + c->n_off),
+                    c->status == BIF_OK ? "" : " (undecided)", ty);
+            flint_free(w);
+        }
+        fprintf(fp, "\\hline\n\\end{tabular}\n\n\\begin{tabular}{lll}\n\\hline\nvalue & defining polynomial & closed form\\\\\n\\hline\n");
+        for (slong i = 0; i < T->ncrit; i++)
+        {
+            char *pol = fmpz_poly_get_str_pretty(T->crit[i].poly, "a"), *m = foilx_arb_mid_str(T->crit[i].value, 15);
+            fprintf(fp, "$c_{%ld} = %s$ & $%s$ & \\texttt{%s}\\\\\n", (long) i + 1, m, pol, T->crit[i].closed);
+            flint_free(pol); flint_free(m);
+        }
+        fprintf(fp, "\\hline\n\\end{tabular}\n");
+        return;
+    }
+    char *lo = q_str(T->ncell ? T->cell[0].witness : p->a);
+    flint_free(lo);
+    fprintf(fp, "# certified bifurcation table in a: q1=%s q2=%s R=%s (exact rationals; rho, m do not move equilibria)\n",
+            p->q1_text, p->q2_text, p->R_text);
+    fprintf(fp, "# status: %s%s%s; %ld critical polynomials, %.2f s\n", T->status == BIF_OK ? "certified" : "undecided",
+            T->reason[0] ? ": " : "", T->reason, (long) T->npolys, T->seconds);
+    fprintf(fp, "critical values (every a where the number of equilibria can change; certified isolating intervals):\n");
+    for (slong i = 0; i < T->ncrit; i++)
+    {
+        const bif_critical_struct *c = T->crit + i;
+        char *pol = fmpz_poly_get_str_pretty(c->poly, "a"), *m = foilx_arb_mid_str(c->value, 17);
+        char *ql = q_str(c->lo), *qh = q_str(c->hi);
+        fprintf(fp, "  c%ld = %s", (long) i + 1, m);
+        if (c->closed[0])
+            fprintf(fp, " = %s", c->closed);
+        fprintf(fp, "\n      root of %s in [%.40s%s, %.40s%s]\n", pol, ql, strlen(ql) > 40 ? "..." : "", qh,
+                strlen(qh) > 40 ? "..." : "");
+        fprintf(fp, "      count %ld -> %ld; where: %s\n", (long) (T->cell[i].count.n_axis + T->cell[i].count.n_off),
+                (long) (T->cell[i + 1].count.n_axis + T->cell[i + 1].count.n_off), c->origin);
+        flint_free(pol); flint_free(m); flint_free(ql); flint_free(qh);
+    }
+    fprintf(fp, "cells (count certified at the rational witness; constant on the open cell):\n");
+    for (slong i = 0; i < T->ncell; i++)
+    {
+        const bif_count_struct *c = &T->cell[i].count;
+        char *w = q_str(T->cell[i].witness);
+        cell_bounds(l, u, sizeof l, T, i, p, "lo", "hi");
+        types_text(ty, sizeof ty, c);
+        fprintf(fp, "  (%s, %s)  a = %-8s %2ld equilibria (%ld on y = 0, %ld off it, %ld of those on x = 0): %s%s%s\n", l, u, w,
+                (long) (c->n_axis + c->n_off), (long) c->n_axis, (long) c->n_off, (long) c->n_off_x0, ty,
+                c->status == BIF_OK ? "" : "  UNDECIDED: ", c->status == BIF_OK ? "" : c->reason);
+        flint_free(w);
+    }
+    if (T->claim_checked)
+        fprintf(fp, "claim (Sec. 2.1) that for q1 = q2 all equilibria lie on the axes: %s\n  %s\n",
+                T->claim_proven ? "PROVEN" : "not proven", T->claim_text);
+}

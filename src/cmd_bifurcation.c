@@ -1,0 +1,68 @@
+/* foilx bifurcation: the certified table of critical values of a and of the
+   number of equilibria on each interval between them. */
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+#include "commands.h"
+#include "cont_bif.h"
+#include "output.h"
+
+static const char usage_text[] =
+    "Usage: foilx bifurcation [--q1 Q --q2 Q --R R] [--a-range LO:HI] [--format text|json|latex] [--out FILE]\n\n"
+    "Certified bifurcation table in the parameter a for exact rational q1, q2, R: every\n"
+    "value of a in (LO, HI) where the number of physical equilibria can change (real roots\n"
+    "of exactly computed critical polynomials: degenerate critical points, contact with a\n"
+    "source, arrival on y = 0, escape to infinity), each as an algebraic number (defining\n"
+    "polynomial, isolating interval, closed form where cheap), and on each interval between\n"
+    "them the number of equilibria and their types, certified at a rational witness.\n"
+    "For q1 = q2 it also decides the claim of Sec. 2.1 that all equilibria lie on the axes.";
+
+static const cli_opt opts[] = {
+    { "q1", "Q", "intensity of the left source (default 5)" },
+    { "q2", "Q", "intensity of the right source (default 1)" },
+    { "R", "R", "radius of the foil (default 1)" },
+    { "a-range", "LO:HI", "range of a (default 0:5; LO >= 0)" },
+    { "format", "FMT", "text, json or latex (default text)" },
+    { "out", "FILE", "write to FILE instead of standard output" },
+    { NULL, NULL, NULL }
+};
+
+int cmd_bifurcation(int argc, char **argv)
+{
+    cli_t c;
+    foilx_params_t p;
+    const char *fmt;
+    bif_opts_t o;
+    int st = cli_parse(c, "bifurcation", usage_text, opts, argc, argv), status = 2;
+    if (st)
+        return st == 1 ? 0 : st;
+    foilx_params_init(p);
+    bif_opts_init(o);
+    if (!cli_params(p, c) || !cli_choice(&fmt, c, "format", "text", "text|json|latex")
+        || !cli_range(o->lo, o->hi, c, "a-range", "0:5"))
+        goto out;
+    if (fmpq_sgn(o->lo) < 0)
+    {
+        cli_error(c, "--a-range %s: a must be > 0 (LO >= 0 needed)", cli_str(c, "a-range", ""));
+        goto out;
+    }
+    bif_table_t T;
+    bif_table_init(T);
+    bif_table_compute(T, p, o);
+    foilx_outfile_t f;
+    const char *path = cli_str(c, "out", NULL);
+    FILE *fp = foilx_outfile_open(f, path);
+    if (fp == NULL)
+    {
+        cli_error(c, "--out %s: cannot be written", path);
+        bif_table_clear(T);
+        goto out;
+    }
+    bif_table_write(fp, T, p, fmt);
+    status = foilx_outfile_commit(f) ? 1 : (T->status == BIF_OK ? 0 : 1);
+    bif_table_clear(T);
+out:
+    foilx_params_clear(p);
+    bif_opts_clear(o);
+    return status;
+}

@@ -1,0 +1,104 @@
+/* foilx diagram: the bifurcation diagram of the equilibria against a
+   parameter, from the continuation, with the certified critical values. */
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+#include "commands.h"
+#include "fig.h"
+#include "cont.h"
+#include "cont_cli.h"
+#include "cont_fig.h"
+#include "cont_seed.h"
+#include "cont_bif.h"
+
+static const char usage_text[] =
+    "Usage: foilx diagram --a LO:HI --out FILE.svg|.png|.pdf [--q1 Q --q2 Q --R R --rho RHO --m M]\n"
+    "                     [--param a|q1|q2] [--no-certified]\n\n"
+    "The bifurcation diagram: the coordinates x_c and y_c of the equilibria against the\n"
+    "parameter, drawn from the (heuristic) continuation, line style by the type of the\n"
+    "critical point of U (saddle solid, maximum dashed, minimum dotted), folds and\n"
+    "pitchforks marked, and, for --param a, the certified critical values of a from\n"
+    "'foilx bifurcation' as vertical lines (unless --no-certified).";
+
+static const cli_opt opts[] = {
+    CLI_PARAM_OPTS,
+    { "param", "P", "the parameter on the horizontal axis: a, q1 or q2 (default a)" },
+    { "out", "FILE", "the figure (.svg, .png or .pdf; required)" },
+    { "no-certified", NULL, "do not compute and mark the certified critical values" },
+    { NULL, NULL, NULL }
+};
+
+int cmd_diagram(int argc, char **argv)
+{
+    cli_t c;
+    foilx_params_t p;
+    fmpq_t lo, hi;
+    cont_param param;
+    int st = cli_parse(c, "diagram", usage_text, opts, argc, argv), status = 2;
+    if (st)
+        return st == 1 ? 0 : st;
+    foilx_params_init(p);
+    fmpq_init(lo);
+    fmpq_init(hi);
+    if (!cont_cli_params_range(p, lo, hi, &param, c, "1.01:3"))
+        goto out;
+    const char *path = cli_str(c, "out", NULL);
+    if (path == NULL)
+    {
+        cli_error(c, "--out FILE is required");
+        goto out;
+    }
+    if (fig_device_for_path(path) == NULL)
+    {
+        cli_error(c, "--out %s: unsupported figure format (use .png, .svg or .pdf)", path);
+        goto out;
+    }
+    model_d_t M;
+    model_d_init(M, p);
+    cont_opts_t o;
+    cont_opts_init(o);
+    o->param = param;
+    o->lo = fmpq_get_d(lo);
+    o->hi = fmpq_get_d(hi);
+    cont_result_t r;
+    cont_result_init(r);
+    cont_seed_run(r, p, M, o);
+
+    double marks[256];
+    slong nmarks = 0;
+    int cert_note = 0;
+    if (param == CONT_PARAM_A && !cli_has(c, "no-certified"))
+    {
+        bif_table_t T;
+        bif_opts_t bo;
+        bif_table_init(T);
+        bif_opts_init(bo);
+        fmpq_set(bo->lo, lo);
+        fmpq_set(bo->hi, hi);
+        if (bif_table_compute(T, p, bo) == BIF_OK)
+            nmarks = bif_table_critical_doubles(marks, 256, T);
+        else
+            cert_note = 1;
+        bif_table_clear(T);
+    }
+    char title[256], msg[512];
+    snprintf(title, sizeof title, "Equilibria: q#d1#u=%s, q#d2#u=%s, R=%s%s", p->q1_text, p->q2_text, p->R_text,
+             cert_note ? " (certified values unavailable)" : "");
+    if (cont_fig_diagram(path, r, param, marks, nmarks, title, msg, sizeof msg) != 0)
+    {
+        cli_error(c, "--out %s", msg);
+        status = 1;
+    }
+    else
+    {
+        printf("wrote %s: %ld branches, %ld special points, %ld certified critical values marked\n", path,
+               (long) r->nbranch, (long) r->nspecial, (long) nmarks);
+        status = 0;
+    }
+    cont_result_clear(r);
+out:
+    foilx_params_clear(p);
+    fmpq_clear(lo);
+    fmpq_clear(hi);
+    return status;
+}
