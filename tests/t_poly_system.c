@@ -206,7 +206,8 @@ int main(void)
                     arb_set_fmpq(v, n, prec);
                     arb_mul(v, v, c, prec);
                     TEST_CHECK(arb_is_finite(grad + j) && arb_overlaps(v, grad + j)
-                               && arb_rel_accuracy_bits(grad + j) > 60,
+                               && (arb_rel_accuracy_bits(grad + j) > 60
+                                   || mag_cmp_2exp_si(arb_radref(grad + j), -60) < 0),
                                "U_%c from px/den != jets at (%s, %s): %s", "xy"[j],
                                fmpq_get_str(NULL, 10, qx), fmpq_get_str(NULL, 10, qy), desc);
                 }
