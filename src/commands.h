@@ -8,6 +8,7 @@
 int cmd_eval(int argc, char **argv);
 
 /* exact systems and certified equilibria (poly/) */
+int cmd_system(int argc, char **argv);
 
 /* continuation, bifurcations, dipole (continuation/) */
 

@@ -18,6 +18,7 @@ static const command commands[] = {
     { "eval", cmd_eval, "certified U, grad U and Hess U at a point" },
 
     /* exact systems and certified equilibria */
+    { "system", cmd_system, "the exact polynomial system of the equilibria, from (1.4)" },
 
     /* continuation, bifurcations, dipole */
 
