@@ -68,6 +68,9 @@ typedef struct
     slong nexcluded;
     poly_excluded_struct *excluded;
     slong prec;           /* working precision that succeeded (bits) */
+    int count_certified;  /* 1 if the list eq is proven complete and each box proven, even
+                             when status is POLY_UNDECIDED only because a type could not be
+                             decided (added field; see notes/poly.md) */
 }
 poly_equilibria_struct;
 

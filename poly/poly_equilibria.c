@@ -1,0 +1,1322 @@
+/* Certified enumeration of the equilibria: see poly_equilibria.h and
+   notes/poly.md (algorithm and proof of completeness).
+
+   Outline. S = poly_system (exact). On the axis y = 0, dU/dy = 0 identically
+   and dU/dx = 0 exactly at the roots of the invariant-line polynomial L, whose
+   real roots are isolated in Arb. Off the axis, with Y = y^2, the cleared
+   system is P(x, Y) = G(x, Y) = 0 (P = numerator of dU/dx, G = numerator of
+   dU/dy divided by y); every real solution with Y > 0 has x a real root of
+   Res_Y(P, G) and Y a positive root of Res_x(P, G), so it lies in one cell of
+   the grid of their (disjoint) isolating balls, and each cell holds at most
+   one candidate point. A cell is decided by exclusion (P or G has no zero on
+   it) or by the Krawczyk test (exactly one solution). Roots of the cleared
+   system on a contact circle or where a cleared denominator vanishes are
+   found exactly (gcds) and listed as excluded. Everything is retried at
+   doubled precision until decided or opts->prec_max is exceeded. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <flint/fmpz_mpoly.h>
+#include <flint/fmpz_poly_factor.h>
+#include <arb_fmpz_poly.h>
+#include "poly_equilibria.h"
+#include "poly_system.h"
+#include "poly_bivar.h"
+#include "poly_krawczyk.h"
+#include "model.h"
+
+/* ------------------------------------------------------------------ */
+/* options, init, clear, names                                          */
+
+void poly_equilibria_opts_init(poly_equilibria_opts_t opts)
+{
+    opts->digits = 15;
+    opts->prec_max = 4096;
+}
+
+void poly_equilibria_init(poly_equilibria_t res)
+{
+    res->status = POLY_UNDECIDED;
+    res->reason[0] = '\0';
+    res->n = 0;
+    res->eq = NULL;
+    res->nexcluded = 0;
+    res->excluded = NULL;
+    res->prec = 0;
+    res->count_certified = 0;
+}
+
+static void eq_init(poly_equilibrium_struct *e)
+{
+    arb_init(e->x); arb_init(e->y); arb_init(e->U);
+    for (int i = 0; i < 3; i++) arb_init(e->hess[i]);
+    arb_init(e->h[0]); arb_init(e->h[1]);
+    acb_init(e->lambda[0]); acb_init(e->lambda[1]);
+    e->potential_type = POTENTIAL_UNDECIDED;
+    e->phase_type = PHASE_UNDECIDED;
+    e->on_axis = 0;
+}
+
+static void eq_clear(poly_equilibrium_struct *e)
+{
+    arb_clear(e->x); arb_clear(e->y); arb_clear(e->U);
+    for (int i = 0; i < 3; i++) arb_clear(e->hess[i]);
+    arb_clear(e->h[0]); arb_clear(e->h[1]);
+    acb_clear(e->lambda[0]); acb_clear(e->lambda[1]);
+}
+
+void poly_equilibria_clear(poly_equilibria_t res)
+{
+    for (slong i = 0; i < res->n; i++)
+        eq_clear(res->eq + i);
+    for (slong i = 0; i < res->nexcluded; i++)
+    {
+        arb_clear(res->excluded[i].x);
+        arb_clear(res->excluded[i].y);
+    }
+    flint_free(res->eq);
+    flint_free(res->excluded);
+    poly_equilibria_init(res);
+}
+
+const char *poly_potential_type_name(poly_potential_type t)
+{
+    switch (t)
+    {
+        case POTENTIAL_MAXIMUM: return "maximum";
+        case POTENTIAL_MINIMUM: return "minimum";
+        case POTENTIAL_SADDLE: return "saddle";
+        case POTENTIAL_DEGENERATE: return "degenerate";
+        default: return "undecided";
+    }
+}
+
+const char *poly_phase_type_name(poly_phase_type t)
+{
+    switch (t)
+    {
+        case PHASE_SADDLE_SADDLE: return "saddle-saddle";
+        case PHASE_SADDLE_CENTER: return "saddle-center";
+        case PHASE_CENTER_CENTER: return "center-center";
+        case PHASE_DEGENERATE: return "degenerate";
+        default: return "undecided";
+    }
+}
+
+/* ------------------------------------------------------------------ */
+/* growing lists inside the result                                      */
+
+/* internal per-equilibrium data kept beside res->eq */
+typedef struct
+{
+    int kind;          /* 0: Krawczyk-verified; 1: on-axis, U_xx = 0 exactly; 2: on-axis, U_yy = 0 exactly; 3: both */
+    slong piece;       /* on-axis: index of the squarefree piece of L */
+    slong root;        /* and of the real root in it (ascending) */
+}
+eq_info;
+
+typedef struct
+{
+    poly_equilibria_struct *res;
+    eq_info *info;
+    slong alloc_eq, alloc_ex;
+}
+lists;
+
+static poly_equilibrium_struct *push_eq(lists *L, const eq_info *inf)
+{
+    poly_equilibria_struct *r = L->res;
+    if (r->n == L->alloc_eq)
+    {
+        L->alloc_eq = 2 * L->alloc_eq + 4;
+        r->eq = flint_realloc(r->eq, L->alloc_eq * sizeof(poly_equilibrium_struct));
+        L->info = flint_realloc(L->info, L->alloc_eq * sizeof(eq_info));
+    }
+    eq_init(r->eq + r->n);
+    L->info[r->n] = *inf;
+    return r->eq + r->n++;
+}
+
+static void push_ex(lists *L, const arb_t x, const arb_t y, const char *reason)
+{
+    poly_equilibria_struct *r = L->res;
+    if (r->nexcluded == L->alloc_ex)
+    {
+        L->alloc_ex = 2 * L->alloc_ex + 4;
+        r->excluded = flint_realloc(r->excluded, L->alloc_ex * sizeof(poly_excluded_struct));
+    }
+    poly_excluded_struct *e = r->excluded + r->nexcluded++;
+    arb_init(e->x); arb_init(e->y);
+    arb_set(e->x, x);
+    arb_set(e->y, y);
+    snprintf(e->reason, sizeof e->reason, "%s", reason);
+}
+
+static void lists_reset(lists *L)
+{
+    poly_equilibria_struct *r = L->res;
+    for (slong i = 0; i < r->n; i++)
+        eq_clear(r->eq + i);
+    for (slong i = 0; i < r->nexcluded; i++)
+    {
+        arb_clear(r->excluded[i].x);
+        arb_clear(r->excluded[i].y);
+    }
+    r->n = 0;
+    r->nexcluded = 0;
+}
+
+/* ------------------------------------------------------------------ */
+/* certified real roots of squarefree integer polynomials               */
+
+typedef struct
+{
+    slong n, alloc;
+    arb_ptr x;
+    slong *piece;   /* which input polynomial */
+    slong *index;   /* index among that polynomial's real roots (ascending) */
+}
+rootlist;
+
+static void rootlist_init(rootlist *R)
+{
+    R->n = R->alloc = 0;
+    R->x = NULL;
+    R->piece = R->index = NULL;
+}
+
+static void rootlist_clear(rootlist *R)
+{
+    if (R->x != NULL)
+        _arb_vec_clear(R->x, R->alloc);
+    flint_free(R->piece);
+    flint_free(R->index);
+    rootlist_init(R);
+}
+
+/* The real roots of the squarefree polynomials f[0..nf-1] (pairwise coprime
+   when sorted is set), computed to about prec bits (arb_fmpz_poly_complex_roots:
+   isolating balls; the real roots are those returned with imaginary part
+   exactly zero, which Arb certifies). With sorted: one ascending list, and 0
+   is returned unless consecutive balls are disjoint. */
+static int real_roots(rootlist *R, const fmpz_poly_struct *f, slong nf, int sorted, slong prec)
+{
+    slong total = 0, k = 0;
+    rootlist_clear(R);
+    for (slong i = 0; i < nf; i++)
+        total += FLINT_MAX(0, fmpz_poly_degree(f + i));
+    R->alloc = FLINT_MAX(total, 1);
+    R->x = _arb_vec_init(R->alloc);
+    R->piece = flint_malloc(R->alloc * sizeof(slong));
+    R->index = flint_malloc(R->alloc * sizeof(slong));
+    for (slong i = 0; i < nf; i++)
+    {
+        slong d = fmpz_poly_degree(f + i);
+        if (d < 1)
+            continue;
+        acb_ptr r = _acb_vec_init(d);
+        arb_fmpz_poly_complex_roots(r, f + i, 0, prec);
+        /* the real roots come first, ascending, with imaginary part exactly 0 */
+        for (slong j = 0; j < d && acb_is_real(r + j); j++)
+        {
+            arb_set(R->x + k, acb_realref(r + j));
+            R->piece[k] = i;
+            R->index[k] = j;
+            k++;
+        }
+        _acb_vec_clear(r, d);
+    }
+    R->n = k;
+    if (!sorted)
+        return 1;
+    /* insertion sort by midpoint */
+    for (slong i = 1; i < R->n; i++)
+        for (slong j = i; j > 0 && arf_cmp(arb_midref(R->x + j - 1), arb_midref(R->x + j)) > 0; j--)
+        {
+            arb_swap(R->x + j - 1, R->x + j);
+            slong t = R->piece[j - 1]; R->piece[j - 1] = R->piece[j]; R->piece[j] = t;
+            t = R->index[j - 1]; R->index[j - 1] = R->index[j]; R->index[j] = t;
+        }
+    for (slong i = 1; i < R->n; i++)
+        if (arb_overlaps(R->x + i - 1, R->x + i))
+            return 0;
+    return 1;
+}
+
+/* ------------------------------------------------------------------ */
+/* the functions for Krawczyk                                           */
+
+typedef struct
+{
+    const foilx_params_struct *p;
+    model_arb_t M;
+    slong prec;
+    int have;
+}
+gradU_data;
+
+static void gradU_data_init(gradU_data *d, const foilx_params_t p)
+{
+    d->p = p;
+    d->have = 0;
+    d->prec = 0;
+}
+
+static void gradU_data_clear(gradU_data *d)
+{
+    if (d->have)
+        model_arb_clear(d->M);
+    d->have = 0;
+}
+
+static void gradU_data_prec(gradU_data *d, slong prec)
+{
+    if (d->have && d->prec >= prec)
+        return;
+    if (d->have)
+        model_arb_clear(d->M);
+    model_arb_init(d->M, d->p, prec);
+    d->have = 1;
+    d->prec = prec;
+}
+
+/* grad U and Hess U (certified, model.h) */
+static void gradU_fn(arb_ptr f, arb_ptr J, const arb_t x, const arb_t y, void *data, slong prec)
+{
+    gradU_data *d = data;
+    arb_struct h[3];
+    gradU_data_prec(d, prec);
+    if (J == NULL)
+    {
+        model_arb_eval(NULL, f, NULL, d->M, x, y, prec);
+        return;
+    }
+    for (int i = 0; i < 3; i++) arb_init(h + i);
+    model_arb_eval(NULL, f, h, d->M, x, y, prec);
+    arb_set(J + 0, h + 0);
+    arb_set(J + 1, h + 1);
+    arb_set(J + 2, h + 1);
+    arb_set(J + 3, h + 2);
+    for (int i = 0; i < 3; i++) arb_clear(h + i);
+}
+
+typedef struct
+{
+    const poly_bivar_struct *P, *G;
+}
+PG_data;
+
+/* the cleared system (P, G) in (x, Y) */
+static void PG_fn(arb_ptr f, arb_ptr J, const arb_t x, const arb_t Y, void *data, slong prec)
+{
+    PG_data *d = data;
+    poly_bivar_evaluate_arb(f ? f + 0 : NULL, J ? J + 0 : NULL, J ? J + 1 : NULL, d->P, x, Y, prec);
+    poly_bivar_evaluate_arb(f ? f + 1 : NULL, J ? J + 2 : NULL, J ? J + 3 : NULL, d->G, x, Y, prec);
+}
+
+/* ------------------------------------------------------------------ */
+/* exact preparation                                                    */
+
+/* a squarefree piece of the line polynomial: its roots have multiplicity
+   mult in L; yy_zero: U_yy vanishes exactly there (G(x, 0) = 0) */
+typedef struct
+{
+    fmpz_poly_t f;
+    slong mult;
+    int yy_zero;
+}
+line_piece;
+
+/* a spurious on-axis root family: factor of gcd(px(x,0), den_x(x,0)) */
+typedef struct
+{
+    fmpz_poly_t f;
+    char reason[120];
+}
+spurious_piece;
+
+typedef struct
+{
+    poly_system_t S;
+    poly_bivar_t P, G;
+    line_piece *lp;
+    slong nlp;
+    spurious_piece *sp;
+    slong nsp;
+    fmpz_poly_struct *rx, *ry;   /* squarefree factors of Res_Y (in x), Res_x (in Y, Y-free) */
+    slong nrx, nry;
+    fmpz_poly_t hcirc[2];        /* left, right: x of exact on-circle roots (squarefree, Y0 != 0) */
+    fmpq_poly_t T[2];            /* Y = T_c(x) on circle c */
+    arb_t a, R;                  /* exact parameters put in balls at the current precision */
+    int offaxis_none;            /* G is a nonzero constant: no off-axis solution */
+    char undecided[256];         /* an exact obstruction (common factor) */
+}
+prep_struct;
+
+static void fmpz_poly_from_fmpq_poly(fmpz_poly_t r, const fmpq_poly_t f)
+{
+    fmpq_poly_get_numerator(r, f);
+    fmpz_poly_primitive_part(r, r);
+}
+
+/* squarefree factors (exponents dropped) of f into a new array */
+static slong sqfree_parts(fmpz_poly_struct **out, const fmpz_poly_t f)
+{
+    fmpz_poly_factor_t fac;
+    slong n = 0;
+    fmpz_poly_factor_init(fac);
+    if (fmpz_poly_degree(f) >= 1)
+        fmpz_poly_factor_squarefree(fac, f);
+    *out = flint_malloc(FLINT_MAX(fac->num, 1) * sizeof(fmpz_poly_struct));
+    for (slong i = 0; i < fac->num; i++)
+        if (fmpz_poly_degree(fac->p + i) >= 1)
+        {
+            fmpz_poly_init((*out) + n);
+            fmpz_poly_set((*out) + n, fac->p + i);
+            n++;
+        }
+    fmpz_poly_factor_clear(fac);
+    return n;
+}
+
+/* f divides g (g != 0)? */
+static int fmpz_poly_divides_test(const fmpz_poly_t f, const fmpz_poly_t g)
+{
+    fmpz_poly_t q;
+    int r;
+    fmpz_poly_init(q);
+    r = !fmpz_poly_is_zero(g) && fmpz_poly_divides(q, g, f);
+    fmpz_poly_clear(q);
+    return r;
+}
+
+/* (x + s a)^2 - R^2 or x + s a as fmpz_poly (primitive) */
+static void geometric_poly(fmpz_poly_t r, const foilx_params_t p, int s, int circle)
+{
+    fmpq_poly_t t, u;
+    fmpq_poly_init(t); fmpq_poly_init(u);
+    fmpq_poly_set_coeff_si(t, 1, 1);
+    fmpq_poly_set_coeff_fmpq(u, 0, p->a);
+    if (s > 0)
+        fmpq_poly_add(t, t, u);
+    else
+        fmpq_poly_sub(t, t, u);
+    if (circle)
+    {
+        fmpq_t R2;
+        fmpq_init(R2);
+        fmpq_mul(R2, p->R, p->R);
+        fmpq_poly_mul(t, t, t);
+        fmpq_poly_zero(u);
+        fmpq_poly_set_coeff_fmpq(u, 0, R2);
+        fmpq_poly_sub(t, t, u);
+        fmpq_clear(R2);
+    }
+    fmpz_poly_from_fmpq_poly(r, t);
+    fmpq_poly_clear(t); fmpq_poly_clear(u);
+}
+
+static void prep_clear(prep_struct *W)
+{
+    poly_system_clear(W->S);
+    poly_bivar_clear(W->P);
+    poly_bivar_clear(W->G);
+    for (slong i = 0; i < W->nlp; i++) fmpz_poly_clear(W->lp[i].f);
+    flint_free(W->lp);
+    for (slong i = 0; i < W->nsp; i++) fmpz_poly_clear(W->sp[i].f);
+    flint_free(W->sp);
+    for (slong i = 0; i < W->nrx; i++) fmpz_poly_clear(W->rx + i);
+    flint_free(W->rx);
+    for (slong i = 0; i < W->nry; i++) fmpz_poly_clear(W->ry + i);
+    flint_free(W->ry);
+    for (int c = 0; c < 2; c++)
+    {
+        fmpz_poly_clear(W->hcirc[c]);
+        fmpq_poly_clear(W->T[c]);
+    }
+    arb_clear(W->a); arb_clear(W->R);
+}
+
+/* Everything exact: returns 1, or 0 with W->undecided set. */
+static int prep_init(prep_struct *W, const foilx_params_t p)
+{
+    fmpq_mpoly_t gy, y;
+    fmpq_poly_t L, q, nx0, dx0;
+    fmpz_poly_t Lz, G0, t, u, gz;
+    fmpq_t zero, v;
+    int ok = 1;
+
+    poly_system_init_params(W->S, p);
+    poly_bivar_init(W->P);
+    poly_bivar_init(W->G);
+    W->lp = NULL; W->nlp = 0;
+    W->sp = NULL; W->nsp = 0;
+    W->rx = W->ry = NULL; W->nrx = W->nry = 0;
+    for (int c = 0; c < 2; c++)
+    {
+        fmpz_poly_init(W->hcirc[c]);
+        fmpq_poly_init(W->T[c]);
+    }
+    arb_init(W->a); arb_init(W->R);
+    W->offaxis_none = 0;
+    W->undecided[0] = '\0';
+
+    const fmpq_mpoly_ctx_struct *ctx = W->S->ctx;
+    fmpq_mpoly_init(gy, ctx); fmpq_mpoly_init(y, ctx);
+    fmpq_poly_init(L); fmpq_poly_init(q); fmpq_poly_init(nx0); fmpq_poly_init(dx0);
+    fmpz_poly_init(Lz); fmpz_poly_init(G0); fmpz_poly_init(t); fmpz_poly_init(u); fmpz_poly_init(gz);
+    fmpq_init(zero); fmpq_init(v);
+
+    /* the cleared system in (x, Y): P = num(dU/dx), G = num(dU/dy)/y, each reduced */
+    fmpq_mpoly_gen(y, POLY_VAR_Y, ctx);
+    if (!fmpq_mpoly_divides(gy, W->S->uy->num, y, ctx))
+        flint_abort();  /* dU/dy is odd in y */
+    poly_bivar_set_fmpq_mpoly_even(W->P, W->S->ux->num, ctx);
+    poly_bivar_set_fmpq_mpoly_even(W->G, gy, ctx);
+
+    /* ---- on the axis ---- */
+    poly_system_get_fmpq_poly_x(L, W->S->line, W->S);
+    fmpz_poly_from_fmpq_poly(Lz, L);
+    if (W->G->len > 0)
+        fmpz_poly_set(G0, W->G->c + 0);
+    {
+        fmpz_poly_factor_t fac;
+        fmpz_poly_factor_init(fac);
+        if (fmpz_poly_degree(Lz) >= 1)
+            fmpz_poly_factor_squarefree(fac, Lz);
+        W->lp = flint_malloc(2 * FLINT_MAX(fac->num, 1) * sizeof(line_piece));
+        for (slong i = 0; i < fac->num; i++)
+        {
+            if (fmpz_poly_degree(fac->p + i) < 1)
+                continue;
+            /* split off the roots where U_yy = G(x,0)/den = 0 exactly */
+            fmpz_poly_gcd(t, fac->p + i, G0);
+            if (fmpz_poly_degree(t) >= 1)
+            {
+                fmpz_poly_init(W->lp[W->nlp].f);
+                fmpz_poly_set(W->lp[W->nlp].f, t);
+                W->lp[W->nlp].mult = fac->exp[i];
+                W->lp[W->nlp].yy_zero = 1;
+                W->nlp++;
+                fmpz_poly_divides(u, fac->p + i, t);
+            }
+            else
+                fmpz_poly_set(u, fac->p + i);
+            if (fmpz_poly_degree(u) >= 1)
+            {
+                fmpz_poly_init(W->lp[W->nlp].f);
+                fmpz_poly_set(W->lp[W->nlp].f, u);
+                W->lp[W->nlp].mult = fac->exp[i];
+                W->lp[W->nlp].yy_zero = 0;
+                W->nlp++;
+            }
+        }
+        fmpz_poly_factor_clear(fac);
+    }
+
+    /* spurious on-axis roots: px(x,0) = 0 where den_x(x,0) = 0 */
+    fmpq_mpoly_t e;
+    fmpq_mpoly_init(e, ctx);
+    fmpq_mpoly_evaluate_one_fmpq(e, W->S->ux->num, POLY_VAR_Y, zero, ctx);
+    poly_system_get_fmpq_poly_x(nx0, e, W->S);
+    fmpq_mpoly_evaluate_one_fmpq(e, W->S->ux->den, POLY_VAR_Y, zero, ctx);
+    poly_system_get_fmpq_poly_x(dx0, e, W->S);
+    fmpq_mpoly_clear(e, ctx);
+    fmpq_poly_gcd(q, nx0, dx0);
+    fmpz_poly_from_fmpq_poly(gz, q);
+    if (fmpz_poly_degree(gz) >= 1)
+    {
+        fmpz_poly_factor_t fac;
+        fmpz_poly_factor_init(fac);
+        fmpz_poly_factor(fac, gz);
+        W->sp = flint_malloc(fac->num * sizeof(spurious_piece));
+        for (slong i = 0; i < fac->num; i++)
+        {
+            if (fmpz_poly_divides_test(fac->p + i, Lz))
+                continue;   /* already a root of L: reported from there */
+            const char *why = "where the factor N3 of the cleared denominator vanishes (exact)";
+            static const char *names[4] = {
+                "at the left source (-a, 0): the cleared denominator vanishes (exact)",
+                "at the right source (a, 0): the cleared denominator vanishes (exact)",
+                "on the left contact circle: the cleared denominator vanishes (exact)",
+                "on the right contact circle: the cleared denominator vanishes (exact)" };
+            int hit = 0;
+            for (int k = 3; k >= 0; k--)
+            {
+                geometric_poly(t, p, k % 2 == 0 ? 1 : -1, k >= 2);
+                if (fmpz_poly_divides_test(fac->p + i, t))
+                {
+                    why = names[k];
+                    hit |= 1 << k;
+                }
+            }
+            if ((hit & 12) == 12)
+                why = "on both contact circles: the cleared denominator vanishes (exact)";
+            fmpz_poly_init(W->sp[W->nsp].f);
+            fmpz_poly_set(W->sp[W->nsp].f, fac->p + i);
+            snprintf(W->sp[W->nsp].reason, sizeof W->sp[W->nsp].reason, "%s", why);
+            W->nsp++;
+        }
+        fmpz_poly_factor_clear(fac);
+    }
+
+    /* ---- off the axis ---- */
+    if (W->G->len == 0 || W->P->len == 0)
+    {
+        snprintf(W->undecided, sizeof W->undecided,
+                 "a cleared numerator is identically zero (dU/dx or dU/dy vanishes identically)");
+        ok = 0;
+        goto out;
+    }
+    if (W->G->len == 1 && fmpz_poly_degree(W->G->c + 0) == 0)
+    {
+        W->offaxis_none = 1;   /* G is a nonzero constant */
+        goto out;
+    }
+    {
+        fmpz_mpoly_ctx_t z;
+        fmpz_mpoly_t Pz, Gz, g, r;
+        fmpz_poly_t rp;
+        fmpz_mpoly_ctx_init(z, 2, ORD_LEX);
+        fmpz_mpoly_init(Pz, z); fmpz_mpoly_init(Gz, z); fmpz_mpoly_init(g, z); fmpz_mpoly_init(r, z);
+        fmpz_poly_init(rp);
+        poly_bivar_get_fmpz_mpoly(Pz, W->P, z);
+        poly_bivar_get_fmpz_mpoly(Gz, W->G, z);
+        if (!fmpz_mpoly_gcd(g, Pz, Gz, z) || !fmpz_mpoly_is_fmpz(g, z))
+        {
+            snprintf(W->undecided, sizeof W->undecided,
+                     "the cleared numerators of dU/dx and dU/dy share a nonconstant factor "
+                     "(the solution set contains a curve): not handled");
+            ok = 0;
+        }
+        else
+        {
+            if (!fmpz_mpoly_resultant(r, Pz, Gz, 1, z) || fmpz_mpoly_is_zero(r, z)
+                || !fmpz_mpoly_get_fmpz_poly(rp, r, 0, z))
+            {
+                snprintf(W->undecided, sizeof W->undecided, "the resultant in Y vanishes identically");
+                ok = 0;
+            }
+            else
+                W->nrx = sqfree_parts(&W->rx, rp);
+            if (ok && (!fmpz_mpoly_resultant(r, Pz, Gz, 0, z) || fmpz_mpoly_is_zero(r, z)
+                       || !fmpz_mpoly_get_fmpz_poly(rp, r, 1, z)))
+            {
+                snprintf(W->undecided, sizeof W->undecided, "the resultant in x vanishes identically");
+                ok = 0;
+            }
+            else if (ok)
+            {
+                /* Y = 0 is not off the axis: remove the factor Y exactly */
+                while (fmpz_poly_length(rp) > 0 && fmpz_is_zero(rp->coeffs + 0))
+                    fmpz_poly_shift_right(rp, rp, 1);
+                W->nry = sqfree_parts(&W->ry, rp);
+            }
+        }
+        fmpz_mpoly_clear(Pz, z); fmpz_mpoly_clear(Gz, z); fmpz_mpoly_clear(g, z); fmpz_mpoly_clear(r, z);
+        fmpz_mpoly_ctx_clear(z);
+        fmpz_poly_clear(rp);
+        if (!ok)
+            goto out;
+    }
+    /* exact roots of the cleared system on the contact circles, Y = R^2 - (x +- a)^2 */
+    for (int c = 0; c < 2; c++)
+    {
+        fmpq_poly_t pc, gc, h, tc;
+        fmpq_t R2;
+        fmpq_poly_init(pc); fmpq_poly_init(gc); fmpq_poly_init(h); fmpq_poly_init(tc);
+        fmpq_init(R2);
+        fmpq_mul(R2, p->R, p->R);
+        fmpq_poly_set_coeff_fmpq(tc, 0, p->a);    /* x + a (left), x - a (right) */
+        if (c == 1)
+            fmpq_poly_neg(tc, tc);
+        fmpq_poly_set_coeff_si(tc, 1, 1);
+        fmpq_poly_mul(tc, tc, tc);
+        fmpq_poly_neg(tc, tc);
+        fmpq_poly_zero(h);
+        fmpq_poly_set_coeff_fmpq(h, 0, R2);
+        fmpq_poly_add(W->T[c], tc, h);       /* T_c = R^2 - (x -+ a)^2 */
+        poly_bivar_compose_fmpq_poly(pc, W->P, W->T[c]);
+        poly_bivar_compose_fmpq_poly(gc, W->G, W->T[c]);
+        fmpq_poly_gcd(h, pc, gc);
+        if (fmpq_poly_is_zero(h))
+        {
+            snprintf(W->undecided, sizeof W->undecided,
+                     "the cleared system vanishes on a whole contact circle: not handled");
+            ok = 0;
+        }
+        else
+        {
+            /* drop the on-axis points of the circle (Y = 0), then keep the squarefree part */
+            fmpq_poly_t g2;
+            fmpq_poly_init(g2);
+            for (;;)
+            {
+                fmpq_poly_gcd(g2, h, W->T[c]);
+                if (fmpq_poly_degree(g2) < 1)
+                    break;
+                fmpq_poly_div(h, h, g2);
+            }
+            fmpq_poly_derivative(g2, h);
+            fmpq_poly_gcd(g2, h, g2);
+            if (fmpq_poly_degree(g2) >= 1)
+                fmpq_poly_div(h, h, g2);
+            fmpz_poly_from_fmpq_poly(W->hcirc[c], h);
+            fmpq_poly_clear(g2);
+        }
+        fmpq_poly_clear(pc); fmpq_poly_clear(gc); fmpq_poly_clear(h); fmpq_poly_clear(tc);
+        fmpq_clear(R2);
+        if (!ok)
+            goto out;
+    }
+    (void) v;
+out:
+    fmpq_mpoly_clear(gy, ctx); fmpq_mpoly_clear(y, ctx);
+    fmpq_poly_clear(L); fmpq_poly_clear(q); fmpq_poly_clear(nx0); fmpq_poly_clear(dx0);
+    fmpz_poly_clear(Lz); fmpz_poly_clear(G0); fmpz_poly_clear(t); fmpz_poly_clear(u); fmpz_poly_clear(gz);
+    fmpq_clear(zero); fmpq_clear(v);
+    return ok;
+}
+
+/* ------------------------------------------------------------------ */
+/* one attempt at a fixed precision                                     */
+
+/* d = (x + s a)^2 + Y - R^2 */
+static void disc_value(arb_t d, const arb_t x, const arb_t Y, const prep_struct *W, int s, slong prec)
+{
+    arb_t t;
+    arb_init(t);
+    if (s > 0)
+        arb_add(t, x, W->a, prec);
+    else
+        arb_sub(t, x, W->a, prec);
+    arb_mul(d, t, t, prec);
+    arb_add(d, d, Y, prec);
+    arb_mul(t, W->R, W->R, prec);
+    arb_sub(d, d, t, prec);
+    arb_clear(t);
+}
+
+/* 1 outside both discs, -1 inside the left, -2 inside the right, -3 inside
+   both, 0 undecided */
+static int locate(const arb_t x, const arb_t Y, const prep_struct *W, slong prec)
+{
+    arb_t d1, d2;
+    int r;
+    arb_init(d1); arb_init(d2);
+    disc_value(d1, x, Y, W, 1, prec);
+    disc_value(d2, x, Y, W, -1, prec);
+    if (arb_is_positive(d1) && arb_is_positive(d2))
+        r = 1;
+    else if (arb_is_negative(d1) && arb_is_negative(d2))
+        r = -3;
+    else if (arb_is_negative(d1))
+        r = -1;
+    else if (arb_is_negative(d2))
+        r = -2;
+    else
+        r = 0;
+    arb_clear(d1); arb_clear(d2);
+    return r;
+}
+
+static const char *inside_reason(int loc)
+{
+    return loc == -1 ? "inside the left contact disc"
+         : loc == -2 ? "inside the right contact disc" : "inside both contact discs";
+}
+
+/* sets b to the ball m +- r */
+static void ball_around(arb_t b, const arb_t m, const mag_t r)
+{
+    arb_set(b, m);
+    mag_add(arb_radref(b), arb_radref(b), r);
+}
+
+/* Krawczyk on grad U near (x, y): boxes tried from a little above the given
+   radius; on success (bx, by) is the box proven to hold exactly one zero. */
+static int verify_gradU(arb_t bx, arb_t by, gradU_data *gd, const arb_t x, const arb_t y,
+                        slong prec)
+{
+    arb_t kx, ky;
+    mag_t r, s;
+    int ok = 0;
+    arb_init(kx); arb_init(ky); mag_init(r); mag_init(s);
+    /* start from the larger radius, at least 2^(-prec/2) relative to the size of the point */
+    mag_max(r, arb_radref(x), arb_radref(y));
+    arb_get_mag(s, x);
+    mag_max(s, s, arb_radref(y));
+    {
+        mag_t t;
+        mag_init(t);
+        arb_get_mag(t, y);
+        mag_max(s, s, t);
+        mag_one(t);
+        mag_max(s, s, t);
+        mag_mul_2exp_si(s, s, -prec / 2);
+        mag_max(r, r, s);
+        mag_clear(t);
+    }
+    for (int k = 0; k < 6 && !ok; k++)
+    {
+        arb_get_mid_arb(bx, x);
+        arb_get_mid_arb(by, y);
+        ball_around(bx, bx, r);
+        ball_around(by, by, r);
+        mag_add(arb_radref(bx), arb_radref(bx), arb_radref(x));
+        mag_add(arb_radref(by), arb_radref(by), arb_radref(y));
+        if (poly_krawczyk_step(kx, ky, gradU_fn, gd, bx, by, prec) == POLY_KRAWCZYK_UNIQUE)
+            ok = 1;
+        else
+            mag_mul_2exp_si(r, r, 4);
+    }
+    arb_clear(kx); arb_clear(ky); mag_clear(r); mag_clear(s);
+    return ok;
+}
+
+static void describe_point(char *buf, size_t n, const char *what, const arb_t x, const arb_t y)
+{
+    snprintf(buf, n, "%s near (x, y) = (%.10g, %.10g)", what,
+             arf_get_d(arb_midref(x), ARF_RND_NEAR), arf_get_d(arb_midref(y), ARF_RND_NEAR));
+}
+
+/* Returns 1 when every candidate was decided at this precision. */
+static int attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params_t p, slong prec,
+                   char *reason, size_t rlen)
+{
+    rootlist xr, yr, cr[2];
+    arb_t zero, t, u, bx, by, Y0;
+    int ok = 1;
+    slong rootprec = FLINT_MAX(32, prec / 2);
+    arb_init(zero); arb_init(t); arb_init(u); arb_init(bx); arb_init(by); arb_init(Y0);
+    rootlist_init(&xr); rootlist_init(&yr); rootlist_init(cr + 0); rootlist_init(cr + 1);
+    lists_reset(Ls);
+    arb_set_fmpq(W->a, p->a, prec);
+    arb_set_fmpq(W->R, p->R, prec);
+    gradU_data_prec(gd, prec);
+
+    /* ---- on the axis: roots of L ---- */
+    for (slong i = 0; i < W->nlp && ok; i++)
+    {
+        rootlist rl;
+        rootlist_init(&rl);
+        real_roots(&rl, W->lp[i].f, 1, 0, rootprec);
+        for (slong j = 0; j < rl.n && ok; j++)
+        {
+            int loc = locate(rl.x + j, zero, W, prec);
+            if (loc == 0)
+            {
+                describe_point(reason, rlen, "could not decide whether the on-axis root lies outside the contact discs",
+                               rl.x + j, zero);
+                ok = 0;
+            }
+            else if (loc < 0)
+                push_ex(Ls, rl.x + j, zero, inside_reason(loc));
+            else
+            {
+                eq_info inf = { 0, i, j };
+                int degenerate = W->lp[i].mult > 1 || W->lp[i].yy_zero;
+                if (degenerate)
+                {
+                    inf.kind = (W->lp[i].mult > 1 ? 1 : 0) + (W->lp[i].yy_zero ? 2 : 0);
+                    poly_equilibrium_struct *e = push_eq(Ls, &inf);
+                    arb_set(e->x, rl.x + j);
+                    arb_zero(e->y);
+                    e->on_axis = 1;
+                }
+                else if (verify_gradU(bx, by, gd, rl.x + j, zero, prec))
+                {
+                    poly_equilibrium_struct *e = push_eq(Ls, &inf);
+                    arb_set(e->x, bx);
+                    arb_set(e->y, by);
+                    e->on_axis = 1;
+                }
+                else
+                {
+                    describe_point(reason, rlen, "Krawczyk could not verify the on-axis equilibrium",
+                                   rl.x + j, zero);
+                    ok = 0;
+                }
+            }
+        }
+        rootlist_clear(&rl);
+    }
+    /* spurious on-axis roots (a cleared denominator vanishes) */
+    for (slong i = 0; i < W->nsp && ok; i++)
+    {
+        rootlist rl;
+        rootlist_init(&rl);
+        real_roots(&rl, W->sp[i].f, 1, 0, rootprec);
+        for (slong j = 0; j < rl.n; j++)
+            push_ex(Ls, rl.x + j, zero, W->sp[i].reason);
+        rootlist_clear(&rl);
+    }
+    if (!ok || W->offaxis_none)
+        goto out;
+
+    /* ---- off the axis: the grid ---- */
+    if (!real_roots(&xr, W->rx, W->nrx, 1, rootprec) || !real_roots(&yr, W->ry, W->nry, 1, rootprec))
+    {
+        snprintf(reason, rlen, "the real roots of the resultants are not separated at %ld bits", prec);
+        ok = 0;
+        goto out;
+    }
+    /* keep the positive Y roots (0 is not a root: removed exactly); the list
+       stays sorted and disjoint */
+    {
+        slong k = 0;
+        for (slong j = 0; j < yr.n; j++)
+        {
+            if (arb_is_positive(yr.x + j))
+                arb_swap(yr.x + k++, yr.x + j);
+            else if (!arb_is_negative(yr.x + j))
+            {
+                snprintf(reason, rlen, "the sign of a root Y = y^2 of the x-resultant is not decided at %ld bits", prec);
+                ok = 0;
+                goto out;
+            }
+        }
+        yr.n = k;   /* the allocation (yr.alloc) is unchanged */
+    }
+    /* exact on-circle roots: locate each in exactly one cell */
+    slong ncell = xr.n * yr.n;
+    int *oncirc = flint_calloc(FLINT_MAX(ncell, 1), sizeof(int));   /* bit 1: left, bit 2: right */
+    for (int c = 0; c < 2 && ok; c++)
+    {
+        real_roots(cr + c, W->hcirc[c], 1, 0, rootprec);
+        for (slong k = 0; k < cr[c].n && ok; k++)
+        {
+            /* Y0 = T_c(x0) */
+            {
+                fmpz_poly_t Tn;
+                fmpz_t den;
+                fmpz_poly_init(Tn); fmpz_init(den);
+                fmpq_poly_get_numerator(Tn, W->T[c]);
+                fmpz_set(den, fmpq_poly_denref(W->T[c]));
+                arb_fmpz_poly_evaluate_arb(Y0, Tn, cr[c].x + k, prec);
+                arb_div_fmpz(Y0, Y0, den, prec);
+                fmpz_poly_clear(Tn); fmpz_clear(den);
+            }
+            if (arb_is_negative(Y0))
+                continue;   /* not a real point of the plane */
+            if (!arb_is_positive(Y0))
+            {
+                snprintf(reason, rlen, "the sign of y^2 at an exact on-circle root is not decided at %ld bits", prec);
+                ok = 0;
+                break;
+            }
+            slong hit = -1, nhit = 0;
+            for (slong i = 0; i < xr.n; i++)
+                if (arb_overlaps(xr.x + i, cr[c].x + k))
+                    for (slong j = 0; j < yr.n; j++)
+                        if (arb_overlaps(yr.x + j, Y0))
+                        {
+                            hit = i * yr.n + j;
+                            nhit++;
+                        }
+            if (nhit != 1)
+            {
+                snprintf(reason, rlen, "an exact on-circle root could not be matched to one cell at %ld bits", prec);
+                ok = 0;
+                break;
+            }
+            oncirc[hit] |= 1 << c;
+        }
+    }
+    PG_data pg = { W->P, W->G };
+    for (slong i = 0; i < xr.n && ok; i++)
+        for (slong j = 0; j < yr.n && ok; j++)
+        {
+            slong cell = i * yr.n + j;
+            arb_ptr X = xr.x + i, Yc = yr.x + j;
+            arb_sqrtpos(u, Yc, prec);
+            if (oncirc[cell])
+            {
+                const char *why = oncirc[cell] == 3 ? "on both contact circles (exact)"
+                                : oncirc[cell] == 1 ? "on the left contact circle (exact)"
+                                                    : "on the right contact circle (exact)";
+                push_ex(Ls, X, u, why);
+                arb_neg(t, u);
+                push_ex(Ls, X, t, why);
+                continue;
+            }
+            /* cheap exclusion */
+            poly_bivar_evaluate_arb(t, NULL, NULL, W->P, X, Yc, prec);
+            if (!arb_contains_zero(t))
+                continue;
+            poly_bivar_evaluate_arb(t, NULL, NULL, W->G, X, Yc, prec);
+            if (!arb_contains_zero(t))
+                continue;
+            /* Krawczyk on the cell (given a positive radius: exact roots come as
+               points), then on enlarged boxes; a box that is not inside the cell
+               must meet no other cell, so that a solution found in it is the
+               cell's candidate */
+            int st = POLY_KRAWCZYK_UNKNOWN;
+            {
+                arb_t ex, ey;
+                mag_t ux, uy;
+                arb_init(ex); arb_init(ey); mag_init(ux); mag_init(uy);
+                arb_get_mag(ux, X);
+                arb_get_mag(uy, Yc);
+                {
+                    mag_t one;
+                    mag_init(one);
+                    mag_one(one);
+                    arb_get_mag(uy, Yc);
+                    mag_max(ux, ux, one);
+                    mag_max(uy, uy, one);
+                    mag_clear(one);
+                }
+                mag_mul_2exp_si(ux, ux, -rootprec);
+                mag_mul_2exp_si(uy, uy, -rootprec);
+                for (int k = 0; k < 5 && st != POLY_KRAWCZYK_UNIQUE; k++)
+                {
+                    arb_set(ex, X);
+                    arb_set(ey, Yc);
+                    mag_max(arb_radref(ex), arb_radref(ex), ux);
+                    mag_max(arb_radref(ey), arb_radref(ey), uy);
+                    mag_mul_2exp_si(arb_radref(ex), arb_radref(ex), 4 * k);
+                    mag_mul_2exp_si(arb_radref(ey), arb_radref(ey), 4 * k);
+                    if (!arb_contains(X, ex) || !arb_contains(Yc, ey))
+                    {
+                        int alone = 1;
+                        for (slong i2 = 0; i2 < xr.n; i2++)
+                            alone &= i2 == i || !arb_overlaps(ex, xr.x + i2);
+                        for (slong j2 = 0; j2 < yr.n; j2++)
+                            alone &= j2 == j || !arb_overlaps(ey, yr.x + j2);
+                        if (!alone)
+                            break;
+                    }
+                    st = poly_krawczyk_step(bx, by, PG_fn, &pg, ex, ey, prec);
+                    if (st == POLY_KRAWCZYK_NONE)
+                        break;   /* no solution in a box containing the cell */
+                }
+                arb_clear(ex); arb_clear(ey); mag_clear(ux); mag_clear(uy);
+            }
+            if (st == POLY_KRAWCZYK_NONE)
+                continue;
+            if (st != POLY_KRAWCZYK_UNIQUE)
+            {
+                describe_point(reason, rlen, "a cell of the resultant grid is undecided (possibly a multiple solution)",
+                               X, u);
+                ok = 0;
+                break;
+            }
+            /* a solution (x*, Y*) in (bx, by): where is it? */
+            int loc = locate(bx, by, W, prec);
+            for (int k = 0; k < 8 && loc == 0; k++)
+            {
+                poly_krawczyk_step(t, u, PG_fn, &pg, bx, by, prec);
+                arb_intersection(bx, bx, t, prec);
+                arb_intersection(by, by, u, prec);
+                loc = locate(bx, by, W, prec);
+            }
+            arb_sqrtpos(u, by, prec);
+            if (loc == 0)
+            {
+                describe_point(reason, rlen, "could not decide whether an off-axis solution lies outside the contact discs",
+                               bx, u);
+                ok = 0;
+                break;
+            }
+            if (loc < 0)
+            {
+                push_ex(Ls, bx, u, inside_reason(loc));
+                arb_neg(t, u);
+                push_ex(Ls, bx, t, inside_reason(loc));
+                continue;
+            }
+            /* a physical pair (x*, +-sqrt(Y*)): verify on grad U */
+            arb_t gx, gy;
+            arb_init(gx); arb_init(gy);
+            if (!verify_gradU(gx, gy, gd, bx, u, prec))
+            {
+                describe_point(reason, rlen, "Krawczyk could not verify an off-axis equilibrium", bx, u);
+                ok = 0;
+            }
+            else
+            {
+                eq_info inf = { 0, -1, -1 };
+                poly_equilibrium_struct *e = push_eq(Ls, &inf);
+                arb_set(e->x, gx);
+                arb_set(e->y, gy);
+                e = push_eq(Ls, &inf);   /* U is even in y: the mirror box */
+                arb_set(e->x, gx);
+                arb_neg(e->y, gy);
+            }
+            arb_clear(gx); arb_clear(gy);
+        }
+    flint_free(oncirc);
+
+out:
+    rootlist_clear(&xr);
+    rootlist_clear(&yr);
+    rootlist_clear(cr + 0); rootlist_clear(cr + 1);
+    arb_clear(zero); arb_clear(t); arb_clear(u); arb_clear(bx); arb_clear(by); arb_clear(Y0);
+    return ok;
+}
+
+/* ------------------------------------------------------------------ */
+/* refinement and classification                                        */
+
+static int cmp_ball(const arb_t a, const arb_t b)
+{
+    return arf_cmp(arb_midref(a), arb_midref(b));
+}
+
+static void set_lambda(acb_t lam, const arb_t h, int sign, const arb_t mu, slong prec)
+{
+    arb_t t;
+    arb_init(t);
+    arb_div(t, h, mu, prec);
+    if (sign < 0)      /* h < 0: lambda = sqrt(-h/mu) real */
+    {
+        arb_neg(t, t);
+        arb_sqrtpos(acb_realref(lam), t, prec);
+        arb_zero(acb_imagref(lam));
+    }
+    else if (sign > 0) /* h > 0: lambda = i sqrt(h/mu) */
+    {
+        arb_sqrtpos(acb_imagref(lam), t, prec);
+        arb_zero(acb_realref(lam));
+    }
+    else
+    {
+        acb_set_arb(lam, t);
+        acb_neg(lam, lam);
+        acb_sqrt(lam, lam, prec);
+    }
+    arb_clear(t);
+}
+
+/* Hessian, eigenvalues, types of e from its box. Returns 1 if the types are
+   decided (or exactly degenerate). */
+static int classify(poly_equilibrium_struct *e, const eq_info *inf, gradU_data *gd, slong prec)
+{
+    arb_t tr, det, disc, s, t;
+    arb_struct g[2];
+    int decided = 1;
+    arb_init(tr); arb_init(det); arb_init(disc); arb_init(s); arb_init(t);
+    arb_init(g + 0); arb_init(g + 1);
+    gradU_data_prec(gd, prec);
+    model_arb_eval(e->U, g, e->hess[0], gd->M, e->x, e->y, prec);
+    if (e->on_axis)
+        arb_zero(e->hess[1]);   /* U_xy = 0 on y = 0 exactly (U even in y) */
+    if (inf->kind != 0)
+    {
+        /* on the axis, Hess U = diag(U_xx, U_yy), with an exact zero */
+        if (inf->kind & 1) arb_zero(e->hess[0]);
+        if (inf->kind & 2) arb_zero(e->hess[2]);
+        int sg[2], k0 = 0, k1 = 2;
+        for (int k = 0; k < 2; k++)
+        {
+            const arb_struct *v = e->hess[2 * k];
+            sg[k] = arb_is_zero(v) ? 0 : arb_is_positive(v) ? 1 : arb_is_negative(v) ? -1 : 2;
+        }
+        /* order h[0] <= h[1] when provable, else by midpoints */
+        if (arb_gt(e->hess[0], e->hess[2])
+            || (!arb_le(e->hess[0], e->hess[2]) && cmp_ball(e->hess[0], e->hess[2]) > 0))
+        {
+            k0 = 2;
+            k1 = 0;
+        }
+        arb_set(e->h[0], e->hess[k0]);
+        arb_set(e->h[1], e->hess[k1]);
+        set_lambda(e->lambda[0], e->h[0], sg[k0 / 2] == 2 ? 0 : sg[k0 / 2], gd->M->mu, prec);
+        set_lambda(e->lambda[1], e->h[1], sg[k1 / 2] == 2 ? 0 : sg[k1 / 2], gd->M->mu, prec);
+        e->potential_type = POTENTIAL_DEGENERATE;
+        e->phase_type = PHASE_DEGENERATE;
+        goto out;
+    }
+    arb_add(tr, e->hess[0], e->hess[2], prec);
+    arb_mul(det, e->hess[0], e->hess[2], prec);
+    arb_submul(det, e->hess[1], e->hess[1], prec);
+    arb_sub(disc, e->hess[0], e->hess[2], prec);
+    arb_mul(disc, disc, disc, prec);
+    arb_mul(t, e->hess[1], e->hess[1], prec);
+    arb_mul_2exp_si(t, t, 2);
+    arb_add(disc, disc, t, prec);
+    arb_sqrtpos(s, disc, prec);
+    arb_sub(e->h[0], tr, s, prec);
+    arb_mul_2exp_si(e->h[0], e->h[0], -1);
+    arb_add(e->h[1], tr, s, prec);
+    arb_mul_2exp_si(e->h[1], e->h[1], -1);
+    int s0 = 0, s1 = 0;
+    if (arb_is_positive(det) && arb_is_negative(tr))
+    {
+        e->potential_type = POTENTIAL_MAXIMUM;
+        e->phase_type = PHASE_SADDLE_SADDLE;
+        s0 = s1 = -1;
+    }
+    else if (arb_is_positive(det) && arb_is_positive(tr))
+    {
+        e->potential_type = POTENTIAL_MINIMUM;
+        e->phase_type = PHASE_CENTER_CENTER;
+        s0 = s1 = 1;
+    }
+    else if (arb_is_negative(det))
+    {
+        e->potential_type = POTENTIAL_SADDLE;
+        e->phase_type = PHASE_SADDLE_CENTER;
+        s0 = -1;
+        s1 = 1;
+    }
+    else
+    {
+        e->potential_type = POTENTIAL_UNDECIDED;
+        e->phase_type = PHASE_UNDECIDED;
+        decided = 0;
+    }
+    /* h0 <= h1 with the proven signs: make the enclosures respect them */
+    set_lambda(e->lambda[0], e->h[0], s0, gd->M->mu, prec);
+    set_lambda(e->lambda[1], e->h[1], s1, gd->M->mu, prec);
+out:
+    arb_clear(tr); arb_clear(det); arb_clear(disc); arb_clear(s); arb_clear(t);
+    arb_clear(g + 0); arb_clear(g + 1);
+    return decided;
+}
+
+/* sort key: x, then y (midpoints) */
+static int cmp_eq(const void *A, const void *B)
+{
+    const poly_equilibrium_struct *a = A, *b = B;
+    int c = arb_overlaps(a->x, b->x) ? 0 : cmp_ball(a->x, b->x);
+    return c ? c : cmp_ball(a->y, b->y);
+}
+
+static int cmp_ex(const void *A, const void *B)
+{
+    const poly_excluded_struct *a = A, *b = B;
+    int c = arb_overlaps(a->x, b->x) ? 0 : cmp_ball(a->x, b->x);
+    return c ? c : cmp_ball(a->y, b->y);
+}
+
+/* sort eq together with its info */
+static void sort_eq(lists *Ls)
+{
+    poly_equilibria_struct *r = Ls->res;
+    for (slong i = 1; i < r->n; i++)
+        for (slong j = i; j > 0 && cmp_eq(r->eq + j - 1, r->eq + j) > 0; j--)
+        {
+            poly_equilibrium_struct t = r->eq[j - 1];
+            r->eq[j - 1] = r->eq[j];
+            r->eq[j] = t;
+            eq_info u = Ls->info[j - 1];
+            Ls->info[j - 1] = Ls->info[j];
+            Ls->info[j] = u;
+        }
+    qsort(r->excluded, r->nexcluded, sizeof(poly_excluded_struct), cmp_ex);
+}
+
+int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
+                          const poly_equilibria_opts_t opts)
+{
+    prep_struct W;
+    gradU_data gd;
+    lists Ls;
+    slong prec, bits;
+    char reason[256] = "";
+    int done = 0;
+
+    poly_equilibria_clear(res);
+    Ls.res = res;
+    Ls.info = NULL;
+    Ls.alloc_eq = Ls.alloc_ex = 0;
+    gradU_data_init(&gd, p);
+    bits = (slong) (opts->digits * 3.3219280948873623) + 4;
+
+    if (!prep_init(&W, p))
+    {
+        res->status = POLY_UNDECIDED;
+        snprintf(res->reason, sizeof res->reason, "%s", W.undecided);
+        prep_clear(&W);
+        gradU_data_clear(&gd);
+        return res->status;
+    }
+    for (prec = 64; prec <= opts->prec_max; prec *= 2)
+        if (attempt(&Ls, &W, &gd, p, prec, reason, sizeof reason))
+        {
+            done = 1;
+            break;
+        }
+    if (!done)
+    {
+        res->status = POLY_UNDECIDED;
+        res->count_certified = 0;
+        snprintf(res->reason, sizeof res->reason, "%s (precision budget %ld bits exhausted)",
+                 reason, opts->prec_max);
+        goto cleanup;
+    }
+    res->prec = prec;
+    res->status = POLY_CERTIFIED;
+    res->count_certified = 1;
+
+    /* refine each box to the requested digits, then classify */
+    arb_t scale;
+    arb_init(scale);
+    arb_set_fmpq(scale, p->R, prec);
+    for (slong i = 0; i < res->n; i++)
+    {
+        poly_equilibrium_struct *e = res->eq + i;
+        eq_info *inf = Ls.info + i;
+        int ok;
+        if (inf->kind != 0)
+        {
+            /* exactly degenerate on-axis point: the root of its piece of L, to the digits */
+            rootlist rl;
+            rootlist_init(&rl);
+            real_roots(&rl, W.lp[inf->piece].f, 1, 0, bits + 16);
+            arb_set(e->x, rl.x + inf->root);
+            arb_zero(e->y);
+            rootlist_clear(&rl);
+            ok = 1;
+        }
+        else
+        {
+            ok = poly_krawczyk_refine(e->x, e->y, gradU_fn, &gd, bits, scale, 2 * prec,
+                                      FLINT_MAX(opts->prec_max, 2 * prec));
+            if (e->on_axis)
+                arb_zero(e->y);   /* the unique zero in the box is the on-axis one */
+        }
+        if (!ok && res->status == POLY_CERTIFIED)
+        {
+            res->status = POLY_UNDECIDED;
+            describe_point(res->reason, sizeof res->reason,
+                           "an equilibrium box could not be refined to the requested digits", e->x, e->y);
+        }
+        int decided = 0;
+        for (slong cp = FLINT_MAX(prec, bits + 32); cp <= FLINT_MAX(opts->prec_max, bits + 32); cp *= 2)
+        {
+            decided = classify(e, inf, &gd, cp);
+            if (decided || inf->kind != 0)
+                break;
+            /* a tighter box for the Hessian's signs */
+            poly_krawczyk_refine(e->x, e->y, gradU_fn, &gd, 2 * cp, scale, 2 * cp, 4 * cp);
+            if (e->on_axis)
+                arb_zero(e->y);
+        }
+        if (!decided && res->status == POLY_CERTIFIED)
+        {
+            res->status = POLY_UNDECIDED;
+            describe_point(res->reason, sizeof res->reason,
+                           "the sign of det Hess U could not be proven (type undecided)", e->x, e->y);
+        }
+    }
+    arb_clear(scale);
+    sort_eq(&Ls);
+    /* distinct zeros must have disjoint boxes (each holds exactly one) */
+    for (slong i = 0; i < res->n; i++)
+        for (slong j = i + 1; j < res->n; j++)
+            if (arb_overlaps(res->eq[i].x, res->eq[j].x) && arb_overlaps(res->eq[i].y, res->eq[j].y))
+            {
+                res->status = POLY_UNDECIDED;
+                res->count_certified = 0;
+                describe_point(res->reason, sizeof res->reason, "two equilibrium boxes overlap",
+                               res->eq[i].x, res->eq[i].y);
+            }
+cleanup:
+    flint_free(Ls.info);
+    prep_clear(&W);
+    gradU_data_clear(&gd);
+    return res->status;
+}
