@@ -21,6 +21,8 @@ static const command commands[] = {
     { "system", cmd_system, "the exact polynomial system of the equilibria, from (1.4)" },
 
     /* continuation, bifurcations, dipole */
+    { "continue", cmd_continue, "numerical continuation of the equilibria in a, q1 or q2 (heuristic)" },
+    { "dipole", cmd_dipole, "the dipole limit: certified circular orbits, r(k)" },
 
     /* dynamics and figures */
 
