@@ -294,7 +294,7 @@ static void gradU(arb_ptr f, arb_ptr J, const arb_t x, const arb_t y, void *data
 
 static slong search(search_t *S, const arb_t bx, const arb_t by, int depth)
 {
-    slong prec = 64;
+    slong prec = depth > 8 ? 64 : 192;   /* far-field zeros need more bits near the end */
     arb_t t, u;
     arb_struct g[2];
     slong left = 0;
@@ -318,10 +318,26 @@ static slong search(search_t *S, const arb_t bx, const arb_t by, int depth)
         int st = poly_krawczyk_step(t, u, gradU, S, bx, by, prec);
         if (st == POLY_KRAWCZYK_NONE)
             goto done;
-        if (st == POLY_KRAWCZYK_UNIQUE)
-            for (slong i = 0; i < S->nr; i++)
-                if (arb_contains(bx, S->r->eq[i].x) && arb_contains(by, S->r->eq[i].y))
+        /* B holds a reported zero E: if Krawczyk proves one zero in a box
+           B' centred at E containing B, B holds no other zero */
+        for (slong i = 0; i < S->nr; i++)
+            if (arb_contains(bx, S->r->eq[i].x) && arb_contains(by, S->r->eq[i].y))
+            {
+                arb_t cx, cy;
+                mag_t m;
+                arb_init(cx); arb_init(cy); mag_init(m);
+                arb_get_mid_arb(cx, S->r->eq[i].x);
+                arb_get_mid_arb(cy, S->r->eq[i].y);
+                mag_max(m, arb_radref(bx), arb_radref(by));
+                mag_mul_2exp_si(m, m, 2);
+                mag_add(arb_radref(cx), arb_radref(cx), m);
+                mag_add(arb_radref(cy), arb_radref(cy), m);
+                st = arb_contains(cx, bx) && arb_contains(cy, by)
+                     && poly_krawczyk_step(t, u, gradU, S, cx, cy, prec) == POLY_KRAWCZYK_UNIQUE;
+                arb_clear(cx); arb_clear(cy); mag_clear(m);
+                if (st)
                     goto done;
+            }
     }
     if (depth == 0)
     {
@@ -368,7 +384,7 @@ static slong independent_search(const poly_equilibria_t r, slong nr, const foilx
         L = FLINT_MAX(L, 1.25 * fabs(arf_get_d(arb_midref(r->eq[i].x), ARF_RND_NEAR)));
         L = FLINT_MAX(L, 1.25 * fabs(arf_get_d(arb_midref(r->eq[i].y), ARF_RND_NEAR)));
     }
-    model_arb_init(MM, p, 64);
+    model_arb_init(MM, p, 192);
     S.M = MM;
     S.r = r;
     S.nr = nr;
