@@ -14,6 +14,7 @@ int cmd_eval(int argc, char **argv);
 /* dynamics and figures */
 
 /* paper audit */
+int cmd_audit(int argc, char **argv);
 
 /* main job */
 int cmd_reproduce(int argc, char **argv);

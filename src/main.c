@@ -24,6 +24,7 @@ static const command commands[] = {
     /* dynamics and figures */
 
     /* paper audit */
+    { "audit", cmd_audit, "check the paper's formulas and claims against (1.4)" },
 
     /* main job */
     { "reproduce", cmd_reproduce, "the main job: the paper's results into ./out" },

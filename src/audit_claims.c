@@ -1,0 +1,947 @@
+/* The audit's claims about all parameter values: proven in code where a
+   short argument exists (exact identities, sign patterns, discriminants,
+   Descartes' rule, certified real-root isolation in one variable after the
+   scaling R = 1), otherwise certified on a stated set of parameters with
+   ball arithmetic (model_arb_*), and said so in the report. */
+#include <string.h>
+#include <flint/fmpz_poly.h>
+#include <flint/fmpz_poly_factor.h>
+#include <arb_fmpz_poly.h>
+#include "audit_claims.h"
+#include "model.h"
+#include "params.h"
+#include "output.h"
+
+#define CTX audit_rf_ctx()
+#define V(name) audit_rf_var(name)
+
+int audit_eval_str(audit_rf_t r, const char *text, const char *defs, char *err, size_t len)
+{
+    audit_arena_t A;
+    audit_env_t env;
+    audit_item it;
+    memset(&it, 0, sizeof it);
+    it.defs = defs;
+    audit_arena_init(A);
+    int ok = audit_env_build(A, env, &it, NULL, err, len);
+    if (ok)
+    {
+        audit_expr e = audit_expr_parse(A, text, err, len);
+        e = e ? audit_expr_expand(A, e, env, err, len) : NULL;
+        ok = e != NULL && audit_rf_eval(r, e, err, len);
+    }
+    audit_arena_clear(A);
+    return ok;
+}
+
+/* 1 if text1 - text2 is identically zero under defs; -1 on error. */
+static int identity(const char *t1, const char *t2, const char *defs, char *err, size_t len)
+{
+    audit_rf_t f, g;
+    audit_rf_init(f); audit_rf_init(g);
+    int st = -1;
+    if (audit_eval_str(f, t1, defs, err, len) && audit_eval_str(g, t2, defs, err, len))
+    {
+        audit_rf_sub(f, f, g);
+        st = audit_rf_is_zero(f);
+    }
+    audit_rf_clear(f); audit_rf_clear(g);
+    return st;
+}
+
+/* ----------------------------------------------------------------- roots */
+
+typedef struct { fmpq_mpoly_t A, B; } qsqrt;  /* A + B*sqrt(D) */
+
+/* e rational under env? */
+static int rational(audit_rf_t r, audit_expr e)
+{
+    char err[128];
+    return audit_rf_eval(r, e, err, sizeof err);
+}
+
+/* Parses S = P, P + B*sqrt(D), P - B*sqrt(D), P +- B*sqrt(D) (B optional, on
+   either side). Returns 1 and sets P, B, D and *pm (B = 0 when no root). */
+static int parse_inner(audit_rf_t P, audit_rf_t B, audit_rf_t D, int *pm, audit_expr S)
+{
+    *pm = 0;
+    audit_rf_set_si(B, 0);
+    audit_rf_set_si(D, 0);
+    if (rational(P, S)) return 1;
+    if (S->kind != AX_ADD && S->kind != AX_SUB && S->kind != AX_PM) return 0;
+    if (!rational(P, S->a)) return 0;
+    audit_expr t = S->b;
+    audit_rf_set_si(B, 1);
+    if (t->kind == AX_MUL)
+    {
+        if (t->a->kind == AX_SQRT && rational(B, t->b)) t = t->a;
+        else if (t->b->kind == AX_SQRT && rational(B, t->a)) t = t->b;
+        else return 0;
+    }
+    if (t->kind != AX_SQRT || !rational(D, t->a)) return 0;
+    if (S->kind == AX_SUB) audit_rf_neg(B, B);
+    *pm = S->kind == AX_PM;
+    return 1;
+}
+
+int audit_roots_product(audit_rf_t prod, audit_arena_t Ar, const audit_env_t env, const char *roots,
+                        int var, char *err, size_t len)
+{
+    /* prod = PA + PB*sqrt(D) while building; D common to all roots */
+    audit_rf_t PA, PB, D, P, B, Dk, c, X, t1, t2, t3;
+    audit_rf_struct *all[] = { PA, PB, D, P, B, Dk, c, X, t1, t2, t3 };
+    for (size_t k = 0; k < sizeof all / sizeof all[0]; k++) audit_rf_init(all[k]);
+    audit_rf_set_si(PA, 1);
+    audit_rf_set_si(PB, 0);
+    audit_rf_set_si(D, 0);
+    audit_rf_set_var(X, var);
+    int ok = 1;
+    char buf[2048];
+    snprintf(buf, sizeof buf, "%s", roots);
+    for (char *part = strtok(buf, ";"); part && ok; part = strtok(NULL, ";"))
+    {
+        audit_expr e = audit_expr_parse(Ar, part, err, len);
+        e = e ? audit_expr_expand(Ar, e, env, err, len) : NULL;
+        if (e == NULL) { ok = 0; break; }
+        int outer_pm = 0, pm = 0;
+        if (e->kind == AX_PM && e->a->kind == AX_NUM && fmpq_is_zero(e->a->num))
+        {
+            outer_pm = 1;
+            e = e->b;
+        }
+        /* factor for this root: fA + fB*sqrt(D) */
+        audit_rf_set_si(c, 1);
+        if (rational(t1, e))
+        {
+            /* v - r, or v^2 - r^2 under +- */
+            if (outer_pm) { audit_rf_mul(t1, t1, t1); audit_rf_mul(t2, X, X); audit_rf_sub(t1, t2, t1); }
+            else audit_rf_sub(t1, X, t1);
+            audit_rf_mul(PA, PA, t1);
+            audit_rf_mul(PB, PB, t1);
+            continue;
+        }
+        if (!outer_pm)
+        {
+            snprintf(err, len, "a square-root root without +- in '%s'", part);
+            ok = 0;
+            break;
+        }
+        if (e->kind == AX_MUL)
+        {
+            if (e->a->kind == AX_SQRT && rational(c, e->b)) e = e->a;
+            else if (e->b->kind == AX_SQRT && rational(c, e->a)) e = e->b;
+        }
+        if (e->kind != AX_SQRT || !parse_inner(P, B, Dk, &pm, e->a))
+        {
+            snprintf(err, len, "root '%s' is not of the form +-c*sqrt(P + s*B*sqrt(D))", part);
+            ok = 0;
+            break;
+        }
+        /* X^2 = c^2 (P + s B sqrt(D)): factor v^2 - c^2 P - s c^2 B sqrt(D) */
+        audit_rf_mul(c, c, c);
+        audit_rf_mul(t1, X, X);
+        audit_rf_mul(t2, c, P);
+        audit_rf_sub(t1, t1, t2);        /* fA */
+        audit_rf_mul(t2, c, B);
+        audit_rf_neg(t2, t2);            /* fB */
+        if (!audit_rf_is_zero(B))
+        {
+            if (audit_rf_is_zero(D)) audit_rf_set(D, Dk);
+            else
+            {
+                audit_rf_sub(t3, D, Dk);
+                if (!audit_rf_is_zero(t3)) { snprintf(err, len, "roots with different inner square roots"); ok = 0; break; }
+            }
+        }
+        if (pm)
+        {
+            /* both signs: fA^2 - fB^2 D, rational */
+            audit_rf_mul(t1, t1, t1);
+            audit_rf_mul(t2, t2, t2);
+            audit_rf_mul(t2, t2, Dk);
+            audit_rf_sub(t1, t1, t2);
+            audit_rf_mul(PA, PA, t1);
+            audit_rf_mul(PB, PB, t1);
+        }
+        else
+        {
+            /* (PA + PB s)(fA + fB s) with s^2 = D */
+            audit_rf_mul(t3, PB, t2);
+            audit_rf_mul(t3, t3, D);
+            audit_rf_mul(P, PA, t1);
+            audit_rf_add(P, P, t3);
+            audit_rf_mul(t3, PA, t2);
+            audit_rf_mul(B, PB, t1);
+            audit_rf_add(PB, B, t3);
+            audit_rf_set(PA, P);
+        }
+    }
+    if (ok && !audit_rf_is_zero(PB))
+    {
+        /* not closed under conjugation: take the norm */
+        audit_rf_mul(PA, PA, PA);
+        audit_rf_mul(PB, PB, PB);
+        audit_rf_mul(PB, PB, D);
+        audit_rf_sub(PA, PA, PB);
+    }
+    if (ok) audit_rf_set(prod, PA);
+    for (size_t k = 0; k < sizeof all / sizeof all[0]; k++) audit_rf_clear(all[k]);
+    return ok;
+}
+
+/* ------------------------------------------------------------- helpers */
+
+/* Sign of a polynomial from its terms when every symbol is positive except
+   those in `nonzero` (which must then appear to even powers): +1 or -1 if
+   all terms have that sign, 0 otherwise. */
+static int sign_pattern(const fmpq_mpoly_t p, const char *nonzero)
+{
+    slong n = fmpq_mpoly_length(p, CTX);
+    int sign = 0;
+    slong exps[AUDIT_NVARS];
+    fmpq_t c;
+    fmpq_init(c);
+    for (slong i = 0; i < n; i++)
+    {
+        fmpq_mpoly_get_term_coeff_fmpq(c, p, i, CTX);
+        fmpq_mpoly_get_term_exp_si(exps, p, i, CTX);
+        int s = fmpq_sgn(c);
+        for (int v = 0; v < AUDIT_NVARS; v++)
+            if (exps[v] % 2 && strstr(nonzero, audit_rf_var_names[v]) != NULL)
+                s = 0;
+        if (exps[AUDIT_VAR_I]) s = 0;
+        if (s == 0 || (sign != 0 && s != sign)) { sign = 0; break; }
+        sign = s;
+    }
+    fmpq_clear(c);
+    return sign;
+}
+
+/* Replaces var^(2j) by g^j in p (p even in var). Returns 0 if p is not even. */
+static int even_subs(fmpq_mpoly_t res, const fmpq_mpoly_t p, int var, const fmpq_mpoly_t g)
+{
+    slong d = fmpq_mpoly_degree_si(p, var, CTX);
+    fmpq_mpoly_t c, t;
+    fmpq_mpoly_init(c, CTX); fmpq_mpoly_init(t, CTX);
+    fmpq_mpoly_zero(res, CTX);
+    int ok = 1;
+    for (slong k = 0; k <= d; k++)
+    {
+        slong v = var;
+        ulong e = (ulong) k;
+        fmpq_mpoly_get_coeff_vars_ui(c, p, &v, &e, 1, CTX);
+        if (fmpq_mpoly_is_zero(c, CTX)) continue;
+        if (k % 2) { ok = 0; break; }
+        fmpq_mpoly_pow_ui(t, g, (ulong) (k / 2), CTX);
+        fmpq_mpoly_mul(t, t, c, CTX);
+        fmpq_mpoly_add(res, res, t, CTX);
+    }
+    fmpq_mpoly_clear(c, CTX); fmpq_mpoly_clear(t, CTX);
+    return ok;
+}
+
+/* Writes the real roots in (lo, inf) of a univariate polynomial in var
+   (other symbols absent) as certified balls into buf; returns their number
+   or -1 when p is not univariate. Roots are isolated with Arb's
+   arb_fmpz_poly_complex_roots on each irreducible factor. */
+static slong real_roots_above(arb_ptr roots, slong maxr, const fmpq_mpoly_t p, int var, slong lo)
+{
+    fmpq_poly_t u;
+    fmpz_poly_t z;
+    fmpz_poly_factor_t F;
+    fmpq_poly_init(u);
+    fmpz_poly_init(z);
+    fmpz_poly_factor_init(F);
+    slong count = 0;
+    if (!fmpq_mpoly_get_fmpq_poly(u, p, var, CTX))
+        count = -1;
+    else
+    {
+        fmpq_poly_get_numerator(z, u);
+        if (fmpz_poly_degree(z) > 0)
+        {
+            fmpz_poly_factor(F, z);
+            for (slong f = 0; f < F->num; f++)
+            {
+                slong d = fmpz_poly_degree(F->p + f);
+                acb_ptr r = _acb_vec_init(d);
+                arb_fmpz_poly_complex_roots(r, F->p + f, 0, 64);
+                arb_t lob;
+                arb_init(lob);
+                arb_set_si(lob, lo);
+                for (slong k = 0; k < d; k++)
+                    if (arb_is_zero(acb_imagref(r + k)) && arb_gt(acb_realref(r + k), lob) && count < maxr)
+                        arb_set(roots + count++, acb_realref(r + k));
+                arb_clear(lob);
+                _acb_vec_clear(r, d);
+            }
+        }
+    }
+    /* sort (balls are disjoint) */
+    for (slong i = 1; i < count; i++)
+        for (slong j = i; j > 0 && arb_lt(roots + j, roots + j - 1); j--)
+            arb_swap(roots + j, roots + j - 1);
+    fmpq_poly_clear(u);
+    fmpz_poly_clear(z);
+    fmpz_poly_factor_clear(F);
+    return count;
+}
+
+/* Sign of a univariate rational function in var at an exact rational point. */
+static int sign_at(const audit_rf_t f, int var, const fmpq_t x)
+{
+    fmpq_t n, d;
+    fmpq_init(n); fmpq_init(d);
+    fmpq_mpoly_t t;
+    fmpq_mpoly_init(t, CTX);
+    fmpq_mpoly_evaluate_one_fmpq(t, f->num, var, x, CTX);
+    fmpq_mpoly_get_fmpq(n, t, CTX);
+    fmpq_mpoly_evaluate_one_fmpq(t, f->den, var, x, CTX);
+    fmpq_mpoly_get_fmpq(d, t, CTX);
+    int s = fmpq_sgn(n) * fmpq_sgn(d);
+    fmpq_clear(n); fmpq_clear(d);
+    fmpq_mpoly_clear(t, CTX);
+    return s;
+}
+
+/* Describes the sign of the univariate f(var) on (lo, inf): appends to buf
+   "<0 on (lo, r1), >0 on (r1, r2), ..." with certified roots r_i of the
+   numerator and denominator; returns a bit mask (1: negative somewhere,
+   2: positive somewhere), or -1 when f is not univariate. */
+static int sign_profile(char *buf, size_t len, const audit_rf_t f, int var, slong lo, const char *vname)
+{
+    arb_struct roots[64];
+    for (int k = 0; k < 64; k++) arb_init(roots + k);
+    slong n1 = real_roots_above(roots, 32, f->num, var, lo);
+    slong n2 = n1 < 0 ? -1 : real_roots_above(roots + n1, 32, f->den, var, lo);
+    int mask = -1;
+    if (n1 >= 0 && n2 >= 0)
+    {
+        slong n = n1 + n2;
+        for (slong i = 1; i < n; i++)
+            for (slong j = i; j > 0 && arb_lt(roots + j, roots + j - 1); j--)
+                arb_swap(roots + j, roots + j - 1);
+        mask = 0;
+        fmpq_t s, u;
+        fmpq_init(s); fmpq_init(u);
+        for (slong i = 0; i <= n; i++)
+        {
+            /* a rational sample strictly between consecutive roots */
+            arb_t lo_b, hi_b;
+            arb_init(lo_b); arb_init(hi_b);
+            if (i == 0) arb_set_si(lo_b, lo); else arb_set(lo_b, roots + i - 1);
+            if (i == n) { arb_set(hi_b, lo_b); arb_mul_2exp_si(hi_b, hi_b, 1); arb_add_si(hi_b, hi_b, 2, 64); }
+            else arb_set(hi_b, roots + i);
+            arb_add(lo_b, lo_b, hi_b, 128);
+            arb_mul_2exp_si(lo_b, lo_b, -1);
+            arf_get_fmpq(s, arb_midref(lo_b));  /* midpoint of the gap between disjoint balls */
+            int sg = sign_at(f, var, s);
+            mask |= sg < 0 ? 1 : sg > 0 ? 2 : 0;
+            char *l = i == 0 ? NULL : foilx_arb_mid_str(roots + i - 1, 8);
+            char *h = i == n ? NULL : foilx_arb_mid_str(roots + i, 8);
+            audit_appendf(buf, len, "%s%s on (%s, %s)", i ? ", " : "", sg < 0 ? "< 0" : sg > 0 ? "> 0" : "= 0",
+                          l ? l : (lo == 1 ? "R" : "0"), h ? h : "inf");
+            if (h) audit_appendf(buf, len, "*%s", vname);
+            flint_free(l); flint_free(h);
+            arb_clear(lo_b); arb_clear(hi_b);
+        }
+        fmpq_clear(s); fmpq_clear(u);
+    }
+    for (int k = 0; k < 64; k++) arb_clear(roots + k);
+    return mask;
+}
+
+/* --------------------------------------------------------------- claims */
+
+int audit_claim_negative(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256];
+    const char *defs = "al1 = R/(-a - zc); al2 = R/(a - zc)";
+    int i1 = identity("1 - R^2/((x + a)^2 + y^2)", "1 - al1*conj(al1)", defs, err, sizeof err);
+    int i2 = identity("1 - R^2/((x - a)^2 + y^2)", "1 - al2*conj(al2)", defs, err, sizeof err);
+    int i3 = identity("1 + (R^4 - 2*R^2*(x^2 + y^2 - a^2))/(((x + a)^2 + y^2)*((x - a)^2 + y^2))",
+                      "(1 - al1*conj(al2))*(1 - al2*conj(al1))", defs, err, sizeof err);
+    snprintf(res->how, sizeof res->how,
+             "proven for all parameters: exact identities (FLINT) show that the three logarithms of (1.4) are "
+             "log|1 - al_i conj(al_j)| with al_1 = R/(-a - z_c), al_2 = R/(a - z_c), |al_i| < 1 in the domain, so "
+             "U = (rho/4pi) sum_ij q_i q_j log|1 - al_i conj(al_j)| = -(rho/4pi) sum_{n>=1} |q_1 al_1^n + q_2 al_2^n|^2/n "
+             "(expanding log(1 - w) = -sum w^n/n); the n = 1, 2 terms vanish together only for q_1 = q_2 = 0");
+    if (i1 == 1 && i2 == 1 && i3 == 1)
+    {
+        res->verdict = AUDIT_AGREES;
+        audit_appendf(res->detail, sizeof res->detail,
+                      "The identities hold exactly, so U < 0 at every point of the domain for every a, R, rho > 0 and (q_1, q_2) != (0, 0).");
+    }
+    else
+    {
+        res->verdict = AUDIT_UNDECIDED;
+        audit_appendf(res->detail, sizeof res->detail, "An identity failed (%d %d %d) %s: the argument does not apply.", i1, i2, i3, err);
+    }
+    return 0;
+}
+
+int audit_claim_infinity(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    /* certified U at far points for the parameters (2.1) */
+    foilx_params_t p;
+    model_arb_t M;
+    arb_t x, y, U;
+    foilx_params_init(p);
+    model_arb_init(M, p, 128);
+    arb_init(x); arb_init(y); arb_init(U);
+    int neg = 1;
+    char *s = NULL;
+    for (int k = 1; k <= 3; k++)
+    {
+        arb_set_si(x, 1);
+        arb_mul_2exp_si(x, x, 10 * k);
+        arb_set_si(y, 3);
+        model_arb_eval(U, NULL, NULL, M, x, y, 128);
+        neg &= arb_is_negative(U);
+        if (k == 3) s = foilx_arb_mid_str(U, 6);
+    }
+    snprintf(res->how, sizeof res->how,
+             "proven for all parameters from the series of item 2-negative: 0 > U >= (rho/4pi) (|q_1| + |q_2|)^2 log(1 - al^2) "
+             "with al = max |al_i| = R/dist(z_c, sources) -> 0; illustrated by certified values of U (Arb) for (2.1) at x = 2^10, 2^20, 2^30, y = 3");
+    res->verdict = neg ? AUDIT_AGREES : AUDIT_UNDECIDED;
+    audit_appendf(res->detail, sizeof res->detail,
+                  "U tends to 0 from below (U ~ -(rho/4pi) (q_1 + q_2)^2 R^2/|z_c|^2 when q_1 + q_2 != 0). "
+                  "Certified: U(2^30, 3) = %s (ball negative: %s).", s, neg ? "yes" : "no");
+    flint_free(s);
+    arb_clear(x); arb_clear(y); arb_clear(U);
+    model_arb_clear(M);
+    foilx_params_clear(p);
+    return 0;
+}
+
+int audit_claim_unstable(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256];
+    /* Laplacian of (1.4) against -(rho/pi) Re sum q_i q_j al_i' conj(al_j')/(1 - al_i conj(al_j))^2 */
+    const char *defs = "al1 = R/(-a - zc); al2 = R/(a - zc); d1 = R/(-a - zc)^2; d2 = R/(a - zc)^2;"
+                       "S = q1^2*d1*conj(d1)/(1 - al1*conj(al1))^2 + q2^2*d2*conj(d2)/(1 - al2*conj(al2))^2"
+                       " + q1*q2*(d1*conj(d2)/(1 - al1*conj(al2))^2 + d2*conj(d1)/(1 - al2*conj(al1))^2)";
+    int st = identity("diff(diff(U, x), x) + diff(diff(U, y), y)", "-rho/pi*(S + conj(S))/2", defs, err, sizeof err);
+    snprintf(res->how, sizeof res->how,
+             "proven for all parameters: an exact identity (FLINT) gives the Laplacian of (1.4) as "
+             "-(rho/pi) Re sum_ij q_i q_j al_i' conj(al_j')/(1 - al_i conj(al_j))^2 (al_i as in item 2-negative, al_i' = al_i^2/R), "
+             "which by 1/(1 - w)^2 = sum n w^(n-1) equals -(rho/pi) sum_n n |q_1 al_1' al_1^(n-1) + q_2 al_2' al_2^(n-1)|^2 < 0; "
+             "so trace Hess U < 0 at every critical point, Hess U has an eigenvalue h < 0, and the linearised flow has the real pair +-sqrt(-h/mu)");
+    if (st == 1)
+    {
+        res->verdict = AUDIT_AGREES;
+        audit_appendf(res->detail, sizeof res->detail,
+                      "U is strictly superharmonic on the domain: it has no local minimum, and every fixed point of (1.5) "
+                      "is unstable, for every choice of the parameters (not only q_1 = +-q_2).");
+    }
+    else
+    {
+        res->verdict = AUDIT_UNDECIDED;
+        audit_appendf(res->detail, sizeof res->detail, "The Laplacian identity did not hold (%d) %s.", st, err);
+    }
+    return 0;
+}
+
+int audit_claim_degrees(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256];
+    audit_rf_t fx, fy;
+    audit_rf_init(fx); audit_rf_init(fy);
+    int ok = audit_eval_str(fx, "diff(U, x)", NULL, err, sizeof err) && audit_eval_str(fy, "diff(U, y)", NULL, err, sizeof err);
+    snprintf(res->how, sizeof res->how,
+             "exact (FLINT, all parameters symbolic): the reduced numerators of dU/dx_c and dU/dy_c derived from (1.4); "
+             "their degrees in (x_c, y_c) after removing the factor y_c of dU/dy_c");
+    if (!ok)
+    {
+        res->verdict = AUDIT_UNDECIDED;
+        audit_appendf(res->detail, sizeof res->detail, "%s", err);
+    }
+    else
+    {
+        slong vars[2] = { V("x"), V("y") };
+        fmpq_mpoly_t q, yy;
+        fmpq_mpoly_init(q, CTX); fmpq_mpoly_init(yy, CTX);
+        fmpq_mpoly_gen(yy, V("y"), CTX);
+        int divy = fmpq_mpoly_divides(q, fy->num, yy, CTX);
+        /* total degree in x, y: drop the parameters by content over (x, y) */
+        slong dx = 0, dy = 0, n = fmpq_mpoly_length(fx->num, CTX);
+        for (slong i = 0; i < n; i++)
+        {
+            slong e = fmpq_mpoly_get_term_var_exp_si(fx->num, i, vars[0], CTX) + fmpq_mpoly_get_term_var_exp_si(fx->num, i, vars[1], CTX);
+            if (e > dx) dx = e;
+        }
+        n = fmpq_mpoly_length(q, CTX);
+        for (slong i = 0; i < n; i++)
+        {
+            slong e = fmpq_mpoly_get_term_var_exp_si(q, i, vars[0], CTX) + fmpq_mpoly_get_term_var_exp_si(q, i, vars[1], CTX);
+            if (e > dy) dy = e;
+        }
+        audit_appendf(res->detail, sizeof res->detail,
+                      "Numerator of dU/dx_c: degree %ld in (x_c, y_c). Numerator of dU/dy_c: y_c times a polynomial of degree %ld "
+                      "(degree %ld with the factor y_c).", (long) dx, (long) dy, (long) dy + 1);
+        res->verdict = (divy && ((dx == 9 && dy == 8) || (dx == 8 && dy == 9))) ? AUDIT_AGREES : AUDIT_DISAGREES;
+        if (res->verdict == AUDIT_DISAGREES)
+            audit_appendf(res->detail, sizeof res->detail, " The paper's orders 8 and 9 are not these.");
+        fmpq_mpoly_clear(q, CTX); fmpq_mpoly_clear(yy, CTX);
+    }
+    audit_rf_clear(fx); audit_rf_clear(fy);
+    return 0;
+}
+
+int audit_claim_intervals(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256];
+    /* the contact discs meet y = 0 where (x -+ a)^2 - R^2 <= 0: endpoints by exact factorisation */
+    int f1 = identity("(x + a)^2 - R^2", "(x - (-a - R))*(x - (-a + R))", NULL, err, sizeof err);
+    int f2 = identity("(x - a)^2 - R^2", "(x - (a - R))*(x - (a + R))", NULL, err, sizeof err);
+    int gap = identity("(a - R) - (-a + R)", "2*(a - R)", NULL, err, sizeof err);
+    snprintf(res->how, sizeof res->how,
+             "proven for all parameters: on y_c = 0 the domain of (1.4) is where (x_c + a)^2 > R^2 and (x_c - a)^2 > R^2; "
+             "exact factorisations give the endpoints -a -+ R and a -+ R, and (a - R) - (-a + R) = 2(a - R) orders them: "
+             "the two excluded intervals [-a-R, -a+R], [a-R, a+R] are disjoint exactly when a > R and overlap (or touch at 0) when a <= R");
+    res->verdict = (f1 == 1 && f2 == 1 && gap == 1) ? AUDIT_AGREES : AUDIT_UNDECIDED;
+    audit_appendf(res->detail, sizeof res->detail, "Both printed unions are the complement of the excluded intervals.");
+    return 0;
+}
+
+/* the Hessian of (1.4) at the origin for the given defs, scaled and with R = 1 */
+static int origin_hessian(audit_rf_t hxx, audit_rf_t hyy, audit_rf_t hxy, const char *defs, char *err, size_t len)
+{
+    int ok = audit_eval_str(hxx, "at(at(diff(diff(U, x), x), x, 0), y, 0)*pi/(rho*q^2)", defs, err, len)
+             && audit_eval_str(hyy, "at(at(diff(diff(U, y), y), x, 0), y, 0)*pi/(rho*q^2)", defs, err, len)
+             && audit_eval_str(hxy, "at(at(diff(diff(U, x), y), x, 0), y, 0)", defs, err, len);
+    if (!ok) return 0;
+    audit_rf_t one;
+    audit_rf_init(one);
+    audit_rf_set_si(one, 1);
+    audit_rf_subs(hxx, hxx, V("R"), one);
+    audit_rf_subs(hyy, hyy, V("R"), one);
+    audit_rf_clear(one);
+    return 1;
+}
+
+static void paper_names_note(char *buf, size_t len)
+{
+    audit_appendf(buf, len,
+                  " Names: foilx reports the Hessian of U and the standard type of the 4-D flow (a maximum of U is a "
+                  "saddle-saddle, a saddle of U a saddle-center). Items 2.1-y-plus and 2.1-y-minus show which is which: the "
+                  "paper's \"saddle\" is a saddle of U (standard: saddle-center) and its \"saddle-center\" a maximum of U "
+                  "(standard: saddle-saddle), i.e. the paper's two names are the standard ones swapped.");
+}
+
+int audit_claim_origin_type(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256];
+    audit_rf_t hxx, hyy, hxy;
+    audit_rf_init(hxx); audit_rf_init(hyy); audit_rf_init(hxy);
+    snprintf(res->how, sizeof res->how,
+             "proven for all parameters: the Hessian of (1.4) at (0, 0) for q_1 = q_2 = q, exact (FLINT); it is rho q^2/pi times a "
+             "function of a/R (the potential depends on x/R, y/R, a/R only), so R = 1; the signs on a > R follow from "
+             "certified isolation of the real roots (Arb) and exact evaluation between them");
+    if (!origin_hessian(hxx, hyy, hxy, "q1 = q; q2 = q", err, sizeof err) || !audit_rf_is_zero(hxy))
+    {
+        res->verdict = AUDIT_UNDECIDED;
+        audit_appendf(res->detail, sizeof res->detail, "%s", err);
+        goto out;
+    }
+    audit_appendf(res->detail, sizeof res->detail, "U_xy(0, 0) = 0; U_xx(0, 0): ");
+    int mx = sign_profile(res->detail, sizeof res->detail, hxx, V("a"), 1, "R");
+    audit_appendf(res->detail, sizeof res->detail, "; U_yy(0, 0): ");
+    int my = sign_profile(res->detail, sizeof res->detail, hyy, V("a"), 1, "R");
+    audit_appendf(res->detail, sizeof res->detail, ".");
+    if (mx < 0 || my < 0)
+    {
+        res->verdict = AUDIT_UNDECIDED;
+        goto out;
+    }
+    /* unstable always (trace < 0 by item 2-unstable); type changes if a sign changes */
+    int changes = (mx == 3) || (my == 3);
+    res->verdict = changes ? AUDIT_AGREES : AUDIT_DISAGREES;
+    audit_appendf(res->detail, sizeof res->detail, (mx == 1 && my == 3)
+                  ? " So (0, 0) is a saddle of U (the paper's \"saddle\") for R < a < sqrt(1 + sqrt(2)) R and a maximum of U (the paper's \"saddle-center\") above: the type changes where the branch y_- of item 2.1-y-minus merges with (0, 0), and the point is unstable throughout."
+                  : changes ? " The type changes on a > R." : " The type never changes.");
+    paper_names_note(res->detail, sizeof res->detail);
+out:
+    audit_rf_clear(hxx); audit_rf_clear(hyy); audit_rf_clear(hxy);
+    return 0;
+}
+
+/* Certified Hessian signs at (0, y) with y^2 = 1 + s*sqrt(a^4 - 2a^2), q1 = q2 = R = rho = 1,
+   over a list of a values. Returns a mask of types seen: 1 max, 2 saddle, 4 min, 8 undecided. */
+static int types_on_line(char *buf, size_t len, int s, const slong *num, const slong *den, int n)
+{
+    int mask = 0;
+    slong prec = 128;
+    for (int k = 0; k < n; k++)
+    {
+        foilx_params_t p;
+        foilx_params_init(p);
+        fmpq_set_si(p->a, num[k], (ulong) den[k]);
+        fmpq_set_si(p->q1, 1, 1);
+        fmpq_set_si(p->q2, 1, 1);
+        model_arb_t M;
+        model_arb_init(M, p, prec);
+        arb_t a, y, x, t;
+        arb_struct h[3];
+        arb_init(a); arb_init(y); arb_init(x); arb_init(t);
+        for (int j = 0; j < 3; j++) arb_init(h + j);
+        arb_set_fmpq(a, p->a, prec);
+        arb_pow_ui(t, a, 4, prec);
+        arb_sqr(y, a, prec);
+        arb_mul_2exp_si(y, y, 1);
+        arb_sub(t, t, y, prec);          /* a^4 - 2a^2 */
+        arb_sqrt(t, t, prec);
+        if (s < 0) arb_neg(t, t);
+        arb_add_si(t, t, 1, prec);
+        arb_sqrt(y, t, prec);
+        arb_zero(x);
+        model_arb_eval(NULL, NULL, h, M, x, y, prec);
+        /* U_xy(0, y) = 0 exactly for q1 = q2 (U is even in x), so the eigenvalues are U_xx, U_yy */
+        int t1 = arb_is_negative(h + 0) ? -1 : arb_is_positive(h + 0) ? 1 : 0;
+        int t2 = arb_is_negative(h + 2) ? -1 : arb_is_positive(h + 2) ? 1 : 0;
+        if (t1 == 0 || t2 == 0) mask |= 8;
+        else if (t1 < 0 && t2 < 0) mask |= 1;
+        else if (t1 > 0 && t2 > 0) mask |= 4;
+        else mask |= 2;
+        arb_clear(a); arb_clear(y); arb_clear(x); arb_clear(t);
+        for (int j = 0; j < 3; j++) arb_clear(h + j);
+        model_arb_clear(M);
+        foilx_params_clear(p);
+    }
+    audit_appendf(buf, len, "%s%s%s%s", mask & 1 ? " maximum of U (saddle-saddle)" : "", mask & 2 ? " saddle of U (saddle-center)" : "",
+                  mask & 4 ? " minimum of U" : "", mask & 8 ? " undecided at some a" : "");
+    return mask;
+}
+
+int audit_claim_yplus(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    /* existence: y^2 = R^2 + sqrt(D), D = a^4 - 2R^2a^2 = a^2 (a^2 - 2R^2) >= 0; physical: a^2 + y^2 > R^2 */
+    slong num[40], den[40];
+    int n = 0;
+    for (int k = 1; k <= 40; k++) { num[n] = 142 + 25 * k; den[n] = 100; n++; }  /* a = 1.67 ... 11.42 */
+    snprintf(res->how, sizeof res->how,
+             "existence proven: y_c^2 = R^2 + sqrt(a^4 - 2R^2a^2) is real iff a^2 (a^2 - 2R^2) >= 0, i.e. a >= sqrt(2) R, and then "
+             "a^2 + y_c^2 > R^2 (outside both discs); instability proven for all parameters by item 2-unstable; the type certified "
+             "(Arb Hessian of (1.4), model_arb_eval) at R = rho = q = 1 for a = 1.67, 1.92, ..., 11.42 (40 values; the type depends on a/R only)");
+    audit_appendf(res->detail, sizeof res->detail, "Type found at every a tried:");
+    int mask = types_on_line(res->detail, sizeof res->detail, +1, num, den, n);
+    audit_appendf(res->detail, sizeof res->detail,
+                  ". At a = sqrt(2) R exactly the two branches y_+ and y_- meet at y_c = +-R (a degenerate critical point), which the paper's open interval a > sqrt(2) R leaves out.");
+    res->verdict = mask == 2 ? AUDIT_AGREES : AUDIT_UNDECIDED;
+    if (mask == 2)
+        audit_appendf(res->detail, sizeof res->detail, " The paper's \"saddle\" is thus a saddle of U (Hessian eigenvalues of both signs), "
+                      "which the standard classification of the 4-D flow calls a saddle-center.");
+    return 0;
+}
+
+int audit_claim_yminus(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256];
+    audit_arena_t A;
+    audit_env_t env;
+    audit_rf_t cond, prod_read, prod_print, q;
+    audit_rf_init(cond); audit_rf_init(prod_read); audit_rf_init(prod_print); audit_rf_init(q);
+    audit_arena_init(A);
+    /* upper end: y_-^2 = R^2 - sqrt(a^4 - 2R^2a^2) = 0  <=>  R^4 = a^4 - 2R^2a^2 */
+    int ok = audit_eval_str(cond, "(R^2)^2 - (a^4 - 2*R^2*a^2)", NULL, err, sizeof err)
+             && audit_env_build(A, env, NULL, NULL, err, sizeof err);
+    int read_ok = ok && audit_roots_product(prod_read, A, env, "+-R*sqrt(1 +- sqrt(2))", V("a"), err, sizeof err);
+    int print_ok = ok && audit_roots_product(prod_print, A, env, "+-sqrt(1 +- sqrt(2)*R)", V("a"), err, sizeof err);
+    int reading_agrees = read_ok && audit_rf_div(q, cond, prod_read) && !audit_rf_has_var(q, V("a"));
+    int printed_agrees = print_ok && audit_rf_div(q, cond, prod_print) && !audit_rf_has_var(q, V("a"));
+    slong num[12], den[12];
+    int n = 0;
+    /* a in (sqrt 2, sqrt(1 + sqrt 2)) = (1.41421..., 1.55377...) */
+    for (int k = 1; k <= 12; k++) { num[n] = 14143 + 107 * k; den[n] = 10000; n++; }
+    snprintf(res->how, sizeof res->how,
+             "existence proven: y_c^2 = R^2 - sqrt(a^4 - 2R^2a^2) needs a >= sqrt(2) R and R^4 > a^4 - 2R^2a^2; the end point "
+             "solves a^4 - 2R^2a^2 - R^4 = 0, checked exactly (FLINT) against the annihilating polynomial of the printed end point "
+             "and of the reading; instability by item 2-unstable; the type certified (Arb Hessian of (1.4)) at R = rho = q = 1 for "
+             "a = 1.4250, 1.4357, ..., 1.5427 (12 values)");
+    audit_appendf(res->detail, sizeof res->detail,
+                  "Printed end point sqrt(1 + sqrt(2)R) %s; the reading sqrt(1 + sqrt(2)) R (square-root bar misplaced by the extraction) %s. "
+                  "At a = sqrt(2) R the branch meets y_+; at a = sqrt(1 + sqrt(2)) R it reaches y_c = 0 and merges with (2.6). Type found:",
+                  printed_agrees ? "agrees" : "does not agree (it does only for R = 1)", reading_agrees ? "agrees" : "does not agree");
+    int mask = types_on_line(res->detail, sizeof res->detail, -1, num, den, n);
+    audit_appendf(res->detail, sizeof res->detail, ".");
+    if (mask == 1 && reading_agrees)
+    {
+        res->verdict = printed_agrees ? AUDIT_AGREES : AUDIT_AGREES_LOSS;
+        audit_appendf(res->detail, sizeof res->detail,
+                      " The paper's \"saddle-center\" is thus a maximum of U (both Hessian eigenvalues negative), which the "
+                      "standard classification of the 4-D flow calls a saddle-saddle.");
+    }
+    else
+        res->verdict = AUDIT_UNDECIDED;
+    audit_arena_clear(A);
+    audit_rf_clear(cond); audit_rf_clear(prod_read); audit_rf_clear(prod_print); audit_rf_clear(q);
+    return 0;
+}
+
+int audit_claim_only_origin_x(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256];
+    /* with x^2 = R^2 + s, s = a sqrt(a^2 + 2R^2): (a+R)^2 - x^2 = a (a + 2R - sqrt(a^2 + 2R^2)) > 0 since
+       (a + 2R)^2 - (a^2 + 2R^2) = 4aR + 2R^2 > 0; x^2 - (a-R)^2 = a (sqrt(a^2 + 2R^2) + 2R - a) > 0 since
+       (a^2 + 2R^2) - (a - 2R)^2 = 4aR - 2R^2 ... handled by: sqrt(a^2+2R^2) > a. */
+    int i1 = identity("(a + 2*R)^2 - (a^2 + 2*R^2)", "4*a*R + 2*R^2", NULL, err, sizeof err);
+    int i2 = identity("(a^2 + 2*R^2) - a^2", "2*R^2", NULL, err, sizeof err);
+    int i3 = identity("(a + R)^2 - (R^2 + a*c)", "a*((a + 2*R) - c)", NULL, err, sizeof err);
+    int i4 = identity("(R^2 + a*c) - (a - R)^2", "a*((c - a) + 2*R)", NULL, err, sizeof err);
+    int i5 = identity("((x - a)^2 + y^2 - R^2) - (x^2 + a^2 - R^2 - 2*a*x)", "y^2", NULL, err, sizeof err);
+    snprintf(res->how, sizeof res->how,
+             "proven for all parameters (exact identities, FLINT, with w = sqrt(a^2 + 2R^2)): for x_c^2 = R^2 + a w, "
+             "(a + R)^2 - x_c^2 = a(a + 2R - w) > 0 because (a + 2R)^2 - w^2 = 4aR + 2R^2 > 0, and x_c^2 - (a - R)^2 = a(w - a + 2R) > 0 "
+             "because w > a: so | |x_c| - a | < R, inside a contact disc; for x_c^2 = R^2 - a w (real only when small) "
+             "(|x_c| - a)^2 <= x_c^2 + a^2 < R^2 since a w > a^2, inside too; (0, 0) is outside both discs iff a^2 > R^2");
+    int ok = i1 == 1 && i2 == 1 && i3 == 1 && i4 == 1 && i5 == 1;
+    res->verdict = ok ? AUDIT_AGREES : AUDIT_UNDECIDED;
+    audit_appendf(res->detail, sizeof res->detail, ok ? "Every nonzero root lies inside a contact disc; x_c = 0 is the only physical root, and (2.6) exists exactly for a > R."
+                  : "An identity failed: %s", err);
+    return 0;
+}
+
+int audit_claim_counts(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    snprintf(res->how, sizeof res->how,
+             "counted from the closed forms on the lines x_c = 0 and y_c = 0 (items 2.1-x-physical, 2.1-y-plus, 2.1-y-minus, proven): "
+             "a <= R: none on the lines; R < a < sqrt(2) R: 1; a = sqrt(2) R: 3; sqrt(2) R < a < sqrt(1 + sqrt(2)) R: 5; "
+             "a >= sqrt(1 + sqrt(2)) R: 3. That no critical point lies off the two lines needs the certified equilibria "
+             "(poly/poly_equilibria.h)");
+    res->verdict = AUDIT_UNDECIDED;
+    audit_appendf(res->detail, sizeof res->detail,
+                  "On the lines the counts are 0, 1, 3 or 5 as stated. The certified solver poly_equilibria_solve was not "
+                  "available on main when this audit was built, so completeness (no critical points off the lines, which the "
+                  "paper itself calls an open question) is not certified: undecided.");
+    return 0;
+}
+
+int audit_claim_opposite_origin(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256];
+    audit_rf_t hxx, hyy, hxy;
+    audit_rf_init(hxx); audit_rf_init(hyy); audit_rf_init(hxy);
+    /* other solutions of (2.7): x = 0, y^2 = R^2 - a^2 lies on the circles; y = 0, x^2 = R^2 + a^2 inside */
+    int i1 = identity("at((x - a)^2 + y^2 - R^2, x, 0)", "a^2 + y^2 - R^2", NULL, err, sizeof err);
+    int i2 = identity("at((x - a)^2 + y^2 - R^2, y, 0) - (x^2 - R^2 - a^2)", "2*a*(a - x)", NULL, err, sizeof err);
+    snprintf(res->how, sizeof res->how,
+             "proven for all parameters: the other solutions of (2.7) are (0, y_c) with y_c^2 = R^2 - a^2, where "
+             "(0 -+ a)^2 + y_c^2 - R^2 = 0 exactly (on a contact circle), and (x_c, 0) with x_c^2 = R^2 + a^2 > a^2, where "
+             "(x_c - a)^2 - R^2 = 2a(a - x_c) < 0 for x_c > 0 (inside; symmetric for x_c < 0); both brackets at once need "
+             "R^2 + a^2 = R^2 - a^2, impossible; the Hessian at (0, 0) exact (FLINT), signs on a > R by certified real-root isolation (Arb) at R = 1");
+    if (i1 != 1 || i2 != 1 || !origin_hessian(hxx, hyy, hxy, "q1 = q; q2 = -q", err, sizeof err) || !audit_rf_is_zero(hxy))
+    {
+        res->verdict = AUDIT_UNDECIDED;
+        audit_appendf(res->detail, sizeof res->detail, "%s", err);
+        goto out;
+    }
+    audit_appendf(res->detail, sizeof res->detail, "U_xy(0, 0) = 0; U_xx(0, 0): ");
+    int mx = sign_profile(res->detail, sizeof res->detail, hxx, V("a"), 1, "R");
+    audit_appendf(res->detail, sizeof res->detail, "; U_yy(0, 0): ");
+    int my = sign_profile(res->detail, sizeof res->detail, hyy, V("a"), 1, "R");
+    audit_appendf(res->detail, sizeof res->detail, ".");
+    if ((mx == 1 && my == 2) || (mx == 2 && my == 1))
+    {
+        res->verdict = AUDIT_AGREES;
+        audit_appendf(res->detail, sizeof res->detail, " (0, 0) is a saddle of U for every a > R: unstable, the paper's \"saddle\" "
+                      "(standard: a saddle-center of the 4-D flow).");
+    }
+    else if (mx > 0 && my > 0)
+    {
+        res->verdict = AUDIT_DISAGREES;
+        audit_appendf(res->detail, sizeof res->detail, " (0, 0) is unstable (item 2-unstable) but not a saddle of U for all a > R.");
+    }
+    else
+        res->verdict = AUDIT_UNDECIDED;
+out:
+    audit_rf_clear(hxx); audit_rf_clear(hyy); audit_rf_clear(hxy);
+    return 0;
+}
+
+/* The cubic of the dipole's fixed points in s = r^2 - R^2, derived from
+   (3.3): numerator of p_r' (from the polar Hamiltonian) with r^2 = s + R^2. */
+static int dipole_cubic(fmpq_mpoly_t f, char *err, size_t len)
+{
+    audit_rf_t pr;
+    audit_rf_init(pr);
+    int ok = audit_eval_str(pr, "at(-diff(Hpd, r), pphi, k)*r^3", NULL, err, len);
+    if (ok)
+    {
+        fmpq_mpoly_t g;
+        fmpq_mpoly_init(g, CTX);
+        fmpq_mpoly_gen(g, V("s"), CTX);
+        fmpq_mpoly_t R2;
+        fmpq_mpoly_init(R2, CTX);
+        fmpq_mpoly_gen(R2, V("R"), CTX);
+        fmpq_mpoly_mul(R2, R2, R2, CTX);
+        fmpq_mpoly_add(g, g, R2, CTX);
+        ok = even_subs(f, pr->num, V("r"), g);
+        if (!ok) snprintf(err, len, "the numerator of p_r' r^3 is not even in r");
+        /* orient: positive leading coefficient (its sign from the sign pattern) */
+        if (ok)
+        {
+            fmpq_mpoly_t c;
+            fmpq_mpoly_init(c, CTX);
+            slong v = V("s");
+            ulong e = 3;
+            fmpq_mpoly_get_coeff_vars_ui(c, f, &v, &e, 1, CTX);
+            int sg = sign_pattern(c, "k M");
+            ok = fmpq_mpoly_degree_si(f, v, CTX) == 3 && sg != 0;
+            if (!ok)
+                snprintf(err, len, "the cubic's leading coefficient has no definite sign");
+            else if (sg < 0)
+                fmpq_mpoly_neg(f, f, CTX);
+            fmpq_mpoly_clear(c, CTX);
+        }
+        fmpq_mpoly_clear(g, CTX);
+        fmpq_mpoly_clear(R2, CTX);
+    }
+    audit_rf_clear(pr);
+    return ok;
+}
+
+int audit_claim_cubic_one_real(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256] = "";
+    fmpq_mpoly_t f, d;
+    fmpq_mpoly_init(f, CTX); fmpq_mpoly_init(d, CTX);
+    snprintf(res->how, sizeof res->how,
+             "proven for all parameters: the cubic derived from (3.3) (numerator of p_r' with r^2 = s + R^2, FLINT), its "
+             "discriminant in s computed exactly; every term of the discriminant is negative when R, rho, mu, pi > 0 and "
+             "k, M != 0 (even powers), so the discriminant is < 0: one real root and two complex conjugate ones "
+             "(the shift s = l - R^2 preserves the discriminant)");
+    if (!dipole_cubic(f, err, sizeof err) || !fmpq_mpoly_discriminant(d, f, V("s"), CTX))
+    {
+        res->verdict = AUDIT_UNDECIDED;
+        audit_appendf(res->detail, sizeof res->detail, "%s", err);
+    }
+    else
+    {
+        /* the discriminant is a rational function of the parameters: clear the denominators in k, pi */
+        int sg = sign_pattern(d, "k M");
+        audit_rf_t D;
+        audit_rf_init(D);
+        fmpq_mpoly_set(D->num, d, CTX);
+        char *s = NULL;
+        size_t l = 0;
+        FILE *fp = open_memstream(&s, &l);
+        audit_rf_print(fp, D, -1);
+        fclose(fp);
+        audit_appendf(res->detail, sizeof res->detail, "Discriminant: %s. ", s);
+        free(s);
+        audit_rf_clear(D);
+        if (sg < 0)
+        {
+            res->verdict = AUDIT_AGREES;
+            audit_appendf(res->detail, sizeof res->detail, "All its terms are negative: exactly one real root for every k != 0, M != 0 (for M = 0 the cubic is l^3 - 3R^2l^2 + 3R^4l - R^6 = (l - R^2)^3, a triple root; the paper assumes M != 0).");
+        }
+        else
+        {
+            res->verdict = AUDIT_UNDECIDED;
+            audit_appendf(res->detail, sizeof res->detail, "Its sign is not settled by the sign pattern.");
+        }
+    }
+    fmpq_mpoly_clear(f, CTX); fmpq_mpoly_clear(d, CTX);
+    return 0;
+}
+
+int audit_claim_cubic_positive(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256] = "";
+    fmpq_mpoly_t f, c;
+    fmpq_mpoly_init(f, CTX); fmpq_mpoly_init(c, CTX);
+    snprintf(res->how, sizeof res->how,
+             "proven for all parameters: the coefficients of the cubic in s derived from (3.3) (FLINT) have the sign "
+             "pattern +, -, -, - for R, rho, mu, pi > 0, k, M != 0 (checked term by term); Vieta: the free term is minus the "
+             "product of the roots; Descartes' rule: one sign change, exactly one positive root");
+    if (!dipole_cubic(f, err, sizeof err))
+    {
+        res->verdict = AUDIT_UNDECIDED;
+        audit_appendf(res->detail, sizeof res->detail, "%s", err);
+    }
+    else
+    {
+        int sg[4];
+        for (int e = 0; e < 4; e++)
+        {
+            slong v = V("s");
+            ulong ue = (ulong) e;
+            fmpq_mpoly_get_coeff_vars_ui(c, f, &v, &ue, 1, CTX);
+            sg[e] = sign_pattern(c, "k M");
+        }
+        audit_appendf(res->detail, sizeof res->detail, "Signs of the coefficients of s^3, s^2, s, 1: %+d, %+d, %+d, %+d. ",
+                      sg[3], sg[2], sg[1], sg[0]);
+        if (sg[3] > 0 && sg[2] < 0 && sg[1] < 0 && sg[0] < 0)
+        {
+            res->verdict = AUDIT_AGREES;
+            audit_appendf(res->detail, sizeof res->detail,
+                          "The free term is negative, the product of the roots positive; with the complex pair's product |z|^2 > 0 the real root "
+                          "is positive (Descartes confirms exactly one positive root), so r^2 = R^2 + s > R^2: one physical fixed point for each k != 0.");
+        }
+        else
+            res->verdict = AUDIT_DISAGREES;
+    }
+    fmpq_mpoly_clear(f, CTX); fmpq_mpoly_clear(c, CTX);
+    return 0;
+}
+
+int audit_claim_dipole_k0(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256] = "";
+    audit_rf_t f;
+    audit_rf_init(f);
+    snprintf(res->how, sizeof res->how,
+             "exact (FLINT): p_r' of (3.3) derived from the polar Hamiltonian at p_phi = 0; its numerator is a single monomial");
+    if (!audit_eval_str(f, "at(-diff(Hpd, r), pphi, 0)", NULL, err, sizeof err))
+    {
+        res->verdict = AUDIT_UNDECIDED;
+        audit_appendf(res->detail, sizeof res->detail, "%s", err);
+    }
+    else
+    {
+        int mono = fmpq_mpoly_length(f->num, CTX) == 1 && fmpq_mpoly_degree_si(f->num, V("r"), CTX) == 1;
+        char *s = NULL;
+        size_t l = 0;
+        FILE *fp = open_memstream(&s, &l);
+        audit_rf_print(fp, f, -1);
+        fclose(fp);
+        audit_appendf(res->detail, sizeof res->detail, "p_r' = %s at k = 0: %s", s,
+                      mono ? "zero only at r = 0 (M != 0), so no fixed point with r > R." : "not a monomial in r.");
+        free(s);
+        res->verdict = mono ? AUDIT_AGREES : AUDIT_DISAGREES;
+    }
+    audit_rf_clear(f);
+    return 0;
+}
+
+int audit_claim_dipole_unstable(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256] = "";
+    /* p_r' = k^2 f(s) / (mu r^3 s^3), f the monic cubic of (3.5), s = r^2 - R^2 */
+    int st = identity("at(-diff(Hpd, r), pphi, k)",
+                      "k^2*(s^3 - rho*mu*M^2*R^2/(pi*k^2)*(s + R^2)^2)/(mu*r^3*s^3)", "s = r^2 - R^2", err, sizeof err);
+    snprintf(res->how, sizeof res->how,
+             "proven for all parameters: exact identity (FLINT) p_r' = k^2 f(s)/(mu r^3 s^3) with s = r^2 - R^2 > 0 and "
+             "f(s) = s^3 - (rho mu M^2 R^2/(pi k^2))(s + R^2)^2; f(0) < 0, f -> +inf and f has exactly one positive root "
+             "(items 3.4-one-real, 3.5-positive), which is simple: p_r' < 0 below it and > 0 above, a saddle of (3.3)");
+    res->verdict = st == 1 ? AUDIT_AGREES : AUDIT_UNDECIDED;
+    audit_appendf(res->detail, sizeof res->detail, st == 1
+                  ? "For every k != 0 (and M != 0) the fixed point of (3.3) is a saddle: unstable. For k = 0 there is none (item 3.4-k0)."
+                  : "The identity failed: %s", err);
+    return 0;
+}

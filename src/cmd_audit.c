@@ -1,0 +1,64 @@
+/* foilx audit: the paper audit (see src/audit.h and notes/audit.md). */
+#include <stdio.h>
+#include <string.h>
+#include "audit.h"
+#include "audit_rf.h"
+#include "cli.h"
+#include "commands.h"
+#include "output.h"
+
+static const char usage_text[] =
+    "Usage: foilx audit [--format text|json|markdown] [--out FILE]\n\n"
+    "Checks every numbered and displayed formula of §§1-3 and Remark 3.1 of the paper, and its\n"
+    "stated claims, against what foilx derives from the potential (1.4): exact rational-function\n"
+    "identities with all parameters symbolic (FLINT), certified contour integrals of Sedov's\n"
+    "formula (1.1) (Arb), exact series in a for the dipole limit, and proofs of the claims where a\n"
+    "short argument exists (otherwise certification on a stated parameter set). Each item gets a\n"
+    "verdict: agrees, disagrees (with the corrected formula derived by foilx, readable and LaTeX),\n"
+    "agrees after correcting an extraction loss (with the reading checked), or undecided.\n"
+    "The Markdown output is notes/paper-audit.md. Parameters are symbolic; no options needed.";
+
+static const cli_opt opts[] = {
+    { "format", "FMT", "text, json or markdown (default text)" },
+    { "out", "FILE", "write to FILE instead of standard output" },
+    { NULL, NULL, NULL }
+};
+
+/* Writes the audit to path in format fmt; used by reproduce too. Returns 0 on success. */
+int audit_write(const char *path, const char *fmt)
+{
+    long n;
+    double seconds;
+    audit_result *res = audit_run_all(&n, &seconds);
+    foilx_outfile_t o;
+    FILE *fp = foilx_outfile_open(o, path);
+    int st = 1;
+    if (fp != NULL)
+    {
+        if (!strcmp(fmt, "json")) audit_report_json(fp, res, n, seconds);
+        else if (!strcmp(fmt, "markdown")) audit_report_markdown(fp, res, n, seconds);
+        else audit_report_text(fp, res, n, seconds);
+        st = foilx_outfile_commit(o) == 0 ? 0 : 1;
+    }
+    audit_results_free(res, n);
+    audit_rf_ctx_clear();
+    return st;
+}
+
+int cmd_audit(int argc, char **argv)
+{
+    cli_t c;
+    const char *fmt;
+    int st = cli_parse(c, "audit", usage_text, opts, argc, argv);
+    if (st)
+        return st == 1 ? 0 : st;
+    if (!cli_choice(&fmt, c, "format", "text", "text|json|markdown"))
+        return FOILX_EXIT_USAGE;
+    const char *out = cli_str(c, "out", "-");
+    if (audit_write(out, fmt) != 0)
+    {
+        fprintf(stderr, "foilx audit: %s: cannot be written\n", out);
+        return 1;
+    }
+    return 0;
+}
