@@ -8,6 +8,7 @@
 int cmd_eval(int argc, char **argv);
 
 /* exact systems and certified equilibria (poly/) */
+int cmd_system(int argc, char **argv);
 
 /* continuation, bifurcations, dipole (continuation/) */
 int cmd_continue(int argc, char **argv);
@@ -18,6 +19,7 @@ int cmd_diagram(int argc, char **argv);
 /* dynamics and figures */
 
 /* paper audit */
+int cmd_audit(int argc, char **argv);
 
 /* main job */
 int cmd_reproduce(int argc, char **argv);

@@ -18,6 +18,7 @@ static const command commands[] = {
     { "eval", cmd_eval, "certified U, grad U and Hess U at a point" },
 
     /* exact systems and certified equilibria */
+    { "system", cmd_system, "the exact polynomial system of the equilibria, from (1.4)" },
 
     /* continuation, bifurcations, dipole */
     { "continue", cmd_continue, "numerical continuation of the equilibria in a, q1 or q2 (heuristic)" },
@@ -28,6 +29,7 @@ static const command commands[] = {
     /* dynamics and figures */
 
     /* paper audit */
+    { "audit", cmd_audit, "check the paper's formulas and claims against (1.4)" },
 
     /* main job */
     { "reproduce", cmd_reproduce, "the main job: the paper's results into ./out" },
