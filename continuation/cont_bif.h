@@ -57,12 +57,17 @@ typedef struct
     slong n_axis, n_off;       /* on y = 0; off it (counting y and -y) */
     slong n_max, n_min, n_saddle, n_type_undecided;   /* Hessian types of U */
     slong n_off_x0;            /* off-axis equilibria with x = 0 exactly (factor x of S) */
+    int own_certified;         /* the count above (this module's boxes) is certified */
+    int core_certified;        /* poly_equilibria_solve certified its count n_core */
+    slong n_core;
     char reason[160];
 }
 bif_count_struct;
 
 /* Certified number of physical equilibria at a = a0 (not a critical value;
-   otherwise the result may be undecided). */
+   otherwise the result may be undecided), computed twice: by this module
+   (boxes from the two projections) and by the core's poly_equilibria_solve.
+   BIF_OK when at least one is certified and no two certified counts differ. */
 int bif_count_at(bif_count_struct *res, const bif_system_t S, const fmpq_t a0, const foilx_params_t p);
 
 /* ---- critical values and the table ---- */

@@ -15,6 +15,7 @@
 #include <arb_mat.h>
 #include "cont_bif.h"
 #include "model.h"
+#include "poly_equilibria.h"
 
 /* value of A(x, Y) (a already substituted) on balls */
 static void eval2(arb_t res, const fmpq_mpoly_t A, const arb_t x, const arb_t Y, const fmpq_mpoly_ctx_t ctx, slong prec)
@@ -465,8 +466,38 @@ done:
 
 int bif_count_at(bif_count_struct *res, const bif_system_t S, const fmpq_t a0, const foilx_params_t p)
 {
-    for (slong prec = 128; prec <= 2048; prec *= 2)
-        if (count_at_prec(res, S, a0, p, prec))
-            return BIF_OK;
-    return BIF_UNDECIDED;
+    int own = 0;
+    for (slong prec = 128; prec <= 2048 && !own; prec *= 2)
+        own = count_at_prec(res, S, a0, p, prec);
+    res->own_certified = own;
+    /* the core's certified enumeration at the same witness */
+    poly_equilibria_t E;
+    poly_equilibria_opts_t eo;
+    foilx_params_t q;
+    foilx_params_init(q);
+    foilx_params_set(q, p);
+    fmpq_set(q->a, a0);
+    poly_equilibria_opts_init(eo);
+    eo->digits = 10;
+    poly_equilibria_init(E);
+    poly_equilibria_solve(E, q, eo);
+    res->core_certified = E->count_certified || E->status == POLY_CERTIFIED;
+    res->n_core = E->n;
+    poly_equilibria_clear(E);
+    foilx_params_clear(q);
+    if (own && res->core_certified && res->n_core != res->n_axis + res->n_off)
+    {
+        snprintf(res->reason, sizeof res->reason, "certified counts disagree: %ld (boxes) vs %ld (core)",
+                 (long) (res->n_axis + res->n_off), (long) res->n_core);
+        res->status = BIF_UNDECIDED;
+    }
+    else if (!own && res->core_certified)
+    {
+        /* the core's count stands; the split on/off the axis is unknown here */
+        res->status = BIF_OK;
+        snprintf(res->reason, sizeof res->reason, "count from the core only");
+    }
+    else
+        res->status = own ? BIF_OK : BIF_UNDECIDED;
+    return res->status;
 }

@@ -62,10 +62,12 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
             cell_bounds(l, u, sizeof l, T, i, p, "lo", "hi");
             fprintf(fp, "    {\"from\": \"%s\", \"to\": \"%s\", \"witness\": \"%s\", \"status\": \"%s\", \"count\": %ld, "
                         "\"on_axis\": %ld, \"off_axis\": %ld, \"off_axis_on_x0\": %ld, \"saddle\": %ld, \"maximum\": %ld, "
-                        "\"minimum\": %ld, \"type_undecided\": %ld}%s\n",
+                        "\"minimum\": %ld, \"type_undecided\": %ld, \"count_boxes_certified\": %s, \"count_core\": %ld, "
+                        "\"count_core_certified\": %s}%s\n",
                     l, u, w, c->status == BIF_OK ? "certified" : "undecided", (long) (c->n_axis + c->n_off),
                     (long) c->n_axis, (long) c->n_off, (long) c->n_off_x0, (long) c->n_saddle, (long) c->n_max,
-                    (long) c->n_min, (long) c->n_type_undecided, i + 1 < T->ncell ? "," : "");
+                    (long) c->n_min, (long) c->n_type_undecided, c->own_certified ? "true" : "false", (long) c->n_core,
+                    c->core_certified ? "true" : "false", i + 1 < T->ncell ? "," : "");
             flint_free(w);
         }
         fprintf(fp, "  ]");
@@ -131,8 +133,10 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
         char *w = q_str(T->cell[i].witness);
         cell_bounds(l, u, sizeof l, T, i, p, "lo", "hi");
         types_text(ty, sizeof ty, c);
-        fprintf(fp, "  (%s, %s)  a = %-8s %2ld equilibria (%ld on y = 0, %ld off it, %ld of those on x = 0): %s%s%s\n", l, u, w,
+        fprintf(fp, "  (%s, %s)  a = %-8s %2ld equilibria (%ld on y = 0, %ld off it, %ld of those on x = 0): %s; "
+                    "core enumeration: %ld%s%s%s\n", l, u, w,
                 (long) (c->n_axis + c->n_off), (long) c->n_axis, (long) c->n_off, (long) c->n_off_x0, ty,
+                (long) c->n_core, c->core_certified ? " (certified)" : " (undecided)",
                 c->status == BIF_OK ? "" : "  UNDECIDED: ", c->status == BIF_OK ? "" : c->reason);
         flint_free(w);
     }
