@@ -93,8 +93,18 @@ void bif_system_init(bif_system_t S, const foilx_params_t p)
         for (int i = 0; i < 5; i++)
             fmpq_mpoly_mul(u, u, f[i], ctx);
         fmpq_mpoly_pow_ui(u, u, 8, ctx);
-        if (!fmpq_mpoly_divides(num, u, t, ctx))
+        /* the content in a (e.g. a^2 for q1 = -q2) is a nonzero factor for
+           a > 0; the rest must divide a power of prod f */
+        slong xyv[2] = { BIF_VAR_X, BIF_VAR_Y };
+        fmpq_mpoly_t cont, tq;
+        fmpq_mpoly_init(cont, ctx);
+        fmpq_mpoly_init(tq, ctx);
+        fmpq_mpoly_content_vars(cont, t, xyv, 2, ctx);
+        fmpq_mpoly_divides(tq, t, cont, ctx);
+        if (!fmpq_mpoly_divides(num, u, tq, ctx))
             S->ok = 0;
+        fmpq_mpoly_clear(cont, ctx);
+        fmpq_mpoly_clear(tq, ctx);
         fmpq_mpoly_divides(num, grad[0], t, ctx); fmpq_mpoly_swap(num, grad[0], ctx);
         fmpq_mpoly_divides(num, grad[1], t, ctx); fmpq_mpoly_swap(num, grad[1], ctx);
     }
