@@ -66,3 +66,53 @@ out:
     bif_opts_clear(o);
     return status;
 }
+
+/* reproduce: the certified tables for q1 = q2 and for (5, 1) */
+#include "cmd_reproduce.h"
+
+int reproduce_bifurcation(reproduce_t r)
+{
+    const char *cases[2][3] = { { "1", "1", "bifurcation_q1_eq_q2" }, { "5", "1", "bifurcation_q1_5_q2_1" } };
+    int status = 0;
+    for (int k = 0; k < 2; k++)
+    {
+        foilx_params_t p;
+        bif_table_t T;
+        bif_opts_t o;
+        foilx_params_init(p);
+        foilx_params_set_str(p, "q1", cases[k][0]);
+        foilx_params_set_str(p, "q2", cases[k][1]);
+        bif_opts_init(o);
+        bif_table_init(T);
+        int st = bif_table_compute(T, p, o);
+        const char *ext[3] = { "txt", "json", "tex" }, *fmt[3] = { "text", "json", "latex" };
+        for (int e = 0; e < 3; e++)
+        {
+            char name[128], path[4096];
+            foilx_outfile_t f;
+            snprintf(name, sizeof name, "%s.%s", cases[k][2], ext[e]);
+            reproduce_path(path, sizeof path, r, name);
+            FILE *fp = foilx_outfile_open(f, path);
+            if (fp == NULL)
+            {
+                status = 1;
+                continue;
+            }
+            bif_table_write(fp, T, p, fmt[e]);
+            if (foilx_outfile_commit(f) != 0)
+                status = 1;
+            else
+                reproduce_add_file(r, name, e == 0 ? "certified bifurcation table (text)"
+                                              : e == 1 ? "the same table (JSON)" : "the same table (LaTeX)");
+        }
+        reproduce_add_text(r, "q1 = %s, q2 = %s, R = 1, a in (0, 5): %s, %ld critical values, %ld cells, %.2f s.%s%s",
+                           cases[k][0], cases[k][1], st == BIF_OK ? "certified" : "UNDECIDED", (long) T->ncrit,
+                           (long) T->ncell, T->seconds, T->claim_checked ? " Axes claim of Sec. 2.1: " : "",
+                           T->claim_checked ? (T->claim_proven ? "proven for all a > 0." : "not proven.") : "");
+        status |= st != BIF_OK;
+        bif_table_clear(T);
+        bif_opts_clear(o);
+        foilx_params_clear(p);
+    }
+    return status;
+}

@@ -102,3 +102,59 @@ out:
     fmpq_clear(hi);
     return status;
 }
+
+/* reproduce: Fig. 10 (q1 = q2 = 1, R = 1, a in [1.01, 3]) and the (5, 1) diagram */
+#include "cmd_reproduce.h"
+
+static int diagram_job(reproduce_t rr, const char *q1, const char *q2, const char *name, const char *caption)
+{
+    foilx_params_t p;
+    char path[4096], msg[512], title[128];
+    int status = 1;
+    foilx_params_init(p);
+    foilx_params_set_str(p, "q1", q1);
+    foilx_params_set_str(p, "q2", q2);
+    foilx_params_set_str(p, "a", "101/100");
+    model_d_t M;
+    model_d_init(M, p);
+    cont_opts_t o;
+    cont_opts_init(o);
+    o->lo = 1.01;
+    o->hi = 3;
+    cont_result_t r;
+    cont_result_init(r);
+    cont_seed_run(r, p, M, o);
+    bif_table_t T;
+    bif_opts_t bo;
+    bif_table_init(T);
+    bif_opts_init(bo);
+    fmpq_set_si(bo->lo, 101, 100);
+    fmpq_set_si(bo->hi, 3, 1);
+    double marks[256];
+    slong nmarks = bif_table_compute(T, p, bo) == BIF_OK ? bif_table_critical_doubles(marks, 256, T) : 0;
+    snprintf(title, sizeof title, "Equilibria: q#d1#u=%s, q#d2#u=%s, R=1", q1, q2);
+    reproduce_path(path, sizeof path, rr, name);
+    if (cont_fig_diagram(path, r, CONT_PARAM_A, marks, nmarks, title, msg, sizeof msg) == 0)
+    {
+        reproduce_add_figure(rr, name, caption);
+        status = 0;
+    }
+    else
+        fprintf(stderr, "foilx reproduce: %s\n", msg);
+    bif_table_clear(T);
+    bif_opts_clear(bo);
+    cont_result_clear(r);
+    foilx_params_clear(p);
+    return status;
+}
+
+int reproduce_fig10(reproduce_t r)
+{
+    int s = diagram_job(r, "1", "1", "fig10_bifurcation_q1_eq_q2.png",
+                        "Fig. 10: coordinates of the equilibria against a for q1 = q2 = 1, R = 1 (continuation, "
+                        "heuristic), solid: saddle of U, dashed: maximum of U; red dashed lines: certified critical "
+                        "values of a (some are only potential: the count does not change there, see the table).");
+    s |= diagram_job(r, "5", "1", "diagram_q1_5_q2_1.png",
+                     "The same diagram for the paper's (2.1): q1 = 5, q2 = 1, R = 1 (not in the paper).");
+    return s;
+}

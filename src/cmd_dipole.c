@@ -298,3 +298,44 @@ out:
     fmpq_clear(M); fmpq_clear(R); fmpq_clear(rho); fmpq_clear(m); fmpq_clear(k); fmpq_clear(lo); fmpq_clear(hi);
     return status;
 }
+
+/* reproduce: the circular orbit for (3.6) with k = 1 and r(k) for k in [0.1, 10] */
+#include "cmd_reproduce.h"
+
+int reproduce_dipole(reproduce_t r)
+{
+    fmpq_t one, k, lo, hi;
+    dipole_t D;
+    dipole_orbit_t o;
+    int status = 1;
+    fmpq_init(one); fmpq_init(k); fmpq_init(lo); fmpq_init(hi);
+    fmpq_one(one);
+    fmpq_one(k);
+    fmpq_set_si(lo, 1, 10);
+    fmpq_set_si(hi, 10, 1);
+    dipole_orbit_init(o);
+    if (dipole_init(D, one, one, one, one) && dipole_arb_orbit(o, D, k, 60, 4096) == DIPOLE_ORBIT_CERTIFIED)
+    {
+        char *rs = foilx_arb_mid_str(o->r, 16), *rr = foilx_arb_rad_str(o->r), *ss = foilx_arb_mid_str(o->s, 16);
+        reproduce_add_text(r, "(3.6) M = R = m = rho = 1, k = 1: (3.5) has exactly one real root (discriminant < 0), "
+                              "positive (product of roots > 0): s = %s, r = %s +/- %s; the fixed point of (3.3) is a %s "
+                              "(the paper's red dot, Fig. 13 b). For k = 0 there is no fixed point (proven).",
+                           ss, rs, rr, dipole_orbit_type_name(o->type));
+        flint_free(rs); flint_free(rr); flint_free(ss);
+        /* r(k) figure through the command's range plotter */
+        char path[4096];
+        reproduce_path(path, sizeof path, r, "dipole_r_of_k.png");
+        char *argv[] = { "dipole", "--k", "1/10:10", "--points", "200", "--out", path, NULL };
+        if (cmd_dipole(7, argv) == 0)
+        {
+            reproduce_add_figure(r, "dipole_r_of_k.png",
+                                 "Radius r(k) of the dipole's circular orbit (certified at each of 200 points; "
+                                 "M = R = m = rho = 1); dashed: contact r = R.");
+            status = 0;
+        }
+    }
+    dipole_orbit_clear(o);
+    dipole_clear(D);
+    fmpq_clear(one); fmpq_clear(k); fmpq_clear(lo); fmpq_clear(hi);
+    return status;
+}

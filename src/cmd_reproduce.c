@@ -23,6 +23,9 @@ static const job jobs[] = {
     /* { "equilibria", "Certified equilibria of the paper's cases", reproduce_equilibria }, */
 
     /* continuation, bifurcations, dipole */
+    { "fig10", "Fig. 10: bifurcation diagram of the q1 = q2 equilibria", reproduce_fig10 },
+    { "bifurcation", "Certified bifurcation tables for q1 = q2 and (q1, q2) = (5, 1)", reproduce_bifurcation },
+    { "dipole", "The dipole limit (Sec. 3): certified circular orbit and r(k)", reproduce_dipole },
 
     /* dynamics and figures */
 

@@ -31,6 +31,9 @@ void reproduce_add_figure(reproduce_t r, const char *name, const char *caption);
 int reproduce_equilibria(reproduce_t r);
 
 /* continuation, bifurcations, dipole */
+int reproduce_fig10(reproduce_t r);
+int reproduce_bifurcation(reproduce_t r);
+int reproduce_dipole(reproduce_t r);
 
 /* dynamics and figures */
 
