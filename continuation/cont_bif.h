@@ -104,6 +104,7 @@ typedef struct
     int claim_checked, claim_proven;
     char claim_text[512];
     double seconds;
+    fmpq_t lo, hi;             /* the range used */
 }
 bif_table_struct;
 

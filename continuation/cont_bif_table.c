@@ -30,6 +30,8 @@ void bif_opts_clear(bif_opts_t o)
 void bif_table_init(bif_table_t T)
 {
     memset(T, 0, sizeof *T);
+    fmpq_init(T->lo);
+    fmpq_init(T->hi);
 }
 
 void bif_table_clear(bif_table_t T)
@@ -45,7 +47,11 @@ void bif_table_clear(bif_table_t T)
         fmpq_clear(T->cell[i].witness);
     flint_free(T->crit);
     flint_free(T->cell);
+    fmpq_clear(T->lo);
+    fmpq_clear(T->hi);
     memset(T, 0, sizeof *T);
+    fmpq_init(T->lo);
+    fmpq_init(T->hi);
 }
 
 slong bif_table_critical_doubles(double *v, slong nmax, const bif_table_t T)
@@ -257,6 +263,8 @@ int bif_table_compute(bif_table_t T, const foilx_params_t p, const bif_opts_t o)
     fmpz_poly_struct *polys = NULL;
     char **labels = NULL;
     T->status = BIF_UNDECIDED;
+    fmpq_set(T->lo, o->lo);
+    fmpq_set(T->hi, o->hi);
     bif_system_init(S, p);
     if (!S->ok)
     {

@@ -30,9 +30,8 @@ static void cell_bounds(char *l, char *u, size_t n, const bif_table_t T, slong i
 
 void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, const char *format)
 {
-    const char *lo_s = "lo", *hi_s = "hi";
+    char *lo_s = q_str(T->lo), *hi_s = q_str(T->hi);
     char l[32], u[32], ty[128];
-    (void) lo_s; (void) hi_s;
     if (!strcmp(format, "json"))
     {
         fprintf(fp, "{\n  \"q1\": \"%s\", \"q2\": \"%s\", \"R\": \"%s\", \"exact\": true,\n", p->q1_text, p->q2_text, p->R_text);
@@ -59,7 +58,7 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
         {
             const bif_count_struct *c = &T->cell[i].count;
             char *w = q_str(T->cell[i].witness);
-            cell_bounds(l, u, sizeof l, T, i, p, "lo", "hi");
+            cell_bounds(l, u, sizeof l, T, i, p, lo_s, hi_s);
             fprintf(fp, "    {\"from\": \"%s\", \"to\": \"%s\", \"witness\": \"%s\", \"status\": \"%s\", \"count\": %ld, "
                         "\"on_axis\": %ld, \"off_axis\": %ld, \"off_axis_on_x0\": %ld, \"saddle\": %ld, \"maximum\": %ld, "
                         "\"minimum\": %ld, \"type_undecided\": %ld, \"count_boxes_certified\": %s, \"count_core\": %ld, "
@@ -78,6 +77,8 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
             fprintf(fp, "}");
         }
         fprintf(fp, "\n}\n");
+        flint_free(lo_s);
+        flint_free(hi_s);
         return;
     }
     if (!strcmp(format, "latex"))
@@ -89,7 +90,7 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
         {
             const bif_count_struct *c = &T->cell[i].count;
             char *w = q_str(T->cell[i].witness);
-            cell_bounds(l, u, sizeof l, T, i, p, "a_{\\min}", "a_{\\max}");
+            cell_bounds(l, u, sizeof l, T, i, p, lo_s, hi_s);
             types_text(ty, sizeof ty, c);
             fprintf(fp, "$(%s, %s)$ & $%s$ & %ld%s & %s\\\\\n", l, u, w, (long) (c->n_axis + c->n_off),
                     c->status == BIF_OK ? "" : " (undecided)", ty);
@@ -103,10 +104,10 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
             flint_free(pol); flint_free(m);
         }
         fprintf(fp, "\\hline\n\\end{tabular}\n");
+        flint_free(lo_s);
+        flint_free(hi_s);
         return;
     }
-    char *lo = q_str(T->ncell ? T->cell[0].witness : p->a);
-    flint_free(lo);
     fprintf(fp, "# certified bifurcation table in a: q1=%s q2=%s R=%s (exact rationals; rho, m do not move equilibria)\n",
             p->q1_text, p->q2_text, p->R_text);
     fprintf(fp, "# status: %s%s%s; %ld critical polynomials, %.2f s\n", T->status == BIF_OK ? "certified" : "undecided",
@@ -120,10 +121,15 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
         fprintf(fp, "  c%ld = %s", (long) i + 1, m);
         if (c->closed[0])
             fprintf(fp, " = %s", c->closed);
-        fprintf(fp, "\n      root of %s in [%.40s%s, %.40s%s]\n", pol, ql, strlen(ql) > 40 ? "..." : "", qh,
-                strlen(qh) > 40 ? "..." : "");
-        fprintf(fp, "      count %ld -> %ld; where: %s\n", (long) (T->cell[i].count.n_axis + T->cell[i].count.n_off),
-                (long) (T->cell[i + 1].count.n_axis + T->cell[i + 1].count.n_off), c->origin);
+        char *rad = foilx_arb_rad_str(c->value);
+        fprintf(fp, "\n      the only root of %s in the ball %s +/- %s (exact rational ends in the JSON)\n", pol, m, rad);
+        flint_free(rad);
+        long nl = (long) (T->cell[i].count.n_axis + T->cell[i].count.n_off);
+        long nr = (long) (T->cell[i + 1].count.n_axis + T->cell[i + 1].count.n_off);
+        fprintf(fp, "      count %ld -> %ld (%s); vanishing: %s\n", nl, nr,
+                nr > nl ? "equilibria are born as a increases" : nr < nl ? "equilibria disappear as a increases"
+                                                                   : "no change of the count: only a potential value",
+                c->origin);
         flint_free(pol); flint_free(m); flint_free(ql); flint_free(qh);
     }
     fprintf(fp, "cells (count certified at the rational witness; constant on the open cell):\n");
@@ -131,7 +137,7 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
     {
         const bif_count_struct *c = &T->cell[i].count;
         char *w = q_str(T->cell[i].witness);
-        cell_bounds(l, u, sizeof l, T, i, p, "lo", "hi");
+        cell_bounds(l, u, sizeof l, T, i, p, lo_s, hi_s);
         types_text(ty, sizeof ty, c);
         fprintf(fp, "  (%s, %s)  a = %-8s %2ld equilibria (%ld on y = 0, %ld off it, %ld of those on x = 0): %s; "
                     "core enumeration: %ld%s%s%s\n", l, u, w,
@@ -140,6 +146,8 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
                 c->status == BIF_OK ? "" : "  UNDECIDED: ", c->status == BIF_OK ? "" : c->reason);
         flint_free(w);
     }
+    flint_free(lo_s);
+    flint_free(hi_s);
     if (T->claim_checked)
         fprintf(fp, "claim (Sec. 2.1) that for q1 = q2 all equilibria lie on the axes: %s\n  %s\n",
                 T->claim_proven ? "PROVEN" : "not proven", T->claim_text);
