@@ -20,7 +20,7 @@ job;
 
 static const job jobs[] = {
     /* exact systems and certified equilibria */
-    /* { "equilibria", "Certified equilibria of the paper's cases", reproduce_equilibria }, */
+    { "equilibria", "Certified equilibria of the paper's cases", reproduce_equilibria },
 
     /* continuation, bifurcations, dipole */
 

@@ -9,6 +9,7 @@ int cmd_eval(int argc, char **argv);
 
 /* exact systems and certified equilibria (poly/) */
 int cmd_system(int argc, char **argv);
+int cmd_equilibria(int argc, char **argv);
 
 /* continuation, bifurcations, dipole (continuation/) */
 int cmd_continue(int argc, char **argv);

@@ -19,6 +19,7 @@ static const command commands[] = {
 
     /* exact systems and certified equilibria */
     { "system", cmd_system, "the exact polynomial system of the equilibria, from (1.4)" },
+    { "equilibria", cmd_equilibria, "every equilibrium, certified and classified, count proven" },
 
     /* continuation, bifurcations, dipole */
     { "continue", cmd_continue, "numerical continuation of the equilibria in a, q1 or q2 (heuristic)" },
