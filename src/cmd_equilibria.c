@@ -323,10 +323,10 @@ int reproduce_equilibria(reproduce_t r)
 {
     static const struct { const char *name, *a, *q1, *q2, *what; } cases[] = {
         { "eq_2.1", "2", "5", "1", "parameters (2.1): a = 2, q1 = 5, q2 = 1, R = rho = m = 1" },
-        { "eq_q1=q2_a=2", "2", "1", "1", "q1 = q2 = 1 at a = 2 (Fig. 9a, section 2.1)" },
-        { "eq_q1=q2_a=1.4242", "1.4242", "1", "1",
+        { "eq_equal_a2", "2", "1", "1", "q1 = q2 = 1 at a = 2 (Fig. 9a, section 2.1)" },
+        { "eq_equal_a1.4242", "1.4242", "1", "1",
           "q1 = q2 = 1 at a = 1.4242, the rational standing for sqrt(2) + 0.01 (Fig. 9b, 9c)" },
-        { "eq_q1=-q2_a=2", "2", "1", "-1", "q1 = -q2 = 1 at a = 2 (Fig. 12, section 2.2)" },
+        { "eq_opposite_a2", "2", "1", "-1", "q1 = -q2 = 1 at a = 2 (Fig. 12, section 2.2)" },
     };
     static const struct { const char *ext; eq_format fmt; } formats[] = {
         { "txt", FMT_TEXT }, { "csv", FMT_CSV }, { "json", FMT_JSON }, { "tex", FMT_LATEX } };

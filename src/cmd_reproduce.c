@@ -45,6 +45,7 @@ void reproduce_add_file(reproduce_t r, const char *name, const char *description
 void reproduce_add_text(reproduce_t r, const char *fmt, ...)
 {
     va_list ap;
+    fputc('\n', r->index);
     va_start(ap, fmt);
     vfprintf(r->index, fmt, ap);
     va_end(ap);
