@@ -56,6 +56,8 @@ typedef struct
     double lambda, x, y, U;
     double h[2];           /* eigenvalues of Hess U, h[0] <= h[1] */
     cont_pot_type type;
+    int certified;         /* 1: a Krawczyk box proven to hold exactly one equilibrium at this
+                              lambda (exactly the double value); -1: not proven; 0: not tried */
 }
 cont_point_struct;
 
@@ -149,6 +151,13 @@ int cont_d_refine_pitchfork_x(double *u, double *dlam, double *res, const model_
    branches through the pitchforks met. Returns 0 on success. */
 int cont_d_run(cont_result_t res, const model_d_t base, const double *xy, slong nseed,
                int certified, const cont_opts_t opts);
+
+/* On request: certifies every continued point with the core's Krawczyk
+   test (poly_krawczyk_step on grad U from model_arb_eval) on a box of
+   radius 1e-8 (1 + |(x, y)|) around it, with the parameter equal to the
+   point's double value as an exact rational; p gives the other parameters.
+   Sets pt->certified and returns the number of certified points. */
+slong cont_certify_points(cont_result_t r, const foilx_params_t p, cont_param param);
 
 /* CSV (one row per point) and JSON (branches, points, special points). */
 void cont_write_csv(FILE *fp, const cont_result_t r, cont_param param);

@@ -65,6 +65,7 @@ void cont_d_point_set(cont_point_struct *p, const model_d_t base, cont_param par
     p->y = u[1];
     p->U = U;
     p->type = cont_d_classify(p->h, hess);
+    p->certified = 0;
 }
 
 int cont_d_newton_fixed(double *xy, const model_d_t base, cont_param param, double lambda, double tol)

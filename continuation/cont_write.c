@@ -5,15 +5,15 @@
 
 void cont_write_csv(FILE *fp, const cont_result_t r, cont_param param)
 {
-    fprintf(fp, "branch,index,%s,x,y,U,hess_eig0,hess_eig1,potential_type,phase_type\n",
+    fprintf(fp, "branch,index,%s,x,y,U,hess_eig0,hess_eig1,potential_type,phase_type,certified\n",
             cont_param_name(param));
     for (slong i = 0; i < r->nbranch; i++)
         for (slong j = 0; j < r->br[i].n; j++)
         {
             const cont_point_struct *p = r->br[i].pt + j;
-            fprintf(fp, "%ld,%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%s\n", (long) i, (long) j,
+            fprintf(fp, "%ld,%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%s,%s\n", (long) i, (long) j,
                     p->lambda, p->x, p->y, p->U, p->h[0], p->h[1], cont_pot_type_name(p->type),
-                    cont_phase_type_name(p->type));
+                    cont_phase_type_name(p->type), p->certified > 0 ? "yes" : p->certified < 0 ? "no" : "");
         }
 }
 
@@ -48,8 +48,11 @@ void cont_write_json(FILE *fp, const cont_result_t r, cont_param param, const ch
             json_num(fp, p->y);
             fprintf(fp, ", \"U\": ");
             json_num(fp, p->U);
-            fprintf(fp, ", \"potential_type\": \"%s\", \"phase_type\": \"%s\"}", cont_pot_type_name(p->type),
+            fprintf(fp, ", \"potential_type\": \"%s\", \"phase_type\": \"%s\"", cont_pot_type_name(p->type),
                     cont_phase_type_name(p->type));
+            if (p->certified)
+                fprintf(fp, ", \"krawczyk\": %s", p->certified > 0 ? "true" : "false");
+            fprintf(fp, "}");
         }
         fprintf(fp, "]}%s\n", i + 1 < r->nbranch ? "," : "");
     }

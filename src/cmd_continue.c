@@ -10,7 +10,7 @@
 
 static const char usage_text[] =
     "Usage: foilx continue --a LO:HI [--q1 Q --q2 Q --R R --rho RHO --m M] [--param a|q1|q2]\n"
-    "                      [--out PREFIX] [--format text|csv|json] [--seeds N]\n\n"
+    "                      [--out PREFIX] [--format text|csv|json] [--seeds N] [--certify]\n\n"
     "Pseudo-arclength continuation of the equilibria (grad U = 0) in one parameter:\n"
     "the option of that parameter takes the range LO:HI (for --param q1: --q1 LO:HI).\n"
     "Floating point and heuristic (not certified). Branches start from the certified\n"
@@ -19,7 +19,9 @@ static const char usage_text[] =
     "of the symmetries y -> -y and (q1 = q2) x -> -x are located by Newton on the\n"
     "extended systems, and every branch through a pitchfork is followed.\n"
     "--out PREFIX writes PREFIX.csv (one row per point) and PREFIX.json (branches and\n"
-    "special points); otherwise the chosen format goes to standard output.";
+    "special points); otherwise the chosen format goes to standard output. --certify\n"
+    "proves for each point, with the parameter equal to its double value exactly, that a\n"
+    "box of radius 1e-8 around it holds exactly one equilibrium (Krawczyk).";
 
 static const cli_opt opts[] = {
     CLI_PARAM_OPTS,
@@ -27,8 +29,11 @@ static const cli_opt opts[] = {
     { "out", "PREFIX", "write PREFIX.csv and PREFIX.json" },
     { "format", "FMT", "text, csv or json on standard output (default text)" },
     { "seeds", "N", "values of the parameter seeded with equilibria, ends included (default 5)" },
+    { "certify", NULL, "certify every continued point with a Krawczyk box (core's test)" },
     { NULL, NULL, NULL }
 };
+
+static slong ncertified = -1;
 
 static void write_text(FILE *fp, const cont_result_t r, cont_param param, const char *ptext)
 {
@@ -38,6 +43,14 @@ static void write_text(FILE *fp, const cont_result_t r, cont_param param, const 
     fprintf(fp, "# seeds: %ld (%s)\n", (long) r->nseeds,
             r->certified_seeds ? "certified equilibria at the start value, grid Newton elsewhere"
                                : "grid Newton, heuristic");
+    if (ncertified >= 0)
+    {
+        slong np = 0;
+        for (slong i = 0; i < r->nbranch; i++)
+            np += r->br[i].n;
+        fprintf(fp, "# Krawczyk: %ld of %ld points certified (box radius 1e-8, parameter exact)\n", (long) ncertified,
+                (long) np);
+    }
     fprintf(fp, "branches: %ld\n", (long) r->nbranch);
     for (slong i = 0; i < r->nbranch; i++)
     {
@@ -92,6 +105,9 @@ int cmd_continue(int argc, char **argv)
     cont_result_t r;
     cont_result_init(r);
     cont_seed_run(r, p, M, o);
+    ncertified = -1;
+    if (cli_has(c, "certify"))
+        ncertified = cont_certify_points(r, p, param);
 
     const char *prefix = cli_str(c, "out", NULL);
     if (prefix != NULL)

@@ -9,6 +9,7 @@
 #include <string.h>
 #include "harness.h"
 #include "cont.h"
+#include "poly_equilibria.h"
 
 static void run(cont_result_t r, const char *q1, const char *q2, const char *R, double lo, double hi, int seeds,
                 model_d_t M)
@@ -116,8 +117,61 @@ static void check_equal_sources(const char *Rs, double R, double lo, double hi, 
     cont_result_clear(r);
 }
 
+/* the continuation's points at lambda = hi match the core's certified
+   equilibria at a = hi one to one; Krawczyk certifies the regular points */
+static void check_against_core(const char *q1, const char *q2, const char *his, double hi)
+{
+    foilx_params_t p;
+    model_d_t M;
+    foilx_params_init(p);
+    foilx_params_set_str(p, "q1", q1);
+    foilx_params_set_str(p, "q2", q2);
+    foilx_params_set_str(p, "a", his);
+    model_d_init(M, p);
+    cont_opts_t o;
+    cont_opts_init(o);
+    o->lo = 1.01;
+    o->hi = hi;
+    cont_result_t r;
+    cont_result_init(r);
+    cont_d_run(r, M, NULL, 0, 0, o);
+    poly_equilibria_t E;
+    poly_equilibria_opts_t eo;
+    poly_equilibria_opts_init(eo);
+    poly_equilibria_init(E);
+    poly_equilibria_solve(E, p, eo);
+    TEST_CHECK(E->count_certified || E->status == POLY_CERTIFIED, "core undecided: %s", E->reason);
+    int nend = 0;
+    for (slong b = 0; b < r->nbranch; b++)
+    {
+        const cont_point_struct *q = r->br[b].pt + r->br[b].n - 1;
+        if (q->lambda != hi)
+            continue;
+        nend++;
+        int match = 0;
+        for (slong i = 0; i < E->n; i++)
+        {
+            double ex = arf_get_d(arb_midref(E->eq[i].x), ARF_RND_NEAR), ey = arf_get_d(arb_midref(E->eq[i].y), ARF_RND_NEAR);
+            match += hypot(ex - q->x, ey - q->y) < 1e-9;
+        }
+        TEST_CHECK(match == 1, "(%s,%s) continuation point (%.17g, %.17g) at a=%g matches %d certified equilibria", q1, q2,
+                   q->x, q->y, hi, match);
+    }
+    TEST_CHECK(nend == E->n, "(%s,%s): %d branches reach a=%g, %ld certified equilibria", q1, q2, nend, hi, (long) E->n);
+    slong nc = cont_certify_points(r, p, CONT_PARAM_A), np = 0;
+    for (slong b = 0; b < r->nbranch; b++)
+        np += r->br[b].n;
+    /* only the refined fold/pitchfork end points (degenerate) may fail */
+    TEST_CHECK(nc >= np - 2 * (slong) r->nspecial, "(%s,%s): %ld of %ld points certified", q1, q2, (long) nc, (long) np);
+    poly_equilibria_clear(E);
+    cont_result_clear(r);
+    foilx_params_clear(p);
+}
+
 int main(void)
 {
+    check_against_core("1", "1", "3", 3.0);
+    check_against_core("5", "1", "5/2", 2.5);
     check_equal_sources("1", 1.0, 1.01, 3, 5);
     check_equal_sources("3/2", 1.5, 1.6, 4, 5);
     /* a pitchfork met from a side branch: the only seed is (0, y2) at a = 1.45
