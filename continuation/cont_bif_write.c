@@ -1,4 +1,5 @@
 /* Text, JSON and LaTeX output of the certified bifurcation table. */
+#include <stdlib.h>
 #include <string.h>
 #include "cont_bif.h"
 #include "output.h"
@@ -12,6 +13,29 @@ static void types_text(char *buf, size_t n, const bif_count_struct *c)
 {
     snprintf(buf, n, "%ld saddle, %ld maximum, %ld minimum%s", (long) c->n_saddle, (long) c->n_max,
              (long) c->n_min, c->n_type_undecided ? ", some undecided" : "");
+}
+
+/* what changes across a critical value, from the certified counts on both sides */
+static void event_text(char *buf, size_t n, const bif_count_struct *l, const bif_count_struct *r)
+{
+    long da = (long) (r->n_axis - l->n_axis), doff = (long) (r->n_off - l->n_off);
+    long ds = (long) (r->n_saddle - l->n_saddle), dm = (long) (r->n_max - l->n_max), dn = (long) (r->n_min - l->n_min);
+    size_t u = 0;
+    buf[0] = '\0';
+    if (da == 0 && doff == 0 && ds == 0 && dm == 0 && dn == 0)
+    {
+        snprintf(buf, n, "nothing changes (a potential value only)");
+        return;
+    }
+    if (doff)
+        u += snprintf(buf + u, n - u, "%ld off-axis equilibria %s", labs(doff), doff > 0 ? "born" : "vanish");
+    if (da)
+        u += snprintf(buf + u, u < n ? n - u : 0, "%s%ld on-axis equilibria %s", u ? ", " : "", labs(da),
+                      da > 0 ? "born" : "vanish");
+    if (u < n)
+        u += snprintf(buf + u, n - u, "%stypes: saddle %+ld, maximum %+ld, minimum %+ld", u ? "; " : "", ds, dm, dn);
+    if (da == 0 && doff == 0 && u < n)
+        snprintf(buf + u, n - u, " (the count is unchanged: a type change)");
 }
 
 static void cell_bounds(char *l, char *u, size_t n, const bif_table_t T, slong i, const foilx_params_t p,
@@ -48,6 +72,10 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
             foilx_json_string(fp, c->closed);
             fprintf(fp, ", \"origin\": ");
             foilx_json_string(fp, c->origin);
+            char ev[256];
+            event_text(ev, sizeof ev, &T->cell[i].count, &T->cell[i + 1].count);
+            fprintf(fp, ", \"event\": ");
+            foilx_json_string(fp, ev);
             fprintf(fp, ", \"count_left\": %ld, \"count_right\": %ld}%s\n",
                     (long) (T->cell[i].count.n_axis + T->cell[i].count.n_off),
                     (long) (T->cell[i + 1].count.n_axis + T->cell[i + 1].count.n_off), i + 1 < T->ncrit ? "," : "");
@@ -126,10 +154,10 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
         flint_free(rad);
         long nl = (long) (T->cell[i].count.n_axis + T->cell[i].count.n_off);
         long nr = (long) (T->cell[i + 1].count.n_axis + T->cell[i + 1].count.n_off);
-        fprintf(fp, "      count %ld -> %ld (%s); vanishing: %s\n", nl, nr,
-                nr > nl ? "equilibria are born as a increases" : nr < nl ? "equilibria disappear as a increases"
-                                                                   : "no change of the count: only a potential value",
-                c->origin);
+        char ev[256];
+        event_text(ev, sizeof ev, &T->cell[i].count, &T->cell[i + 1].count);
+        fprintf(fp, "      as a increases through it: %ld -> %ld equilibria, %s\n      polynomials vanishing there: %s\n",
+                nl, nr, ev, c->origin);
         flint_free(pol); flint_free(m); flint_free(ql); flint_free(qh);
     }
     fprintf(fp, "cells (count certified at the rational witness; constant on the open cell):\n");
