@@ -150,8 +150,24 @@ static int range(cli_t c, const dipole_t D, const fmpq_t lo, const fmpq_t hi, lo
     dipole_orbit_init(o);
     fmpq_init(k);
     fmpq_init(t);
+    double dlo = fmpq_get_d(lo), dhi = fmpq_get_d(hi);
+    int logk = dlo > 0 && dhi / dlo >= 20;
     for (long i = 0; i < npts; i++)
     {
+        if (logk && i > 0 && i < npts - 1)
+        {
+            /* log-spaced: k is the double lo (hi/lo)^(i/(n-1)), taken exactly as a dyadic rational */
+            arf_t t2;
+            arf_init(t2);
+            arf_set_d(t2, dlo * pow(dhi / dlo, (double) i / (npts - 1)));
+            arf_get_fmpq(k, t2);
+            arf_clear(t2);
+            dipole_arb_orbit(o, D, k, 60, 4096);
+            kk[i] = fmpq_get_d(k);
+            rr[i] = o->status == DIPOLE_ORBIT_CERTIFIED ? arf_get_d(arb_midref(o->r), ARF_RND_NEAR) : NAN;
+            nundec += o->status != DIPOLE_ORBIT_CERTIFIED;
+            continue;
+        }
         /* k = lo + (hi - lo) i/(npts - 1), exact */
         fmpq_sub(t, hi, lo);
         fmpq_mul_si(t, t, i);
@@ -195,24 +211,31 @@ static int range(cli_t c, const dipole_t D, const fmpq_t lo, const fmpq_t hi, lo
         for (long i = 0; i < npts; i++)
             if (rr[i] > ymax)
                 ymax = rr[i];
-        plenv(kk[0], kk[npts - 1], 0, 1.08 * ymax, 0, 0);
-        pllab("k (angular momentum K)", "r of the circular orbit", "");
+        /* a logarithmic k-axis for wide positive ranges */
+        int logx = logk;
+        PLFLT *xk = flint_malloc(npts * sizeof(PLFLT));
+        for (long i = 0; i < npts; i++)
+            xk[i] = logx ? log10(kk[i]) : kk[i];
+        plenv(xk[0], xk[npts - 1], 0, 1.08 * ymax, 0, logx ? 10 : 0);
+        pllab("k (value of the integral K)", "r of the circular orbit", "");
         char title[160];
         snprintf(title, sizeof title, "Dipole: circular orbit radius, M=%s R=%s", cli_str(c, "M", "1"), cli_str(c, "R", "1"));
         plmtex("t", 1.5, 0.5, 0.5, title);
         pllsty(2);
         plcol0(5);
-        PLFLT xs[2] = { kk[0], kk[npts - 1] }, ys[2] = { R, R };
+        PLFLT xs[2] = { xk[0], xk[npts - 1] }, ys[2] = { R, R };
         plline(2, xs, ys);
         pllsty(1);
         plcol0(1);
         plwidth(2);
-        plline((PLINT) npts, kk, rr);
+        plline((PLINT) npts, xk, rr);
         plwidth(1);
+        double x0 = xk[0] + 0.45 * (xk[npts - 1] - xk[0]);
         plcol0(5);
-        plptex(kk[0] + 0.6 * (kk[npts - 1] - kk[0]), R + 0.03 * ymax, 1, 0, 0, "contact r = R");
+        plptex(x0, R + 0.03 * ymax, 1, 0, 0, "contact r = R");
         plcol0(1);
-        plptex(kk[0] + 0.6 * (kk[npts - 1] - kk[0]), 0.5 * ymax, 1, 0, 0, "certified r(k), unstable (saddle)");
+        plptex(x0, 0.6 * ymax, 1, 0, 0, "certified r(k), unstable (saddle)");
+        flint_free(xk);
         status = fig_close(f) ? 1 : 0;
         if (status == 0)
             printf("wrote %s (%ld certified points%s)\n", path, npts - nundec, nundec ? ", some undecided" : "");
