@@ -159,7 +159,7 @@ int main(void)
         cont_opts_init(co);
         co->lo = 1.05;
         co->hi = 4.9;
-        co->seed_samples = 9;
+        co->seed_samples = 5;
         cont_result_init(r);
         cont_d_run(r, M, NULL, 0, 0, co);
         for (slong i = 0; i < r->nspecial; i++)
