@@ -379,17 +379,6 @@ static slong sqfree_parts(fmpz_poly_struct **out, const fmpz_poly_t f)
     return n;
 }
 
-/* f divides g (g != 0)? */
-static int fmpz_poly_divides_test(const fmpz_poly_t f, const fmpz_poly_t g)
-{
-    fmpz_poly_t q;
-    int r;
-    fmpz_poly_init(q);
-    r = !fmpz_poly_is_zero(g) && fmpz_poly_divides(q, g, f);
-    fmpz_poly_clear(q);
-    return r;
-}
-
 /* (x + s a)^2 - R^2 or x + s a as fmpz_poly (primitive) */
 static void geometric_poly(fmpz_poly_t r, const foilx_params_t p, int s, int circle)
 {
@@ -446,7 +435,7 @@ static int prep_init(prep_struct *W, const foilx_params_t p)
     fmpq_t zero, v;
     int ok = 1;
 
-    poly_system_init_params(W->S, p);
+    poly_system_init_params_fast(W->S, p);
     poly_bivar_init(W->P);
     poly_bivar_init(W->G);
     W->lp = NULL; W->nlp = 0;
@@ -524,40 +513,65 @@ static int prep_init(prep_struct *W, const foilx_params_t p)
     fmpq_mpoly_clear(e, ctx);
     fmpq_poly_gcd(q, nx0, dx0);
     fmpz_poly_from_fmpq_poly(gz, q);
+    /* roots already of L are reported from there: remove them */
+    for (;;)
+    {
+        fmpz_poly_gcd(t, gz, Lz);
+        if (fmpz_poly_degree(t) < 1)
+            break;
+        fmpz_poly_divides(gz, gz, t);
+    }
     if (fmpz_poly_degree(gz) >= 1)
     {
-        fmpz_poly_factor_t fac;
-        fmpz_poly_factor_init(fac);
-        fmpz_poly_factor(fac, gz);
-        W->sp = flint_malloc(fac->num * sizeof(spurious_piece));
-        for (slong i = 0; i < fac->num; i++)
+        /* split gz by the geometric factors it shares (exact gcds): the
+           sources x = -+a, the circles (x +- a)^2 = R^2 (both at once when
+           they meet on the axis), and the rest (the factor N3) */
+        static const char *names[5] = {
+            "on both contact circles: the cleared denominator vanishes (exact)",
+            "on the left contact circle: the cleared denominator vanishes (exact)",
+            "on the right contact circle: the cleared denominator vanishes (exact)",
+            "at the left source (-a, 0): the cleared denominator vanishes (exact)",
+            "at the right source (a, 0): the cleared denominator vanishes (exact)" };
+        fmpz_poly_t geo[5], sq;
+        fmpz_poly_init(sq);
+        for (int k = 0; k < 5; k++)
+            fmpz_poly_init(geo[k]);
+        geometric_poly(geo[1], p, 1, 1);
+        geometric_poly(geo[2], p, -1, 1);
+        fmpz_poly_gcd(geo[0], geo[1], geo[2]);
+        geometric_poly(geo[3], p, 1, 0);
+        geometric_poly(geo[4], p, -1, 0);
+        /* squarefree part of gz */
+        fmpz_poly_derivative(t, gz);
+        fmpz_poly_gcd(t, gz, t);
+        fmpz_poly_divides(sq, gz, t);
+        W->sp = flint_malloc(6 * sizeof(spurious_piece));
+        for (int k = 0; k < 6; k++)
         {
-            if (fmpz_poly_divides_test(fac->p + i, Lz))
-                continue;   /* already a root of L: reported from there */
-            const char *why = "where the factor N3 of the cleared denominator vanishes (exact)";
-            static const char *names[4] = {
-                "at the left source (-a, 0): the cleared denominator vanishes (exact)",
-                "at the right source (a, 0): the cleared denominator vanishes (exact)",
-                "on the left contact circle: the cleared denominator vanishes (exact)",
-                "on the right contact circle: the cleared denominator vanishes (exact)" };
-            int hit = 0;
-            for (int k = 3; k >= 0; k--)
+            if (k < 5)
             {
-                geometric_poly(t, p, k % 2 == 0 ? 1 : -1, k >= 2);
-                if (fmpz_poly_divides_test(fac->p + i, t))
-                {
-                    why = names[k];
-                    hit |= 1 << k;
-                }
+                if (fmpz_poly_degree(geo[k]) < 1)
+                    continue;
+                fmpz_poly_gcd(u, sq, geo[k]);
+                if (fmpz_poly_degree(u) < 1)
+                    continue;
+                fmpz_poly_divides(sq, sq, u);
             }
-            if ((hit & 12) == 12)
-                why = "on both contact circles: the cleared denominator vanishes (exact)";
+            else
+            {
+                if (fmpz_poly_degree(sq) < 1)
+                    continue;
+                fmpz_poly_set(u, sq);
+            }
             fmpz_poly_init(W->sp[W->nsp].f);
-            fmpz_poly_set(W->sp[W->nsp].f, fac->p + i);
-            snprintf(W->sp[W->nsp].reason, sizeof W->sp[W->nsp].reason, "%s", why);
+            fmpz_poly_set(W->sp[W->nsp].f, u);
+            snprintf(W->sp[W->nsp].reason, sizeof W->sp[W->nsp].reason, "%s",
+                     k < 5 ? names[k] : "where the factor N3 of the cleared denominator vanishes (exact)");
             W->nsp++;
         }
-        fmpz_poly_factor_clear(fac);
+        for (int k = 0; k < 5; k++)
+            fmpz_poly_clear(geo[k]);
+        fmpz_poly_clear(sq);
     }
 
     /* ---- off the axis ---- */
@@ -582,19 +596,15 @@ static int prep_init(prep_struct *W, const foilx_params_t p)
         fmpz_poly_init(rp);
         poly_bivar_get_fmpz_mpoly(Pz, W->P, z);
         poly_bivar_get_fmpz_mpoly(Gz, W->G, z);
-        if (!fmpz_mpoly_gcd(g, Pz, Gz, z) || !fmpz_mpoly_is_fmpz(g, z))
-        {
-            snprintf(W->undecided, sizeof W->undecided,
-                     "the cleared numerators of dU/dx and dU/dy share a nonconstant factor "
-                     "(the solution set contains a curve): not handled");
-            ok = 0;
-        }
-        else
+        /* P and G have a nonconstant common factor iff one of the two
+           resultants vanishes identically (a factor of positive degree in Y
+           kills Res_Y, one free of Y has positive degree in x and kills Res_x) */
         {
             if (!fmpz_mpoly_resultant(r, Pz, Gz, 1, z) || fmpz_mpoly_is_zero(r, z)
                 || !fmpz_mpoly_get_fmpz_poly(rp, r, 0, z))
             {
-                snprintf(W->undecided, sizeof W->undecided, "the resultant in Y vanishes identically");
+                snprintf(W->undecided, sizeof W->undecided, "the cleared numerators of dU/dx and dU/dy share a "
+                         "factor (Res_Y vanishes identically; the solution set contains a curve): not handled");
                 ok = 0;
             }
             else
@@ -602,7 +612,8 @@ static int prep_init(prep_struct *W, const foilx_params_t p)
             if (ok && (!fmpz_mpoly_resultant(r, Pz, Gz, 0, z) || fmpz_mpoly_is_zero(r, z)
                        || !fmpz_mpoly_get_fmpz_poly(rp, r, 1, z)))
             {
-                snprintf(W->undecided, sizeof W->undecided, "the resultant in x vanishes identically");
+                snprintf(W->undecided, sizeof W->undecided, "the cleared numerators of dU/dx and dU/dy share a "
+                         "factor (Res_x vanishes identically; the solution set contains a curve): not handled");
                 ok = 0;
             }
             else if (ok)

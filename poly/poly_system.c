@@ -1,6 +1,8 @@
 /* Derivation of the critical-point system from the logarithms of (1.4):
    see poly_system.h and notes/poly.md. */
+#include <pthread.h>
 #include <flint/fmpq.h>
+#include <flint/fmpq_vec.h>
 #include "poly_system.h"
 
 static const char *var_names[6] = { "x", "y", "a", "q1", "q2", "R" };
@@ -131,6 +133,7 @@ static void build(poly_system_t S, const fmpq_mpoly_t a, const fmpq_mpoly_t q1,
 
     fmpq_mpoly_factor_init(S->den_factors, S->ctx);
     fmpq_mpoly_factor(S->den_factors, S->den, S->ctx);
+    fmpq_mpoly_factor_make_monic(S->den_factors, S->ctx);   /* den is monic: constant 1 */
     fmpq_mpoly_factor_sort(S->den_factors, S->ctx);
 
     /* the invariant line: (4 pi / rho) dU/dx at y = 0, in lowest terms */
@@ -214,22 +217,41 @@ slong poly_system_degree_xy(const fmpq_mpoly_t f, const poly_system_t S)
 void poly_system_specialise(fmpq_mpoly_t res, const fmpq_mpoly_t f, const poly_system_t Ssym,
                             const foilx_params_t p, const poly_system_t Snum)
 {
-    fmpq_mpoly_struct *vals[6];
-    fmpq_mpoly_t v[6];
-    for (int i = 0; i < 6; i++)
+    /* term by term: c x^i y^j a^k q1^l q2^m R^n -> (c a^k q1^l q2^m R^n) x^i y^j,
+       with tables of the parameters' powers (faster than a general compose) */
+    const fmpq *par[4] = { p->a, p->q1, p->q2, p->R };
+    slong n = fmpq_mpoly_length(f, Ssym->ctx), deg[4];
+    fmpq *pw[4];
+    fmpq_t c;
+    ulong e[6], ex[2];
+    fmpq_init(c);
+    for (int v = 0; v < 4; v++)
     {
-        fmpq_mpoly_init(v[i], Snum->ctx);
-        vals[i] = v[i];
+        deg[v] = FLINT_MAX(0, fmpq_mpoly_degree_si(f, 2 + v, Ssym->ctx));
+        pw[v] = _fmpq_vec_init(deg[v] + 1);
+        fmpq_one(pw[v] + 0);
+        for (slong k = 1; k <= deg[v]; k++)
+            fmpq_mul(pw[v] + k, pw[v] + k - 1, par[v]);
     }
-    fmpq_mpoly_gen(v[0], 0, Snum->ctx);
-    fmpq_mpoly_gen(v[1], 1, Snum->ctx);
-    fmpq_mpoly_set_fmpq(v[2], p->a, Snum->ctx);
-    fmpq_mpoly_set_fmpq(v[3], p->q1, Snum->ctx);
-    fmpq_mpoly_set_fmpq(v[4], p->q2, Snum->ctx);
-    fmpq_mpoly_set_fmpq(v[5], p->R, Snum->ctx);
-    fmpq_mpoly_compose_fmpq_mpoly(res, f, vals, Ssym->ctx, Snum->ctx);
-    for (int i = 0; i < 6; i++)
-        fmpq_mpoly_clear(v[i], Snum->ctx);
+    fmpq_mpoly_zero(res, Snum->ctx);
+    for (slong i = 0; i < n; i++)
+    {
+        fmpq_mpoly_get_term_exp_ui(e, f, i, Ssym->ctx);
+        fmpq_mpoly_get_term_coeff_fmpq(c, f, i, Ssym->ctx);
+        for (int v = 0; v < 4; v++)
+            if (e[2 + v] > 0)
+                fmpq_mul(c, c, pw[v] + e[2 + v]);
+        if (fmpq_is_zero(c))
+            continue;
+        ex[0] = e[0];
+        ex[1] = e[1];
+        fmpq_mpoly_push_term_fmpq_ui(res, c, ex, Snum->ctx);
+    }
+    fmpq_mpoly_sort_terms(res, Snum->ctx);
+    fmpq_mpoly_combine_like_terms(res, Snum->ctx);
+    for (int v = 0; v < 4; v++)
+        _fmpq_vec_clear(pw[v], deg[v] + 1);
+    fmpq_clear(c);
 }
 
 int poly_system_get_fmpq_poly_x(fmpq_poly_t res, const fmpq_mpoly_t f, const poly_system_t S)
@@ -237,4 +259,219 @@ int poly_system_get_fmpq_poly_x(fmpq_poly_t res, const fmpq_mpoly_t f, const pol
     if (S->symbolic || !fmpq_mpoly_is_fmpq_poly(f, POLY_VAR_X, S->ctx))
         return 0;
     return fmpq_mpoly_get_fmpq_poly(res, f, POLY_VAR_X, S->ctx);
+}
+
+/* ------------------------------------------------------------------ */
+/* The fast constructor: the symbolic system is derived once (from the
+   logarithms, as above), kept, and specialised; the only cancellations a
+   special parameter set can add are by the known denominator factors, which
+   are tested by exact division. */
+
+static pthread_mutex_t cache_lock = PTHREAD_MUTEX_INITIALIZER;
+static int cache_have = 0;
+static poly_system_t cache_sym;
+static slong cache_ex[8], cache_ey[8];   /* exponent of each den factor in den_x, den_y */
+
+static void cache_cleanup(void)
+{
+    pthread_mutex_lock(&cache_lock);
+    if (cache_have)
+        poly_system_clear(cache_sym);
+    cache_have = 0;
+    pthread_mutex_unlock(&cache_lock);
+}
+
+static slong multiplicity(const fmpq_mpoly_t f, const fmpq_mpoly_t d, const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_t q, r;
+    slong e = 0;
+    fmpq_mpoly_init(q, ctx); fmpq_mpoly_init(r, ctx);
+    fmpq_mpoly_set(r, f, ctx);
+    while (!fmpq_mpoly_is_zero(r, ctx) && fmpq_mpoly_divides(q, r, d, ctx))
+    {
+        fmpq_mpoly_swap(r, q, ctx);
+        e++;
+    }
+    fmpq_mpoly_clear(q, ctx); fmpq_mpoly_clear(r, ctx);
+    return e;
+}
+
+static const poly_system_struct *cache_get(void)
+{
+    pthread_mutex_lock(&cache_lock);
+    if (!cache_have)
+    {
+        poly_system_init_symbolic(cache_sym);
+        if (cache_sym->den_factors->num > 8 || !fmpq_is_one(cache_sym->den_factors->constant))
+            flint_abort();   /* the symbolic denominator is D1 D2 (D1-R^2)(D2-R^2) N3 */
+        for (slong k = 0; k < cache_sym->den_factors->num; k++)
+        {
+            cache_ex[k] = multiplicity(cache_sym->ux->den, cache_sym->den_factors->poly + k, cache_sym->ctx);
+            cache_ey[k] = multiplicity(cache_sym->uy->den, cache_sym->den_factors->poly + k, cache_sym->ctx);
+        }
+        cache_have = 1;
+        flint_register_cleanup_function(cache_cleanup);
+    }
+    pthread_mutex_unlock(&cache_lock);
+    return cache_sym;
+}
+
+/* f /= F^e as long as F divides f, at most e times; returns the exponent left */
+/* a necessary condition for F | f, cheap: F(x, 0) | f(x, 0) */
+static int divides_on_axis(const fmpq_mpoly_t f, const fmpq_mpoly_t F, const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_t a, b;
+    fmpq_poly_t u, v, r;
+    fmpq_t zero;
+    int ok;
+    fmpq_mpoly_init(a, ctx); fmpq_mpoly_init(b, ctx);
+    fmpq_poly_init(u); fmpq_poly_init(v); fmpq_poly_init(r);
+    fmpq_init(zero);
+    fmpq_mpoly_evaluate_one_fmpq(a, f, POLY_VAR_Y, zero, ctx);
+    fmpq_mpoly_evaluate_one_fmpq(b, F, POLY_VAR_Y, zero, ctx);
+    fmpq_mpoly_get_fmpq_poly(u, a, POLY_VAR_X, ctx);
+    fmpq_mpoly_get_fmpq_poly(v, b, POLY_VAR_X, ctx);
+    if (fmpq_poly_is_zero(u))
+        ok = 1;
+    else if (fmpq_poly_is_zero(v))
+        ok = 0;
+    else
+    {
+        fmpq_poly_rem(r, u, v);
+        ok = fmpq_poly_is_zero(r);
+    }
+    fmpq_mpoly_clear(a, ctx); fmpq_mpoly_clear(b, ctx);
+    fmpq_poly_clear(u); fmpq_poly_clear(v); fmpq_poly_clear(r);
+    fmpq_clear(zero);
+    return ok;
+}
+
+static slong cancel(fmpq_mpoly_t f, const fmpq_mpoly_t F, slong e, const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_t q;
+    fmpq_mpoly_init(q, ctx);
+    while (e > 0 && divides_on_axis(f, F, ctx) && fmpq_mpoly_divides(q, f, F, ctx))
+    {
+        fmpq_mpoly_swap(f, q, ctx);
+        e--;
+    }
+    fmpq_mpoly_clear(q, ctx);
+    return e;
+}
+
+/* the reduced line (numeric systems): univariate gcd */
+static void line_univariate(poly_system_t S)
+{
+    fmpq_t zero, lc;
+    fmpq_mpoly_t e;
+    fmpq_poly_t n, d, g;
+    fmpq_init(zero); fmpq_init(lc);
+    fmpq_mpoly_init(e, S->ctx);
+    fmpq_poly_init(n); fmpq_poly_init(d); fmpq_poly_init(g);
+    fmpq_mpoly_evaluate_one_fmpq(e, S->ux->num, POLY_VAR_Y, zero, S->ctx);
+    fmpq_mpoly_get_fmpq_poly(n, e, POLY_VAR_X, S->ctx);
+    fmpq_mpoly_evaluate_one_fmpq(e, S->ux->den, POLY_VAR_Y, zero, S->ctx);
+    fmpq_mpoly_get_fmpq_poly(d, e, POLY_VAR_X, S->ctx);
+    fmpq_poly_gcd(g, n, d);
+    fmpq_poly_div(n, n, g);
+    fmpq_poly_div(d, d, g);
+    fmpq_poly_get_coeff_fmpq(lc, d, fmpq_poly_degree(d));
+    fmpq_poly_scalar_div_fmpq(n, n, lc);
+    fmpq_poly_scalar_div_fmpq(d, d, lc);
+    if (fmpq_poly_is_zero(n))
+        fmpq_poly_one(d);
+    fmpq_mpoly_set_fmpq_poly(e, n, POLY_VAR_X, S->ctx);
+    fmpq_mpoly_swap(S->line, e, S->ctx);
+    fmpq_mpoly_set_fmpq_poly(e, d, POLY_VAR_X, S->ctx);
+    fmpq_mpoly_swap(S->line_den, e, S->ctx);
+    fmpq_clear(zero); fmpq_clear(lc);
+    fmpq_mpoly_clear(e, S->ctx);
+    fmpq_poly_clear(n); fmpq_poly_clear(d); fmpq_poly_clear(g);
+}
+
+static void make_den_monic(poly_ratfunc_t u, const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_t lc;
+    fmpq_init(lc);
+    fmpq_mpoly_get_term_coeff_fmpq(lc, u->den, 0, ctx);
+    fmpq_mpoly_scalar_div_fmpq(u->num, u->num, lc, ctx);
+    fmpq_mpoly_scalar_div_fmpq(u->den, u->den, lc, ctx);
+    if (fmpq_mpoly_is_zero(u->num, ctx))
+        fmpq_mpoly_one(u->den, ctx);
+    fmpq_clear(lc);
+}
+
+static void mul_pow(fmpq_mpoly_t r, const fmpq_mpoly_t F, slong e, const fmpq_mpoly_ctx_t ctx)
+{
+    for (slong i = 0; i < e; i++)
+        fmpq_mpoly_mul(r, r, F, ctx);
+}
+
+void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p)
+{
+    const poly_system_struct *C = cache_get();
+    slong nf = C->den_factors->num, ex[8], ey[8], ed[8];
+    fmpq_mpoly_t F[8], t, y;
+    fmpq_t lc;
+    fmpq_mpoly_ctx_init(S->ctx, 2, ORD_LEX);
+    S->symbolic = 0;
+    poly_ratfunc_init(S->ux, S->ctx);
+    poly_ratfunc_init(S->uy, S->ctx);
+    fmpq_mpoly_init(S->px, S->ctx); fmpq_mpoly_init(S->py, S->ctx);
+    fmpq_mpoly_init(S->den, S->ctx); fmpq_mpoly_init(S->g, S->ctx);
+    fmpq_mpoly_init(S->line, S->ctx); fmpq_mpoly_init(S->line_den, S->ctx);
+    fmpq_mpoly_factor_init(S->den_factors, S->ctx);
+    fmpq_mpoly_init(t, S->ctx); fmpq_mpoly_init(y, S->ctx);
+    fmpq_init(lc);
+
+    for (slong k = 0; k < nf; k++)
+    {
+        fmpq_mpoly_init(F[k], S->ctx);
+        poly_system_specialise(F[k], C->den_factors->poly + k, C, p, S);
+    }
+    poly_system_specialise(S->ux->num, C->ux->num, C, p, S);
+    poly_system_specialise(S->uy->num, C->uy->num, C, p, S);
+    fmpq_mpoly_set_ui(S->ux->den, 1, S->ctx);
+    fmpq_mpoly_set_ui(S->uy->den, 1, S->ctx);
+    fmpq_mpoly_set_ui(S->den, 1, S->ctx);
+    for (slong k = 0; k < nf; k++)
+    {
+        ex[k] = cancel(S->ux->num, F[k], cache_ex[k], S->ctx);
+        ey[k] = cancel(S->uy->num, F[k], cache_ey[k], S->ctx);
+        ed[k] = FLINT_MAX(ex[k], ey[k]);
+        mul_pow(S->ux->den, F[k], ex[k], S->ctx);
+        mul_pow(S->uy->den, F[k], ey[k], S->ctx);
+        mul_pow(S->den, F[k], ed[k], S->ctx);
+    }
+    /* canonical: monic denominators (the factors are monic; keep it exact anyway) */
+    make_den_monic(S->ux, S->ctx);
+    make_den_monic(S->uy, S->ctx);
+    fmpq_mpoly_get_term_coeff_fmpq(lc, S->den, 0, S->ctx);
+    fmpq_mpoly_scalar_div_fmpq(S->den, S->den, lc, S->ctx);
+    /* px = nx den/den_x, py = ny den/den_y */
+    fmpq_mpoly_divides(t, S->den, S->ux->den, S->ctx);
+    fmpq_mpoly_mul(S->px, S->ux->num, t, S->ctx);
+    fmpq_mpoly_divides(t, S->den, S->uy->den, S->ctx);
+    fmpq_mpoly_mul(S->py, S->uy->num, t, S->ctx);
+    fmpq_mpoly_gen(y, POLY_VAR_Y, S->ctx);
+    if (!fmpq_mpoly_divides(S->g, S->py, y, S->ctx))
+        flint_abort();  /* dU/dy is odd in y */
+    /* the factors, as fmpq_mpoly_factor would list them */
+    fmpq_one(S->den_factors->constant);
+    for (slong k = 0; k < nf; k++)
+        if (ed[k] > 0)
+        {
+            slong i = S->den_factors->num;
+            fmpq_mpoly_factor_fit_length(S->den_factors, i + 1, S->ctx);
+            fmpq_mpoly_set(S->den_factors->poly + i, F[k], S->ctx);
+            fmpz_set_si(S->den_factors->exp + i, ed[k]);
+            S->den_factors->num = i + 1;
+        }
+    fmpq_mpoly_factor_sort(S->den_factors, S->ctx);
+    line_univariate(S);
+
+    for (slong k = 0; k < nf; k++)
+        fmpq_mpoly_clear(F[k], S->ctx);
+    fmpq_mpoly_clear(t, S->ctx); fmpq_mpoly_clear(y, S->ctx);
+    fmpq_clear(lc);
 }

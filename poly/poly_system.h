@@ -62,6 +62,12 @@ typedef poly_system_struct poly_system_t[1];
 /* Numeric parameters: context in x, y. Uses a, q1, q2, R of p (rho and m
    only scale U or do not enter). */
 void poly_system_init_params(poly_system_t S, const foilx_params_t p);
+/* The same system, much faster: the symbolic system is derived once per
+   process (thread-safe; freed by flint_cleanup) and specialised at p, and the
+   factors of its denominator that divide a specialised numerator are
+   cancelled by exact division. The result equals poly_system_init_params
+   (same canonical forms; tests/t_poly_system.c checks it). */
+void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p);
 /* Symbolic parameters: context in x, y, a, q1, q2, R (this order). */
 void poly_system_init_symbolic(poly_system_t S);
 void poly_system_clear(poly_system_t S);

@@ -68,6 +68,15 @@ int main(void)
         random_params(p, st);
         if (iter == 0)  /* the paper's (2.1) */
             foilx_params_init(p);
+        switch (iter % 7)   /* special sets where more cancels */
+        {
+            case 1: fmpq_set(p->q2, p->q1); break;
+            case 2: fmpq_neg(p->q2, p->q1); break;
+            case 3: fmpq_zero(p->q1); if (fmpq_is_zero(p->q2)) fmpq_one(p->q2); break;
+            case 4: fmpq_set(p->R, p->a); break;
+            case 5: fmpq_mul_2exp(p->R, p->a, 1); break;
+            default: break;
+        }
         describe(desc, sizeof desc, p);
         poly_system_init_params(S, p);
         int generic = !fmpq_is_zero(p->q1) && !fmpq_is_zero(p->q2) && !fmpq_equal(p->q1, p->q2);
@@ -125,6 +134,24 @@ int main(void)
             }
             fmpq_clear(v); fmpq_clear(pts[0]); fmpq_clear(pts[1]);
             TEST_CHECK(hits == 4, "den factors: %d of the 4 points (+-a, 0), (+-a + R, 0) hit: %s", hits, desc);
+        }
+
+        /* the fast constructor gives exactly the same system */
+        {
+            poly_system_t F;
+            poly_system_init_params_fast(F, p);
+            int same = fmpq_mpoly_equal(F->px, S->px, S->ctx) && fmpq_mpoly_equal(F->py, S->py, S->ctx)
+                       && fmpq_mpoly_equal(F->den, S->den, S->ctx) && fmpq_mpoly_equal(F->g, S->g, S->ctx)
+                       && fmpq_mpoly_equal(F->line, S->line, S->ctx)
+                       && fmpq_mpoly_equal(F->line_den, S->line_den, S->ctx)
+                       && poly_ratfunc_equal(F->ux, S->ux, S->ctx) && poly_ratfunc_equal(F->uy, S->uy, S->ctx)
+                       && F->den_factors->num == S->den_factors->num
+                       && fmpq_equal(F->den_factors->constant, S->den_factors->constant);
+            for (slong i = 0; same && i < S->den_factors->num; i++)
+                same = fmpq_mpoly_equal(F->den_factors->poly + i, S->den_factors->poly + i, S->ctx)
+                       && fmpz_equal(F->den_factors->exp + i, S->den_factors->exp + i);
+            TEST_CHECK(same, "poly_system_init_params_fast differs from poly_system_init_params: %s", desc);
+            poly_system_clear(F);
         }
 
         /* line / line_den = px(x,0) / den(x,0) */
