@@ -23,6 +23,7 @@
 #include "poly_system.h"
 #include "poly_bivar.h"
 #include "poly_krawczyk.h"
+#include "poly_realroot.h"
 #include "model.h"
 
 /* ------------------------------------------------------------------ */
@@ -195,9 +196,8 @@ static void rootlist_clear(rootlist *R)
 }
 
 /* The real roots of the squarefree polynomials f[0..nf-1] (pairwise coprime
-   when sorted is set), computed to about prec bits (arb_fmpz_poly_complex_roots:
-   isolating balls; the real roots are those returned with imaginary part
-   exactly zero, which Arb certifies). With sorted: one ascending list, and 0
+   when sorted is set), computed to about prec bits (poly_realroot_isolate:
+   exact Descartes isolation, then interval Newton). With sorted: one ascending list, and 0
    is returned unless consecutive balls are disjoint. */
 static int real_roots(rootlist *R, const fmpz_poly_struct *f, slong nf, int sorted, slong prec)
 {
@@ -214,17 +214,17 @@ static int real_roots(rootlist *R, const fmpz_poly_struct *f, slong nf, int sort
         slong d = fmpz_poly_degree(f + i);
         if (d < 1)
             continue;
-        acb_ptr r = _acb_vec_init(d);
-        arb_fmpz_poly_complex_roots(r, f + i, 0, prec);
-        /* the real roots come first, ascending, with imaginary part exactly 0 */
-        for (slong j = 0; j < d && acb_is_real(r + j); j++)
+        /* isolating balls of the real roots, ascending and disjoint (poly_realroot.h) */
+        arb_ptr r = _arb_vec_init(d);
+        slong nr = poly_realroot_isolate(r, f + i, prec);
+        for (slong j = 0; j < nr; j++)
         {
-            arb_set(R->x + k, acb_realref(r + j));
+            arb_swap(R->x + k, r + j);
             R->piece[k] = i;
             R->index[k] = j;
             k++;
         }
-        _acb_vec_clear(r, d);
+        _arb_vec_clear(r, d);
     }
     R->n = k;
     if (!sorted)

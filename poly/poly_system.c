@@ -317,8 +317,10 @@ static const poly_system_struct *cache_get(void)
 }
 
 /* f /= F^e as long as F divides f, at most e times; returns the exponent left */
-/* a necessary condition for F | f, cheap: F(x, 0) | f(x, 0) */
-static int divides_on_axis(const fmpq_mpoly_t f, const fmpq_mpoly_t F, const fmpq_mpoly_ctx_t ctx)
+/* a necessary condition for F | f, cheap: F | f on the line var = 0
+   (univariate division in the other variable) */
+static int divides_on_line(const fmpq_mpoly_t f, const fmpq_mpoly_t F, slong var,
+                           const fmpq_mpoly_ctx_t ctx)
 {
     fmpq_mpoly_t a, b;
     fmpq_poly_t u, v, r;
@@ -327,10 +329,10 @@ static int divides_on_axis(const fmpq_mpoly_t f, const fmpq_mpoly_t F, const fmp
     fmpq_mpoly_init(a, ctx); fmpq_mpoly_init(b, ctx);
     fmpq_poly_init(u); fmpq_poly_init(v); fmpq_poly_init(r);
     fmpq_init(zero);
-    fmpq_mpoly_evaluate_one_fmpq(a, f, POLY_VAR_Y, zero, ctx);
-    fmpq_mpoly_evaluate_one_fmpq(b, F, POLY_VAR_Y, zero, ctx);
-    fmpq_mpoly_get_fmpq_poly(u, a, POLY_VAR_X, ctx);
-    fmpq_mpoly_get_fmpq_poly(v, b, POLY_VAR_X, ctx);
+    fmpq_mpoly_evaluate_one_fmpq(a, f, var, zero, ctx);
+    fmpq_mpoly_evaluate_one_fmpq(b, F, var, zero, ctx);
+    fmpq_mpoly_get_fmpq_poly(u, a, 1 - var, ctx);
+    fmpq_mpoly_get_fmpq_poly(v, b, 1 - var, ctx);
     if (fmpq_poly_is_zero(u))
         ok = 1;
     else if (fmpq_poly_is_zero(v))
@@ -350,7 +352,8 @@ static slong cancel(fmpq_mpoly_t f, const fmpq_mpoly_t F, slong e, const fmpq_mp
 {
     fmpq_mpoly_t q;
     fmpq_mpoly_init(q, ctx);
-    while (e > 0 && divides_on_axis(f, F, ctx) && fmpq_mpoly_divides(q, f, F, ctx))
+    while (e > 0 && divides_on_line(f, F, POLY_VAR_Y, ctx) && divides_on_line(f, F, POLY_VAR_X, ctx)
+           && fmpq_mpoly_divides(q, f, F, ctx))
     {
         fmpq_mpoly_swap(f, q, ctx);
         e--;
