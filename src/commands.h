@@ -12,6 +12,13 @@ int cmd_eval(int argc, char **argv);
 /* continuation, bifurcations, dipole (continuation/) */
 
 /* dynamics and figures */
+int cmd_orbit(int argc, char **argv);
+int cmd_portrait(int argc, char **argv);
+int cmd_hill(int argc, char **argv);
+int cmd_surface(int argc, char **argv);
+int cmd_streamlines(int argc, char **argv);
+int cmd_basins(int argc, char **argv);
+int cmd_scatter(int argc, char **argv);
 
 /* paper audit */
 

@@ -22,6 +22,13 @@ static const command commands[] = {
     /* continuation, bifurcations, dipole */
 
     /* dynamics and figures */
+    { "orbit", cmd_orbit, "one trajectory: outcome, event time, energy drift, CSV, figure" },
+    { "portrait", cmd_portrait, "phase portraits: invariant line (Fig. 3), dipole (Fig. 13)" },
+    { "hill", cmd_hill, "Hill regions U < E (Fig. 4)" },
+    { "surface", cmd_surface, "the potential U as surface and shaded map (Figs. 2, 11)" },
+    { "streamlines", cmd_streamlines, "streamlines around the foil at rest (Figs. 9, 12)" },
+    { "basins", cmd_basins, "basins of the sources on the plane of initial positions (Figs. 5, 6)" },
+    { "scatter", cmd_scatter, "scattering angle and deviation against b0 (Figs. 7, 8)" },
 
     /* paper audit */
 

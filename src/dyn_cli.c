@@ -1,0 +1,34 @@
+#include <flint/fmpq.h>
+#include "dyn_cli.h"
+
+int dyn_cli_number(double *res, const cli_t c, const char *name, const char *def)
+{
+    fmpq_t q;
+    int ok;
+    fmpq_init(q);
+    ok = cli_rational(q, c, name, def);
+    if (ok)
+        *res = fmpq_get_d(q);
+    fmpq_clear(q);
+    return ok;
+}
+
+int dyn_cli_opts(dyn_opts_t o, const cli_t c, double tmax_def)
+{
+    char msg[256];
+    double v;
+    o->tmax = tmax_def;
+    o->stepper = cli_str(c, "stepper", o->stepper);
+    if (!cli_double(&o->epsabs, c, "epsabs", o->epsabs) || !cli_double(&o->epsrel, c, "epsrel", o->epsrel)
+        || !cli_double(&o->tmax, c, "tmax", o->tmax)
+        || !cli_double(&o->contact_gap, c, "contact-gap", o->contact_gap)
+        || !cli_double(&v, c, "r-far", o->r_far))
+        return 0;
+    o->r_far = v;
+    if (!dyn_opts_validate(o, msg, sizeof msg))
+    {
+        cli_error(c, "%s", msg);
+        return 0;
+    }
+    return 1;
+}

@@ -1,0 +1,26 @@
+/* Command-line options of the integrator, shared by orbit, basins and
+   scatter: --stepper --epsabs --epsrel --tmax --contact-gap --r-far. */
+#ifndef FOILX_DYN_CLI_H
+#define FOILX_DYN_CLI_H
+
+#include "cli.h"
+#include "dyn_integrate.h"
+
+#define DYN_CLI_OPTS \
+    { "stepper", "NAME", "GSL stepper: rk8pd (default), rkck, rkf45, rk4, rk2, rk4imp, bsimp, msadams" }, \
+    { "epsabs", "TOL", "absolute tolerance per step (default 1e-12)" }, \
+    { "epsrel", "TOL", "relative tolerance per step (default 1e-12)" }, \
+    { "tmax", "T", "time limit: still running then = undecided" }, \
+    { "contact-gap", "G", "contact event at distance R(1+G) from a source (default 1e-4)" }, \
+    { "r-far", "R", "escape radius (default 10 (a + R))" }
+
+/* Reads the options over the defaults already in o (tmax_def is the
+   command's default time limit) and validates them; 1 on success, else 0
+   after a one-line error (exit status 2). */
+int dyn_cli_opts(dyn_opts_t o, const cli_t c, double tmax_def);
+
+/* Reads an initial-condition number (an exact rational, rounded to the
+   nearest double); 1 on success. */
+int dyn_cli_number(double *res, const cli_t c, const char *name, const char *def);
+
+#endif

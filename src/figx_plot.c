@@ -1,0 +1,208 @@
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "figx_plot.h"
+
+int figx_field_init(figx_field_t F, int nx, int ny, double xlo, double xhi, double ylo, double yhi)
+{
+    memset(F, 0, sizeof *F);
+    if (nx < 2 || ny < 2 || !(xhi > xlo) || !(yhi > ylo))
+        return -1;
+    F->nx = nx;
+    F->ny = ny;
+    F->xlo = xlo; F->xhi = xhi; F->ylo = ylo; F->yhi = yhi;
+    plAlloc2dGrid(&F->z, nx, ny);
+    F->xg = malloc(nx * sizeof(PLFLT));
+    F->yg = malloc(ny * sizeof(PLFLT));
+    if (F->z == NULL || F->xg == NULL || F->yg == NULL)
+    {
+        figx_field_clear(F);
+        return -1;
+    }
+    for (int i = 0; i < nx; i++)
+        F->xg[i] = xlo + (xhi - xlo) * i / (nx - 1);
+    for (int j = 0; j < ny; j++)
+        F->yg[j] = ylo + (yhi - ylo) * j / (ny - 1);
+    return 0;
+}
+
+void figx_field_clear(figx_field_t F)
+{
+    if (F->z != NULL)
+        plFree2dGrid(F->z, F->nx, F->ny);
+    free(F->xg);
+    free(F->yg);
+    memset(F, 0, sizeof *F);
+}
+
+void figx_field_set_U(figx_field_t F, const model_d_t M)
+{
+    for (int i = 0; i < F->nx; i++)
+        for (int j = 0; j < F->ny; j++)
+            F->z[i][j] = model_d_in_domain(M, F->xg[i], F->yg[j])
+                         ? model_d_U(M, F->xg[i], F->yg[j]) : NAN;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *) a, y = *(const double *) b;
+    return (x > y) - (x < y);
+}
+
+int figx_levels_quantile(PLFLT *lev, int n, const figx_field_t F, double qlo, double qhi)
+{
+    double *v = malloc((size_t) F->nx * F->ny * sizeof(double));
+    long m = 0;
+    if (v == NULL || n < 1)
+    {
+        free(v);
+        return 0;
+    }
+    for (int i = 0; i < F->nx; i++)
+        for (int j = 0; j < F->ny; j++)
+            if (isfinite(F->z[i][j]))
+                v[m++] = F->z[i][j];
+    if (m == 0)
+    {
+        free(v);
+        return 0;
+    }
+    qsort(v, m, sizeof(double), cmp_double);
+    for (int k = 0; k < n; k++)
+    {
+        double q = n == 1 ? 0.5 * (qlo + qhi) : qlo + (qhi - qlo) * k / (n - 1);
+        lev[k] = v[(long) (q * (m - 1))];
+    }
+    free(v);
+    return n;
+}
+
+void figx_contour(const figx_field_t F, const PLFLT *lev, int n, int col0, int lsty, PLFLT width)
+{
+    PLFLT **z;
+    PLcGrid cg;
+    double below = INFINITY;
+    if (n < 1)
+        return;
+    for (int k = 0; k < n; k++)
+        below = fmin(below, lev[k]);
+    below -= 1 + fabs(below);
+    plAlloc2dGrid(&z, F->nx, F->ny);
+    for (int i = 0; i < F->nx; i++)
+        for (int j = 0; j < F->ny; j++)
+            z[i][j] = isfinite(F->z[i][j]) ? F->z[i][j] : below;
+    cg.xg = F->xg;
+    cg.yg = F->yg;
+    cg.zg = NULL;
+    cg.nx = F->nx;
+    cg.ny = F->ny;
+    plcol0(col0);
+    pllsty(lsty);
+    plwidth(width);
+    plcont((PLFLT_MATRIX) z, F->nx, F->ny, 1, F->nx, 1, F->ny, lev, n, pltr1, &cg);
+    pllsty(1);
+    plwidth(1);
+    plFree2dGrid(z, F->nx, F->ny);
+}
+
+void figx_contact_circles(const model_d_t M, int col0, int lsty, PLFLT width, int fill)
+{
+    enum { N = 181 };
+    PLFLT x[N], y[N];
+    for (int s = -1; s <= 1; s += 2)
+    {
+        for (int k = 0; k < N; k++)
+        {
+            double t = 2 * M_PI * k / (N - 1);
+            x[k] = s * M->a + M->R * cos(t);
+            y[k] = M->R * sin(t);
+        }
+        if (fill)
+        {
+            plcol0(0);
+            plfill(N, x, y);
+        }
+        plcol0(col0);
+        pllsty(lsty);
+        plwidth(width);
+        plline(N, x, y);
+        pllsty(1);
+        plwidth(1);
+    }
+}
+
+void figx_cmap1_grey(double light, double dark)
+{
+    PLFLT pos[2] = { 0, 1 };
+    PLFLT r[2] = { light, dark }, g[2] = { light, dark }, b[2] = { light, dark };
+    plscmap1n(256);
+    plscmap1l(1, 2, pos, r, g, b, NULL);
+}
+
+void figx_colorbar(double lo, double hi, const char *label)
+{
+    PLFLT cw, ch;
+    PLINT nlab = 1, lopt[1] = { PL_COLORBAR_LABEL_RIGHT };
+    const char *labs[1] = { label };
+    const char *axis[1] = { "bcvtm" };
+    PLFLT ticks[1] = { 0 };
+    PLINT sub[1] = { 0 };
+    PLINT nvals[1] = { 2 };
+    PLFLT vals[2] = { lo, hi };
+    const PLFLT *valp[1] = { vals };
+    plcol0(1);
+    plcolorbar(&cw, &ch, PL_COLORBAR_SHADE | PL_COLORBAR_SHADE_LABEL, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE,
+               0.02, 0.0, 0.03, 0.9, 0, 1, 1, 0, 0, 0, 0,
+               nlab, lopt, labs, 1, axis, ticks, sub, nvals, valp);
+}
+
+void figx_points(int n, const double *x, const double *y, int col0, PLFLT scale)
+{
+    plcol0(col0);
+    plschr(0, scale);
+    for (int k = 0; k < n; k++)
+    {
+        PLFLT px = x[k], py = y[k];
+        plstring(1, &px, &py, "\xe2\x97\x8f");  /* U+25CF black circle (cairo fonts) */
+    }
+    plschr(0, 1.0);
+}
+
+void figx_data_path(char *buf, size_t len, const char *image_path, const char *suffix)
+{
+    const char *dot = strrchr(image_path, '.'), *slash = strrchr(image_path, '/');
+    size_t stem = (dot != NULL && (slash == NULL || dot > slash)) ? (size_t) (dot - image_path)
+                                                                  : strlen(image_path);
+    snprintf(buf, len, "%.*s%s.csv", (int) stem, image_path, suffix ? suffix : "");
+}
+
+void figx_legend(int n, const char *const *text, const char *kind, const int *col0,
+                 const int *lsty, PLINT position)
+{
+    enum { NMAX = 16 };
+    PLINT opt[NMAX], tcol[NMAX], bcol[NMAX], bpat[NMAX], lcol[NMAX], ls[NMAX], scol[NMAX], snum[NMAX];
+    PLFLT bscale[NMAX], bwidth[NMAX], lw[NMAX], sscale[NMAX], w, h;
+    const char *sym[NMAX];
+    if (n > NMAX)
+        n = NMAX;
+    for (int i = 0; i < n; i++)
+    {
+        opt[i] = kind[i] == 'b' ? PL_LEGEND_COLOR_BOX : kind[i] == 's' ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE;
+        tcol[i] = 1;
+        bcol[i] = col0[i];
+        bpat[i] = 0;
+        bscale[i] = 0.8;
+        bwidth[i] = 1;
+        lcol[i] = col0[i];
+        ls[i] = lsty != NULL ? lsty[i] : 1;
+        lw[i] = 2;
+        scol[i] = col0[i];
+        sscale[i] = 1.0;
+        snum[i] = 1;
+        sym[i] = "\xe2\x97\x8f";
+    }
+    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, position | PL_POSITION_INSIDE,
+             0.02, 0.02, 0.08, 0, 1, 1, 0, 0, n, opt, 0.8, 0.75, 1.6, 0.0, tcol,
+             (PLCHAR_MATRIX) text, bcol, bpat, bscale, bwidth, lcol, ls, lw, scol, sscale, snum,
+             (PLCHAR_MATRIX) sym);
+}

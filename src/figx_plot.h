@@ -1,0 +1,70 @@
+/* Shared plotting helpers for the dynamics figures (on top of fig.h and the
+   PLplot C API). All draw into the current PLplot viewport/window; none
+   changes the page. Colours are cmap0 indices of fig_palette_print. */
+#ifndef FOILX_FIGX_PLOT_H
+#define FOILX_FIGX_PLOT_H
+
+#include <stdio.h>
+#include <plplot/plplot.h>
+#include "model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* A sampled scalar field on the nodes x_i = xlo + i (xhi - xlo)/(nx - 1),
+   likewise y_j; z[i][j] (PLplot layout), NaN where undefined. */
+typedef struct
+{
+    int nx, ny;
+    double xlo, xhi, ylo, yhi;
+    PLFLT **z;
+    PLFLT *xg, *yg;
+}
+figx_field_struct;
+
+typedef figx_field_struct figx_field_t[1];
+
+/* Returns 0 or -1 (allocation failed / empty grid). */
+int figx_field_init(figx_field_t F, int nx, int ny, double xlo, double xhi, double ylo, double yhi);
+void figx_field_clear(figx_field_t F);
+/* z = U(x, y) (NaN inside the contact discs). */
+void figx_field_set_U(figx_field_t F, const model_d_t M);
+
+/* n levels at equally spaced quantiles (between qlo and qhi in (0,1)) of
+   the finite values of F: contours that are evenly spread over the picture
+   even though U -> -inf at the contact circles. Returns the count written. */
+int figx_levels_quantile(PLFLT *lev, int n, const figx_field_t F, double qlo, double qhi);
+
+/* Contours of F at the given levels in colour col0, line style lsty (1
+   solid, 2 dashed...). Undefined values are treated as below every level. */
+void figx_contour(const figx_field_t F, const PLFLT *lev, int n, int col0, int lsty, PLFLT width);
+
+/* The contact circles (x -+ a)^2 + y^2 = R^2 (2.2), colour col0, style lsty;
+   filled with the background colour first when fill is set. */
+void figx_contact_circles(const model_d_t M, int col0, int lsty, PLFLT width, int fill);
+
+/* Sets cmap1 to a grey ramp from light (t = 0) to dark (t = 1): readable in
+   grey print by construction (luminance is monotone). */
+void figx_cmap1_grey(double light, double dark);
+
+/* A vertical colour bar for cmap1 with values lo..hi and label. */
+void figx_colorbar(double lo, double hi, const char *label);
+
+/* Points (x_i, y_i) as filled dots of colour col0 (PLplot symbol size scale). */
+void figx_points(int n, const double *x, const double *y, int col0, PLFLT scale);
+
+/* A legend of n entries in a corner of the viewport (position: PLplot
+   PL_POSITION_* flags, inside). kind[i]: 'l' line (colour, style), 'b' filled
+   box (colour), 's' dot symbol (colour). */
+void figx_legend(int n, const char *const *text, const char *kind, const int *col0,
+                 const int *lsty, PLINT position);
+
+/* The data file beside an image: "dir/name.png" -> "dir/name<suffix>.csv". */
+void figx_data_path(char *buf, size_t len, const char *image_path, const char *suffix);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
