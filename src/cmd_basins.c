@@ -1,9 +1,289 @@
-/* placeholder until implemented */
+/* foilx basins: basins of the sources on the plane of initial positions
+   (Figs. 5, 6): image, CSV and binary label grids with event times. */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
 #include "commands.h"
+#include "dyn_basins.h"
+#include "dyn_cli.h"
+#include "fig.h"
+#include "figx_plot.h"
+#include "output.h"
+
+static const char usage_text[] =
+    "Usage: foilx basins [--n N | --nx NX --ny NY] [--x LO:HI] [--y LO:HI]\n"
+    "                    [--init rest|aimed] [--V V] [--out FIG] [--csv FILE] [--grid FILE]\n"
+    "                    [parameters] [integrator options]\n\n"
+    "Labels every pixel centre of a grid of initial positions by the outcome of its\n"
+    "trajectory (HEURISTIC floating-point integration, see foilx orbit): falls-left,\n"
+    "falls-right, escapes, undecided, or in-disc (not a physical position).\n"
+    "--init rest: p = 0 (Fig. 5); --init aimed: speed V aimed at the origin, (2.5) (Fig. 6).\n"
+    "Mirror symmetry y -> -y is used when the y range is symmetric; the grid is\n"
+    "refined only near basin boundaries from a coarse lattice (--stride, 1 = brute force).\n"
+    "--out draws the image (.png/.svg/.pdf) and writes its CSV (i, j, x, y, label,\n"
+    "t, integrated) beside it; --grid writes the binary grid (format in notes/dynamics.md).";
+
+static const cli_opt opts[] = {
+    CLI_PARAM_OPTS,
+    { "n", "N", "grid N x N (default 200)" },
+    { "nx", "NX", "pixels along x" },
+    { "ny", "NY", "pixels along y" },
+    { "x", "LO:HI", "range of x (default -5:5)" },
+    { "y", "LO:HI", "range of y (default -4:4)" },
+    { "init", "KIND", "rest (p = 0, Fig. 5) or aimed (speed V at the origin, Fig. 6)" },
+    { "V", "V", "initial speed for --init aimed (default 1.5)" },
+    { "stride", "S", "coarse lattice stride, a power of 2 (default 8; 1 = brute force)" },
+    { "halo", "H", "0 or 1: also check the neighbouring coarse cells (default 1)" },
+    { "no-symmetry", NULL, "do not use the mirror symmetry y -> -y" },
+    { "no-progress", NULL, "no progress bar (shown only when stderr is a terminal)" },
+    DYN_CLI_OPTS,
+    { "out", "FIG", "image (.png, .svg, .pdf); the CSV is written beside it" },
+    { "csv", "FILE", "CSV of the labels (- for standard output)" },
+    { "grid", "FILE", "binary grid of labels and event times" },
+    { NULL, NULL, NULL }
+};
+
+static const char *label_name(int l)
+{
+    return l == DYN_LABEL_FORBIDDEN ? "in-disc" : dyn_outcome_name((dyn_outcome) l);
+}
+
+static void write_csv(FILE *fp, const dyn_basins_t B, const dyn_basins_opts_t bo, const char *hdr)
+{
+    fprintf(fp, "%s", hdr);
+    fprintf(fp, "i,j,x,y,label,t,integrated\n");
+    for (int j = 0; j < B->ny; j++)
+        for (int i = 0; i < B->nx; i++)
+        {
+            long k = (long) j * B->nx + i;
+            fprintf(fp, "%d,%d,%.10g,%.10g,%s,", i, j, dyn_basins_x(bo, i), dyn_basins_y(bo, j),
+                    label_name(B->label[k]));
+            if (isnan(B->time[k]))
+                fprintf(fp, ",%d\n", B->integrated[k]);
+            else
+                fprintf(fp, "%.9g,%d\n", B->time[k], B->integrated[k]);
+        }
+}
+
+static void write_grid(FILE *fp, const dyn_basins_t B, const dyn_basins_opts_t bo)
+{
+    fprintf(fp, "FOILX-BASINS 1\n%d %d %.17g %.17g %.17g %.17g\n", B->nx, B->ny, bo->xlo, bo->xhi,
+            bo->ylo, bo->yhi);
+    long N = (long) B->nx * B->ny;
+    fwrite(B->label, 1, N, fp);
+    fwrite(B->time, sizeof(float), N, fp);
+}
+
+static int draw(const char *path, const model_d_t M, const dyn_basins_t B, const dyn_basins_opts_t bo,
+                const char *title, char *msg, size_t len)
+{
+    fig_t f;
+    int nx = B->nx, ny = B->ny;
+    double aspect = (bo->yhi - bo->ylo) / (bo->xhi - bo->xlo);
+    int height = (int) fmin(900, fmax(250, 0.85 * FIG_COLUMN_WIDTH * aspect / 0.70));
+    PLFLT **img;
+    plAlloc2dGrid(&img, nx, ny);
+    for (int i = 0; i < nx; i++)
+        for (int j = 0; j < ny; j++)
+            img[i][j] = B->label[(long) j * nx + i];
+    if (fig_open(f, path, FIG_COLUMN_WIDTH, height, msg, len) != 0)
+    {
+        plFree2dGrid(img, nx, ny);
+        return -1;
+    }
+    /* cmap1 entries = labels 0..5: left dark grey, right light grey, escapes
+       white, undecided orange, failed red, in-disc white. */
+    PLINT r[6] = { 90, 190, 255, 230, 200, 255 }, g[6] = { 90, 190, 255, 140, 0, 255 },
+          b[6] = { 90, 190, 255, 0, 0, 255 };
+    plscmap1n(6);
+    plscmap1(r, g, b, 6);
+    plschr(0, 0.8);
+    figx_frame(bo->xlo, bo->xhi, bo->ylo, bo->yhi, 1, 0.22);
+    plimage((PLFLT_MATRIX) img, nx, ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi, 0, 5,
+            bo->xlo, bo->xhi, bo->ylo, bo->yhi);
+    /* The curve separating the left and right basins (only without escapes,
+       as in Fig. 5): the 1/2-level of 0 (left) / 1 (right), discs taking the
+       label of their own source. */
+    if (B->count[DYN_ESCAPES] == 0 && nx >= 2 && ny >= 2)
+    {
+        figx_field_t F;
+        if (figx_field_init(F, nx, ny, dyn_basins_x(bo, 0), dyn_basins_x(bo, nx - 1),
+                            dyn_basins_y(bo, 0), dyn_basins_y(bo, ny - 1)) == 0)
+        {
+            for (int i = 0; i < nx; i++)
+                for (int j = 0; j < ny; j++)
+                {
+                    int l = B->label[(long) j * nx + i];
+                    F->z[i][j] = l == DYN_FALLS_LEFT ? 0 : l == DYN_FALLS_RIGHT ? 1
+                               : l == DYN_LABEL_FORBIDDEN ? (F->xg[i] < 0 ? 0 : 1) : 0.5;
+                }
+            PLFLT half = 0.5;
+            figx_contour(F, &half, 1, 1, 1, 2);
+            figx_field_clear(F);
+        }
+    }
+    plcol0(1);
+    plbox("bcnst", 0, 0, "bcnstv", 0, 0);
+    figx_contact_circles(M, 5, 1, 2, 0);
+    plcol0(1);
+    pllab("x#dc#u(0)", "y#dc#u(0)", "");
+    plmtex("t", 1.0, 0.5, 0.5, title);
+    const char *text[6] = { "falls onto the left source", "falls onto the right source", "escapes to infinity",
+                            "undecided (time limit)", "contact circles (2.2)", "left/right boundary" };
+    const char kind[6] = { 'b', 'b', 'b', 'b', 'l', 'l' };
+    const int col[6] = { 2, 4, 0, 8, 5, 1 };
+    /* Only the entries that occur. */
+    const char *t2[6];
+    char k2[6];
+    int c2[6], n2 = 0;
+    for (int e = 0; e < 6; e++)
+    {
+        if (e < 4 && B->count[e] == 0)
+            continue;
+        if (e == 5 && B->count[DYN_ESCAPES] != 0)
+            continue;
+        t2[n2] = text[e];
+        k2[n2] = kind[e];
+        c2[n2] = col[e];
+        n2++;
+    }
+    plscol0(2, 90, 90, 90);
+    plscol0(4, 190, 190, 190);
+    figx_legend_below(n2, t2, k2, c2, NULL, 2);
+    plFree2dGrid(img, nx, ny);
+    if (fig_close(f) != 0)
+    {
+        snprintf(msg, len, "%s: cannot be written", path);
+        return -1;
+    }
+    return 0;
+}
+
 int cmd_basins(int argc, char **argv)
 {
-    (void) argc; (void) argv;
-    fprintf(stderr, "foilx basins: not implemented yet\n");
-    return 1;
+    cli_t c;
+    foilx_params_t p;
+    dyn_opts_t o;
+    dyn_basins_opts_t bo;
+    fmpq_t lo, hi;
+    long n, nx, ny, stride, halo;
+    const char *init;
+    int st = cli_parse(c, "basins", usage_text, opts, argc, argv), status = 2;
+    if (st)
+        return st == 1 ? 0 : st;
+    foilx_params_init(p);
+    fmpq_init(lo); fmpq_init(hi);
+    dyn_opts_init(o);
+    dyn_basins_opts_init(bo);
+    if (!cli_params(p, c) || !dyn_cli_opts(o, c, 200)
+        || !cli_long(&n, c, "n", 200, 0, 100000)
+        || !cli_long(&nx, c, "nx", n, 0, 100000) || !cli_long(&ny, c, "ny", n, 0, 100000)
+        || !cli_long(&stride, c, "stride", 8, 1, 1024) || !cli_long(&halo, c, "halo", 1, 0, 1)
+        || !cli_choice(&init, c, "init", "rest", "rest|aimed")
+        || !dyn_cli_number(&bo->V, c, "V", "1.5"))
+        goto out;
+    if (!cli_range(lo, hi, c, "x", "-5:5"))
+        goto out;
+    bo->xlo = fmpq_get_d(lo); bo->xhi = fmpq_get_d(hi);
+    if (!cli_range(lo, hi, c, "y", "-4:4"))
+        goto out;
+    bo->ylo = fmpq_get_d(lo); bo->yhi = fmpq_get_d(hi);
+    bo->nx = (int) nx;
+    bo->ny = (int) ny;
+    bo->stride = (int) stride;
+    bo->halo = (int) halo;
+    bo->init = !strcmp(init, "aimed") ? DYN_INIT_AIMED : DYN_INIT_REST;
+    if (cli_has(c, "no-symmetry"))
+        bo->symmetry = 0;
+    if (cli_has(c, "no-progress"))
+        bo->progress = 0;
+    char msg[512];
+    if (!dyn_basins_opts_validate(bo, msg, sizeof msg))
+    {
+        cli_error(c, "%s", msg);
+        goto out;
+    }
+    const char *fig = cli_str(c, "out", NULL), *csv = cli_str(c, "csv", NULL), *grid = cli_str(c, "grid", NULL);
+    char csvbuf[4096];
+    if (fig != NULL && fig_device_for_path(fig) == NULL)
+    {
+        cli_error(c, "--out %s: unsupported figure format (use .png, .svg or .pdf)", fig);
+        goto out;
+    }
+    if (fig != NULL && csv == NULL)
+    {
+        figx_data_path(csvbuf, sizeof csvbuf, fig, "");
+        csv = csvbuf;
+    }
+    model_d_t M;
+    model_d_init(M, p);
+    dyn_basins_t B;
+    dyn_basins_init(B);
+    status = 1;
+    if (dyn_basins_compute(B, M, o, bo) != 0)
+    {
+        cli_error(c, "the computation failed (out of memory?)");
+        goto out;
+    }
+    char hdr[2048], title[512];
+    if (bo->init == DYN_INIT_REST)
+        snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; p(0) = 0", p->a_text,
+                 p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text);
+    else
+        snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; speed V=%g at the origin (2.5)",
+                 p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text, bo->V);
+    snprintf(hdr, sizeof hdr,
+             "# foilx basins (heuristic integration: GSL %s, epsabs %g, epsrel %g, tmax %g, contact gap %g)\n"
+             "# %s; grid %d x %d pixel centres over [%g, %g] x [%g, %g]; stride %d, halo %d\n"
+             "# t: event time where integrated (contact at d = R(1+gap), escape, or tmax); empty where the\n"
+             "# label was inferred from the coarse lattice (integrated = 0)\n",
+             o->stepper, o->epsabs, o->epsrel, o->tmax, o->contact_gap, title, bo->nx, bo->ny,
+             bo->xlo, bo->xhi, bo->ylo, bo->yhi, bo->stride, bo->halo);
+    foilx_outfile_t oc, og;
+    FILE *fc = NULL, *fg = NULL;
+    if (csv != NULL && (fc = foilx_outfile_open(oc, csv)) == NULL)
+    {
+        cli_error(c, "%s: cannot be written", csv);
+        goto done;
+    }
+    if (grid != NULL && (fg = foilx_outfile_open(og, grid)) == NULL)
+    {
+        if (fc) foilx_outfile_abort(oc);
+        cli_error(c, "%s: cannot be written", grid);
+        goto done;
+    }
+    if (fc) write_csv(fc, B, bo, hdr);
+    if (fg) write_grid(fg, B, bo);
+    if (fig != NULL && draw(fig, M, B, bo, title, msg, sizeof msg) != 0)
+    {
+        if (fc) foilx_outfile_abort(oc);
+        if (fg) foilx_outfile_abort(og);
+        cli_error(c, "%s", msg);
+        goto done;
+    }
+    if ((fc && foilx_outfile_commit(oc) != 0) || (fg && foilx_outfile_commit(og) != 0))
+    {
+        cli_error(c, "an output file cannot be written");
+        goto done;
+    }
+    FILE *so = (csv != NULL && !strcmp(csv, "-")) ? stderr : stdout;
+    fputs(hdr, so);
+    fprintf(so, "labels: falls-left %ld, falls-right %ld, escapes %ld, undecided %ld, failed %ld, in-disc %ld\n",
+            B->count[0], B->count[1], B->count[2], B->count[3], B->count[4], B->count[5]);
+    fprintf(so, "trajectories integrated: %ld of %ld pixels (%.1f%%), %.2f s, %.0f trajectories/s\n",
+            B->ntraj, (long) bo->nx * bo->ny, 100.0 * B->ntraj / ((double) bo->nx * bo->ny),
+            B->seconds, B->ntraj / fmax(B->seconds, 1e-9));
+    fprintf(so, "largest relative energy drift: %.3e\n", B->max_drift);
+    if (fig) fprintf(so, "figure: %s\n", fig);
+    if (csv && strcmp(csv, "-")) fprintf(so, "csv: %s\n", csv);
+    if (grid) fprintf(so, "grid: %s\n", grid);
+    status = 0;
+done:
+    dyn_basins_clear(B);
+out:
+    foilx_params_clear(p);
+    fmpq_clear(lo); fmpq_clear(hi);
+    return status;
 }

@@ -176,8 +176,35 @@ void figx_data_path(char *buf, size_t len, const char *image_path, const char *s
     snprintf(buf, len, "%.*s%s.csv", (int) stem, image_path, suffix ? suffix : "");
 }
 
+static void legend_impl(int n, const char *const *text, const char *kind, const int *col0,
+                        const int *lsty, PLINT position, int ncol, PLFLT x, PLFLT y);
+
 void figx_legend(int n, const char *const *text, const char *kind, const int *col0,
                  const int *lsty, PLINT position)
+{
+    legend_impl(n, text, kind, col0, lsty, position | PL_POSITION_INSIDE, 1, 0.02, 0.02);
+}
+
+void figx_legend_below(int n, const char *const *text, const char *kind, const int *col0,
+                       const int *lsty, int ncol)
+{
+    legend_impl(n, text, kind, col0, lsty, PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE, ncol, 0.0, 0.09);
+}
+
+void figx_frame(double xlo, double xhi, double ylo, double yhi, int equal, double bottom)
+{
+    pladv(0);
+    plcol0(1);
+    if (equal)
+        plvpas(0.11, 0.96, bottom, 0.92, (yhi - ylo) / (xhi - xlo));
+    else
+        plvpor(0.11, 0.96, bottom, 0.92);
+    plwind(xlo, xhi, ylo, yhi);
+    plbox("bcnst", 0, 0, "bcnstv", 0, 0);
+}
+
+static void legend_impl(int n, const char *const *text, const char *kind, const int *col0,
+                        const int *lsty, PLINT position, int ncol, PLFLT px, PLFLT py)
 {
     enum { NMAX = 16 };
     PLINT opt[NMAX], tcol[NMAX], bcol[NMAX], bpat[NMAX], lcol[NMAX], ls[NMAX], scol[NMAX], snum[NMAX];
@@ -201,8 +228,9 @@ void figx_legend(int n, const char *const *text, const char *kind, const int *co
         snum[i] = 1;
         sym[i] = "\xe2\x97\x8f";
     }
-    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, position | PL_POSITION_INSIDE,
-             0.02, 0.02, 0.08, 0, 1, 1, 0, 0, n, opt, 0.8, 0.75, 1.6, 0.0, tcol,
+    plcol0(1);
+    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, position,
+             px, py, 0.06, 0, 1, 1, ncol > 1 ? (n + ncol - 1) / ncol : 0, ncol > 1 ? ncol : 0, n, opt, 0.8, 0.75, 1.6, 0.0, tcol,
              (PLCHAR_MATRIX) text, bcol, bpat, bscale, bwidth, lcol, ls, lw, scol, sscale, snum,
              (PLCHAR_MATRIX) sym);
 }

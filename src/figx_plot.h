@@ -60,6 +60,16 @@ void figx_points(int n, const double *x, const double *y, int col0, PLFLT scale)
 void figx_legend(int n, const char *const *text, const char *kind, const int *col0,
                  const int *lsty, PLINT position);
 
+/* Advances to the next (sub)page (pladv(0)), sets up the viewport and window for [xlo, xhi] x [ylo, yhi] inside the
+   page fraction [0.11, 0.96] x [bottom, 0.92] (equal scales when equal is
+   set) and draws the box with ticks and numeric labels in black. */
+void figx_frame(double xlo, double xhi, double ylo, double yhi, int equal, double bottom);
+
+/* As figx_legend, but below the viewport (room left by figx_frame's bottom),
+   in ncol columns. */
+void figx_legend_below(int n, const char *const *text, const char *kind, const int *col0,
+                       const int *lsty, int ncol);
+
 /* The data file beside an image: "dir/name.png" -> "dir/name<suffix>.csv". */
 void figx_data_path(char *buf, size_t len, const char *image_path, const char *suffix);
 
