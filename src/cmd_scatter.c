@@ -1,9 +1,318 @@
-/* placeholder until implemented */
+/* foilx scatter: scattering angle theta(b0) and deviation b1(b0) (Figs. 7, 8). */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
 #include "commands.h"
+#include "dyn_cli.h"
+#include "dyn_scatter.h"
+#include "fig.h"
+#include "figx_plot.h"
+#include "output.h"
+
+#define MAX_E 8
+
+static const char usage_text[] =
+    "Usage: foilx scatter [--E E1,E2,...] [--b0 LO:HI] [--n N] [--y0 Y0] [--out FIG] [--out-b1 FIG]\n"
+    "                     [parameters] [integrator options]\n\n"
+    "Scattering runs of Appendix A: start at (b0, y0) with velocity (0, v), v from the\n"
+    "energy E; HEURISTIC integration until the foil escapes or falls onto a source.\n"
+    "theta = atan2(-xdot, ydot) at the escape (= -arctan(xdot/ydot) of the paper when\n"
+    "ydot > 0); b1 = signed distance from the origin to the final line of motion (b1 = b0\n"
+    "for the incoming line). Ranges of b0 that fall onto a singularity are listed and\n"
+    "bounded by dotted lines. --out draws theta(b0) (Fig. 7), --out-b1 b1(b0) (Fig. 8);\n"
+    "the CSV (E, b0, outcome, theta, b1, t, drift) is written beside the first figure.";
+
+static const cli_opt opts[] = {
+    CLI_PARAM_OPTS,
+    { "E", "E1,E2,..", "energies, comma-separated, each > 0 (default 0.5,1,2,4)" },
+    { "b0", "LO:HI", "range of impact parameters (default -6:6)" },
+    { "n", "N", "impact parameters per energy (default 1201)" },
+    { "y0", "Y0", "start line y = y0 (default -30)" },
+    { "no-progress", NULL, "no progress report" },
+    DYN_CLI_OPTS,
+    { "out", "FIG", "theta(b0) figure (.png, .svg, .pdf); the CSV is written beside it" },
+    { "out-b1", "FIG", "b1(b0) figure" },
+    { "csv", "FILE", "CSV of all runs (- for standard output)" },
+    { NULL, NULL, NULL }
+};
+
+static const int line_col[MAX_E] = { 1, 6, 5, 7, 8, 2, 3, 1 };
+static const int line_sty[MAX_E] = { 1, 2, 3, 4, 5, 6, 7, 8 };
+
+static int draw(const char *path, int which, int nE, const double *E, dyn_scatter_struct *S,
+                const dyn_scatter_opts_t so, const char *title, char *msg, size_t len)
+{
+    fig_t f;
+    double lo = INFINITY, hi = -INFINITY;
+    for (int e = 0; e < nE; e++)
+        for (long k = 0; k < S[e].n; k++)
+        {
+            double v = which == 0 ? S[e].theta[k] : S[e].b1[k];
+            if (isfinite(v))
+            {
+                lo = fmin(lo, v);
+                hi = fmax(hi, v);
+            }
+        }
+    if (!(hi > lo))
+    {
+        lo = -1;
+        hi = 1;
+    }
+    double pad = 0.05 * (hi - lo);
+    lo -= pad;
+    hi += pad + 0.25 * (hi - lo);  /* room for the legend */
+    if (fig_open(f, path, FIG_COLUMN_WIDTH, FIG_COLUMN_HEIGHT, msg, len) != 0)
+        return -1;
+    plschr(0, 0.8);
+    figx_frame(so->blo, so->bhi, lo, hi, 0, 0.12);
+    pllab("impact parameter b#d0#u (units of R)", which == 0 ? "scattering angle #gh (rad)" : "deviation b#d1#u (units of R)", "");
+    plmtex("t", 1.0, 0.5, 0.5, title);
+    char lab[MAX_E][64];
+    const char *text[MAX_E + 1];
+    char kind[MAX_E + 1];
+    int col[MAX_E + 1], sty[MAX_E + 1];
+    PLFLT *x = malloc(S[0].n * sizeof(PLFLT)), *y = malloc(S[0].n * sizeof(PLFLT));
+    for (int e = 0; e < nE && x && y; e++)
+    {
+        /* Draw each run of escaping b0 as one polyline: the curve breaks
+           where the trajectories fall. */
+        plcol0(line_col[e]);
+        pllsty(line_sty[e] > 8 ? 1 : line_sty[e]);
+        plwidth(1.5);
+        long m = 0;
+        for (long k = 0; k <= S[e].n; k++)
+        {
+            double v = k < S[e].n ? (which == 0 ? S[e].theta[k] : S[e].b1[k]) : NAN;
+            /* theta jumps by 2 pi through back-scattering: break there too. */
+            if (isfinite(v) && m > 0 && which == 0 && fabs(v - y[m - 1]) > M_PI)
+            {
+                plline(m, x, y);
+                m = 0;
+            }
+            if (isfinite(v))
+            {
+                x[m] = S[e].b0[k];
+                y[m] = v;
+                m++;
+            }
+            else
+            {
+                if (m > 1)
+                    plline(m, x, y);
+                m = 0;
+            }
+        }
+        pllsty(1);
+        /* Dotted lines bounding the b0 ranges that fall onto a singularity. */
+        long rg[256];
+        long nr = dyn_scatter_fall_ranges(rg, 128, S + e);
+        pllsty(3);
+        plwidth(0.8);
+        for (long r = 0; r < nr && r < 128; r++)
+            for (int side = 0; side < 2; side++)
+            {
+                long k = rg[2 * r + side];
+                long kn = side == 0 ? k - 1 : k + 1;
+                double b = (kn >= 0 && kn < S[e].n) ? 0.5 * (S[e].b0[k] + S[e].b0[kn]) : S[e].b0[k];
+                PLFLT bx[2] = { b, b }, by[2] = { lo, hi };
+                plline(2, bx, by);
+            }
+        pllsty(1);
+        plwidth(1);
+        snprintf(lab[e], sizeof lab[e], "E = %g", E[e]);
+        text[e] = lab[e];
+        kind[e] = 'l';
+        col[e] = line_col[e];
+        sty[e] = line_sty[e];
+    }
+    free(x);
+    free(y);
+    text[nE] = "bounds of b0 ranges that fall (dotted)";
+    kind[nE] = 'l';
+    col[nE] = 3;
+    sty[nE] = 3;
+    figx_legend(nE + 1, text, kind, col, sty, PL_POSITION_TOP | PL_POSITION_RIGHT);
+    if (fig_close(f) != 0)
+    {
+        snprintf(msg, len, "%s: cannot be written", path);
+        return -1;
+    }
+    return 0;
+}
+
 int cmd_scatter(int argc, char **argv)
 {
-    (void) argc; (void) argv;
-    fprintf(stderr, "foilx scatter: not implemented yet\n");
-    return 1;
+    cli_t c;
+    foilx_params_t p;
+    dyn_opts_t o;
+    dyn_scatter_opts_t so;
+    fmpq_t lo, hi, q;
+    long n;
+    double E[MAX_E];
+    int nE = 0;
+    dyn_scatter_struct S[MAX_E];
+    int st = cli_parse(c, "scatter", usage_text, opts, argc, argv), status = 2;
+    if (st)
+        return st == 1 ? 0 : st;
+    memset(S, 0, sizeof S);
+    foilx_params_init(p);
+    fmpq_init(lo); fmpq_init(hi); fmpq_init(q);
+    dyn_opts_init(o);
+    o->r_far = 300;
+    dyn_scatter_opts_init(so);
+    if (!cli_params(p, c) || !dyn_cli_opts(o, c, 2000) || !cli_long(&n, c, "n", 1201, 0, 100000000)
+        || !cli_range(lo, hi, c, "b0", "-6:6") || !dyn_cli_number(&so->y0, c, "y0", "-30"))
+        goto out;
+    so->blo = fmpq_get_d(lo);
+    so->bhi = fmpq_get_d(hi);
+    so->n = n;
+    if (cli_has(c, "no-progress"))
+        so->progress = 0;
+    {
+        const char *s = cli_str(c, "E", "0.5,1,2,4");
+        char buf[128];
+        while (*s)
+        {
+            const char *comma = strchr(s, ',');
+            size_t l = comma ? (size_t) (comma - s) : strlen(s);
+            snprintf(buf, sizeof buf, "%.*s", (int) (l < sizeof buf ? l : sizeof buf - 1), s);
+            if (nE == MAX_E)
+            {
+                cli_error(c, "--E: at most %d energies", MAX_E);
+                goto out;
+            }
+            if (!foilx_rational_parse(q, buf) || fmpq_sgn(q) <= 0)
+            {
+                cli_error(c, "--E '%s' is not a positive rational number", buf);
+                goto out;
+            }
+            E[nE++] = fmpq_get_d(q);
+            s = comma ? comma + 1 : s + l;
+        }
+        if (nE == 0)
+        {
+            cli_error(c, "--E: no energy given");
+            goto out;
+        }
+    }
+    char msg[512];
+    so->E = E[0];
+    if (!dyn_scatter_opts_validate(so, msg, sizeof msg))
+    {
+        cli_error(c, "%s", msg);
+        goto out;
+    }
+    const char *fig = cli_str(c, "out", NULL), *fig1 = cli_str(c, "out-b1", NULL), *csv = cli_str(c, "csv", NULL);
+    char csvbuf[4096];
+    if ((fig && !fig_device_for_path(fig)) || (fig1 && !fig_device_for_path(fig1)))
+    {
+        cli_error(c, "%s: unsupported figure format (use .png, .svg or .pdf)", fig && !fig_device_for_path(fig) ? fig : fig1);
+        goto out;
+    }
+    if (csv == NULL && (fig || fig1))
+    {
+        figx_data_path(csvbuf, sizeof csvbuf, fig ? fig : fig1, "");
+        csv = csvbuf;
+    }
+    model_d_t M;
+    model_d_init(M, p);
+    for (long k = 0; k < so->n; k++)
+    {
+        double b = so->n == 1 ? so->blo : so->blo + (so->bhi - so->blo) * k / (so->n - 1), s0[4];
+        for (int e = 0; e < nE; e++)
+            if (dyn_scatter_initial(s0, M, E[e], b, so->y0) != 0)
+            {
+                cli_error(c, "start (b0, y0) = (%g, %g) is inside a contact disc or has U >= E = %g", b, so->y0, E[e]);
+                goto out;
+            }
+    }
+    status = 1;
+    double total = 0;
+    long steps = 0;
+    for (int e = 0; e < nE; e++)
+    {
+        so->E = E[e];
+        dyn_scatter_init(S + e);
+        if (dyn_scatter_compute(S + e, M, o, so) != 0)
+        {
+            cli_error(c, "the computation failed for E = %g", E[e]);
+            goto out;
+        }
+        total += S[e].seconds;
+        steps += S[e].nsteps;
+    }
+    char title[512];
+    snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; y0=%g", p->a_text, p->q1_text,
+             p->q2_text, p->R_text, p->rho_text, p->m_text, so->y0);
+    foilx_outfile_t oc;
+    FILE *fc = NULL;
+    if (csv && (fc = foilx_outfile_open(oc, csv)) == NULL)
+    {
+        cli_error(c, "%s: cannot be written", csv);
+        goto out;
+    }
+    if (fc)
+    {
+        fprintf(fc, "# foilx scatter (heuristic integration: GSL %s, epsabs %g, epsrel %g, tmax %g, r_far %g); %s\n"
+                    "# theta = atan2(-xdot, ydot) at escape; b1 = (x ydot - y xdot)/|v| (signed); empty when the run falls\n",
+                o->stepper, o->epsabs, o->epsrel, o->tmax, o->r_far, title);
+        fprintf(fc, "E,b0,outcome,theta,b1,t,drift\n");
+        for (int e = 0; e < nE; e++)
+            for (long k = 0; k < S[e].n; k++)
+            {
+                fprintf(fc, "%.10g,%.12g,%s,", E[e], S[e].b0[k], dyn_outcome_name((dyn_outcome) S[e].outcome[k]));
+                if (isfinite(S[e].theta[k]))
+                    fprintf(fc, "%.12g,%.12g,", S[e].theta[k], S[e].b1[k]);
+                else
+                    fprintf(fc, ",,");
+                fprintf(fc, "%.10g,%.3e\n", S[e].t[k], S[e].drift[k]);
+            }
+    }
+    if ((fig && draw(fig, 0, nE, E, S, so, title, msg, sizeof msg) != 0)
+        || (fig1 && draw(fig1, 1, nE, E, S, so, title, msg, sizeof msg) != 0))
+    {
+        if (fc) foilx_outfile_abort(oc);
+        cli_error(c, "%s", msg);
+        goto out;
+    }
+    if (fc && foilx_outfile_commit(oc) != 0)
+    {
+        cli_error(c, "%s: cannot be written", csv);
+        goto out;
+    }
+    FILE *out = (csv && !strcmp(csv, "-")) ? stderr : stdout;
+    fprintf(out, "# foilx scatter: %s (exact rationals, rounded to double); heuristic GSL %s, epsabs %g, epsrel %g\n",
+            title, o->stepper, o->epsabs, o->epsrel);
+    for (int e = 0; e < nE; e++)
+    {
+        long rg[64], nr = dyn_scatter_fall_ranges(rg, 32, S + e), nf = 0, nu = 0;
+        for (long k = 0; k < S[e].n; k++)
+        {
+            nf += S[e].outcome[k] == DYN_FALLS_LEFT || S[e].outcome[k] == DYN_FALLS_RIGHT;
+            nu += S[e].outcome[k] >= DYN_UNDECIDED;
+        }
+        fprintf(out, "E = %g: %ld runs, %ld fall, %ld undecided/failed, max drift %.2e; b0 ranges that fall:",
+                E[e], S[e].n, nf, nu, S[e].max_drift);
+        for (long r = 0; r < nr && r < 32; r++)
+            fprintf(out, " [%.6g, %.6g] (%s)", S[e].b0[rg[2 * r]], S[e].b0[rg[2 * r + 1]],
+                    dyn_outcome_name((dyn_outcome) S[e].outcome[rg[2 * r]]));
+        if (nr > 32)
+            fprintf(out, " ... (%ld ranges)", nr);
+        fprintf(out, nr ? "\n" : " none\n");
+    }
+    fprintf(out, "%ld trajectories in %.2f s (%.0f trajectories/s), %ld steps\n", (long) nE * so->n, total,
+            nE * so->n / fmax(total, 1e-9), steps);
+    if (fig) fprintf(out, "figure: %s\n", fig);
+    if (fig1) fprintf(out, "figure: %s\n", fig1);
+    if (csv && strcmp(csv, "-")) fprintf(out, "csv: %s\n", csv);
+    status = 0;
+out:
+    for (int e = 0; e < nE; e++)
+        dyn_scatter_clear(S + e);
+    foilx_params_clear(p);
+    fmpq_clear(lo); fmpq_clear(hi); fmpq_clear(q);
+    return status;
 }
