@@ -1,9 +1,374 @@
-/* placeholder until implemented */
+/* foilx portrait: phase portraits as level sets of H: the invariant line
+   y = p_y = 0, system (2.4) (Fig. 3), and the reduced dipole system (3.3)
+   (Fig. 13). */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
 #include "commands.h"
+#include "dyn_crit.h"
+#include "dyn_dipole.h"
+#include "dyn_cli.h"
+#include "fig.h"
+#include "figx_plot.h"
+#include "output.h"
+
+#define MAX_K 4
+
+static const char usage_text[] =
+    "Usage: foilx portrait [--line | --dipole [--k K1,K2,..]] [--x LO:HI] [--p LO:HI] [--n N]\n"
+    "                      [--out FIG] [parameters]\n\n"
+    "--line (default): the phase portrait of the motion on the invariant line y = p_y = 0\n"
+    "(2.4) in (x, p_x), drawn as level sets of H = p_x^2/(2 mu) + U(x, 0); the fixed\n"
+    "points (zeros of U_x(x, 0), found in floating point: NOT certified) are red dots and\n"
+    "the separatrices through them are the level sets of H at their energies (thick);\n"
+    "the contact boundaries x = -+a -+ R are red dashed lines.\n"
+    "--dipole: the reduced system (3.3) of the foil and a dipole of strength M = --q1\n"
+    "(default 1) on the level K = k of the angular momentum, in (r, p_r): level sets of\n"
+    "H_k = p_r^2/(2 mu) + k^2/(2 mu r^2) + U_0(r), with U_0 derived from (1.4) as the limit\n"
+    "q1 = -q2 = M/(2a), a -> 0 (see notes/dynamics.md); one panel per k.\n"
+    "--out writes the figure and its CSV (grid of H) beside it.";
+
+static const cli_opt opts[] = {
+    CLI_PARAM_OPTS,
+    { "line", NULL, "portrait of the invariant line (2.4) (Fig. 3; default)" },
+    { "dipole", NULL, "portrait of the reduced dipole system (3.3) (Fig. 13)" },
+    { "k", "K1,K2,..", "angular momenta for --dipole (default 0,1)" },
+    { "x", "LO:HI", "range of x (--line, default -6:6) or r (--dipole, default R:4R)" },
+    { "p", "LO:HI", "range of the momentum (default -5:5 for --line, -3:3 for --dipole)" },
+    { "n", "N", "grid points per axis (default 400)" },
+    { "out", "FIG", "figure (.png, .svg, .pdf); its CSV beside it" },
+    { NULL, NULL, NULL }
+};
+
+static void draw_vline(double x, double lo, double hi, int col, int sty)
+{
+    PLFLT px[2] = { x, x }, py[2] = { lo, hi };
+    plcol0(col);
+    pllsty(sty);
+    plwidth(1.5);
+    plline(2, px, py);
+    pllsty(1);
+    plwidth(1);
+}
+
+/* Level sets of F plus the separatrix levels sep (thick black) (dipole). */
+static void draw_levels(const figx_field_t F, const double *sep, int nsep)
+{
+    PLFLT lev[24];
+    int nl = figx_levels_quantile(lev, 24, F, 0.02, 0.98);
+    figx_contour(F, lev, nl, 3, 1, 1);
+    for (int s = 0; s < nsep; s++)
+    {
+        PLFLT l = sep[s];
+        figx_contour(F, &l, 1, 1, 1, 2.5);
+    }
+}
+
+static void csv_grid(FILE *fp, const figx_field_t F, const char *xn, const char *pn, const char *hn, double k, int with_k)
+{
+    for (int i = 0; i < F->nx; i++)
+        for (int j = 0; j < F->ny; j++)
+        {
+            if (with_k)
+                fprintf(fp, "%g,", k);
+            if (isfinite(F->z[i][j]))
+                fprintf(fp, "%.10g,%.10g,%.12g\n", F->xg[i], F->yg[j], F->z[i][j]);
+            else
+                fprintf(fp, "%.10g,%.10g,\n", F->xg[i], F->yg[j]);
+        }
+    (void) xn; (void) pn; (void) hn;
+}
+
 int cmd_portrait(int argc, char **argv)
 {
-    (void) argc; (void) argv;
-    fprintf(stderr, "foilx portrait: not implemented yet\n");
-    return 1;
+    cli_t c;
+    foilx_params_t p;
+    fmpq_t lo, hi, q;
+    long n;
+    int st = cli_parse(c, "portrait", usage_text, opts, argc, argv), status = 2;
+    if (st)
+        return st == 1 ? 0 : st;
+    foilx_params_init(p);
+    fmpq_init(lo); fmpq_init(hi); fmpq_init(q);
+    int dipole = cli_has(c, "dipole");
+    if (dipole && cli_has(c, "line"))
+    {
+        cli_error(c, "--line and --dipole exclude each other");
+        goto out;
+    }
+    if (dipole && !cli_has(c, "q1"))
+        foilx_params_set_str(p, "q1", "1");  /* dipole strength M = 1 by default (3.6) */
+    if (!cli_params(p, c) || !cli_long(&n, c, "n", 400, 2, 5000))
+        goto out;
+    if (dipole && fmpq_is_zero(p->q1))
+    {
+        cli_error(c, "--q1 0: the dipole strength M must be non-zero");
+        goto out;
+    }
+    const char *fig = cli_str(c, "out", NULL);
+    if (fig == NULL)
+    {
+        cli_error(c, "--out FIG is required (the portrait is a figure)");
+        goto out;
+    }
+    char msg[512], csvpath[4096], title[512];
+    if (fig_device_for_path(fig) == NULL)
+    {
+        cli_error(c, "--out %s: unsupported figure format (use .png, .svg or .pdf)", fig);
+        goto out;
+    }
+    figx_data_path(csvpath, sizeof csvpath, fig, "");
+    model_d_t M;
+    model_d_init(M, p);
+    double xlo, xhi, plo, phi;
+    char def[64];
+    snprintf(def, sizeof def, "%s", dipole ? "-3:3" : "-5:5");
+    if (!cli_range(lo, hi, c, "p", def))
+        goto out;
+    plo = fmpq_get_d(lo); phi = fmpq_get_d(hi);
+    if (dipole)
+    {
+        if (cli_has(c, "x"))
+        {
+            if (!cli_range(lo, hi, c, "x", NULL))
+                goto out;
+            xlo = fmpq_get_d(lo);
+            xhi = fmpq_get_d(hi);
+        }
+        else
+        {
+            xlo = M->R;
+            xhi = 4 * M->R;
+        }
+        if (xlo < M->R)
+            xlo = M->R;
+        if (!(xhi > xlo))
+        {
+            cli_error(c, "--x: the range of r must reach beyond R = %g", M->R);
+            goto out;
+        }
+    }
+    else
+    {
+        if (!cli_range(lo, hi, c, "x", "-6:6"))
+            goto out;
+        xlo = fmpq_get_d(lo); xhi = fmpq_get_d(hi);
+    }
+    foilx_outfile_t oc;
+    FILE *fc = foilx_outfile_open(oc, csvpath);
+    if (fc == NULL)
+    {
+        cli_error(c, "%s: cannot be written", csvpath);
+        goto out;
+    }
+    status = 1;
+    fig_t f;
+    if (!dipole)
+    {
+        figx_field_t F;
+        if (figx_field_init(F, (int) n, (int) n, xlo, xhi, plo, phi) != 0)
+        {
+            foilx_outfile_abort(oc);
+            cli_error(c, "out of memory");
+            goto out;
+        }
+        for (int i = 0; i < F->nx; i++)
+        {
+            double x = F->xg[i];
+            double U = model_d_in_domain(M, x, 0) ? model_d_U(M, x, 0) : NAN;
+            for (int j = 0; j < F->ny; j++)
+                F->z[i][j] = F->yg[j] * F->yg[j] / (2 * M->mu) + U;
+        }
+        double xs[16], Hs[16];
+        int nfix = dyn_crit_d_line(xs, 16, M, xlo, xhi, 20000);
+        for (int k = 0; k < nfix; k++)
+            Hs[k] = model_d_U(M, xs[k], 0);
+        snprintf(title, sizeof title, "invariant line (2.4): a=%s q1=%s q2=%s R=%s rho=%s m=%s",
+                 p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text);
+        fprintf(fc, "# foilx portrait --line: %s\n# H = p_x^2/(2 mu) + U(x, 0), mu = %.17g\n", title, M->mu);
+        for (int k = 0; k < nfix; k++)
+            fprintf(fc, "# fixed point (floating point, not certified): x* = %.15g, H* = %.15g\n", xs[k], Hs[k]);
+        fprintf(fc, "x,p_x,H\n");
+        csv_grid(fc, F, "x", "p_x", "H", 0, 0);
+        if (fig_open(f, fig, FIG_COLUMN_WIDTH, FIG_COLUMN_HEIGHT, msg, sizeof msg) != 0)
+        {
+            figx_field_clear(F);
+            foilx_outfile_abort(oc);
+            cli_error(c, "%s", msg);
+            goto out;
+        }
+        plschr(0, 0.8);
+        figx_frame(xlo, xhi, plo, phi, 0, 0.25);
+        pllab("x#dc#u (units of R)", "p#dx#u", "");
+        plmtex("t", 1.0, 0.5, 0.5, title);
+        /* One field per interval of (2.4)'s domain, so that no contour is
+           drawn along a contact boundary; common levels. */
+        PLFLT lev[24];
+        int nl = figx_levels_quantile(lev, 24, F, 0.02, 0.98);
+        double edges[6] = { -HUGE_VAL, -M->a - M->R, -M->a + M->R, M->a - M->R, M->a + M->R, HUGE_VAL };
+        for (int e = 0; e < 6; e += 2)
+        {
+            double L = fmax(xlo, edges[e]), Rr = fmin(xhi, edges[e + 1]);
+            if (e == 2 && !(M->a > M->R))
+                continue;
+            double eps = 1e-4 * (xhi - xlo);
+            if (isfinite(edges[e])) L = fmax(L, edges[e] + eps);
+            if (isfinite(edges[e + 1])) Rr = fmin(Rr, edges[e + 1] - eps);
+            if (!(Rr > L))
+                continue;
+            figx_field_t G;
+            int ni = (int) fmax(16, n * (Rr - L) / (xhi - xlo));
+            if (figx_field_init(G, ni, (int) n, L, Rr, plo, phi) != 0)
+                continue;
+            for (int i = 0; i < G->nx; i++)
+            {
+                double U = model_d_U(M, G->xg[i], 0);
+                for (int j = 0; j < G->ny; j++)
+                    G->z[i][j] = G->yg[j] * G->yg[j] / (2 * M->mu) + U;
+            }
+            figx_contour(G, lev, nl, 3, 1, 1);
+            for (int k = 0; k < nfix; k++)
+                if (xs[k] > L && xs[k] < Rr)
+                {
+                    PLFLT l = Hs[k];
+                    figx_contour(G, &l, 1, 1, 1, 2.5);
+                }
+            figx_field_clear(G);
+        }
+        for (int e = 1; e < 5; e++)
+            if (edges[e] > xlo && edges[e] < xhi && (M->a > M->R || e == 1 || e == 4))
+                draw_vline(edges[e], plo, phi, 5, 2);
+        figx_points(nfix, xs, (double[16]) { 0 }, 5, 1.2);
+        const char *text[4] = { "level sets of H", "separatrices (H = H* of the fixed point)",
+                                "contact with a source", "fixed point (x*, 0), floating point" };
+        const char kind[4] = { 'l', 'l', 'l', 's' };
+        const int col[4] = { 3, 1, 5, 5 }, sty[4] = { 1, 1, 2, 1 };
+        figx_legend_below(4, text, kind, col, sty, 2);
+        figx_field_clear(F);
+        printf("# foilx portrait --line: %s\n", title);
+        for (int k = 0; k < nfix; k++)
+            printf("fixed point (floating point, not certified): x* = %.15g, H* = U(x*, 0) = %.15g\n", xs[k], Hs[k]);
+    }
+    else
+    {
+        double ks[MAX_K];
+        int nk = 0;
+        const char *s = cli_str(c, "k", "0,1");
+        char buf[128];
+        while (*s)
+        {
+            const char *comma = strchr(s, ',');
+            size_t l = comma ? (size_t) (comma - s) : strlen(s);
+            snprintf(buf, sizeof buf, "%.*s", (int) (l < sizeof buf ? l : sizeof buf - 1), s);
+            if (nk == MAX_K || !foilx_rational_parse(q, buf))
+            {
+                foilx_outfile_abort(oc);
+                cli_error(c, nk == MAX_K ? "--k: at most 4 values" : "--k '%s' is not a rational number", buf);
+                status = 2;
+                goto out;
+            }
+            ks[nk++] = fmpq_get_d(q);
+            s = comma ? comma + 1 : s + l;
+        }
+        dyn_dipole_t D;
+        dyn_dipole_init(D, p, 40, 256);
+        /* U_0 on the r grid, once. */
+        figx_field_t F;
+        double r0 = xlo + 1e-3 * (xhi - xlo);  /* first node just outside the contact r = R */
+        if (figx_field_init(F, (int) n, (int) n, r0, xhi, plo, phi) != 0)
+        {
+            dyn_dipole_clear(D);
+            foilx_outfile_abort(oc);
+            cli_error(c, "out of memory");
+            goto out;
+        }
+        double *U0 = malloc(F->nx * sizeof(double));
+        for (int i = 0; i < F->nx; i++)
+            dyn_dipole_U(U0 + i, NULL, D, F->xg[i], 0);
+        snprintf(title, sizeof title, "dipole (3.3): M=%s R=%s rho=%s m=%s", p->q1_text, p->R_text,
+                 p->rho_text, p->m_text);
+        fprintf(fc, "# foilx portrait --dipole: %s; U_0 = limit of (1.4) with q1 = -q2 = M/(2a), a = 2^-40\n"
+                    "# H_k = p_r^2/(2 mu) + k^2/(2 mu r^2) + U_0(r), mu = %.17g\n", title, D->mu);
+        if (fig_open(f, fig, FIG_COLUMN_WIDTH, (int) (FIG_COLUMN_HEIGHT * (nk > 1 ? 0.85 : 1.0)), msg, sizeof msg) != 0)
+        {
+            free(U0);
+            figx_field_clear(F);
+            dyn_dipole_clear(D);
+            foilx_outfile_abort(oc);
+            cli_error(c, "%s", msg);
+            goto out;
+        }
+        pladv(0);
+        plschr(0, 0.8);
+        printf("# foilx portrait --dipole: %s (exact rationals, rounded to double)\n", title);
+        for (int kk = 0; kk < nk; kk++)
+        {
+            double k = ks[kk];
+            for (int i = 0; i < F->nx; i++)
+                for (int j = 0; j < F->ny; j++)
+                    F->z[i][j] = F->yg[j] * F->yg[j] / (2 * D->mu) + k * k / (2 * D->mu * F->xg[i] * F->xg[i]) + U0[i];
+            double rs[8], Hs[8];
+            int nfix = dyn_dipole_fixed_points(rs, 8, D, k, xhi, 4000);
+            for (int e = 0; e < nfix; e++)
+                Hs[e] = dyn_dipole_H(D, k, rs[e], 0);
+            fprintf(fc, "# k = %g: %d fixed point(s) in (R, %g)", k, nfix, xhi);
+            for (int e = 0; e < nfix; e++)
+                fprintf(fc, " r* = %.15g (H* = %.15g)", rs[e], Hs[e]);
+            fprintf(fc, "\n");
+            printf("k = %g: %d fixed point(s) of (3.3) in (R, %g) (floating point, not certified)", k, nfix, xhi);
+            for (int e = 0; e < nfix; e++)
+                printf(": r* = %.15g, H* = %.15g", rs[e], Hs[e]);
+            printf("\n");
+            double w = 0.88 / nk;
+            figx_frame_at(xlo, xhi, plo, phi, 0.08 + kk * w + (kk ? 0.05 : 0), 0.08 + (kk + 1) * w - 0.01,
+                          0.34, 0.90);
+            pllab("r (units of R)", "p#dr#u", "");
+            char sub[64];
+            snprintf(sub, sizeof sub, "(%c) k = %g", 'a' + kk, k);
+            plmtex("t", 1.0, 0.5, 0.5, sub);
+            draw_levels(F, Hs, nfix);
+            draw_vline(M->R, plo, phi, 5, 2);
+            figx_points(nfix, rs, (double[8]) { 0 }, 5, 1.2);
+            if (kk == 0)
+            {
+                fprintf(fc, "k,r,p_r,H\n");
+            }
+            csv_grid(fc, F, "r", "p_r", "H", k, 1);
+        }
+        plvpor(0.09, 0.95, 0.34, 0.90);
+        plwind(0, 1, 0, 1);
+        plcol0(1);
+        plmtex("t", 2.2, 0.5, 0.5, title);
+        {
+            const char *text[4] = { "level sets of H#dk#u", "separatrices (H#dk#u = H*)", "contact r = R",
+                                    "unstable fixed point" };
+            const char kind[4] = { 'l', 'l', 'l', 's' };
+            const int col[4] = { 3, 1, 5, 5 }, sty[4] = { 1, 1, 2, 1 };
+            plvpor(0.09, 0.95, 0.02, 0.20);
+            plwind(0, 1, 0, 1);
+            figx_legend(4, text, kind, col, sty, PL_POSITION_BOTTOM);
+        }
+        free(U0);
+        figx_field_clear(F);
+        dyn_dipole_clear(D);
+    }
+    if (fig_close(f) != 0)
+    {
+        foilx_outfile_abort(oc);
+        cli_error(c, "%s: cannot be written", fig);
+        goto out;
+    }
+    if (foilx_outfile_commit(oc) != 0)
+    {
+        cli_error(c, "%s: cannot be written", csvpath);
+        goto out;
+    }
+    printf("figure: %s\ncsv: %s\n", fig, csvpath);
+    status = 0;
+out:
+    foilx_params_clear(p);
+    fmpq_clear(lo); fmpq_clear(hi); fmpq_clear(q);
+    return status;
 }

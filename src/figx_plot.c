@@ -158,14 +158,16 @@ void figx_colorbar(double lo, double hi, const char *label)
 
 void figx_points(int n, const double *x, const double *y, int col0, PLFLT scale)
 {
+    PLFLT def, ht;
+    plgchr(&def, &ht);
     plcol0(col0);
-    plschr(0, scale);
+    plschr(0, scale * ht / def);
     for (int k = 0; k < n; k++)
     {
         PLFLT px = x[k], py = y[k];
         plstring(1, &px, &py, "\xe2\x97\x8f");  /* U+25CF black circle (cairo fonts) */
     }
-    plschr(0, 1.0);
+    plschr(0, ht / def);
 }
 
 void figx_data_path(char *buf, size_t len, const char *image_path, const char *suffix)
@@ -174,6 +176,15 @@ void figx_data_path(char *buf, size_t len, const char *image_path, const char *s
     size_t stem = (dot != NULL && (slash == NULL || dot > slash)) ? (size_t) (dot - image_path)
                                                                   : strlen(image_path);
     snprintf(buf, len, "%.*s%s.csv", (int) stem, image_path, suffix ? suffix : "");
+}
+
+void figx_frame_at(double xlo, double xhi, double ylo, double yhi, double vx0, double vx1,
+                   double vy0, double vy1)
+{
+    plcol0(1);
+    plvpor(vx0, vx1, vy0, vy1);
+    plwind(xlo, xhi, ylo, yhi);
+    plbox("bcnst", 0, 0, "bcnstv", 0, 0);
 }
 
 static void legend_impl(int n, const char *const *text, const char *kind, const int *col0,
@@ -188,7 +199,7 @@ void figx_legend(int n, const char *const *text, const char *kind, const int *co
 void figx_legend_below(int n, const char *const *text, const char *kind, const int *col0,
                        const int *lsty, int ncol)
 {
-    legend_impl(n, text, kind, col0, lsty, PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE, ncol, 0.0, 0.09);
+    legend_impl(n, text, kind, col0, lsty, PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE, ncol, 0.0, 0.11);
 }
 
 void figx_frame(double xlo, double xhi, double ylo, double yhi, int equal, double bottom)

@@ -65,6 +65,11 @@ void figx_legend(int n, const char *const *text, const char *kind, const int *co
    set) and draws the box with ticks and numeric labels in black. */
 void figx_frame(double xlo, double xhi, double ylo, double yhi, int equal, double bottom);
 
+/* As figx_frame, without advancing the page, in the viewport
+   [vx0, vx1] x [vy0, vy1] (normalised page coordinates): for panels. */
+void figx_frame_at(double xlo, double xhi, double ylo, double yhi, double vx0, double vx1,
+                   double vy0, double vy1);
+
 /* As figx_legend, but below the viewport (room left by figx_frame's bottom),
    in ncol columns. */
 void figx_legend_below(int n, const char *const *text, const char *kind, const int *col0,
