@@ -1,9 +1,208 @@
-/* placeholder until implemented */
+/* foilx streamlines: the flow around the foil held at a position (an
+   equilibrium for Figs. 9, 12), from the complex potential of section 1
+   with u = 0. */
+#include <complex.h>
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
 #include "commands.h"
+#include "dyn_cli.h"
+#include "dyn_flow.h"
+#include "fig.h"
+#include "figx_plot.h"
+#include "output.h"
+
+static const char usage_text[] =
+    "Usage: foilx streamlines --xc X --yc Y [--lines N] [--x LO:HI] [--y LO:HI] --out FIG\n"
+    "                         [parameters]\n\n"
+    "Streamlines of the fluid with the foil at rest at (xc, yc) (at an equilibrium of U\n"
+    "for Figs. 9, 12), from the complex potential of section 1 with u = 0 (built by the\n"
+    "circle theorem, see notes/dynamics.md). The streamlines are traced in floating point\n"
+    "from seeds around the sources, N per unit |q| (equal flux). Prints the largest\n"
+    "normal velocity on the foil's boundary relative to the speed there (the boundary is\n"
+    "a streamline: this is zero up to rounding). The CSV beside the figure holds the\n"
+    "traced points (line, x, y).";
+
+static const cli_opt opts[] = {
+    CLI_PARAM_OPTS,
+    { "xc", "X", "x of the foil's centre" },
+    { "yc", "Y", "y of the foil's centre" },
+    { "lines", "N", "streamlines per unit |q| (default 12)" },
+    { "x", "LO:HI", "range of x (default -4:4)" },
+    { "y", "LO:HI", "range of y (default -3:3)" },
+    { "out", "FIG", "figure (.png, .svg, .pdf); the CSV beside it" },
+    { NULL, NULL, NULL }
+};
+
+/* max over the boundary of |u . n| / |u| (where |u| is not tiny). */
+static double boundary_check(const dyn_flow_t F, int n)
+{
+    double worst = 0, umax = 0;
+    for (int k = 0; k < n; k++)
+    {
+        double complex e = cexp(I * 2 * M_PI * (k + 0.5) / n);
+        umax = fmax(umax, cabs(dyn_flow_dw(F, F->zc + F->R * e)));
+    }
+    for (int k = 0; k < n; k++)
+    {
+        double complex e = cexp(I * 2 * M_PI * (k + 0.5) / n), z = F->zc + F->R * e;
+        double complex dw = dyn_flow_dw(F, z);
+        /* normal velocity u.n = Re(w'(z) (z - zc)) / R */
+        worst = fmax(worst, fabs(creal(dw * e)) / umax);
+    }
+    return worst;
+}
+
 int cmd_streamlines(int argc, char **argv)
 {
-    (void) argc; (void) argv;
-    fprintf(stderr, "foilx streamlines: not implemented yet\n");
-    return 1;
+    cli_t c;
+    foilx_params_t p;
+    fmpq_t lo, hi;
+    long nl;
+    double xc, yc;
+    int st = cli_parse(c, "streamlines", usage_text, opts, argc, argv), status = 2;
+    if (st)
+        return st == 1 ? 0 : st;
+    foilx_params_init(p);
+    fmpq_init(lo); fmpq_init(hi);
+    if (!cli_params(p, c) || !cli_long(&nl, c, "lines", 12, 1, 1000))
+        goto out;
+    if (!cli_has(c, "xc") || !cli_has(c, "yc"))
+    {
+        cli_error(c, "--xc and --yc are required (the foil's position)");
+        goto out;
+    }
+    if (!dyn_cli_number(&xc, c, "xc", NULL) || !dyn_cli_number(&yc, c, "yc", NULL))
+        goto out;
+    double xlo, xhi, ylo, yhi;
+    if (!cli_range(lo, hi, c, "x", "-4:4"))
+        goto out;
+    xlo = fmpq_get_d(lo); xhi = fmpq_get_d(hi);
+    if (!cli_range(lo, hi, c, "y", "-3:3"))
+        goto out;
+    ylo = fmpq_get_d(lo); yhi = fmpq_get_d(hi);
+    const char *fig = cli_str(c, "out", NULL);
+    if (fig == NULL || fig_device_for_path(fig) == NULL)
+    {
+        cli_error(c, fig ? "--out %s: unsupported figure format (use .png, .svg or .pdf)"
+                         : "--out FIG is required%s", fig ? fig : "");
+        goto out;
+    }
+    model_d_t M;
+    model_d_init(M, p);
+    if (!model_d_in_domain(M, xc, yc))
+    {
+        cli_error(c, "foil centre (%s, %s) is inside a contact disc: a source would be inside the foil",
+                  cli_str(c, "xc", ""), cli_str(c, "yc", ""));
+        goto out;
+    }
+    status = 1;
+    dyn_flow_t F;
+    dyn_flow_init(F, M, xc, yc);
+    double check = boundary_check(F, 720);
+    double g[2];
+    model_d_eval(NULL, g, NULL, M, xc, yc);
+    char csvpath[4096], msg[512], title[512];
+    figx_data_path(csvpath, sizeof csvpath, fig, "");
+    foilx_outfile_t oc;
+    FILE *fc = foilx_outfile_open(oc, csvpath);
+    if (fc == NULL)
+    {
+        cli_error(c, "%s: cannot be written", csvpath);
+        goto out;
+    }
+    snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s; foil at (%s, %s)", p->a_text, p->q1_text,
+             p->q2_text, p->R_text, cli_str(c, "xc", ""), cli_str(c, "yc", ""));
+    fprintf(fc, "# foilx streamlines: %s; |grad U| there = %.3e; max |u.n|/max|u| on the boundary = %.3e\n",
+            title, hypot(g[0], g[1]), check);
+    fprintf(fc, "line,x,y\n");
+    fig_t f;
+    double aspect = (yhi - ylo) / (xhi - xlo);
+    if (fig_open(f, fig, FIG_COLUMN_WIDTH, (int) (FIG_COLUMN_WIDTH * aspect * 0.9 + 40), msg, sizeof msg) != 0)
+    {
+        foilx_outfile_abort(oc);
+        cli_error(c, "%s", msg);
+        goto out;
+    }
+    plschr(0, 0.8);
+    figx_frame(xlo, xhi, ylo, yhi, 1, 0.10);
+    pllab("x", "y", "");
+    plmtex("t", 1.0, 0.5, 0.5, title);
+    enum { NMAX = 20000 };
+    double *xs = malloc(2 * NMAX * sizeof(double)), *ys = xs + NMAX;
+    double h = 0.004 * fmax(xhi - xlo, yhi - ylo), eps = 0.02 * M->R;
+    double src[2] = { -M->a, M->a }, qs[2] = { M->q1, M->q2 };
+    int line = 0;
+    plcol0(6);
+    for (int s = 0; s < 2 && xs; s++)
+    {
+        if (qs[s] == 0)
+            continue;
+        int nseeds = (int) ceil(nl * fabs(qs[s]));
+        int dir = qs[s] > 0 ? 1 : -1;
+        for (int k = 0; k < nseeds; k++)
+        {
+            double t = 2 * M_PI * (k + 0.5) / nseeds;
+            double complex z0 = src[s] + eps * cexp(I * t);
+            if (cabs(z0 - F->zc) <= M->R)
+                continue;
+            int m = dyn_flow_trace(xs, ys, NMAX, F, z0, dir, h, xlo - 1, xhi + 1, ylo - 1, yhi + 1, 0.5 * eps);
+            if (m < 2)
+                continue;
+            /* A line traced back from a sink that started at a source was
+               drawn from that source already. */
+            if (dir < 0)
+            {
+                int dup = 0;
+                for (int o2 = 0; o2 < 2; o2++)
+                    dup |= qs[o2] > 0 && hypot(xs[m - 1] - src[o2], ys[m - 1]) < eps;
+                if (dup)
+                    continue;
+            }
+            plline(m, xs, ys);
+            for (int i = 0; i < m; i++)
+                fprintf(fc, "%d,%.8g,%.8g\n", line, xs[i], ys[i]);
+            line++;
+        }
+    }
+    free(xs);
+    /* The foil (grey disc) and the sources. */
+    {
+        enum { N = 181 };
+        PLFLT cx[N], cy[N];
+        for (int k = 0; k < N; k++)
+        {
+            cx[k] = xc + M->R * cos(2 * M_PI * k / (N - 1));
+            cy[k] = yc + M->R * sin(2 * M_PI * k / (N - 1));
+        }
+        plcol0(4);
+        plfill(N, cx, cy);
+        plcol0(1);
+        plwidth(2);
+        plline(N, cx, cy);
+        plwidth(1);
+        double sx[2] = { -M->a, M->a }, sy[2] = { 0, 0 };
+        figx_points(2, sx, sy, 5, 1.0);
+    }
+    const char *text[3] = { "streamlines", "foil", "sources" };
+    const char kind[3] = { 'l', 'b', 's' };
+    const int col[3] = { 6, 4, 5 };
+    figx_legend(3, text, kind, col, NULL, PL_POSITION_TOP | PL_POSITION_RIGHT);
+    if (fig_close(f) != 0 || foilx_outfile_commit(oc) != 0)
+    {
+        foilx_outfile_abort(oc);
+        cli_error(c, "%s: cannot be written", fig);
+        goto out;
+    }
+    printf("# foilx streamlines: %s (exact rationals, rounded to double)\n", title);
+    printf("|grad U| at the foil's centre: %.3e (an equilibrium when ~0)\n", hypot(g[0], g[1]));
+    printf("boundary is a streamline: max |u.n| / max |u| on |z - zc| = R: %.3e\n", check);
+    printf("%d streamlines\nfigure: %s\ncsv: %s\n", line, fig, csvpath);
+    status = 0;
+out:
+    foilx_params_clear(p);
+    fmpq_clear(lo); fmpq_clear(hi);
+    return status;
 }

@@ -115,12 +115,12 @@ typedef dyn_integrator_struct dyn_integrator_t[1];
 
 /* Returns 0, or -1 if the options are invalid or allocation failed. One
    integrator per thread. */
-int dyn_integrator_init(dyn_integrator_t I, const model_d_t M, const dyn_opts_t o);
-void dyn_integrator_clear(dyn_integrator_t I);
+int dyn_integrator_init(dyn_integrator_t integ, const model_d_t M, const dyn_opts_t o);
+void dyn_integrator_clear(dyn_integrator_t integ);
 
 /* Integrates from s0 = (x, y, p_x, p_y). s0 must lie in the physical domain
    (outside both contact discs); otherwise the outcome is DYN_FAILED. */
-void dyn_integrator_run(dyn_result_t res, dyn_integrator_t I, const double *s0,
+void dyn_integrator_run(dyn_result_t res, dyn_integrator_t integ, const double *s0,
                         dyn_observer obs, void *arg);
 
 /* grad U (and U if not NULL) at (x, y) by first-order forward automatic
