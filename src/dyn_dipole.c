@@ -89,3 +89,26 @@ int dyn_dipole_fixed_points(double *rs, int max, dyn_dipole_t D, double k, doubl
     }
     return m;
 }
+
+void dyn_dipole_grad(double *U, double *g, dyn_dipole_t D, double x0, double y0)
+{
+    if (!(hypot(x0, y0) > D->R))
+    {
+        if (U) *U = NAN;
+        g[0] = g[1] = NAN;
+        return;
+    }
+    arb_t x, y, u;
+    arb_struct gg[2];
+    arb_init(x); arb_init(y); arb_init(u);
+    arb_init(gg + 0); arb_init(gg + 1);
+    arb_set_d(x, x0);
+    arb_set_d(y, y0);
+    model_arb_eval(u, gg, NULL, &D->A, x, y, D->prec);
+    if (U)
+        *U = arf_get_d(arb_midref(u), ARF_RND_NEAR);
+    g[0] = arf_get_d(arb_midref(gg + 0), ARF_RND_NEAR);
+    g[1] = arf_get_d(arb_midref(gg + 1), ARF_RND_NEAR);
+    arb_clear(x); arb_clear(y); arb_clear(u);
+    arb_clear(gg + 0); arb_clear(gg + 1);
+}

@@ -39,6 +39,9 @@ void dyn_dipole_clear(dyn_dipole_t D);
 /* U_a and dU_a/dr at (r cos t, r sin t), rounded to double (NaN if r <= R). */
 void dyn_dipole_U(double *U, double *dU, dyn_dipole_t D, double r, double t);
 
+/* U_a and grad U_a at the point (x, y), rounded to double (NaN inside). */
+void dyn_dipole_grad(double *U, double *g, dyn_dipole_t D, double x, double y);
+
 /* H_k(r, p_r) of the reduced system. */
 double dyn_dipole_H(dyn_dipole_t D, double k, double r, double pr);
 
