@@ -18,8 +18,11 @@ static const command commands[] = {
     { "eval", cmd_eval, "certified U, grad U and Hess U at a point" },
 
     /* exact systems and certified equilibria */
+    { "system", cmd_system, "the exact polynomial system of the equilibria, from (1.4)" },
 
     /* continuation, bifurcations, dipole */
+    { "continue", cmd_continue, "numerical continuation of the equilibria in a, q1 or q2 (heuristic)" },
+    { "dipole", cmd_dipole, "the dipole limit: certified circular orbits, r(k)" },
 
     /* dynamics and figures */
     { "orbit", cmd_orbit, "one trajectory: outcome, event time, energy drift, CSV, figure" },
