@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "dyn_crit.h"
 #include "dyn_dipole.h"
+#include "dipole.h"
 #include "dyn_cli.h"
 #include "fig.h"
 #include "figx_plot.h"
@@ -254,6 +255,7 @@ int cmd_portrait(int argc, char **argv)
     else
     {
         double ks[MAX_K];
+        fmpq ksq[MAX_K];
         int nk = 0;
         const char *s = cli_str(c, "k", "0,1");
         char buf[128];
@@ -269,8 +271,22 @@ int cmd_portrait(int argc, char **argv)
                 status = 2;
                 goto out;
             }
+            fmpq_init(ksq + nk);
+            fmpq_set(ksq + nk, q);
             ks[nk++] = fmpq_get_d(q);
             s = comma ? comma + 1 : s + l;
+        }
+        /* U_0 from the exact derivation of src/dipole.h (the continuation
+           module); dyn_dipole (the numerical limit a = 2^-40 of (1.4) in
+           balls) is the independent cross-check printed beside it. */
+        dipole_t DX;
+        if (!dipole_init(DX, p->q1, p->R, p->rho, p->m))
+        {
+            dipole_clear(DX);
+            for (int e = 0; e < nk; e++) fmpq_clear(ksq + e);
+            foilx_outfile_abort(oc);
+            cli_error(c, "the exact derivation of the dipole limit failed its identity checks");
+            goto out;
         }
         dyn_dipole_t D;
         dyn_dipole_init(D, p, 40, 256);
@@ -280,22 +296,32 @@ int cmd_portrait(int argc, char **argv)
         if (figx_field_init(F, (int) n, (int) n, r0, xhi, plo, phi) != 0)
         {
             dyn_dipole_clear(D);
+            dipole_clear(DX);
+            for (int e = 0; e < nk; e++) fmpq_clear(ksq + e);
             foilx_outfile_abort(oc);
             cli_error(c, "out of memory");
             goto out;
         }
-        double *U0 = malloc(F->nx * sizeof(double));
+        double *U0 = malloc(F->nx * sizeof(double)), cross = 0;
         for (int i = 0; i < F->nx; i++)
-            dyn_dipole_U(U0 + i, NULL, D, F->xg[i], 0);
+        {
+            double Ulim;
+            U0[i] = dipole_d_U(DX, F->xg[i], 0);
+            dyn_dipole_U(&Ulim, NULL, D, F->xg[i], 0);
+            cross = fmax(cross, fabs(Ulim - U0[i]) / fabs(U0[i]));
+        }
         snprintf(title, sizeof title, "dipole (3.3): M=%s R=%s rho=%s m=%s", p->q1_text, p->R_text,
                  p->rho_text, p->m_text);
-        fprintf(fc, "# foilx portrait --dipole: %s; U_0 = limit of (1.4) with q1 = -q2 = M/(2a), a = 2^-40\n"
-                    "# H_k = p_r^2/(2 mu) + k^2/(2 mu r^2) + U_0(r), mu = %.17g\n", title, D->mu);
+        fprintf(fc, "# foilx portrait --dipole: %s; U_0 = the limit a -> 0 of (1.4) with q1 = -q2 = M/(2a), derived\n"
+                    "# exactly (src/dipole.h); largest relative difference from (1.4) evaluated at a = 2^-40: %.2e\n"
+                    "# H_k = p_r^2/(2 mu) + k^2/(2 mu r^2) + U_0(r), mu = %.17g\n", title, cross, D->mu);
         if (fig_open(f, fig, FIG_COLUMN_WIDTH, (int) (FIG_COLUMN_HEIGHT * (nk > 1 ? 0.85 : 1.0)), msg, sizeof msg) != 0)
         {
             free(U0);
             figx_field_clear(F);
             dyn_dipole_clear(D);
+            dipole_clear(DX);
+            for (int e = 0; e < nk; e++) fmpq_clear(ksq + e);
             foilx_outfile_abort(oc);
             cli_error(c, "%s", msg);
             goto out;
@@ -309,18 +335,31 @@ int cmd_portrait(int argc, char **argv)
             for (int i = 0; i < F->nx; i++)
                 for (int j = 0; j < F->ny; j++)
                     F->z[i][j] = F->yg[j] * F->yg[j] / (2 * D->mu) + k * k / (2 * D->mu * F->xg[i] * F->xg[i]) + U0[i];
+            /* The fixed point, certified by dipole_arb_orbit. */
             double rs[8], Hs[8];
-            int nfix = dyn_dipole_fixed_points(rs, 8, D, k, xhi, 4000);
-            for (int e = 0; e < nfix; e++)
-                Hs[e] = dyn_dipole_H(D, k, rs[e], 0);
-            fprintf(fc, "# k = %g: %d fixed point(s) in (R, %g)", k, nfix, xhi);
-            for (int e = 0; e < nfix; e++)
-                fprintf(fc, " r* = %.15g (H* = %.15g)", rs[e], Hs[e]);
-            fprintf(fc, "\n");
-            printf("k = %g: %d fixed point(s) of (3.3) in (R, %g) (floating point, not certified)", k, nfix, xhi);
-            for (int e = 0; e < nfix; e++)
-                printf(": r* = %.15g, H* = %.15g", rs[e], Hs[e]);
-            printf("\n");
+            int nfix = 0;
+            dipole_orbit_t orb;
+            dipole_orbit_init(orb);
+            dipole_arb_orbit(orb, DX, ksq + kk, 60, 4096);
+            char cert[256];
+            if (orb->status == DIPOLE_ORBIT_CERTIFIED)
+            {
+                char *mid = foilx_arb_mid_str(orb->r, 17), *rad = foilx_arb_rad_str(orb->r);
+                rs[0] = arf_get_d(arb_midref(orb->r), ARF_RND_NEAR);
+                Hs[0] = ks[kk] * ks[kk] / (2 * D->mu * rs[0] * rs[0]) + dipole_d_U(DX, rs[0], 0);
+                nfix = rs[0] < xhi ? 1 : 0;
+                snprintf(cert, sizeof cert, "certified: exactly one fixed point, r* = %s +/- %s (%s), H* = %.15g",
+                         mid, rad, dipole_orbit_type_name(orb->type), Hs[0]);
+                flint_free(mid);
+                flint_free(rad);
+            }
+            else if (orb->status == DIPOLE_ORBIT_NONE)
+                snprintf(cert, sizeof cert, "certified: no fixed point with r > R");
+            else
+                snprintf(cert, sizeof cert, "undecided: %s", orb->reason);
+            dipole_orbit_clear(orb);
+            fprintf(fc, "# k = %g: %s\n", k, cert);
+            printf("k = %g: %s\n", k, cert);
             double w = 0.88 / nk;
             figx_frame_at(xlo, xhi, plo, phi, 0.08 + kk * w + (kk ? 0.05 : 0), 0.08 + (kk + 1) * w - 0.01,
                           0.34, 0.90);
@@ -343,7 +382,7 @@ int cmd_portrait(int argc, char **argv)
         plmtex("t", 2.2, 0.5, 0.5, title);
         {
             const char *text[4] = { "level sets of H#dk#u", "separatrices (H#dk#u = H*)", "contact r = R",
-                                    "unstable fixed point" };
+                                    "fixed point (certified)" };
             const char kind[4] = { 'l', 'l', 'l', 's' };
             const int col[4] = { 3, 1, 5, 5 }, sty[4] = { 1, 1, 2, 1 };
             plvpor(0.09, 0.95, 0.02, 0.20);
@@ -353,6 +392,9 @@ int cmd_portrait(int argc, char **argv)
         free(U0);
         figx_field_clear(F);
         dyn_dipole_clear(D);
+        dipole_clear(DX);
+        for (int e = 0; e < nk; e++)
+            fmpq_clear(ksq + e);
     }
     if (fig_close(f) != 0)
     {

@@ -1,6 +1,7 @@
 /* dyn_dipole: the limit a -> 0 of (1.4) with q1 = -q2 = M/(2a) is radial,
    agrees with the closed form of section 3 (checked, not used), its
-   derivative matches finite differences, the angular momentum K = x p_y -
+   derivative matches finite differences, it agrees with the exact
+   derivation of src/dipole.h, the angular momentum K = x p_y -
    y p_x of the planar dipole system is conserved along a GSL rk8pd
    trajectory, and the reduced system (3.3) has no fixed point for k = 0 and
    one with dH_k/dr = 0 for k = 1. */
@@ -9,6 +10,7 @@
 #include <gsl/gsl_odeiv2.h>
 #include "harness.h"
 #include "dyn_dipole.h"
+#include "dipole.h"
 
 static int rhs(double t, const double *s, double *ds, void *par)
 {
@@ -37,6 +39,16 @@ int main(void)
         foilx_params_set_str(p, "q1", Ms[mi]);
         foilx_params_set_str(p, "rho", mi ? "2" : "1");
         dyn_dipole_init(D, p, 40, 256);
+        /* The exact derivation of the continuation module (src/dipole.h) agrees. */
+        dipole_t DX;
+        TEST_CHECK(dipole_init(DX, p->q1, p->R, p->rho, p->m) == 1, "dipole_init");
+        for (int k = 0; k < 12; k++)
+        {
+            double r = 1.05 + 0.3 * k, U0, Ux = dipole_d_U(DX, r * cos(0.3 * k), r * sin(0.3 * k));
+            dyn_dipole_U(&U0, NULL, D, r, 0);
+            TEST_CHECK(fabs(U0 - Ux) <= 1e-13 * fabs(U0), "r = %g: limit %.17g vs dipole.h %.17g", r, U0, Ux);
+        }
+        dipole_clear(DX);
         for (int k = 0; k < 12; k++)
         {
             double r = 1.05 + 0.3 * k, U0, dU, U1, Up, Um;
