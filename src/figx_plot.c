@@ -147,11 +147,16 @@ void figx_colorbar(double lo, double hi, const char *label)
     const char *axis[1] = { "bcvtm" };
     PLFLT ticks[1] = { 0 };
     PLINT sub[1] = { 0 };
-    PLINT nvals[1] = { 2 };
-    PLFLT vals[2] = { lo, hi };
+    /* plcolorbar shades between consecutive values: at least 3 are needed
+       (2 give one shade, coloured at 0/0). */
+    enum { NV = 65 };
+    PLINT nvals[1] = { NV };
+    PLFLT vals[NV];
+    for (int k = 0; k < NV; k++)
+        vals[k] = lo + (hi - lo) * k / (NV - 1);
     const PLFLT *valp[1] = { vals };
     plcol0(1);
-    plcolorbar(&cw, &ch, PL_COLORBAR_SHADE | PL_COLORBAR_SHADE_LABEL, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE,
+    plcolorbar(&cw, &ch, PL_COLORBAR_SHADE, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE,
                0.02, 0.0, 0.03, 0.9, 0, 1, 1, 0, 0, 0, 0,
                nlab, lopt, labs, 1, axis, ticks, sub, nvals, valp);
 }
