@@ -95,7 +95,7 @@ int cmd_hill(int argc, char **argv)
     model_d_init(M, p);
     dyn_crit_point pts[64];
     double span = M->a + M->R;
-    int np = dyn_crit_d_find(pts, 64, M, -4 * span, 4 * span, -4 * span, 4 * span, 160);
+    int np = dyn_crit_d_find(pts, 64, M, -4 * span, 4 * span, -4 * span, 4 * span, 60);
     double cv[64];
     int ncv = 0;
     for (int k = 0; k < np; k++)
@@ -244,4 +244,19 @@ out:
     foilx_params_clear(p);
     fmpq_clear(lo); fmpq_clear(hi); fmpq_clear(q);
     return status;
+}
+
+#include "cmd_reproduce.h"
+
+int reproduce_dyn_hill(reproduce_t r)
+{
+    const char *a4[] = { "hill", "--n", "300", "--out", "@/fig4.png", NULL };
+    int st = reproduce_dyn_run(r, cmd_hill, "fig4.txt", a4);
+    if (st == 0)
+    {
+        reproduce_add_figure(r, "fig4.png", "Fig. 4. The Hill regions with parameters (2.1) and different E (the paper "
+                             "gives no values: energies at and between the critical values of U, listed below).");
+        reproduce_add_file(r, "fig4.csv", "grid of U and the energies used");
+    }
+    return st;
 }

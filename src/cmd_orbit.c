@@ -10,6 +10,7 @@
 #include "fig.h"
 #include "figx_plot.h"
 #include "output.h"
+#include "cmd_reproduce.h"
 
 static const char usage_text[] =
     "Usage: foilx orbit --x0 X --y0 Y [--px0 P --py0 P] [--tmax T] [--csv FILE] [--out FIG]\n"
@@ -260,4 +261,46 @@ int cmd_orbit(int argc, char **argv)
 out:
     foilx_params_clear(p);
     return status;
+}
+
+int reproduce_dyn_run(reproduce_t r, int (*cmd)(int, char **), const char *log, const char *const *args)
+{
+    enum { MAXA = 48 };
+    char *argv[MAXA + 1], logpath[4096];
+    int argc = 0, st;
+    for (; args[argc] != NULL && argc < MAXA; argc++)
+    {
+        const char *at = strchr(args[argc], '@');
+        size_t n = strlen(args[argc]) + strlen(r->outdir) + 1;
+        argv[argc] = malloc(n);
+        if (at != NULL)
+            snprintf(argv[argc], n, "%.*s%s%s", (int) (at - args[argc]), args[argc], r->outdir, at + 1);
+        else
+            snprintf(argv[argc], n, "%s", args[argc]);
+    }
+    argv[argc] = NULL;
+    reproduce_path(logpath, sizeof logpath, r, log);
+    st = dyn_cli_run_logged(cmd, argc, argv, logpath);
+    if (st == 0)
+    {
+        fprintf(r->index, "\nCommand: `foilx");
+        for (int k = 0; k < argc; k++)
+            fprintf(r->index, " %s", argv[k]);
+        fprintf(r->index, "`\n\n");
+        /* The values the command printed, in the index. */
+        FILE *fp = fopen(logpath, "r");
+        if (fp != NULL)
+        {
+            char line[1024];
+            fprintf(r->index, "```\n");
+            while (fgets(line, sizeof line, fp) != NULL)
+                fputs(line, r->index);
+            fprintf(r->index, "```\n\n");
+            fclose(fp);
+        }
+        reproduce_add_file(r, log, "the values printed by the command (parameters, energies, checks)");
+    }
+    for (int k = 0; k < argc; k++)
+        free(argv[k]);
+    return st;
 }

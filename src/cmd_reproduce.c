@@ -25,6 +25,12 @@ static const job jobs[] = {
     /* continuation, bifurcations, dipole */
 
     /* dynamics and figures */
+    { "dyn-surfaces", "Surfaces of U (Figs. 2, 11)", reproduce_dyn_surfaces },
+    { "dyn-portraits", "Phase portraits (Figs. 3, 13)", reproduce_dyn_portraits },
+    { "dyn-hill", "Hill regions (Fig. 4)", reproduce_dyn_hill },
+    { "dyn-basins", "Basins of the sources (Figs. 5, 6)", reproduce_dyn_basins },
+    { "dyn-scatter", "Scattering (Figs. 7, 8)", reproduce_dyn_scatter },
+    { "dyn-streamlines", "Equilibria with streamlines (Figs. 9, 12)", reproduce_dyn_streamlines },
 
     /* paper audit */
 

@@ -33,6 +33,16 @@ int reproduce_equilibria(reproduce_t r);
 /* continuation, bifurcations, dipole */
 
 /* dynamics and figures */
+/* Runs the foilx command cmd with the NULL-terminated args (args[0] the
+   command name; "@" in an argument is replaced by r->outdir), its standard
+   output into outdir/log (listed in the index). Returns the status. */
+int reproduce_dyn_run(reproduce_t r, int (*cmd)(int, char **), const char *log, const char *const *args);
+int reproduce_dyn_surfaces(reproduce_t r);
+int reproduce_dyn_portraits(reproduce_t r);
+int reproduce_dyn_hill(reproduce_t r);
+int reproduce_dyn_basins(reproduce_t r);
+int reproduce_dyn_scatter(reproduce_t r);
+int reproduce_dyn_streamlines(reproduce_t r);
 
 /* paper audit */
 

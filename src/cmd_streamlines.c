@@ -206,3 +206,71 @@ out:
     fmpq_clear(lo); fmpq_clear(hi);
     return status;
 }
+
+#include "cmd_reproduce.h"
+#include "dyn_crit.h"
+
+int reproduce_dyn_streamlines(reproduce_t r)
+{
+    int st = 0;
+    const char *a9a[] = { "streamlines", "--a", "2", "--q1", "1", "--q2", "1", "--xc", "0", "--yc", "0",
+                          "--out", "@/fig9a.png", NULL };
+    if (reproduce_dyn_run(r, cmd_streamlines, "fig9a.txt", a9a) == 0)
+        reproduce_add_figure(r, "fig9a.png", "Fig. 9 (a). Equilibrium (0, 0) of the foil, R = 1, q1 = q2 = 1, a = 2, "
+                             "with streamlines.");
+    else
+        st = 1;
+    /* (b), (c): a = sqrt(2) + 0.01, here the rational 1.4242136; the
+       equilibria on x = 0 with y > 0 are found by Newton (floating point,
+       not certified) and passed on as decimals. */
+    foilx_params_t p;
+    foilx_params_init(p);
+    foilx_params_set_str(p, "a", "1.4242136");
+    foilx_params_set_str(p, "q1", "1");
+    foilx_params_set_str(p, "q2", "1");
+    model_d_t M;
+    model_d_init(M, p);
+    dyn_crit_point pts[32];
+    int np = dyn_crit_d_find(pts, 32, M, -6, 6, -6, 6, 60);
+    double ys[2];
+    int ny = 0;
+    for (int k = 0; k < np && ny < 2; k++)
+        if (pts[k].x == 0 && pts[k].y > 0)
+            ys[ny++] = pts[k].y;
+    foilx_params_clear(p);
+    if (ny == 2)
+    {
+        /* (b) the upper point sqrt(R^2 + ...), (c) the lower sqrt(R^2 - ...) */
+        double yb = ys[0] > ys[1] ? ys[0] : ys[1], yc = ys[0] > ys[1] ? ys[1] : ys[0];
+        char b[64], c[64];
+        snprintf(b, sizeof b, "%.17g", yb);
+        snprintf(c, sizeof c, "%.17g", yc);
+        const char *a9b[] = { "streamlines", "--a", "1.4242136", "--q1", "1", "--q2", "1", "--xc", "0", "--yc", b,
+                              "--x", "-3.5:3.5", "--y", "-2.5:3.5", "--out", "@/fig9b.png", NULL };
+        const char *a9c[] = { "streamlines", "--a", "1.4242136", "--q1", "1", "--q2", "1", "--xc", "0", "--yc", c,
+                              "--x", "-3.5:3.5", "--y", "-2.5:3.5", "--out", "@/fig9c.png", NULL };
+        if (reproduce_dyn_run(r, cmd_streamlines, "fig9b.txt", a9b) == 0)
+            reproduce_add_figure(r, "fig9b.png", "Fig. 9 (b). Equilibrium (0, sqrt(R^2 + sqrt(a^4 - 2R^2a^2))) for "
+                                 "a = sqrt(2) + 0.01 (here 1.4242136), with streamlines (position by Newton, floating point).");
+        else
+            st = 1;
+        if (reproduce_dyn_run(r, cmd_streamlines, "fig9c.txt", a9c) == 0)
+            reproduce_add_figure(r, "fig9c.png", "Fig. 9 (c). Equilibrium (0, sqrt(R^2 - sqrt(a^4 - 2R^2a^2))) for "
+                                 "a = sqrt(2) + 0.01 (here 1.4242136), with streamlines.");
+        else
+            st = 1;
+    }
+    else
+    {
+        reproduce_add_text(r, "Fig. 9 (b), (c): the two equilibria on x = 0, y > 0 were not found (%d found).", ny);
+        st = 1;
+    }
+    const char *a12[] = { "streamlines", "--a", "2", "--q1", "1", "--q2", "-1", "--xc", "0", "--yc", "0",
+                          "--out", "@/fig12.png", NULL };
+    if (reproduce_dyn_run(r, cmd_streamlines, "fig12.txt", a12) == 0)
+        reproduce_add_figure(r, "fig12.png", "Fig. 12. Equilibrium point (0, 0) of a foil of radius R = 1, q1 = -q2 = 1, "
+                             "a = 2, together with streamlines.");
+    else
+        st = 1;
+    return st;
+}

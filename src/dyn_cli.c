@@ -1,4 +1,7 @@
+#include <stdio.h>
+#include <unistd.h>
 #include <flint/fmpq.h>
+#include "output.h"
 #include "dyn_cli.h"
 
 int dyn_cli_number(double *res, const cli_t c, const char *name, const char *def)
@@ -31,4 +34,34 @@ int dyn_cli_opts(dyn_opts_t o, const cli_t c, double tmax_def)
         return 0;
     }
     return 1;
+}
+
+int dyn_cli_run_logged(int (*cmd)(int, char **), int argc, char **argv, const char *logpath)
+{
+    foilx_outfile_t o;
+    FILE *fp = foilx_outfile_open(o, logpath);
+    if (fp == NULL)
+        return 1;
+    fflush(stdout);
+    int saved = dup(1);
+    if (saved < 0)
+    {
+        foilx_outfile_abort(o);
+        return 1;
+    }
+    fflush(fp);
+    dup2(fileno(fp), 1);
+    int st = cmd(argc, argv);
+    fflush(stdout);
+    dup2(saved, 1);
+    close(saved);
+    if (st != 0)
+    {
+        foilx_outfile_abort(o);
+        return st;
+    }
+    /* The command wrote through fd 1 into the file; move to its end so the
+       stream's own (empty) buffer is consistent before commit. */
+    fseek(fp, 0, SEEK_END);
+    return foilx_outfile_commit(o) == 0 ? 0 : 1;
 }

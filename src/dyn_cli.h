@@ -23,4 +23,10 @@ int dyn_cli_opts(dyn_opts_t o, const cli_t c, double tmax_def);
    nearest double); 1 on success. */
 int dyn_cli_number(double *res, const cli_t c, const char *name, const char *def);
 
+/* Runs cmd(argc, argv) with its standard output going to the file
+   logpath (written whole or not at all: temporary file + rename); for the
+   reproduce jobs, which keep each command's printed values beside its
+   figure. Returns the command's status (1 if the log cannot be written). */
+int dyn_cli_run_logged(int (*cmd)(int, char **), int argc, char **argv, const char *logpath);
+
 #endif

@@ -15,10 +15,27 @@ int dyn_crit_d_find(dyn_crit_point *pts, int max, const model_d_t M, double xlo,
 {
     int m = 0;
     double scale = M->a + M->R;
-    for (int i = 0; i < n; i++)
-        for (int j = 0; j < n; j++)
+    /* Seeds: the n x n grid, then 4n on each of the lines y = 0 and x = 0
+       (the invariant line, and the symmetry line when q1 = q2, where
+       equilibria cluster). */
+    long total = (long) n * n + 8L * n;
+    for (long sidx = 0; sidx < total; sidx++)
         {
-            double x = xlo + (xhi - xlo) * (i + 0.5) / n, y = ylo + (yhi - ylo) * (j + 0.5) / n;
+            double x, y;
+            if (sidx < (long) n * n)
+            {
+                int i = (int) (sidx / n), j = (int) (sidx % n);
+                x = xlo + (xhi - xlo) * (i + 0.5) / n;
+                y = ylo + (yhi - ylo) * (j + 0.5) / n;
+            }
+            else
+            {
+                long t = sidx - (long) n * n;
+                int line = (int) (t / (4L * n));
+                double u = ((t % (4L * n)) + 0.5) / (4.0 * n);
+                x = line == 0 ? xlo + (xhi - xlo) * u : 0;
+                y = line == 0 ? 0 : ylo + (yhi - ylo) * u;
+            }
             if (!model_d_in_domain(M, x, y))
                 continue;
             int ok = 0;

@@ -21,7 +21,8 @@ typedef struct
 }
 dyn_crit_point;
 
-/* Finds critical points in [xlo, xhi] x [ylo, yhi] (seeds on an n x n grid);
+/* Finds critical points in [xlo, xhi] x [ylo, yhi] (seeds on an n x n grid
+   and 4n on each of the lines y = 0 and x = 0);
    writes at most max of them sorted by x then y, returns how many were
    found. y -> -y symmetric pairs are both listed. */
 int dyn_crit_d_find(dyn_crit_point *pts, int max, const model_d_t M, double xlo, double xhi,
