@@ -8,6 +8,10 @@
       with epsabs = epsrel = 1e-14 and its outcome compared with the label
       of run 1 (inferred or integrated). Pixels inside a contact disc are not
       sampled. Prints the fraction of equal labels.
+   3. Full brute force on a smaller grid (N3 x N3, default 200): every pixel
+      integrated on its own at tolerance 1e-14 (stride 1, no symmetry, no
+      early classification) against the defaults; fraction of equal labels.
+   Usage: b_basins [N [SAMPLES [fig5|fig6 [N3]]]].
    Threads: OMP_NUM_THREADS (default: all cores). */
 #include <math.h>
 #include <stdio.h>
@@ -59,8 +63,10 @@ int main(int argc, char **argv)
            fig6 ? "fig6" : "fig5", n, n, bo->xlo, bo->xhi, bo->ylo, bo->yhi, threads, B->seconds,
            B->ntraj, 100.0 * B->ntraj / ((double) n * n), (long) n * n, B->ntraj / B->seconds,
            B->max_drift);
-    printf("  labels: left %ld, right %ld, escapes %ld, undecided %ld, failed %ld, in discs %ld\n",
-           B->count[0], B->count[1], B->count[2], B->count[3], B->count[4], B->count[5]);
+    printf("  labels: left %ld, right %ld, escapes %ld, undecided %ld, failed %ld, in discs %ld; %ld decided early "
+           "(capture annuli %g, %g for E <= %g)\n",
+           B->count[0], B->count[1], B->count[2], B->count[3], B->count[4], B->count[5], B->nearly,
+           B->early.ok[0] ? B->early.w[0] : 0.0, B->early.ok[1] ? B->early.w[1] : 0.0, B->early.E_max);
 
     /* Agreement on a subsample, brute force at tight tolerance. */
     dyn_opts_init(tight);
@@ -109,6 +115,34 @@ int main(int argc, char **argv)
            foilx_wall_seconds() - t0);
     free(si);
     free(sj);
+
+    /* 3. Full brute force on a smaller grid. */
+    int n3 = argc > 4 ? atoi(argv[4]) : 200;
+    if (n3 > 0)
+    {
+        dyn_basins_opts_t b3;
+        dyn_basins_t D1, D2;
+        *b3 = *bo;
+        b3->nx = b3->ny = n3;
+        b3->progress = 0;
+        dyn_basins_init(D1);
+        dyn_basins_init(D2);
+        dyn_basins_compute(D1, M, o, b3);
+        b3->stride = 1; b3->symmetry = 0; b3->early = 0;
+        dyn_basins_compute(D2, M, tight, b3);
+        long eq = 0, N3 = (long) n3 * n3, phys = 0;
+        for (long k = 0; k < N3; k++)
+            if (D2->label[k] != DYN_LABEL_FORBIDDEN)
+            {
+                phys++;
+                eq += D1->label[k] == D2->label[k];
+            }
+        printf("  full brute force %d x %d at tolerance 1e-14 (%ld trajectories, %.1f s) vs defaults (%.2f s): "
+               "%.4f%% of %ld physical pixels equal (%ld differ)\n", n3, n3, D2->ntraj, D2->seconds, D1->seconds,
+               100.0 * eq / phys, phys, phys - eq);
+        dyn_basins_clear(D1);
+        dyn_basins_clear(D2);
+    }
     flint_randclear(st);
     dyn_basins_clear(B);
     foilx_params_clear(p);

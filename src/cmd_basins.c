@@ -37,6 +37,7 @@ static const cli_opt opts[] = {
     { "stride", "S", "coarse lattice stride, a power of 2 (default 8; 1 = brute force)" },
     { "halo", "H", "0 or 1: also check the neighbouring coarse cells (default 1)" },
     { "no-symmetry", NULL, "do not use the mirror symmetry y -> -y" },
+    { "no-early", NULL, "no early classification by the proven capture annuli" },
     { "no-progress", NULL, "no progress bar (shown only when stderr is a terminal)" },
     DYN_CLI_OPTS,
     { "out", "FIG", "image (.png, .svg, .pdf); the CSV is written beside it" },
@@ -199,6 +200,8 @@ int cmd_basins(int argc, char **argv)
         bo->symmetry = 0;
     if (cli_has(c, "no-progress"))
         bo->progress = 0;
+    if (cli_has(c, "no-early"))
+        bo->early = 0;
     char msg[512];
     if (!dyn_basins_opts_validate(bo, msg, sizeof msg))
     {
@@ -237,8 +240,9 @@ int cmd_basins(int argc, char **argv)
     snprintf(hdr, sizeof hdr,
              "# foilx basins (heuristic integration: GSL %s, epsabs %g, epsrel %g, tmax %g, contact gap %g)\n"
              "# %s; grid %d x %d pixel centres over [%g, %g] x [%g, %g]; stride %d, halo %d\n"
-             "# t: event time where integrated (contact at d = R(1+gap), escape, or tmax); empty where the\n"
-             "# label was inferred from the coarse lattice (integrated = 0)\n",
+             "# t: event time where integrated (integrated = 1: contact at d = R(1+gap), escape, or tmax);\n"
+             "# integrated = 2: the fall was decided on entering a proven capture annulus and t is a proven\n"
+             "# upper bound of the contact time; empty t where the label was inferred by refinement (integrated = 0)\n",
              o->stepper, o->epsabs, o->epsrel, o->tmax, o->contact_gap, title, bo->nx, bo->ny,
              bo->xlo, bo->xhi, bo->ylo, bo->yhi, bo->stride, bo->halo);
     foilx_outfile_t oc, og;
@@ -276,6 +280,16 @@ int cmd_basins(int argc, char **argv)
             B->ntraj, (long) bo->nx * bo->ny, 100.0 * B->ntraj / ((double) bo->nx * bo->ny),
             B->seconds, B->ntraj / fmax(B->seconds, 1e-9));
     fprintf(so, "largest relative energy drift: %.3e\n", B->max_drift);
+    if (bo->early)
+    {
+        fprintf(so, "capture annuli (proven in ball arithmetic for E <= %.6g): ", B->early.E_max);
+        for (int k = 0; k < 2; k++)
+            if (B->early.ok[k])
+                fprintf(so, "%s source R < d <= R + %g; ", k ? "right" : "left", B->early.w[k]);
+            else
+                fprintf(so, "%s source none; ", k ? "right" : "left");
+        fprintf(so, "%ld trajectories decided early\n", B->nearly);
+    }
     if (fig) fprintf(so, "figure: %s\n", fig);
     if (csv && strcmp(csv, "-")) fprintf(so, "csv: %s\n", csv);
     if (grid) fprintf(so, "grid: %s\n", grid);

@@ -18,6 +18,7 @@ void dyn_basins_opts_init(dyn_basins_opts_t bo)
     bo->stride = 8;
     bo->halo = 1;
     bo->symmetry = 1;
+    bo->early = 1;
     bo->progress = isatty(2);
 }
 
@@ -147,6 +148,30 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
     int j0 = sym ? ny / 2 : 0;  /* first row computed */
     int nr = ny - j0;           /* rows in the computed band */
 
+    /* Capture annuli for the largest initial energy of the grid. */
+    dyn_opts_struct ow = *o;
+    memset(&B->early, 0, sizeof B->early);
+    if (bo->early)
+    {
+        double Emax = -HUGE_VAL, s0[4];
+        for (int j = j0; j < ny; j++)
+            for (int i = 0; i < nx; i++)
+            {
+                dyn_basins_initial(s0, M, bo, i, j);
+                if (model_d_in_domain(M, s0[0], s0[1]))
+                    Emax = fmax(Emax, model_d_hamiltonian(M, s0));
+            }
+        if (isfinite(Emax))
+        {
+            foilx_params_t pp;
+            dyn_early_params(pp, M);
+            dyn_early_certify(&B->early, pp, Emax, o->contact_gap, 64);
+            foilx_params_clear(pp);
+            if (B->early.ok[0] || B->early.ok[1])
+                ow.early = &B->early;
+        }
+    }
+
     int nthreads = 1;
 #ifdef _OPENMP
     nthreads = omp_get_max_threads();
@@ -159,10 +184,10 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
     }
     int bad = 0;
     for (int t = 0; t < nthreads; t++)
-        if (dyn_integrator_init(I + t, M, o) != 0)
+        if (dyn_integrator_init(I + t, M, &ow) != 0)
             bad = 1;
     nodelist L = { NULL, 0, 0, 0 };
-    long ntraj = 0, nsteps = 0, done = 0;
+    long ntraj = 0, nsteps = 0, done = 0, nearly = 0;
     double max_drift = 0;
     int status = bad ? -1 : 0;
 
@@ -229,7 +254,7 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
         if (status != 0)
             break;
         long n = L.n;
-#pragma omp parallel for schedule(dynamic, 8) reduction(+:ntraj, nsteps) reduction(max:max_drift)
+#pragma omp parallel for schedule(dynamic, 8) reduction(+:ntraj, nsteps, nearly) reduction(max:max_drift)
         for (long q = 0; q < n; q++)
         {
             int tid = 0;
@@ -243,8 +268,9 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
             dyn_basins_initial(s0, M, bo, i, j);
             dyn_integrator_run(r, I + tid, s0, NULL, NULL);
             B->label[k] = (unsigned char) r->outcome;
-            B->time[k] = (float) r->t;
-            B->integrated[k] = 1;
+            B->time[k] = (float) (r->early ? r->t_contact : r->t);
+            B->integrated[k] = r->early ? 2 : 1;
+            nearly += r->early;
             ntraj++;
             nsteps += r->nsteps;
             if (r->drift > max_drift)
@@ -286,6 +312,7 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
         if (B->label[k] < 6)
             B->count[B->label[k]]++;
     B->ntraj = ntraj;
+    B->nearly = nearly;
     B->nsteps = nsteps;
     B->max_drift = max_drift;
     B->seconds = foilx_wall_seconds() - t0;

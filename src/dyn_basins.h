@@ -16,6 +16,11 @@
      lattice node is given that label without integrating. This assumes no
      basin feature is thinner than the coarse cells; the benchmark measures
      the agreement with a brute-force run (stride 1).
+   - Early classification (PROVEN, dyn_early.h): capture annuli around the
+     sources are certified in ball arithmetic for the largest initial energy
+     of the grid; a trajectory entering one while moving towards its source
+     is labelled at once (integrated = 2; t is then a proven upper bound of
+     the time the contact event is reached).
    Nodes inside a contact disc are labelled DYN_LABEL_FORBIDDEN directly. */
 #ifndef FOILX_DYN_BASINS_H
 #define FOILX_DYN_BASINS_H
@@ -40,6 +45,7 @@ typedef struct
     int stride;           /* coarse lattice stride, a power of 2; 1 = brute force (default 8) */
     int halo;             /* 0 or 1 (default 1), see above */
     int symmetry;         /* use y -> -y when the grid is symmetric (default 1) */
+    int early;            /* early classification by capture annuli (default 1) */
     int progress;         /* progress bar on stderr (default: if stderr is a terminal) */
 }
 dyn_basins_opts_struct;
@@ -51,7 +57,11 @@ typedef struct
     int nx, ny;
     unsigned char *label;  /* label[j * nx + i] */
     float *time;           /* event time; NaN where not integrated */
-    unsigned char *integrated;  /* 1 where the trajectory was integrated (or mirrored) */
+    unsigned char *integrated;  /* 1 integrated to the event, 2 decided early by a capture
+                                   annulus, 0 label inferred by refinement (mirrored rows as
+                                   their partners) */
+    dyn_early_struct early;     /* the annuli used (ok[] = 0 when off) */
+    long nearly;           /* trajectories decided early */
     long ntraj;            /* trajectories integrated */
     long nsteps;           /* accepted steps in all */
     double max_drift;      /* largest relative energy drift of the runs */

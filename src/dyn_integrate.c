@@ -60,6 +60,7 @@ void dyn_opts_init(dyn_opts_t o)
     o->r_far = 0;
     o->max_steps = 1000000;
     o->locate = 1;
+    o->early = NULL;
 }
 
 int dyn_opts_validate(const dyn_opts_t o, char *msg, size_t len)
@@ -382,6 +383,23 @@ void dyn_integrator_run(dyn_result_t res, dyn_integrator_t I, const double *s0,
         }
         gl = ngl;
         gr = ngr;
+        if (I->opts.early != NULL)
+        {
+            double tb;
+            int k = dyn_early_decided(&tb, I->opts.early, M, E, t, y);
+            if (k >= 0)
+            {
+                if (obs != NULL)
+                    obs(arg, t, y);
+                res->outcome = k == 0 ? DYN_FALLS_LEFT : DYN_FALLS_RIGHT;
+                res->early = 1;
+                res->t_contact = tb;
+                res->t = t;
+                memcpy(res->s, y, sizeof y);
+                res->nrhs = I->nrhs;
+                return;
+            }
+        }
         if (obs != NULL && obs(arg, t, y))
         {
             res->outcome = DYN_UNDECIDED;

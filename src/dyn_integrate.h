@@ -20,6 +20,8 @@
      |U| and |z.grad U| (both O(1/|z|^2) at large |z|) keep decreasing beyond
      r_far: the one assumption (stated, not proven) of this test.
    - time limit tmax: "undecided".
+   - with opts->early (dyn_early.h): entering a proven capture annulus of a
+     source while moving towards it decides the fall at once.
    The relative energy drift of a run is max over accepted steps of
    |H(t) - H(0)| / (T(0) + |U(0)|) with T the kinetic energy. */
 #ifndef FOILX_DYN_INTEGRATE_H
@@ -27,6 +29,7 @@
 
 #include <gsl/gsl_odeiv2.h>
 #include "model.h"
+#include "dyn_early.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -68,6 +71,7 @@ typedef struct
     double r_far;         /* escape radius; <= 0: automatic, 10 (a + R) */
     long max_steps;       /* accepted-step budget, then "undecided" (default 10^6) */
     int locate;           /* locate events inside the step (default 1) */
+    const dyn_early_struct *early;  /* proven capture annuli (dyn_early.h), or NULL (default) */
 }
 dyn_opts_struct;
 
@@ -86,6 +90,9 @@ typedef struct
     double s[4];          /* state at t */
     double H0;            /* H at t = 0 */
     double drift;         /* relative energy drift, see above */
+    int early;            /* 1 if the fall was decided by a capture annulus (then t is the
+                             time of the decision and t_contact a proven upper bound of
+                             the time the contact event is reached) */
     long nsteps;          /* accepted steps */
     long nrhs;            /* right-hand side evaluations */
     const char *reason;   /* for undecided/failed: why (static string) */
