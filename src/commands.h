@@ -9,6 +9,7 @@ int cmd_eval(int argc, char **argv);
 
 /* exact systems and certified equilibria (poly/) */
 int cmd_system(int argc, char **argv);
+int cmd_equilibria(int argc, char **argv);
 
 /* continuation, bifurcations, dipole (continuation/) */
 int cmd_continue(int argc, char **argv);
@@ -24,6 +25,7 @@ int cmd_basins(int argc, char **argv);
 int cmd_scatter(int argc, char **argv);
 
 /* paper audit */
+int cmd_audit(int argc, char **argv);
 
 /* main job */
 int cmd_reproduce(int argc, char **argv);

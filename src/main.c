@@ -19,6 +19,7 @@ static const command commands[] = {
 
     /* exact systems and certified equilibria */
     { "system", cmd_system, "the exact polynomial system of the equilibria, from (1.4)" },
+    { "equilibria", cmd_equilibria, "every equilibrium, certified and classified, count proven" },
 
     /* continuation, bifurcations, dipole */
     { "continue", cmd_continue, "numerical continuation of the equilibria in a, q1 or q2 (heuristic)" },
@@ -34,6 +35,7 @@ static const command commands[] = {
     { "scatter", cmd_scatter, "scattering angle and deviation against b0 (Figs. 7, 8)" },
 
     /* paper audit */
+    { "audit", cmd_audit, "check the paper's formulas and claims against (1.4)" },
 
     /* main job */
     { "reproduce", cmd_reproduce, "the main job: the paper's results into ./out" },
