@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "dyn_basins.h"
 #include "dyn_cli.h"
+#include "dyn_crit.h"
 #include "fig.h"
 #include "figx_plot.h"
 #include "output.h"
@@ -77,8 +78,8 @@ static void write_grid(FILE *fp, const dyn_basins_t B, const dyn_basins_opts_t b
     fwrite(B->time, sizeof(float), N, fp);
 }
 
-static int draw(const char *path, const model_d_t M, const dyn_basins_t B, const dyn_basins_opts_t bo,
-                const char *title, char *msg, size_t len)
+static int draw(const char *path, const model_d_t M, const foilx_params_t p, const dyn_basins_t B,
+                const dyn_basins_opts_t bo, const char *title, char *msg, size_t len)
 {
     fig_t f;
     int nx = B->nx, ny = B->ny;
@@ -128,22 +129,36 @@ static int draw(const char *path, const model_d_t M, const dyn_basins_t B, const
     plcol0(1);
     plbox("bcnst", 0, 0, "bcnstv", 0, 0);
     figx_contact_circles(M, 5, 1, 2, 0);
+    /* The equilibria (certified list; floating point if undecided). */
+    dyn_crit_point pts[64];
+    int cert, np = dyn_crit_find(pts, 64, &cert, NULL, 0, p), nin = 0;
+    double ex[64], ey[64];
+    for (int k = 0; k < np; k++)
+        if (pts[k].x >= bo->xlo && pts[k].x <= bo->xhi && pts[k].y >= bo->ylo && pts[k].y <= bo->yhi)
+        {
+            ex[nin] = pts[k].x;
+            ey[nin++] = pts[k].y;
+        }
+    figx_points(nin, ex, ey, 7, 1.0);
     plcol0(1);
     pllab("x#dc#u(0)", "y#dc#u(0)", "");
     plmtex("t", 1.0, 0.5, 0.5, title);
-    const char *text[6] = { "falls onto the left source", "falls onto the right source", "escapes to infinity",
-                            "undecided (time limit)", "contact circles (2.2)", "left/right boundary" };
-    const char kind[6] = { 'b', 'b', 'b', 'b', 'l', 'l' };
-    const int col[6] = { 2, 4, 0, 8, 5, 1 };
+    const char *text[7] = { "falls onto the left source", "falls onto the right source", "escapes to infinity",
+                            "undecided (time limit)", "contact circles (2.2)", "left/right boundary",
+                            cert ? "equilibria (certified)" : "equilibria (floating point)" };
+    const char kind[7] = { 'b', 'b', 'b', 'b', 'l', 'l', 's' };
+    const int col[7] = { 2, 4, 0, 8, 5, 1, 7 };
     /* Only the entries that occur. */
-    const char *t2[6];
-    char k2[6];
-    int c2[6], n2 = 0;
-    for (int e = 0; e < 6; e++)
+    const char *t2[7];
+    char k2[7];
+    int c2[7], n2 = 0;
+    for (int e = 0; e < 7; e++)
     {
         if (e < 4 && B->count[e] == 0)
             continue;
         if (e == 5 && B->count[DYN_ESCAPES] != 0)
+            continue;
+        if (e == 6 && nin == 0)
             continue;
         t2[n2] = text[e];
         k2[n2] = kind[e];
@@ -260,7 +275,7 @@ int cmd_basins(int argc, char **argv)
     }
     if (fc) write_csv(fc, B, bo, hdr);
     if (fg) write_grid(fg, B, bo);
-    if (fig != NULL && draw(fig, M, B, bo, title, msg, sizeof msg) != 0)
+    if (fig != NULL && draw(fig, M, p, B, bo, title, msg, sizeof msg) != 0)
     {
         if (fc) foilx_outfile_abort(oc);
         if (fg) foilx_outfile_abort(og);

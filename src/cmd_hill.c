@@ -18,8 +18,9 @@ static const char usage_text[] =
     "several energies, one panel each, with the contact circles and the critical points\n"
     "of U. Without --E the energies are chosen at and between the critical values of U\n"
     "(plus one below all and one between the largest and 0) and printed. The critical\n"
-    "points are found in FLOATING POINT (Newton from a grid of seeds): NOT certified and\n"
-    "not proven complete. The CSV beside the figure holds the grid of U.";
+    "points are the certified complete list of poly_equilibria (foilx equilibria); if that\n"
+    "is undecided, a floating-point search, labelled so. The CSV beside the figure holds\n"
+    "the grid of U.";
 
 static const cli_opt opts[] = {
     CLI_PARAM_OPTS,
@@ -94,8 +95,9 @@ int cmd_hill(int argc, char **argv)
     model_d_t M;
     model_d_init(M, p);
     dyn_crit_point pts[64];
-    double span = M->a + M->R;
-    int np = dyn_crit_d_find(pts, 64, M, -4 * span, 4 * span, -4 * span, 4 * span, 60);
+    int cert;
+    char creason[320];
+    int np = dyn_crit_find(pts, 64, &cert, creason, sizeof creason, p);
     double cv[64];
     int ncv = 0;
     for (int k = 0; k < np; k++)
@@ -152,8 +154,10 @@ int cmd_hill(int argc, char **argv)
              p->q1_text, p->q2_text, p->R_text, p->rho_text);
     fprintf(fc, "# foilx hill: %s\n", title);
     for (int k = 0; k < np; k++)
-        fprintf(fc, "# critical point (floating point, not certified): (%.15g, %.15g), U = %.15g, Morse index %d\n",
-                pts[k].x, pts[k].y, pts[k].U, pts[k].index);
+        fprintf(fc, "# critical point (%s): (%.15g, %.15g), U = %.15g, Morse index %d\n",
+                dyn_crit_label(cert), pts[k].x, pts[k].y, pts[k].U, pts[k].index);
+    if (creason[0])
+        fprintf(fc, "# %s\n", creason);
     for (int e = 0; e < nE; e++)
         fprintf(fc, "# E%d = %.15g (%s)\n", e + 1, E[e], why[e]);
     fprintf(fc, "x,y,U\n");
@@ -224,7 +228,8 @@ int cmd_hill(int argc, char **argv)
     plschr(0, 0.75);
     plmtex("t", -1.3, 0.5, 0.5, title);
     plschr(0, 0.6);
-    plmtex("t", -3.0, 0.5, 0.5, "grey: U < E; black line: U = E; dots: critical points (floating point, not certified); red: contact circles");
+    plmtex("t", -3.0, 0.5, 0.5, cert ? "grey: U < E; black line: U = E; dots: the critical points (certified complete list); red: contact circles"
+                                     : "grey: U < E; black line: U = E; dots: critical points (floating point, not certified); red: contact circles");
     figx_field_clear(F);
     if (fig_close(f) != 0 || foilx_outfile_commit(oc) != 0)
     {
@@ -234,8 +239,10 @@ int cmd_hill(int argc, char **argv)
     }
     printf("# foilx hill: %s (exact rationals, rounded to double)\n", title);
     for (int k = 0; k < np; k++)
-        printf("critical point (floating point, not certified): (%.12g, %.12g), U = %.12g, Morse index %d\n",
-               pts[k].x, pts[k].y, pts[k].U, pts[k].index);
+        printf("critical point (%s): (%.12g, %.12g), U = %.12g, Morse index %d\n",
+               dyn_crit_label(cert), pts[k].x, pts[k].y, pts[k].U, pts[k].index);
+    if (creason[0])
+        printf("%s\n", creason);
     for (int e = 0; e < nE; e++)
         printf("E%d = %.12g (%s)\n", e + 1, E[e], why[e]);
     printf("figure: %s\ncsv: %s\n", fig, csvpath);

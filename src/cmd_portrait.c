@@ -22,7 +22,7 @@ static const char usage_text[] =
     "                      [--out FIG] [parameters]\n\n"
     "--line (default): the phase portrait of the motion on the invariant line y = p_y = 0\n"
     "(2.4) in (x, p_x), drawn as level sets of H = p_x^2/(2 mu) + U(x, 0); the fixed\n"
-    "points (zeros of U_x(x, 0), found in floating point: NOT certified) are red dots and\n"
+    "points (the equilibria on y = 0 of the certified list of poly_equilibria) are red dots and\n"
     "the separatrices through them are the level sets of H at their energies (thick);\n"
     "the contact boundaries x = -+a -+ R are red dashed lines.\n"
     "--dipole: the reduced system (3.3) of the foil and a dipole of strength M = --q1\n"
@@ -182,15 +182,28 @@ int cmd_portrait(int argc, char **argv)
             for (int j = 0; j < F->ny; j++)
                 F->z[i][j] = F->yg[j] * F->yg[j] / (2 * M->mu) + U;
         }
+        /* Fixed points of (2.4): the equilibria on the axis y = 0, from the
+           certified list (floating-point zeros of U_x(x, 0) if undecided). */
         double xs[16], Hs[16];
-        int nfix = dyn_crit_d_line(xs, 16, M, xlo, xhi, 20000);
+        dyn_crit_point pts[64];
+        int cert, nfix = 0;
+        char creason[320];
+        int np = dyn_crit_find(pts, 64, &cert, creason, sizeof creason, p);
+        if (cert)
+        {
+            for (int k = 0; k < np && nfix < 16; k++)
+                if (pts[k].y == 0 && pts[k].yrad == 0 && pts[k].x > xlo && pts[k].x < xhi)
+                    xs[nfix++] = pts[k].x;
+        }
+        else
+            nfix = dyn_crit_d_line(xs, 16, M, xlo, xhi, 20000);
         for (int k = 0; k < nfix; k++)
             Hs[k] = model_d_U(M, xs[k], 0);
         snprintf(title, sizeof title, "invariant line (2.4): a=%s q1=%s q2=%s R=%s rho=%s m=%s",
                  p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text);
         fprintf(fc, "# foilx portrait --line: %s\n# H = p_x^2/(2 mu) + U(x, 0), mu = %.17g\n", title, M->mu);
         for (int k = 0; k < nfix; k++)
-            fprintf(fc, "# fixed point (floating point, not certified): x* = %.15g, H* = %.15g\n", xs[k], Hs[k]);
+            fprintf(fc, "# fixed point (%s): x* = %.15g, H* = %.15g\n", dyn_crit_label(cert), xs[k], Hs[k]);
         fprintf(fc, "x,p_x,H\n");
         csv_grid(fc, F, "x", "p_x", "H", 0, 0);
         if (fig_open(f, fig, FIG_COLUMN_WIDTH, FIG_COLUMN_HEIGHT, msg, sizeof msg) != 0)
@@ -243,14 +256,16 @@ int cmd_portrait(int argc, char **argv)
                 draw_vline(edges[e], plo, phi, 5, 2);
         figx_points(nfix, xs, (double[16]) { 0 }, 5, 1.2);
         const char *text[4] = { "level sets of H", "separatrices (H = H* of the fixed point)",
-                                "contact with a source", "fixed point (x*, 0), floating point" };
+                                "contact with a source", cert ? "fixed point (x*, 0), certified" : "fixed point (x*, 0), floating point" };
         const char kind[4] = { 'l', 'l', 'l', 's' };
         const int col[4] = { 3, 1, 5, 5 }, sty[4] = { 1, 1, 2, 1 };
         figx_legend_below(4, text, kind, col, sty, 2);
         figx_field_clear(F);
         printf("# foilx portrait --line: %s\n", title);
         for (int k = 0; k < nfix; k++)
-            printf("fixed point (floating point, not certified): x* = %.15g, H* = U(x*, 0) = %.15g\n", xs[k], Hs[k]);
+            printf("fixed point (%s): x* = %.15g, H* = U(x*, 0) = %.15g\n", dyn_crit_label(cert), xs[k], Hs[k]);
+        if (creason[0])
+            printf("%s\n", creason);
     }
     else
     {
@@ -426,7 +441,7 @@ int reproduce_dyn_portraits(reproduce_t r)
     {
         reproduce_add_figure(r, "fig3.png", "Fig. 3. Phase portrait of the system (2.4) for the parameters (2.1), m = 1. "
                              "Red dashed: contact of the foil with a source; red dot: the fixed point (x*, 0) "
-                             "(floating point, not certified); thick: the separatrices H = H*.");
+                             "(certified, see fig3.txt); thick: the separatrices H = H*.");
         reproduce_add_file(r, "fig3.csv", "grid of H(x, p_x)");
     }
     int st2 = reproduce_dyn_run(r, cmd_portrait, "fig13.txt", a13);

@@ -221,8 +221,8 @@ int reproduce_dyn_streamlines(reproduce_t r)
     else
         st = 1;
     /* (b), (c): a = sqrt(2) + 0.01, here the rational 1.4242136; the
-       equilibria on x = 0 with y > 0 are found by Newton (floating point,
-       not certified) and passed on as decimals. */
+       equilibria on x = 0 with y > 0, from the certified list (midpoints of
+       the boxes, passed on as decimals). */
     foilx_params_t p;
     foilx_params_init(p);
     foilx_params_set_str(p, "a", "1.4242136");
@@ -231,14 +231,16 @@ int reproduce_dyn_streamlines(reproduce_t r)
     model_d_t M;
     model_d_init(M, p);
     dyn_crit_point pts[32];
-    int np = dyn_crit_d_find(pts, 32, M, -6, 6, -6, 6, 60);
+    int cert;
+    int np = dyn_crit_find(pts, 32, &cert, NULL, 0, p);
     double ys[2];
     int ny = 0;
     for (int k = 0; k < np && ny < 2; k++)
-        if (pts[k].x == 0 && pts[k].y > 0)
+        if (fabs(pts[k].x) <= pts[k].xrad + 1e-300 && pts[k].y > 0)
             ys[ny++] = pts[k].y;
     foilx_params_clear(p);
-    if (ny == 2)
+    (void) M;
+    if (ny == 2 && cert)
     {
         /* (b) the upper point sqrt(R^2 + ...), (c) the lower sqrt(R^2 - ...) */
         double yb = ys[0] > ys[1] ? ys[0] : ys[1], yc = ys[0] > ys[1] ? ys[1] : ys[0];
@@ -251,7 +253,7 @@ int reproduce_dyn_streamlines(reproduce_t r)
                               "--x", "-3.5:3.5", "--y", "-2.5:3.5", "--out", "@/fig9c.png", NULL };
         if (reproduce_dyn_run(r, cmd_streamlines, "fig9b.txt", a9b) == 0)
             reproduce_add_figure(r, "fig9b.png", "Fig. 9 (b). Equilibrium (0, sqrt(R^2 + sqrt(a^4 - 2R^2a^2))) for "
-                                 "a = sqrt(2) + 0.01 (here 1.4242136), with streamlines (position by Newton, floating point).");
+                                 "a = sqrt(2) + 0.01 (here 1.4242136), with streamlines (position: midpoint of the certified box).");
         else
             st = 1;
         if (reproduce_dyn_run(r, cmd_streamlines, "fig9c.txt", a9c) == 0)
@@ -262,7 +264,7 @@ int reproduce_dyn_streamlines(reproduce_t r)
     }
     else
     {
-        reproduce_add_text(r, "Fig. 9 (b), (c): the two equilibria on x = 0, y > 0 were not found (%d found).", ny);
+        reproduce_add_text(r, "Fig. 9 (b), (c): the two equilibria on x = 0, y > 0 were not certified (%d found).", ny);
         st = 1;
     }
     const char *a12[] = { "streamlines", "--a", "2", "--q1", "1", "--q2", "-1", "--xc", "0", "--yc", "0",

@@ -21,7 +21,8 @@ static const char usage_text[] =
     "shaded map with contours, the critical points marked as black dots. With --a-list\n"
     "(Fig. 11): for each a a surface and, below it, the section by the plane x = 0.\n"
     "U -> -inf at the contact circles: the surface is cut at --clip (default: 4 times the\n"
-    "lowest critical value, or -1). Critical points: FLOATING POINT (Newton), NOT certified.\n"
+    "lowest critical value, or -1). Critical points: the certified list of poly_equilibria\n"
+    "(or, if undecided, a floating-point search, labelled so).\n"
     "The CSV beside the figure holds the grids of U (a, x, y, U).";
 
 static const cli_opt opts[] = {
@@ -164,7 +165,7 @@ int cmd_surface(int argc, char **argv)
         snprintf(t2, sizeof t2, "U(x, y): a=%s q1=%s q2=%s R=%s rho=%s", p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text);
         strcpy(title, t2);
     }
-    fprintf(fc, "# foilx surface: %s; critical points in floating point (not certified)\n", title);
+    fprintf(fc, "# foilx surface: %s\n", title);
     int height = multi ? (int) (FIG_COLUMN_HEIGHT * 0.95) : (int) (FIG_COLUMN_HEIGHT * 1.25);
     if (fig_open(f, fig, FIG_COLUMN_WIDTH, height, msg, sizeof msg) != 0)
     {
@@ -181,8 +182,9 @@ int cmd_surface(int argc, char **argv)
         model_d_t M;
         model_d_init(M, ps + e);
         dyn_crit_point pts[64];
-        double span = M->a + M->R;
-        int np = dyn_crit_d_find(pts, 64, M, -4 * span, 4 * span, -4 * span, 4 * span, 60);
+        int cert;
+        char creason[320];
+        int np = dyn_crit_find(pts, 64, &cert, creason, sizeof creason, ps + e);
         /* Keep the points inside the drawn box. */
         int m = 0;
         for (int k = 0; k < np; k++)
@@ -200,11 +202,13 @@ int cmd_surface(int argc, char **argv)
             goto fail;
         }
         clipped(F, M, zc);
-        fprintf(fc, "# a = %s: U clipped below at %.6g; %d critical point(s):", atext[e], zc, np);
+        fprintf(fc, "# a = %s: U clipped below at %.6g; %d critical point(s) in the box (%s)%s%s:", atext[e], zc, np,
+                dyn_crit_label(cert), creason[0] ? "; " : "", creason);
         for (int k = 0; k < np; k++)
             fprintf(fc, " (%.12g, %.12g) U=%.12g index %d;", pts[k].x, pts[k].y, pts[k].U, pts[k].index);
         fprintf(fc, "\n");
-        printf("a = %s: %d critical point(s) (floating point, not certified)", atext[e], np);
+        printf("a = %s: %d critical point(s) in the box (%s)%s%s", atext[e], np, dyn_crit_label(cert),
+               creason[0] ? "; " : "", creason);
         for (int k = 0; k < np; k++)
             printf(" (%.9g, %.9g) U=%.9g index %d;", pts[k].x, pts[k].y, pts[k].U, pts[k].index);
         printf("\n");
@@ -345,7 +349,8 @@ int reproduce_dyn_surfaces(reproduce_t r)
     if (st == 0)
     {
         reproduce_add_figure(r, "fig2.png", "Fig. 2. The surface of the potential (1.4) for the parameters (2.1) "
-                             "(on different sides). Black dots: critical points (floating point, not certified).");
+                             "(on different sides). Black dots: the critical points (certified list of foilx equilibria, "
+                             "see fig2.txt).");
         reproduce_add_file(r, "fig2.csv", "grid of U (a, x, y, U)");
     }
     int st2 = reproduce_dyn_run(r, cmd_surface, "fig11.txt", a11);

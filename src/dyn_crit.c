@@ -1,6 +1,9 @@
 #include <math.h>
 #include <stdlib.h>
+#include <stdio.h>
+#include <string.h>
 #include "dyn_crit.h"
+#include "poly_equilibria.h"
 
 static int cmp_pt(const void *a, const void *b)
 {
@@ -81,6 +84,8 @@ int dyn_crit_d_find(dyn_crit_point *pts, int max, const model_d_t M, double xlo,
             if (dup || m >= max)
                 continue;
             dyn_crit_point *p = pts + m++;
+            p->certified = 0;
+            p->xrad = p->yrad = 0;
             p->x = x;
             p->y = y;
             model_d_eval(&p->U, NULL, p->hess, M, x, y);
@@ -124,5 +129,55 @@ int dyn_crit_d_line(double *xs, int max, const model_d_t M, double lo, double hi
         xp = x;
         gp = g[0];
     }
+    return m;
+}
+
+const char *dyn_crit_label(int certified)
+{
+    return certified ? "certified (complete list, poly_equilibria)" : "floating point, not certified";
+}
+
+int dyn_crit_find(dyn_crit_point *pts, int max, int *certified, char *reason, size_t len,
+                  const foilx_params_t p)
+{
+    poly_equilibria_t res;
+    poly_equilibria_opts_t opts;
+    int m = 0;
+    poly_equilibria_opts_init(opts);
+    poly_equilibria_init(res);
+    *certified = 0;
+    if (reason != NULL && len > 0)
+        reason[0] = '\0';
+    if (poly_equilibria_solve(res, p, opts) == POLY_CERTIFIED)
+    {
+        *certified = 1;
+        for (slong k = 0; k < res->n && m < max; k++)
+        {
+            poly_equilibrium_struct *e = res->eq + k;
+            dyn_crit_point *q = pts + m++;
+            q->x = arf_get_d(arb_midref(e->x), ARF_RND_NEAR);
+            q->y = arf_get_d(arb_midref(e->y), ARF_RND_NEAR);
+            q->xrad = mag_get_d(arb_radref(e->x));
+            q->yrad = mag_get_d(arb_radref(e->y));
+            q->U = arf_get_d(arb_midref(e->U), ARF_RND_NEAR);
+            for (int i = 0; i < 3; i++)
+                q->hess[i] = arf_get_d(arb_midref(e->hess[i]), ARF_RND_NEAR);
+            q->index = e->potential_type == POTENTIAL_MINIMUM ? 0 : e->potential_type == POTENTIAL_SADDLE ? 1
+                     : e->potential_type == POTENTIAL_MAXIMUM ? 2 : -1;
+            q->certified = 1;
+        }
+        if (res->n > max && reason != NULL)
+            snprintf(reason, len, "only the first %d of %ld equilibria kept", max, (long) res->n);
+    }
+    else
+    {
+        if (reason != NULL)
+            snprintf(reason, len, "certified list undecided (%s): floating-point search instead", res->reason);
+        model_d_t M;
+        model_d_init(M, p);
+        double span = M->a + M->R;
+        m = dyn_crit_d_find(pts, max, M, -4 * span, 4 * span, -4 * span, 4 * span, 60);
+    }
+    poly_equilibria_clear(res);
     return m;
 }

@@ -18,6 +18,9 @@ typedef struct
     double x, y, U;
     double hess[3];
     int index;   /* Morse index: 0 minimum, 1 saddle, 2 maximum, -1 degenerate */
+    int certified;  /* 1: from poly_equilibria (x, y, U the midpoints of certified
+                       balls, the type proven); 0: floating point */
+    double xrad, yrad;  /* radii of the certified box (0 for floating point) */
 }
 dyn_crit_point;
 
@@ -27,6 +30,16 @@ dyn_crit_point;
    found. y -> -y symmetric pairs are both listed. */
 int dyn_crit_d_find(dyn_crit_point *pts, int max, const model_d_t M, double xlo, double xhi,
                     double ylo, double yhi, int n);
+
+/* The equilibria for figures: the certified list of poly_equilibria_solve
+   when it is certified (then *certified = 1 and the list is provably
+   complete); otherwise the floating-point search above over
+   [-4(a+R), 4(a+R)]^2 (*certified = 0, reason written). Returns the count. */
+int dyn_crit_find(dyn_crit_point *pts, int max, int *certified, char *reason, size_t len,
+                  const foilx_params_t p);
+
+/* "certified (complete list, poly_equilibria)" or "floating point, not certified". */
+const char *dyn_crit_label(int certified);
 
 /* Zeros of U_x(x, 0) on the invariant line in (lo, hi), by sign changes on
    n samples and bisection; returns how many (at most max). */

@@ -140,8 +140,8 @@ int main(void)
                    dyn_outcome_name(r1->outcome), r1->t, r1->s[0], dyn_outcome_name(r2->outcome), r2->t, r2->s[0]);
     }
 
-    /* A saddle of U (saddle x center of the flow) of the paper's case (found
-       by Newton in floating point; its hyperbolic pair of eigenvalues is
+    /* A saddle of U (saddle x center of the flow) of the paper's case (from
+       the certified list of poly_equilibria; its hyperbolic pair of eigenvalues is
        +-lambda, lambda = sqrt(-h/mu), h < 0 the negative Hessian eigenvalue).
        Start at eq + eps v with p = -mu lambda eps v (the stable direction)
        and check the trajectory comes much closer than eps. */
@@ -152,7 +152,9 @@ int main(void)
     TEST_CHECK(dyn_integrator_init(I, M, o) == 0, "init");
     {
         dyn_crit_point pts[16];
-        int np = dyn_crit_d_find(pts, 16, M, -8, 8, -8, 8, 80), found = 0;
+        int cert, found = 0;
+        int np = dyn_crit_find(pts, 16, &cert, NULL, 0, p);
+        TEST_CHECK(cert, "the equilibria of the paper's case are certified");
         for (int k = 0; k < np; k++)
         {
             if (pts[k].index != 1)
@@ -184,6 +186,12 @@ int main(void)
             TEST_CHECK(ob.dmin >= 0.9 * eps, "unstable start came closer: %.3e", ob.dmin);
         }
         TEST_CHECK(found == 2, "the paper's case has two saddles of U (found %d)", found);
+        /* the floating-point search finds the same points */
+        dyn_crit_point fp[16];
+        int nf = dyn_crit_d_find(fp, 16, M, -8, 8, -8, 8, 60);
+        TEST_CHECK(nf == np, "floating-point search: %d points, certified: %d", nf, np);
+        for (int k = 0; k < nf && k < np; k++)
+            TEST_CHECK(hypot(fp[k].x - pts[k].x, fp[k].y - pts[k].y) < 1e-10, "point %d differs", k);
     }
 
     /* Steppers agree on the outcome and event time of one orbit. */
