@@ -45,9 +45,11 @@ int main(int argc, char **argv)
         und += S->outcome[k] >= DYN_UNDECIDED;
     }
     printf("b_scatter: %ld impact parameters in [%g, %g], E = %g, y0 = %g, %d threads: %.2f s wall, "
-           "%.0f trajectories/s, %.1f steps/trajectory, %ld fall, %ld undecided, max drift %.2e\n",
+           "%.0f trajectories/s, %.1f steps/trajectory, %ld fall (%ld decided early, annuli %g, %g), %ld undecided, "
+           "max drift %.2e\n",
            n, so->blo, so->bhi, E, so->y0, threads, S->seconds, n / S->seconds,
-           (double) S->nsteps / n, fall, und, S->max_drift);
+           (double) S->nsteps / n, fall, S->nearly, S->early.ok[0] ? S->early.w[0] : 0.0,
+           S->early.ok[1] ? S->early.w[1] : 0.0, und, S->max_drift);
     dyn_scatter_clear(S);
     foilx_params_clear(p);
     flint_cleanup();

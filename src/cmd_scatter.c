@@ -31,6 +31,7 @@ static const cli_opt opts[] = {
     { "n", "N", "impact parameters per energy (default 1201)" },
     { "y0", "Y0", "start line y = y0 (default -30)" },
     { "no-progress", NULL, "no progress report" },
+    { "no-early", NULL, "no early classification of falls by the proven capture annuli" },
     DYN_CLI_OPTS,
     { "out", "FIG", "theta(b0) figure (.png, .svg, .pdf); the CSV is written beside it" },
     { "out-b1", "FIG", "b1(b0) figure" },
@@ -171,6 +172,8 @@ int cmd_scatter(int argc, char **argv)
     so->n = n;
     if (cli_has(c, "no-progress"))
         so->progress = 0;
+    if (cli_has(c, "no-early"))
+        so->early = 0;
     {
         const char *s = cli_str(c, "E", "0.5,1,2,4");
         char buf[128];
@@ -257,7 +260,8 @@ int cmd_scatter(int argc, char **argv)
     if (fc)
     {
         fprintf(fc, "# foilx scatter (heuristic integration: GSL %s, epsabs %g, epsrel %g, tmax %g, r_far %g); %s\n"
-                    "# theta = atan2(-xdot, ydot) at escape; b1 = (x ydot - y xdot)/|v| (signed); empty when the run falls\n",
+                    "# theta = atan2(-xdot, ydot) at escape; b1 = (x ydot - y xdot)/|v| (signed); empty when the run falls\n"
+                    "# t: escape or contact time; for falls decided early by a proven capture annulus, a proven upper bound\n",
                 o->stepper, o->epsabs, o->epsrel, o->tmax, o->r_far, title);
         fprintf(fc, "E,b0,outcome,theta,b1,t,drift\n");
         for (int e = 0; e < nE; e++)
@@ -294,11 +298,19 @@ int cmd_scatter(int argc, char **argv)
             nf += S[e].outcome[k] == DYN_FALLS_LEFT || S[e].outcome[k] == DYN_FALLS_RIGHT;
             nu += S[e].outcome[k] >= DYN_UNDECIDED;
         }
-        fprintf(out, "E = %g: %ld runs, %ld fall, %ld undecided/failed, max drift %.2e; b0 ranges that fall:",
-                E[e], S[e].n, nf, nu, S[e].max_drift);
+        fprintf(out, "E = %g: %ld runs, %ld fall (%ld decided early), %ld undecided/failed, max drift %.2e; b0 ranges that fall:",
+                E[e], S[e].n, nf, S[e].nearly, nu, S[e].max_drift);
         for (long r = 0; r < nr && r < 32; r++)
+        {
+            int l = 0, rr = 0;
+            for (long k = rg[2 * r]; k <= rg[2 * r + 1]; k++)
+            {
+                l |= S[e].outcome[k] == DYN_FALLS_LEFT;
+                rr |= S[e].outcome[k] == DYN_FALLS_RIGHT;
+            }
             fprintf(out, " [%.6g, %.6g] (%s)", S[e].b0[rg[2 * r]], S[e].b0[rg[2 * r + 1]],
-                    dyn_outcome_name((dyn_outcome) S[e].outcome[rg[2 * r]]));
+                    l && rr ? "left and right" : l ? "falls-left" : "falls-right");
+        }
         if (nr > 32)
             fprintf(out, " ... (%ld ranges)", nr);
         fprintf(out, nr ? "\n" : " none\n");

@@ -17,6 +17,7 @@ void dyn_scatter_opts_init(dyn_scatter_opts_t so)
     so->bhi = 6;
     so->n = 1201;
     so->progress = isatty(2);
+    so->early = 1;
 }
 
 int dyn_scatter_opts_validate(const dyn_scatter_opts_t so, char *msg, size_t len)
@@ -92,17 +93,28 @@ int dyn_scatter_compute(dyn_scatter_t S, const model_d_t M, const dyn_opts_t o,
             return -1;
         }
     }
-    long nsteps = 0, done = 0;
+    /* Capture annuli for this energy (dyn_early.h): falls decided early. */
+    dyn_opts_struct ow = *o;
+    memset(&S->early, 0, sizeof S->early);
+    if (so->early)
+    {
+        foilx_params_t pp;
+        dyn_early_params(pp, M);
+        if (dyn_early_certify(&S->early, pp, so->E, o->contact_gap, 64) > 0)
+            ow.early = &S->early;
+        foilx_params_clear(pp);
+    }
+    long nsteps = 0, done = 0, nearly = 0;
     double max_drift = 0;
     int bad = 0;
-#pragma omp parallel reduction(+:nsteps) reduction(max:max_drift) reduction(|:bad)
+#pragma omp parallel reduction(+:nsteps, nearly) reduction(max:max_drift) reduction(|:bad)
     {
         dyn_integrator_t I;
         int tid = 0;
 #ifdef _OPENMP
         tid = omp_get_thread_num();
 #endif
-        if (dyn_integrator_init(I, M, o) != 0)
+        if (dyn_integrator_init(I, M, &ow) != 0)
             bad = 1;
 #pragma omp for schedule(dynamic, 16)
         for (long k = 0; k < n; k++)
@@ -114,7 +126,8 @@ int dyn_scatter_compute(dyn_scatter_t S, const model_d_t M, const dyn_opts_t o,
             dyn_scatter_initial(s, M, so->E, S->b0[k], so->y0);
             dyn_integrator_run(r, I, s, NULL, NULL);
             S->outcome[k] = (unsigned char) r->outcome;
-            S->t[k] = r->t;
+            S->t[k] = r->early ? r->t_contact : r->t;
+            nearly += r->early;
             S->drift[k] = r->drift;
             if (r->outcome == DYN_ESCAPES)
             {
@@ -150,6 +163,7 @@ int dyn_scatter_compute(dyn_scatter_t S, const model_d_t M, const dyn_opts_t o,
         return -1;
     }
     S->nsteps = nsteps;
+    S->nearly = nearly;
     S->max_drift = max_drift;
     S->seconds = foilx_wall_seconds() - t0;
     return 0;

@@ -8,7 +8,8 @@
      b1 = (x ydot - y xdot) / |v|, the signed distance from the origin to the
              line of the final motion (|b1| is the paper's deviation; with
              this sign convention the incoming line has b1 = b0).
-   Runs whose outcome is a fall have theta = b1 = NaN. */
+   Runs whose outcome is a fall have theta = b1 = NaN. Falls are decided
+   early on entering a capture annulus proven for the energy E (dyn_early.h). */
 #ifndef FOILX_DYN_SCATTER_H
 #define FOILX_DYN_SCATTER_H
 
@@ -25,6 +26,7 @@ typedef struct
     double blo, bhi;   /* impact parameters b0_k = blo + k (bhi - blo)/(n - 1) */
     long n;
     int progress;
+    int early;         /* decide falls early by proven capture annuli (default 1) */
 }
 dyn_scatter_opts_struct;
 
@@ -39,6 +41,8 @@ typedef struct
     double *b0, *theta, *b1, *t, *drift;
     unsigned char *outcome;
     long nsteps;
+    long nearly;       /* falls decided early (their t is a proven upper bound of the contact time) */
+    dyn_early_struct early;
     double max_drift, seconds;
 }
 dyn_scatter_struct;
