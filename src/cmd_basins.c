@@ -294,13 +294,13 @@ int cmd_basins(int argc, char **argv)
     fprintf(so, "trajectories integrated: %ld of %ld pixels (%.1f%%), %.2f s, %.0f trajectories/s\n",
             B->ntraj, (long) bo->nx * bo->ny, 100.0 * B->ntraj / ((double) bo->nx * bo->ny),
             B->seconds, B->ntraj / fmax(B->seconds, 1e-9));
-    fprintf(so, "largest relative energy drift: %.3e\n", B->max_drift);
+    fprintf(so, "largest relative energy drift: %.3e (runs decided early: up to the decision)\n", B->max_drift);
     if (bo->early)
     {
         fprintf(so, "capture annuli (proven in ball arithmetic for E <= %.6g): ", B->early.E_max);
         for (int k = 0; k < 2; k++)
             if (B->early.ok[k])
-                fprintf(so, "%s source R < d <= R + %g; ", k ? "right" : "left", B->early.w[k]);
+                fprintf(so, "%s source R(1+gap) <= d <= R + %g; ", k ? "right" : "left", B->early.w[k]);
             else
                 fprintf(so, "%s source none; ", k ? "right" : "left");
         fprintf(so, "%ld trajectories decided early\n", B->nearly);
