@@ -258,7 +258,8 @@ static int loglin_eval(loglin *v, audit_expr e, char *err, size_t len)
 /* An identity between expressions with logarithms: both sides as
    r + sum c_k log(f_k) (exact), terms with equal arguments merged; the
    difference vanishing term by term proves the identity. Returns 1 proven,
-   -1 not decided (terms left over need not mean a disagreement). */
+   0 when the logarithms cancel and a nonzero rational function is left,
+   -1 not decided (logarithmic terms left over need not mean a disagreement). */
 static int identity_with_logs(audit_arena_t A, const audit_env_t env, const char *lhs, const char *rhs,
                               char *err, size_t len)
 {
@@ -277,13 +278,15 @@ static int identity_with_logs(audit_arena_t A, const audit_env_t env, const char
             status = -1;
         else
         {
-            int zero = audit_rf_is_zero(d.r);
-            for (int j = 0; j < d.n; j++) zero &= audit_rf_is_zero(d.c + j);
-            if (!zero)
+            int logs_cancel = 1;
+            for (int j = 0; j < d.n; j++) logs_cancel &= audit_rf_is_zero(d.c + j);
+            if (!logs_cancel)
             {
                 status = -1;
                 snprintf(err, len, "the logarithmic terms do not cancel term by term (not decided)");
             }
+            else if (!audit_rf_is_zero(d.r))
+                status = 0;   /* the logarithms cancel and a nonzero rational function is left */
         }
         loglin_clear(&d);
     }
@@ -312,7 +315,18 @@ static int check_version(audit_result *res, const audit_item *item, const char *
         audit_rf_t prod;
         audit_rf_init(prod);
         int ok = audit_roots_product(prod, A, env, printed, vars[0], err, len);
-        if (ok)
+        if (ok == 2)
+        {
+            snprintf(err, len, "the printed roots are not closed under conjugation of their inner square roots, "
+                     "so they are not the complete root set of a polynomial with rational coefficients");
+            status = 0;
+            if (want_fix)
+            {
+                fmpq_mpoly_set(D[1].num, D[0].num, audit_rf_ctx());
+                set_corrected(res, D + 1, 1, vars[0]);
+            }
+        }
+        else if (ok)
         {
             audit_rf_t q;
             audit_rf_init(q);

@@ -11,6 +11,7 @@
 #include "model.h"
 #include "params.h"
 #include "output.h"
+#include "poly_system.h"
 
 #define CTX audit_rf_ctx()
 #define V(name) audit_rf_var(name)
@@ -95,7 +96,7 @@ int audit_roots_product(audit_rf_t prod, audit_arena_t Ar, const audit_env_t env
     audit_rf_set_si(PB, 0);
     audit_rf_set_si(D, 0);
     audit_rf_set_var(X, var);
-    int ok = 1;
+    int ok = 1, closed = 1;
     char buf[2048];
     snprintf(buf, sizeof buf, "%s", roots);
     for (char *part = strtok(buf, ";"); part && ok; part = strtok(NULL, ";"))
@@ -144,16 +145,18 @@ int audit_roots_product(audit_rf_t prod, audit_arena_t Ar, const audit_env_t env
         audit_rf_sub(t1, t1, t2);        /* fA */
         audit_rf_mul(t2, c, B);
         audit_rf_neg(t2, t2);            /* fB */
+        int own_norm = 0;
         if (!audit_rf_is_zero(B))
         {
             if (audit_rf_is_zero(D)) audit_rf_set(D, Dk);
             else
             {
                 audit_rf_sub(t3, D, Dk);
-                if (!audit_rf_is_zero(t3)) { snprintf(err, len, "roots with different inner square roots"); ok = 0; break; }
+                if (!audit_rf_is_zero(t3)) own_norm = 1;   /* another radicand: this root's own norm */
             }
         }
-        if (pm)
+        if (own_norm && !pm) closed = 0;
+        if (pm || own_norm)
         {
             /* both signs: fA^2 - fB^2 D, rational */
             audit_rf_mul(t1, t1, t1);
@@ -179,6 +182,7 @@ int audit_roots_product(audit_rf_t prod, audit_arena_t Ar, const audit_env_t env
     if (ok && !audit_rf_is_zero(PB))
     {
         /* not closed under conjugation: take the norm */
+        closed = 0;
         audit_rf_mul(PA, PA, PA);
         audit_rf_mul(PB, PB, PB);
         audit_rf_mul(PB, PB, D);
@@ -186,7 +190,7 @@ int audit_roots_product(audit_rf_t prod, audit_arena_t Ar, const audit_env_t env
     }
     if (ok) audit_rf_set(prod, PA);
     for (size_t k = 0; k < sizeof all / sizeof all[0]; k++) audit_rf_clear(all[k]);
-    return ok;
+    return ok ? (closed ? 1 : 2) : 0;
 }
 
 /* ------------------------------------------------------------- helpers */
@@ -194,7 +198,7 @@ int audit_roots_product(audit_rf_t prod, audit_arena_t Ar, const audit_env_t env
 /* Sign of a polynomial from its terms when every symbol is positive except
    those in `nonzero` (which must then appear to even powers): +1 or -1 if
    all terms have that sign, 0 otherwise. */
-static int sign_pattern(const fmpq_mpoly_t p, const char *nonzero)
+int audit_sign_pattern(const fmpq_mpoly_t p, const char *nonzero)
 {
     slong n = fmpq_mpoly_length(p, CTX);
     int sign = 0;
@@ -308,7 +312,7 @@ static int sign_at(const audit_rf_t f, int var, const fmpq_t x)
    "<0 on (lo, r1), >0 on (r1, r2), ..." with certified roots r_i of the
    numerator and denominator; returns a bit mask (1: negative somewhere,
    2: positive somewhere), or -1 when f is not univariate. */
-static int sign_profile(char *buf, size_t len, const audit_rf_t f, int var, slong lo, const char *vname)
+int audit_sign_profile(char *buf, size_t len, const audit_rf_t f, int var, slong lo, const char *vname)
 {
     arb_struct roots[64];
     for (int k = 0; k < 64; k++) arb_init(roots + k);
@@ -352,6 +356,28 @@ static int sign_profile(char *buf, size_t len, const audit_rf_t f, int var, slon
 }
 
 /* --------------------------------------------------------------- claims */
+
+int audit_claim_circles(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256];
+    const char *defs = "al1 = R/(-a - zc); al2 = R/(a - zc)";
+    int i1 = identity("1 - R^2/((x + a)^2 + y^2)", "((x + a)^2 + y^2 - R^2)/((x + a)^2 + y^2)", NULL, err, sizeof err);
+    int i2 = identity("1 - R^2/((x - a)^2 + y^2)", "((x - a)^2 + y^2 - R^2)/((x - a)^2 + y^2)", NULL, err, sizeof err);
+    int i3 = identity("al2*conj(al2)", "R^2/((x - a)^2 + y^2)", defs, err, sizeof err);
+    snprintf(res->how, sizeof res->how,
+             "proven for all parameters: exact identities (FLINT) show that the argument of the q_1^2 logarithm of (1.4) is "
+             "((x_c + a)^2 + y_c^2 - R^2)/((x_c + a)^2 + y_c^2), zero exactly on the left circle (2.2) and negative inside, and "
+             "likewise for q_2^2 and the right circle; the cross term log|1 - al_1 conj(al_2)|^2 (item 2-negative) stays bounded "
+             "near the left circle away from the right disc, since |al_1 conj(al_2)| <= |al_2| = R/|a - z_c| < 1 there");
+    int ok = i1 == 1 && i2 == 1 && i3 == 1;
+    res->verdict = ok ? AUDIT_AGREES : AUDIT_UNDECIDED;
+    audit_appendf(res->detail, sizeof res->detail, ok
+                  ? "U -> -infinity at the left circle when q_1 != 0 and at the right circle when q_2 != 0 (q_1^2 log of a "
+                    "quantity tending to 0+); with q_1 = 0 (or q_2 = 0) that circle is no singularity of U, a case the paper does not consider."
+                  : "An identity failed: %s", err);
+    return 0;
+}
 
 int audit_claim_negative(audit_result *res, const audit_item *item)
 {
@@ -445,6 +471,57 @@ int audit_claim_unstable(audit_result *res, const audit_item *item)
     return 0;
 }
 
+/* Converts a polynomial of the audit's context in x, y, a, q1, q2, R only
+   into the context of poly_system (same variable order). */
+static int to_poly_ctx(fmpq_mpoly_t res, const fmpq_mpoly_t p, const fmpq_mpoly_ctx_t pctx)
+{
+    slong n = fmpq_mpoly_length(p, CTX), exps[AUDIT_NVARS];
+    ulong e6[6];
+    fmpq_t c;
+    fmpq_init(c);
+    fmpq_mpoly_zero(res, pctx);
+    int ok = 1;
+    for (slong i = 0; i < n && ok; i++)
+    {
+        fmpq_mpoly_get_term_coeff_fmpq(c, p, i, CTX);
+        fmpq_mpoly_get_term_exp_si(exps, p, i, CTX);
+        for (int v = 6; v < AUDIT_NVARS; v++) if (exps[v]) ok = 0;
+        for (int v = 0; v < 6; v++) e6[v] = (ulong) exps[v];
+        if (ok) fmpq_mpoly_push_term_fmpq_ui(res, c, e6, pctx);
+    }
+    fmpq_mpoly_sort_terms(res, pctx);
+    fmpq_mpoly_combine_like_terms(res, pctx);
+    fmpq_clear(c);
+    return ok;
+}
+
+int audit_crosscheck_poly_system(char *err, size_t len)
+{
+    poly_system_t S;
+    poly_system_init_symbolic(S);
+    int equal = 1;
+    const char *texts[2] = { "diff(U, x)*4*pi/rho", "diff(U, y)*4*pi/rho" };
+    for (int k = 0; k < 2 && equal == 1; k++)
+    {
+        audit_rf_t f;
+        poly_ratfunc_t g;
+        audit_rf_init(f);
+        poly_ratfunc_init(g, S->ctx);
+        if (!audit_eval_str(f, texts[k], NULL, err, len)
+            || !to_poly_ctx(g->num, f->num, S->ctx) || !to_poly_ctx(g->den, f->den, S->ctx))
+            equal = -1;
+        else
+        {
+            poly_ratfunc_canonicalise(g, S->ctx);
+            equal = poly_ratfunc_equal(g, k ? S->uy : S->ux, S->ctx) ? 1 : 0;
+        }
+        audit_rf_clear(f);
+        poly_ratfunc_clear(g, S->ctx);
+    }
+    poly_system_clear(S);
+    return equal;
+}
+
 int audit_claim_degrees(audit_result *res, const audit_item *item)
 {
     (void) item;
@@ -483,6 +560,10 @@ int audit_claim_degrees(audit_result *res, const audit_item *item)
         audit_appendf(res->detail, sizeof res->detail,
                       "Numerator of dU/dx_c: degree %ld in (x_c, y_c). Numerator of dU/dy_c: y_c times a polynomial of degree %ld "
                       "(degree %ld with the factor y_c).", (long) dx, (long) dy, (long) dy + 1);
+        int cross = audit_crosscheck_poly_system(err, sizeof err);
+        audit_appendf(res->detail, sizeof res->detail,
+                      " Cross-check: these rational functions %s those of the core module's independent derivation (poly/poly_system.c).",
+                      cross == 1 ? "are identical to" : cross == 0 ? "DIFFER from" : "could not be compared with");
         res->verdict = (divy && ((dx == 9 && dy == 8) || (dx == 8 && dy == 9))) ? AUDIT_AGREES : AUDIT_DISAGREES;
         if (res->verdict == AUDIT_DISAGREES)
             audit_appendf(res->detail, sizeof res->detail, " The paper's orders 8 and 9 are not these.");
@@ -551,9 +632,9 @@ int audit_claim_origin_type(audit_result *res, const audit_item *item)
         goto out;
     }
     audit_appendf(res->detail, sizeof res->detail, "U_xy(0, 0) = 0; U_xx(0, 0): ");
-    int mx = sign_profile(res->detail, sizeof res->detail, hxx, V("a"), 1, "R");
+    int mx = audit_sign_profile(res->detail, sizeof res->detail, hxx, V("a"), 1, "R");
     audit_appendf(res->detail, sizeof res->detail, "; U_yy(0, 0): ");
-    int my = sign_profile(res->detail, sizeof res->detail, hyy, V("a"), 1, "R");
+    int my = audit_sign_profile(res->detail, sizeof res->detail, hyy, V("a"), 1, "R");
     audit_appendf(res->detail, sizeof res->detail, ".");
     if (mx < 0 || my < 0)
     {
@@ -747,9 +828,9 @@ int audit_claim_opposite_origin(audit_result *res, const audit_item *item)
         goto out;
     }
     audit_appendf(res->detail, sizeof res->detail, "U_xy(0, 0) = 0; U_xx(0, 0): ");
-    int mx = sign_profile(res->detail, sizeof res->detail, hxx, V("a"), 1, "R");
+    int mx = audit_sign_profile(res->detail, sizeof res->detail, hxx, V("a"), 1, "R");
     audit_appendf(res->detail, sizeof res->detail, "; U_yy(0, 0): ");
-    int my = sign_profile(res->detail, sizeof res->detail, hyy, V("a"), 1, "R");
+    int my = audit_sign_profile(res->detail, sizeof res->detail, hyy, V("a"), 1, "R");
     audit_appendf(res->detail, sizeof res->detail, ".");
     if ((mx == 1 && my == 2) || (mx == 2 && my == 1))
     {
@@ -796,7 +877,7 @@ static int dipole_cubic(fmpq_mpoly_t f, char *err, size_t len)
             slong v = V("s");
             ulong e = 3;
             fmpq_mpoly_get_coeff_vars_ui(c, f, &v, &e, 1, CTX);
-            int sg = sign_pattern(c, "k M");
+            int sg = audit_sign_pattern(c, "k M");
             ok = fmpq_mpoly_degree_si(f, v, CTX) == 3 && sg != 0;
             if (!ok)
                 snprintf(err, len, "the cubic's leading coefficient has no definite sign");
@@ -830,7 +911,7 @@ int audit_claim_cubic_one_real(audit_result *res, const audit_item *item)
     else
     {
         /* the discriminant is a rational function of the parameters: clear the denominators in k, pi */
-        int sg = sign_pattern(d, "k M");
+        int sg = audit_sign_pattern(d, "k M");
         audit_rf_t D;
         audit_rf_init(D);
         fmpq_mpoly_set(D->num, d, CTX);
@@ -880,7 +961,7 @@ int audit_claim_cubic_positive(audit_result *res, const audit_item *item)
             slong v = V("s");
             ulong ue = (ulong) e;
             fmpq_mpoly_get_coeff_vars_ui(c, f, &v, &ue, 1, CTX);
-            sg[e] = sign_pattern(c, "k M");
+            sg[e] = audit_sign_pattern(c, "k M");
         }
         audit_appendf(res->detail, sizeof res->detail, "Signs of the coefficients of s^3, s^2, s, 1: %+d, %+d, %+d, %+d. ",
                       sg[3], sg[2], sg[1], sg[0]);

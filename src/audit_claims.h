@@ -31,7 +31,25 @@ int audit_eval_str(audit_rf_t r, const char *text, const char *defs, char *err, 
 int audit_roots_product(audit_rf_t prod, audit_arena_t A, const audit_env_t env, const char *roots,
                         int var, char *err, size_t len);
 
+/* Sign of a polynomial from its terms when every symbol is positive except
+   the names listed in nonzero (which must then appear to even powers): +1 or
+   -1 if every term has that sign (so the polynomial has it wherever all
+   symbols are nonzero), 0 when the pattern does not decide. */
+int audit_sign_pattern(const fmpq_mpoly_t p, const char *nonzero);
+
+/* Sign of a univariate rational function f(var) on (lo, inf), appended to
+   buf as "< 0 on (lo, r1), > 0 on (r1, ...)" with the real roots of the
+   numerator and denominator isolated by Arb (arb_fmpz_poly_complex_roots)
+   and exact evaluation at a rational point of each gap. Returns a mask
+   (1: negative somewhere, 2: positive somewhere), -1 if f is not univariate. */
+int audit_sign_profile(char *buf, size_t len, const audit_rf_t f, int var, slong lo, const char *vname);
+
+/* Compares (4 pi/rho) grad U derived here with poly_system's independent
+   derivation (symbolic parameters). Returns 1 equal, 0 different, -1 error. */
+int audit_crosscheck_poly_system(char *err, size_t len);
+
 /* Claims (table entries of kind AUDIT_CLAIM). */
+int audit_claim_circles(audit_result *res, const audit_item *item);
 int audit_claim_negative(audit_result *res, const audit_item *item);
 int audit_claim_infinity(audit_result *res, const audit_item *item);
 int audit_claim_unstable(audit_result *res, const audit_item *item);

@@ -8,7 +8,7 @@
 
 const char *audit_rf_var_names[AUDIT_NVARS] = {
     "x", "y", "a", "q1", "q2", "R", "rho", "pi", "m", "mu", "M", "k", "r", "t", "pr", "pphi",
-    "px", "py", "vx", "vy", "ax", "ay", "l", "s", "q", "c", "I"
+    "px", "py", "vx", "vy", "ax", "ay", "l", "s", "q", "c", "V", "I"
 };
 
 static fmpq_mpoly_ctx_struct *ctx_ptr = NULL;

@@ -19,7 +19,7 @@ extern "C" {
 #endif
 
 /* The symbols, in this order (I last). */
-#define AUDIT_NVARS 27
+#define AUDIT_NVARS 28
 extern const char *audit_rf_var_names[AUDIT_NVARS];
 enum { AUDIT_VAR_I = AUDIT_NVARS - 1 };
 

@@ -74,6 +74,14 @@ const audit_item audit_items[] = {
       NULL, NULL, NULL, NULL, "-diff(Hleg, y)", RP2, NULL, AUDIT_IDENTITY, NULL },
 
     /* ---------------------------------------------------------------- §2 */
+    { "2.2", "§2, (2.2)",
+      "U tends to -infinity as the centre approaches the circles (x_c -+ a)^2 + y_c^2 = R^2; inside them U is undefined",
+      NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, AUDIT_CLAIM, audit_claim_circles },
+    { "2.5", "§2, (2.5)",
+      "p_x(0) = -V mu cos(phi), p_y(0) = -V mu sin(phi), phi = arctan(y_c(0), x_c(0)): the initial velocity has modulus V and points to O",
+      "-V*mu*cs; -V*mu*sn", NULL, NULL, NULL,
+      "P1/mu; P2/mu; (P1^2 + P2^2)/mu^2",
+      "-V*x/r; -V*y/r; V^2", "x = r*cs; y = r*sn", NULL, AUDIT_IDENTITY, NULL },
     { "2-negative", "§2, after (2.2)",
       "The potential (1.4) is always negative for any values of x_c, y_c and the parameters",
       NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, AUDIT_CLAIM, audit_claim_negative },
