@@ -352,6 +352,9 @@ static int check_version(audit_result *res, const audit_item *item, const char *
     if ((nd < 0 || nl < 0) && item->kind == AUDIT_IDENTITY && strstr(err, "logarithm") != NULL)
     {
         status = identity_with_logs(A, env, item->lhs ? item->lhs : deflhs, item->derived, err, len);
+        if (strstr(res->how, "logarithms") == NULL)
+            audit_appendf(res->how, sizeof res->how, "; with logarithms: both sides as a rational function plus a "
+                          "combination of logarithms of rational functions, the difference vanishing term by term");
         if (status == 0 && want_fix)
             snprintf(err, len, "not an identity");
         goto out;
@@ -431,7 +434,7 @@ static const char *kind_how(audit_kind k)
     switch (k)
     {
     case AUDIT_IDENTITY:
-        return "exact rational-function identity (FLINT fmpq_mpoly, all parameters symbolic): the printed side minus the side derived from (1.4) reduces to the zero numerator (with logarithms: both sides as a rational function plus a combination of logarithms of rational functions, the difference vanishing term by term)";
+        return "exact rational-function identity (FLINT fmpq_mpoly, all parameters symbolic): the printed side minus the side derived from (1.4) reduces to the zero numerator";
     case AUDIT_EQUATION:
         return "exact equation check (FLINT, all parameters symbolic): the numerator of the derived expression divided by the printed polynomial is free of the state variables";
     case AUDIT_ROOTS:

@@ -167,7 +167,7 @@ const audit_item audit_items[] = {
     { "3.1-xy", "§3, (3.1), first line",
       "x' = dH/dp_x = p_x/mu, y' = dH/dp_y = p_x/mu",
       "px/mu; px/mu", NULL, NULL, "px/mu; py/mu", NULL,
-      "diff(Hd, px); diff(Hd, py)", NULL, NULL, AUDIT_IDENTITY, NULL },
+      "diff(Hleg, px); diff(Hleg, py)", NULL, NULL, AUDIT_IDENTITY, NULL },
     { "3.1-p", "§3, (3.1), second line",
       "With q1 = M/(2a), q2 = -M/(2a) and a -> 0: p_x' = rho M^2 R^2 x/(pi (R^2 - x^2 - y^2)^3), p_y' likewise with y",
       "rho*M^2*R^2*x/(pi*(R^2 - x^2 - y^2)^3); rho*M^2*R^2*y/(pi*(R^2 - x^2 - y^2)^3)", NULL, NULL, NULL, NULL,

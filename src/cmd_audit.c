@@ -4,6 +4,7 @@
 #include "audit.h"
 #include "audit_rf.h"
 #include "cli.h"
+#include "cmd_reproduce.h"
 #include "commands.h"
 #include "output.h"
 
@@ -24,21 +25,41 @@ static const cli_opt opts[] = {
     { NULL, NULL, NULL }
 };
 
-/* Writes the audit to path in format fmt; used by reproduce too. Returns 0 on success. */
-int audit_write(const char *path, const char *fmt)
+static int write_results(const char *path, const char *fmt, const audit_result *res, long n, double seconds)
+{
+    foilx_outfile_t o;
+    FILE *fp = foilx_outfile_open(o, path);
+    if (fp == NULL)
+        return 1;
+    if (!strcmp(fmt, "json")) audit_report_json(fp, res, n, seconds);
+    else if (!strcmp(fmt, "markdown")) audit_report_markdown(fp, res, n, seconds);
+    else audit_report_text(fp, res, n, seconds);
+    return foilx_outfile_commit(o) == 0 ? 0 : 1;
+}
+
+/* The reproduce job: the audit as Markdown and JSON in r->outdir. */
+int reproduce_audit(reproduce_t r)
 {
     long n;
     double seconds;
+    char path[4096];
     audit_result *res = audit_run_all(&n, &seconds);
-    foilx_outfile_t o;
-    FILE *fp = foilx_outfile_open(o, path);
-    int st = 1;
-    if (fp != NULL)
+    reproduce_path(path, sizeof path, r, "paper-audit.md");
+    int st = write_results(path, "markdown", res, n, seconds);
+    if (st == 0)
     {
-        if (!strcmp(fmt, "json")) audit_report_json(fp, res, n, seconds);
-        else if (!strcmp(fmt, "markdown")) audit_report_markdown(fp, res, n, seconds);
-        else audit_report_text(fp, res, n, seconds);
-        st = foilx_outfile_commit(o) == 0 ? 0 : 1;
+        reproduce_add_file(r, "paper-audit.md", "the paper audit (as notes/paper-audit.md)");
+        reproduce_path(path, sizeof path, r, "paper-audit.json");
+        st = write_results(path, "json", res, n, seconds);
+    }
+    if (st == 0)
+    {
+        reproduce_add_file(r, "paper-audit.json", "the paper audit as JSON (with timings)");
+        long c[4] = { 0 };
+        for (long k = 0; k < n; k++) c[res[k].verdict]++;
+        reproduce_add_text(r, "%ld items checked against (1.4) in %.2f s: %ld agree, %ld agree after correcting an "
+                           "extraction loss, %ld disagree, %ld undecided.", n, seconds, c[AUDIT_AGREES],
+                           c[AUDIT_AGREES_LOSS], c[AUDIT_DISAGREES], c[AUDIT_UNDECIDED]);
     }
     audit_results_free(res, n);
     audit_rf_ctx_clear();
@@ -55,10 +76,13 @@ int cmd_audit(int argc, char **argv)
     if (!cli_choice(&fmt, c, "format", "text", "text|json|markdown"))
         return FOILX_EXIT_USAGE;
     const char *out = cli_str(c, "out", "-");
-    if (audit_write(out, fmt) != 0)
-    {
+    long n;
+    double seconds;
+    audit_result *res = audit_run_all(&n, &seconds);
+    st = write_results(out, fmt, res, n, seconds);
+    audit_results_free(res, n);
+    audit_rf_ctx_clear();
+    if (st != 0)
         fprintf(stderr, "foilx audit: %s: cannot be written\n", out);
-        return 1;
-    }
-    return 0;
+    return st;
 }

@@ -27,6 +27,7 @@ static const job jobs[] = {
     /* dynamics and figures */
 
     /* paper audit */
+    { "audit", "Paper audit: the printed formulas and claims against (1.4)", reproduce_audit },
 
     { NULL, NULL, NULL }
 };

@@ -35,6 +35,7 @@ int reproduce_equilibria(reproduce_t r);
 /* dynamics and figures */
 
 /* paper audit */
+int reproduce_audit(reproduce_t r);
 
 
 #endif
