@@ -92,7 +92,7 @@ int audit_env_build(audit_arena_t A, audit_env_t env, const audit_item *item, co
         int n = split(parts, printed);
         for (int k = 0; k < n; k++)
         {
-            char name[8];
+            char name[16];
             snprintf(name, sizeof name, "P%d", k + 1);
             audit_expr e = audit_expr_parse(A, parts[k], err, len);
             if (e == NULL || !audit_env_set(env, name, e) || (k == 0 && !audit_env_set(env, "P", e)))
