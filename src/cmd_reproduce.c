@@ -20,7 +20,7 @@ job;
 
 static const job jobs[] = {
     /* exact systems and certified equilibria */
-    /* { "equilibria", "Certified equilibria of the paper's cases", reproduce_equilibria }, */
+    { "equilibria", "Certified equilibria of the paper's cases", reproduce_equilibria },
 
     /* continuation, bifurcations, dipole */
 
@@ -46,6 +46,7 @@ void reproduce_add_file(reproduce_t r, const char *name, const char *description
 void reproduce_add_text(reproduce_t r, const char *fmt, ...)
 {
     va_list ap;
+    fputc('\n', r->index);
     va_start(ap, fmt);
     vfprintf(r->index, fmt, ap);
     va_end(ap);
