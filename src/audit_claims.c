@@ -12,6 +12,7 @@
 #include "params.h"
 #include "output.h"
 #include "poly_system.h"
+#include "poly_equilibria.h"
 
 #define CTX audit_rf_ctx()
 #define V(name) audit_rf_var(name)
@@ -791,19 +792,96 @@ int audit_claim_only_origin_x(audit_result *res, const audit_item *item)
     return 0;
 }
 
+/* The number of fixed points from the closed forms on the lines (q1 = q2,
+   R = 1): a <= 1: 0; 1 < a < sqrt 2: 1; sqrt 2 < a < sqrt(1 + sqrt 2): 5;
+   a > sqrt(1 + sqrt 2): 3 (the end points, irrational, are not sampled). */
+static int closed_form_count(const fmpq_t a)
+{
+    fmpq_t a2, a4;
+    fmpq_init(a2); fmpq_init(a4);
+    fmpq_mul(a2, a, a);
+    fmpq_mul(a4, a2, a2);
+    int n;
+    if (fmpq_cmp_ui(a, 1) <= 0) n = 0;
+    else if (fmpq_cmp_ui(a2, 2) < 0) n = 1;
+    else
+    {
+        /* a^4 - 2a^2 - 1 < 0  <=>  a < sqrt(1 + sqrt 2) */
+        fmpq_t t;
+        fmpq_init(t);
+        fmpq_sub(t, a4, a2);
+        fmpq_sub(t, t, a2);
+        fmpq_sub_si(t, t, 1);
+        n = fmpq_sgn(t) < 0 ? 5 : 3;
+        fmpq_clear(t);
+    }
+    fmpq_clear(a2); fmpq_clear(a4);
+    return n;
+}
+
 int audit_claim_counts(audit_result *res, const audit_item *item)
 {
     (void) item;
+    static const slong num[] = { 1, 1, 3, 1, 11, 6, 13, 7, 143, 3, 31, 8, 2, 3, 5, 10 };
+    static const slong den[] = { 4, 2, 4, 1, 10, 5, 10, 5, 100, 2, 20, 5, 1, 1, 1, 1 };
+    const int n = (int) (sizeof num / sizeof num[0]);
     snprintf(res->how, sizeof res->how,
-             "counted from the closed forms on the lines x_c = 0 and y_c = 0 (items 2.1-x-physical, 2.1-y-plus, 2.1-y-minus, proven): "
-             "a <= R: none on the lines; R < a < sqrt(2) R: 1; a = sqrt(2) R: 3; sqrt(2) R < a < sqrt(1 + sqrt(2)) R: 5; "
-             "a >= sqrt(1 + sqrt(2)) R: 3. That no critical point lies off the two lines needs the certified equilibria "
-             "(poly/poly_equilibria.h)");
-    res->verdict = AUDIT_UNDECIDED;
-    audit_appendf(res->detail, sizeof res->detail,
-                  "On the lines the counts are 0, 1, 3 or 5 as stated. The certified solver poly_equilibria_solve was not "
-                  "available on main when this audit was built, so completeness (no critical points off the lines, which the "
-                  "paper itself calls an open question) is not certified: undecided.");
+             "on the lines x_c = 0 and y_c = 0 from the closed forms (items 2.1-x-physical, 2.1-y-plus, 2.1-y-minus, proven): "
+             "a <= R: none; R < a < sqrt(2) R: 1; a = sqrt(2) R: 3; sqrt(2) R < a < sqrt(1 + sqrt(2)) R: 5; a >= sqrt(1 + sqrt(2)) R: 3. "
+             "Completeness (no critical point off the lines) certified with the core's poly_equilibria_solve (provably complete "
+             "lists) on the stated set q1 = q2 = R = rho = 1, a = 1/4, 1/2, 3/4, 1, 1.1, 1.2, 1.3, 1.4, 1.43, 1.5, 1.55, 1.6, 2, 3, 5, 10 "
+             "(the count depends on a/R only and not on q); not proven for all a");
+    int all_ok = 1, undecided = 0;
+    audit_appendf(res->detail, sizeof res->detail, "Certified counts (a: count):");
+    for (int k = 0; k < n; k++)
+    {
+        foilx_params_t p;
+        foilx_params_init(p);
+        fmpq_set_si(p->a, num[k], (ulong) den[k]);
+        fmpq_one(p->q1);
+        fmpq_one(p->q2);
+        poly_equilibria_t E;
+        poly_equilibria_opts_t opts;
+        poly_equilibria_opts_init(opts);
+        poly_equilibria_init(E);
+        int st = poly_equilibria_solve(E, p, opts);
+        int expect = closed_form_count(p->a);
+        char *as = fmpq_get_str(NULL, 10, p->a);
+        if (st != POLY_CERTIFIED)
+        {
+            undecided = 1;
+            audit_appendf(res->detail, sizeof res->detail, " %s: undecided (%s);", as, E->reason);
+        }
+        else
+        {
+            int on_lines = 1;
+            for (slong j = 0; j < E->n; j++)
+                on_lines &= arb_contains_zero(E->eq[j].x) || arb_contains_zero(E->eq[j].y);
+            audit_appendf(res->detail, sizeof res->detail, " %s: %ld%s;", as, (long) E->n,
+                          E->n == expect ? "" : " (closed forms: other)");
+            if (E->n != expect || !on_lines) all_ok = 0;
+            if (!on_lines) audit_appendf(res->detail, sizeof res->detail, " (an equilibrium off the lines)");
+        }
+        flint_free(as);
+        poly_equilibria_clear(E);
+        foilx_params_clear(p);
+    }
+    if (undecided)
+        res->verdict = AUDIT_UNDECIDED;
+    else if (all_ok)
+    {
+        res->verdict = AUDIT_AGREES;
+        audit_appendf(res->detail, sizeof res->detail,
+                      " Every certified (complete) list has exactly as many points as the closed forms give on the lines, and the "
+                      "closed-form points are distinct equilibria, so the lists are exactly those points: on this set the counts are "
+                      "0 (a <= R), 1, 5 and 3 as the paper states, with no fixed point off the lines (the closed forms also give 3 at "
+                      "a = sqrt(2) R and a = sqrt(1 + sqrt(2)) R, not sampled).");
+    }
+    else
+    {
+        res->verdict = AUDIT_DISAGREES;
+        audit_appendf(res->detail, sizeof res->detail, " The certified counts contradict the statement at some a.");
+    }
     return 0;
 }
 

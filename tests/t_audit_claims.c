@@ -105,7 +105,8 @@ int main(void)
         { "2-degrees", AUDIT_AGREES }, { "2.4-domain", AUDIT_AGREES }, { "2.1-x-physical", AUDIT_AGREES },
         { "2.6-type", AUDIT_AGREES }, { "2.1-y-plus", AUDIT_AGREES }, { "2.1-y-minus", AUDIT_AGREES_LOSS },
         { "2.7-origin", AUDIT_AGREES }, { "3.4-k0", AUDIT_AGREES }, { "3.4-one-real", AUDIT_AGREES },
-        { "3.5-positive", AUDIT_AGREES }, { "3-unstable", AUDIT_AGREES },
+        { "3.5-positive", AUDIT_AGREES }, { "3-unstable", AUDIT_AGREES }, { "2.2", AUDIT_AGREES },
+        { "2.1-counts", AUDIT_AGREES },
     };
     for (size_t k = 0; k < sizeof expect / sizeof expect[0]; k++)
         for (long i = 0; i < audit_items_count(); i++)
