@@ -13,6 +13,8 @@
 #include "output.h"
 #include "poly_system.h"
 #include "poly_equilibria.h"
+#include "dipole.h"
+#include <arb_poly.h>
 
 #define CTX audit_rf_ctx()
 #define V(name) audit_rf_var(name)
@@ -379,6 +381,8 @@ int audit_claim_circles(audit_result *res, const audit_item *item)
                   : "An identity failed: %s", err);
     return 0;
 }
+
+static int dipole_cubic(fmpq_mpoly_t f, char *err, size_t len);
 
 int audit_claim_negative(audit_result *res, const audit_item *item)
 {
@@ -1102,5 +1106,83 @@ int audit_claim_dipole_unstable(audit_result *res, const audit_item *item)
     audit_appendf(res->detail, sizeof res->detail, st == 1
                   ? "For every k != 0 (and M != 0) the fixed point of (3.3) is a saddle: unstable. For k = 0 there is none (item 3.4-k0)."
                   : "The identity failed: %s", err);
+    if (st == 1)
+    {
+        /* cross-check with the continuation module's independent dipole model (src/dipole.h) at (3.6) */
+        fmpq_t one, kq;
+        fmpq_init(one); fmpq_init(kq);
+        fmpq_one(one);
+        dipole_t D;
+        int ok = dipole_init(D, one, one, one, one), saddles = 0, coeffs = 1, tried = 0;
+        fmpq_mpoly_t f, c;
+        fmpq_mpoly_init(f, CTX); fmpq_mpoly_init(c, CTX);
+        ok = ok && dipole_cubic(f, err, sizeof err);
+        static const slong kn[3] = { 1, 1, 2 }, kd[3] = { 2, 1, 1 };
+        for (int j = 0; j < 3 && ok; j++)
+        {
+            const slong prec = 128;
+            fmpq_set_si(kq, kn[j], (ulong) kd[j]);
+            dipole_orbit_t o;
+            dipole_orbit_init(o);
+            dipole_arb_orbit(o, D, kq, 60, 2048);
+            tried++;
+            saddles += o->status == DIPOLE_ORBIT_CERTIFIED && o->type == DIPOLE_TYPE_SADDLE;
+            dipole_orbit_clear(o);
+            /* the s-cubic derived here at M = R = rho = m = 1, mu = 1 + pi, against dipole_arb_scubic */
+            arb_poly_t S;
+            arb_poly_init(S);
+            if (dipole_arb_scubic(S, D, kq, prec))
+            {
+                arb_t lead, v, pi, t;
+                arb_init(lead); arb_init(v); arb_init(pi); arb_init(t);
+                arb_const_pi(pi, prec);
+                for (int e = 3; e >= 0; e--)
+                {
+                    slong var = V("s");
+                    ulong ue = (ulong) e;
+                    fmpq_mpoly_get_coeff_vars_ui(c, f, &var, &ue, 1, CTX);
+                    /* evaluate c at M = R = rho = 1, mu = 1 + pi, k = kq; pi as a ball */
+                    arb_zero(v);
+                    slong nt = fmpq_mpoly_length(c, CTX), exps[AUDIT_NVARS];
+                    fmpq_t cf;
+                    fmpq_init(cf);
+                    for (slong i = 0; i < nt; i++)
+                    {
+                        fmpq_mpoly_get_term_coeff_fmpq(cf, c, i, CTX);
+                        fmpq_mpoly_get_term_exp_si(exps, c, i, CTX);
+                        arb_set_fmpq(t, cf, prec);
+                        arb_t pw, base;
+                        arb_init(pw); arb_init(base);
+                        arb_pow_ui(pw, pi, (ulong) exps[V("pi")], prec);
+                        arb_mul(t, t, pw, prec);
+                        arb_add_ui(base, pi, 1, prec);
+                        arb_pow_ui(pw, base, (ulong) exps[V("mu")], prec);
+                        arb_mul(t, t, pw, prec);
+                        arb_set_fmpq(base, kq, prec);
+                        arb_pow_ui(pw, base, (ulong) exps[V("k")], prec);
+                        arb_mul(t, t, pw, prec);
+                        arb_add(v, v, t, prec);
+                        arb_clear(pw); arb_clear(base);
+                    }
+                    fmpq_clear(cf);
+                    if (e == 3) arb_set(lead, v);
+                    arb_div(v, v, lead, prec);
+                    arb_poly_get_coeff_arb(t, S, e);
+                    if (!arb_overlaps(v, t)) coeffs = 0;
+                }
+                arb_clear(lead); arb_clear(v); arb_clear(pi); arb_clear(t);
+            }
+            else
+                coeffs = 0;
+            arb_poly_clear(S);
+        }
+        audit_appendf(res->detail, sizeof res->detail,
+                      " Cross-check with the dipole module (src/dipole.h, an independent derivation) at (3.6), k = 1/2, 1, 2: "
+                      "%d of %d certified saddles (dipole_arb_orbit); the cubic (3.5) derived here %s its dipole_arb_scubic.",
+                      saddles, tried, coeffs && ok ? "overlaps" : "does NOT overlap");
+        fmpq_mpoly_clear(f, CTX); fmpq_mpoly_clear(c, CTX);
+        dipole_clear(D);
+        fmpq_clear(one); fmpq_clear(kq);
+    }
     return 0;
 }
