@@ -360,6 +360,98 @@ int audit_sign_profile(char *buf, size_t len, const audit_rf_t f, int var, slong
 
 /* --------------------------------------------------------------- claims */
 
+int audit_claim_potential(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256];
+    audit_rf_t ux, uy, c;
+    audit_rf_init(ux); audit_rf_init(uy); audit_rf_init(c);
+    snprintf(res->how, sizeof res->how,
+             "the printed (1.4) is the definition of U used everywhere in foilx; checked: its exact gradient (FLINT, from the "
+             "printed text) against the certified gradient of the program's own evaluator of (1.4) (src/model.h, jets in Arb) "
+             "at 8 seeded random exact states; its relation to the force of (1.1) in items 1.1-w and 1-force");
+    int ok = audit_eval_str(ux, "diff(U, x)", NULL, err, sizeof err) && audit_eval_str(uy, "diff(U, y)", NULL, err, sizeof err);
+    int agree = ok, tried = 0;
+    flint_rand_t st;
+    flint_randinit(st);
+    flint_randseed(st, 1, 4);
+    for (int it = 0; it < 8 && ok; it++)
+    {
+        foilx_params_t p;
+        foilx_params_init(p);
+        fmpq_set_si(p->a, 1 + (slong) n_randint(st, 8), 2);
+        fmpq_set_si(p->q1, (slong) n_randint(st, 9) - 4, 1);
+        fmpq_set_si(p->q2, 1 + (slong) n_randint(st, 4), 1);
+        fmpq_set_si(p->R, 1 + (slong) n_randint(st, 3), 2);
+        fmpq_set_si(p->rho, 1 + (slong) n_randint(st, 3), 1);
+        fmpq_t x, y;
+        fmpq_init(x); fmpq_init(y);
+        fmpq_set_si(x, (slong) n_randint(st, 81) - 40, 4);
+        fmpq_set_si(y, 2 + (slong) n_randint(st, 40), 4);
+        const char *names[] = { "a", "q1", "q2", "R", "rho", "x", "y" };
+        const fmpq *vals[] = { p->a, p->q1, p->q2, p->R, p->rho, x, y };
+        model_arb_t Mo;
+        model_arb_init(Mo, p, 128);
+        arb_t bx, by, pi, t;
+        arb_struct g[2];
+        arb_init(bx); arb_init(by); arb_init(pi); arb_init(t); arb_init(g); arb_init(g + 1);
+        arb_set_fmpq(bx, x, 128); arb_set_fmpq(by, y, 128);
+        arb_const_pi(pi, 128);
+        if (model_arb_box_in_domain(Mo, bx, by, 128))
+        {
+            model_arb_eval(NULL, g, NULL, Mo, bx, by, 128);
+            for (int k = 0; k < 2; k++)
+            {
+                audit_rf_t h;
+                audit_rf_init(h);
+                audit_rf_set(h, k ? uy : ux);
+                for (int v = 0; v < 7; v++)
+                {
+                    fmpq_mpoly_set_fmpq(c->num, vals[v], CTX);
+                    fmpq_mpoly_one(c->den, CTX);
+                    audit_rf_subs(h, h, V(names[v]), c);
+                }
+                /* h = r/pi or 0 */
+                fmpq_t r;
+                fmpq_init(r);
+                fmpq_mpoly_t num;
+                fmpq_mpoly_init(num, CTX);
+                if (fmpq_mpoly_is_zero(h->num, CTX))
+                    arb_zero(t);
+                else
+                {
+                    fmpq_mpoly_gen(num, V("pi"), CTX);
+                    if (fmpq_mpoly_is_fmpq(h->num, CTX) && fmpq_mpoly_equal(h->den, num, CTX))
+                    {
+                        fmpq_mpoly_get_fmpq(r, h->num, CTX);
+                        arb_set_fmpq(t, r, 128);
+                        arb_div(t, t, pi, 128);
+                    }
+                    else
+                        arb_indeterminate(t);
+                }
+                if (!arb_is_finite(t) || !arb_is_finite(g + k) || !arb_overlaps(t, g + k)) agree = 0;
+                fmpq_mpoly_clear(num, CTX);
+                fmpq_clear(r);
+                audit_rf_clear(h);
+            }
+            tried++;
+        }
+        arb_clear(bx); arb_clear(by); arb_clear(pi); arb_clear(t); arb_clear(g); arb_clear(g + 1);
+        model_arb_clear(Mo);
+        fmpq_clear(x); fmpq_clear(y);
+        foilx_params_clear(p);
+    }
+    flint_randclear(st);
+    res->verdict = ok && agree && tried > 0 ? AUDIT_AGREES : AUDIT_UNDECIDED;
+    audit_appendf(res->detail, sizeof res->detail,
+                  "At %d states in the domain the exact gradient of the printed U lies in the model's certified balls%s. "
+                  "With the reading of (1.1) (item 1.1-w) the force is -grad U - rho pi R^2 du/dt, so (1.4) is the potential of the motion.",
+                  tried, agree ? "" : " NOT at every state");
+    audit_rf_clear(ux); audit_rf_clear(uy); audit_rf_clear(c);
+    return 0;
+}
+
 int audit_claim_circles(audit_result *res, const audit_item *item)
 {
     (void) item;

@@ -65,7 +65,7 @@ void audit_report_text(FILE *fp, const audit_result *res, long n, double seconds
         const audit_item *it = res[k].item;
         fprintf(fp, "[%s] %s  (%s)\n", audit_verdict_name(res[k].verdict), it->id, it->where);
         fprintf(fp, "  paper:     %s\n", it->statement);
-        if (it->printed && it->kind != AUDIT_CLAIM)
+        if (it->printed)
             fprintf(fp, "  printed:   %s\n", it->printed);
         if (res[k].verdict == AUDIT_AGREES_LOSS && it->reading)
             fprintf(fp, "  reading:   %s\n", it->reading);
@@ -95,7 +95,7 @@ void audit_report_json(FILE *fp, const audit_result *res, long n, double seconds
         fprintf(fp, ", \"where\": "); foilx_json_string(fp, it->where);
         fprintf(fp, ", \"paper\": "); foilx_json_string(fp, it->statement);
         fprintf(fp, ", \"printed\": ");
-        if (it->printed && it->kind != AUDIT_CLAIM) foilx_json_string(fp, it->printed); else fputs("null", fp);
+        if (it->printed) foilx_json_string(fp, it->printed); else fputs("null", fp);
         fprintf(fp, ", \"reading\": ");
         if (res[k].verdict == AUDIT_AGREES_LOSS && it->reading) foilx_json_string(fp, it->reading); else fputs("null", fp);
         fprintf(fp, ", \"how\": "); foilx_json_string(fp, res[k].how);
@@ -130,7 +130,7 @@ void audit_report_markdown(FILE *fp, const audit_result *res, long n, double sec
         fprintf(fp, "<a id=\"%s\"></a>\n### %s: %s\n\n", it->id, it->id, it->where);
         fprintf(fp, "**Verdict: %s.**\n\n", audit_verdict_name(res[k].verdict));
         fprintf(fp, "The paper: %s.\n\n", it->statement);
-        if (it->printed && it->kind != AUDIT_CLAIM)
+        if (it->printed)
         {
             fprintf(fp, "Printed (as extracted, in the audit notation): `%s`\n\n", it->printed);
             char *b = NULL;

@@ -10,20 +10,25 @@
 #include "audit.h"
 #include "audit_claims.h"
 
+/* (1.4) and the explicit force after (1.1), as printed */
+#define U_TEXT "rho*q1^2/(4*pi)*log(1 - R^2/((x + a)^2 + y^2)) + rho*q2^2/(4*pi)*log(1 - R^2/((x - a)^2 + y^2))" \
+              " + rho*q1*q2/(4*pi)*log(1 + (R^4 - 2*R^2*(x^2 + y^2 - a^2))/(((x + a)^2 + y^2)*((x - a)^2 + y^2)))"
+
+#define F_TEXT "-rho*pi*R^2*udot + rho*q2^2*R^2*(a - zc)/(2*pi*|a - zc|^2*(|a - zc|^2 - R^2))" \
+              " - rho*q1^2*R^2*(a + zc)/(2*pi*|a + zc|^2*(|a + zc|^2 - R^2))" \
+              " + rho*q1*q2*R^2*(a + zc)/(2*pi*|a + zc|^2*((a - zc)*conj(a + zc) + R^2))" \
+              " - rho*q1*q2*R^2*(a - zc)/(2*pi*|a - zc|^2*((a + zc)*conj(a - zc) + R^2))"
+
 /* Global definitions. U is (1.4) exactly as printed: the model itself. */
 const audit_def audit_defs[] = {
     { "zc", "x + i*y" },
     { "udot", "ax + i*ay" },
-    { "U", "rho*q1^2/(4*pi)*log(1 - R^2/((x + a)^2 + y^2)) + rho*q2^2/(4*pi)*log(1 - R^2/((x - a)^2 + y^2))"
-           " + rho*q1*q2/(4*pi)*log(1 + (R^4 - 2*R^2*(x^2 + y^2 - a^2))/(((x + a)^2 + y^2)*((x - a)^2 + y^2)))" },
+    { "U", U_TEXT },
     /* the Lagrangian as printed, and its Legendre transform computed here */
     { "L", "mu/2*(vx^2 + vy^2) - U" },
     { "Hleg", "at(at(px*vx + py*vy - L, vx, px/mu), vy, py/mu)" },
     /* the explicit force as printed (checked by item 1-force) */
-    { "F", "-rho*pi*R^2*udot + rho*q2^2*R^2*(a - zc)/(2*pi*|a - zc|^2*(|a - zc|^2 - R^2))"
-           " - rho*q1^2*R^2*(a + zc)/(2*pi*|a + zc|^2*(|a + zc|^2 - R^2))"
-           " + rho*q1*q2*R^2*(a + zc)/(2*pi*|a + zc|^2*((a - zc)*conj(a + zc) + R^2))"
-           " - rho*q1*q2*R^2*(a - zc)/(2*pi*|a - zc|^2*((a + zc)*conj(a - zc) + R^2))" },
+    { "F", F_TEXT },
     /* the dipole Hamiltonian of §3 as printed (checked by item 3.1-H) */
     { "Hd", "1/(2*mu)*(px^2 + py^2) - rho*M^2*R^2/(4*pi*(R^2 - x^2 - y^2)^2)" },
     /* polar coordinates with t = tan(phi/2): cos and sin rational in t */
@@ -45,8 +50,11 @@ const audit_item audit_items[] = {
       NULL, NULL, NULL, NULL, NULL, NULL, NULL, AUDIT_CONTOUR, audit_contour_sources },
     { "1-force", "§1, explicit force after (1.1)",
       "F_x + i F_y = -rho pi R^2 du/dt + (the four source terms)",
-      "F", NULL, NULL, NULL, NULL,
+      F_TEXT, NULL, NULL, NULL, NULL,
       "-rho*pi*R^2*udot - (diff(U, x) + i*diff(U, y))", NULL, NULL, AUDIT_IDENTITY, NULL },
+    { "1.4", "§1, (1.4)",
+      "The scalar potential U of the Lagrangian; -grad U is the force of (1.1) without the added-mass term",
+      U_TEXT, NULL, NULL, NULL, NULL, NULL, NULL, NULL, AUDIT_CLAIM, audit_claim_potential },
     { "1.2-1.3", "§1, (1.2), (1.3) and L",
       "Newton's equations (1.2) with the explicit force are the Lagrange-Euler equations (1.3) of L = mu/2 (x'^2 + y'^2) - U, mu = m + rho pi R^2",
       "mu/2*(vx^2 + vy^2) - U", NULL, NULL, NULL,
