@@ -11,6 +11,10 @@
 #include "model.h"
 #include "params.h"
 #include "output.h"
+#include "poly_system.h"
+#include "poly_equilibria.h"
+#include "dipole.h"
+#include <arb_poly.h>
 
 #define CTX audit_rf_ctx()
 #define V(name) audit_rf_var(name)
@@ -95,7 +99,7 @@ int audit_roots_product(audit_rf_t prod, audit_arena_t Ar, const audit_env_t env
     audit_rf_set_si(PB, 0);
     audit_rf_set_si(D, 0);
     audit_rf_set_var(X, var);
-    int ok = 1;
+    int ok = 1, closed = 1;
     char buf[2048];
     snprintf(buf, sizeof buf, "%s", roots);
     for (char *part = strtok(buf, ";"); part && ok; part = strtok(NULL, ";"))
@@ -144,16 +148,18 @@ int audit_roots_product(audit_rf_t prod, audit_arena_t Ar, const audit_env_t env
         audit_rf_sub(t1, t1, t2);        /* fA */
         audit_rf_mul(t2, c, B);
         audit_rf_neg(t2, t2);            /* fB */
+        int own_norm = 0;
         if (!audit_rf_is_zero(B))
         {
             if (audit_rf_is_zero(D)) audit_rf_set(D, Dk);
             else
             {
                 audit_rf_sub(t3, D, Dk);
-                if (!audit_rf_is_zero(t3)) { snprintf(err, len, "roots with different inner square roots"); ok = 0; break; }
+                if (!audit_rf_is_zero(t3)) own_norm = 1;   /* another radicand: this root's own norm */
             }
         }
-        if (pm)
+        if (own_norm && !pm) closed = 0;
+        if (pm || own_norm)
         {
             /* both signs: fA^2 - fB^2 D, rational */
             audit_rf_mul(t1, t1, t1);
@@ -179,6 +185,7 @@ int audit_roots_product(audit_rf_t prod, audit_arena_t Ar, const audit_env_t env
     if (ok && !audit_rf_is_zero(PB))
     {
         /* not closed under conjugation: take the norm */
+        closed = 0;
         audit_rf_mul(PA, PA, PA);
         audit_rf_mul(PB, PB, PB);
         audit_rf_mul(PB, PB, D);
@@ -186,7 +193,7 @@ int audit_roots_product(audit_rf_t prod, audit_arena_t Ar, const audit_env_t env
     }
     if (ok) audit_rf_set(prod, PA);
     for (size_t k = 0; k < sizeof all / sizeof all[0]; k++) audit_rf_clear(all[k]);
-    return ok;
+    return ok ? (closed ? 1 : 2) : 0;
 }
 
 /* ------------------------------------------------------------- helpers */
@@ -194,7 +201,7 @@ int audit_roots_product(audit_rf_t prod, audit_arena_t Ar, const audit_env_t env
 /* Sign of a polynomial from its terms when every symbol is positive except
    those in `nonzero` (which must then appear to even powers): +1 or -1 if
    all terms have that sign, 0 otherwise. */
-static int sign_pattern(const fmpq_mpoly_t p, const char *nonzero)
+int audit_sign_pattern(const fmpq_mpoly_t p, const char *nonzero)
 {
     slong n = fmpq_mpoly_length(p, CTX);
     int sign = 0;
@@ -308,7 +315,7 @@ static int sign_at(const audit_rf_t f, int var, const fmpq_t x)
    "<0 on (lo, r1), >0 on (r1, r2), ..." with certified roots r_i of the
    numerator and denominator; returns a bit mask (1: negative somewhere,
    2: positive somewhere), or -1 when f is not univariate. */
-static int sign_profile(char *buf, size_t len, const audit_rf_t f, int var, slong lo, const char *vname)
+int audit_sign_profile(char *buf, size_t len, const audit_rf_t f, int var, slong lo, const char *vname)
 {
     arb_struct roots[64];
     for (int k = 0; k < 64; k++) arb_init(roots + k);
@@ -352,6 +359,122 @@ static int sign_profile(char *buf, size_t len, const audit_rf_t f, int var, slon
 }
 
 /* --------------------------------------------------------------- claims */
+
+int audit_claim_potential(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256];
+    audit_rf_t ux, uy, c;
+    audit_rf_init(ux); audit_rf_init(uy); audit_rf_init(c);
+    snprintf(res->how, sizeof res->how,
+             "the printed (1.4) is the definition of U used everywhere in foilx; checked: its exact gradient (FLINT, from the "
+             "printed text) against the certified gradient of the program's own evaluator of (1.4) (src/model.h, jets in Arb) "
+             "at 8 seeded random exact states; its relation to the force of (1.1) in items 1.1-w and 1-force");
+    int ok = audit_eval_str(ux, "diff(U, x)", NULL, err, sizeof err) && audit_eval_str(uy, "diff(U, y)", NULL, err, sizeof err);
+    int agree = ok, tried = 0;
+    flint_rand_t st;
+    flint_randinit(st);
+    flint_randseed(st, 1, 4);
+    for (int it = 0; it < 8 && ok; it++)
+    {
+        foilx_params_t p;
+        foilx_params_init(p);
+        fmpq_set_si(p->a, 1 + (slong) n_randint(st, 8), 2);
+        fmpq_set_si(p->q1, (slong) n_randint(st, 9) - 4, 1);
+        fmpq_set_si(p->q2, 1 + (slong) n_randint(st, 4), 1);
+        fmpq_set_si(p->R, 1 + (slong) n_randint(st, 3), 2);
+        fmpq_set_si(p->rho, 1 + (slong) n_randint(st, 3), 1);
+        fmpq_t x, y;
+        fmpq_init(x); fmpq_init(y);
+        fmpq_set_si(x, (slong) n_randint(st, 81) - 40, 4);
+        fmpq_set_si(y, 2 + (slong) n_randint(st, 40), 4);
+        const char *names[] = { "a", "q1", "q2", "R", "rho", "x", "y" };
+        const fmpq *vals[] = { p->a, p->q1, p->q2, p->R, p->rho, x, y };
+        model_arb_t Mo;
+        model_arb_init(Mo, p, 128);
+        arb_t bx, by, pi, t;
+        arb_struct g[2];
+        arb_init(bx); arb_init(by); arb_init(pi); arb_init(t); arb_init(g); arb_init(g + 1);
+        arb_set_fmpq(bx, x, 128); arb_set_fmpq(by, y, 128);
+        arb_const_pi(pi, 128);
+        if (model_arb_box_in_domain(Mo, bx, by, 128))
+        {
+            model_arb_eval(NULL, g, NULL, Mo, bx, by, 128);
+            for (int k = 0; k < 2; k++)
+            {
+                audit_rf_t h;
+                audit_rf_init(h);
+                audit_rf_set(h, k ? uy : ux);
+                for (int v = 0; v < 7; v++)
+                {
+                    fmpq_mpoly_set_fmpq(c->num, vals[v], CTX);
+                    fmpq_mpoly_one(c->den, CTX);
+                    audit_rf_subs(h, h, V(names[v]), c);
+                }
+                /* h = r/pi or 0 */
+                fmpq_t r;
+                fmpq_init(r);
+                fmpq_mpoly_t num;
+                fmpq_mpoly_init(num, CTX);
+                if (fmpq_mpoly_is_zero(h->num, CTX))
+                    arb_zero(t);
+                else
+                {
+                    fmpq_mpoly_gen(num, V("pi"), CTX);
+                    if (fmpq_mpoly_is_fmpq(h->num, CTX) && fmpq_mpoly_equal(h->den, num, CTX))
+                    {
+                        fmpq_mpoly_get_fmpq(r, h->num, CTX);
+                        arb_set_fmpq(t, r, 128);
+                        arb_div(t, t, pi, 128);
+                    }
+                    else
+                        arb_indeterminate(t);
+                }
+                if (!arb_is_finite(t) || !arb_is_finite(g + k) || !arb_overlaps(t, g + k)) agree = 0;
+                fmpq_mpoly_clear(num, CTX);
+                fmpq_clear(r);
+                audit_rf_clear(h);
+            }
+            tried++;
+        }
+        arb_clear(bx); arb_clear(by); arb_clear(pi); arb_clear(t); arb_clear(g); arb_clear(g + 1);
+        model_arb_clear(Mo);
+        fmpq_clear(x); fmpq_clear(y);
+        foilx_params_clear(p);
+    }
+    flint_randclear(st);
+    res->verdict = ok && agree && tried > 0 ? AUDIT_AGREES : AUDIT_UNDECIDED;
+    audit_appendf(res->detail, sizeof res->detail,
+                  "At %d states in the domain the exact gradient of the printed U lies in the model's certified balls%s. "
+                  "With the reading of (1.1) (item 1.1-w) the force is -grad U - rho pi R^2 du/dt, so (1.4) is the potential of the motion.",
+                  tried, agree ? "" : " NOT at every state");
+    audit_rf_clear(ux); audit_rf_clear(uy); audit_rf_clear(c);
+    return 0;
+}
+
+int audit_claim_circles(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    char err[256];
+    const char *defs = "al1 = R/(-a - zc); al2 = R/(a - zc)";
+    int i1 = identity("1 - R^2/((x + a)^2 + y^2)", "((x + a)^2 + y^2 - R^2)/((x + a)^2 + y^2)", NULL, err, sizeof err);
+    int i2 = identity("1 - R^2/((x - a)^2 + y^2)", "((x - a)^2 + y^2 - R^2)/((x - a)^2 + y^2)", NULL, err, sizeof err);
+    int i3 = identity("al2*conj(al2)", "R^2/((x - a)^2 + y^2)", defs, err, sizeof err);
+    snprintf(res->how, sizeof res->how,
+             "proven for all parameters: exact identities (FLINT) show that the argument of the q_1^2 logarithm of (1.4) is "
+             "((x_c + a)^2 + y_c^2 - R^2)/((x_c + a)^2 + y_c^2), zero exactly on the left circle (2.2) and negative inside, and "
+             "likewise for q_2^2 and the right circle; the cross term log|1 - al_1 conj(al_2)|^2 (item 2-negative) stays bounded "
+             "near the left circle away from the right disc, since |al_1 conj(al_2)| <= |al_2| = R/|a - z_c| < 1 there");
+    int ok = i1 == 1 && i2 == 1 && i3 == 1;
+    res->verdict = ok ? AUDIT_AGREES : AUDIT_UNDECIDED;
+    audit_appendf(res->detail, sizeof res->detail, ok
+                  ? "U -> -infinity at the left circle when q_1 != 0 and at the right circle when q_2 != 0 (q_1^2 log of a "
+                    "quantity tending to 0+); with q_1 = 0 (or q_2 = 0) that circle is no singularity of U, a case the paper does not consider."
+                  : "An identity failed: %s", err);
+    return 0;
+}
+
+static int dipole_cubic(fmpq_mpoly_t f, char *err, size_t len);
 
 int audit_claim_negative(audit_result *res, const audit_item *item)
 {
@@ -445,6 +568,57 @@ int audit_claim_unstable(audit_result *res, const audit_item *item)
     return 0;
 }
 
+/* Converts a polynomial of the audit's context in x, y, a, q1, q2, R only
+   into the context of poly_system (same variable order). */
+static int to_poly_ctx(fmpq_mpoly_t res, const fmpq_mpoly_t p, const fmpq_mpoly_ctx_t pctx)
+{
+    slong n = fmpq_mpoly_length(p, CTX), exps[AUDIT_NVARS];
+    ulong e6[6];
+    fmpq_t c;
+    fmpq_init(c);
+    fmpq_mpoly_zero(res, pctx);
+    int ok = 1;
+    for (slong i = 0; i < n && ok; i++)
+    {
+        fmpq_mpoly_get_term_coeff_fmpq(c, p, i, CTX);
+        fmpq_mpoly_get_term_exp_si(exps, p, i, CTX);
+        for (int v = 6; v < AUDIT_NVARS; v++) if (exps[v]) ok = 0;
+        for (int v = 0; v < 6; v++) e6[v] = (ulong) exps[v];
+        if (ok) fmpq_mpoly_push_term_fmpq_ui(res, c, e6, pctx);
+    }
+    fmpq_mpoly_sort_terms(res, pctx);
+    fmpq_mpoly_combine_like_terms(res, pctx);
+    fmpq_clear(c);
+    return ok;
+}
+
+int audit_crosscheck_poly_system(char *err, size_t len)
+{
+    poly_system_t S;
+    poly_system_init_symbolic(S);
+    int equal = 1;
+    const char *texts[2] = { "diff(U, x)*4*pi/rho", "diff(U, y)*4*pi/rho" };
+    for (int k = 0; k < 2 && equal == 1; k++)
+    {
+        audit_rf_t f;
+        poly_ratfunc_t g;
+        audit_rf_init(f);
+        poly_ratfunc_init(g, S->ctx);
+        if (!audit_eval_str(f, texts[k], NULL, err, len)
+            || !to_poly_ctx(g->num, f->num, S->ctx) || !to_poly_ctx(g->den, f->den, S->ctx))
+            equal = -1;
+        else
+        {
+            poly_ratfunc_canonicalise(g, S->ctx);
+            equal = poly_ratfunc_equal(g, k ? S->uy : S->ux, S->ctx) ? 1 : 0;
+        }
+        audit_rf_clear(f);
+        poly_ratfunc_clear(g, S->ctx);
+    }
+    poly_system_clear(S);
+    return equal;
+}
+
 int audit_claim_degrees(audit_result *res, const audit_item *item)
 {
     (void) item;
@@ -483,6 +657,10 @@ int audit_claim_degrees(audit_result *res, const audit_item *item)
         audit_appendf(res->detail, sizeof res->detail,
                       "Numerator of dU/dx_c: degree %ld in (x_c, y_c). Numerator of dU/dy_c: y_c times a polynomial of degree %ld "
                       "(degree %ld with the factor y_c).", (long) dx, (long) dy, (long) dy + 1);
+        int cross = audit_crosscheck_poly_system(err, sizeof err);
+        audit_appendf(res->detail, sizeof res->detail,
+                      " Cross-check: these rational functions %s those of the core module's independent derivation (poly/poly_system.c).",
+                      cross == 1 ? "are identical to" : cross == 0 ? "DIFFER from" : "could not be compared with");
         res->verdict = (divy && ((dx == 9 && dy == 8) || (dx == 8 && dy == 9))) ? AUDIT_AGREES : AUDIT_DISAGREES;
         if (res->verdict == AUDIT_DISAGREES)
             audit_appendf(res->detail, sizeof res->detail, " The paper's orders 8 and 9 are not these.");
@@ -551,9 +729,9 @@ int audit_claim_origin_type(audit_result *res, const audit_item *item)
         goto out;
     }
     audit_appendf(res->detail, sizeof res->detail, "U_xy(0, 0) = 0; U_xx(0, 0): ");
-    int mx = sign_profile(res->detail, sizeof res->detail, hxx, V("a"), 1, "R");
+    int mx = audit_sign_profile(res->detail, sizeof res->detail, hxx, V("a"), 1, "R");
     audit_appendf(res->detail, sizeof res->detail, "; U_yy(0, 0): ");
-    int my = sign_profile(res->detail, sizeof res->detail, hyy, V("a"), 1, "R");
+    int my = audit_sign_profile(res->detail, sizeof res->detail, hyy, V("a"), 1, "R");
     audit_appendf(res->detail, sizeof res->detail, ".");
     if (mx < 0 || my < 0)
     {
@@ -710,19 +888,96 @@ int audit_claim_only_origin_x(audit_result *res, const audit_item *item)
     return 0;
 }
 
+/* The number of fixed points from the closed forms on the lines (q1 = q2,
+   R = 1): a <= 1: 0; 1 < a < sqrt 2: 1; sqrt 2 < a < sqrt(1 + sqrt 2): 5;
+   a > sqrt(1 + sqrt 2): 3 (the end points, irrational, are not sampled). */
+static int closed_form_count(const fmpq_t a)
+{
+    fmpq_t a2, a4;
+    fmpq_init(a2); fmpq_init(a4);
+    fmpq_mul(a2, a, a);
+    fmpq_mul(a4, a2, a2);
+    int n;
+    if (fmpq_cmp_ui(a, 1) <= 0) n = 0;
+    else if (fmpq_cmp_ui(a2, 2) < 0) n = 1;
+    else
+    {
+        /* a^4 - 2a^2 - 1 < 0  <=>  a < sqrt(1 + sqrt 2) */
+        fmpq_t t;
+        fmpq_init(t);
+        fmpq_sub(t, a4, a2);
+        fmpq_sub(t, t, a2);
+        fmpq_sub_si(t, t, 1);
+        n = fmpq_sgn(t) < 0 ? 5 : 3;
+        fmpq_clear(t);
+    }
+    fmpq_clear(a2); fmpq_clear(a4);
+    return n;
+}
+
 int audit_claim_counts(audit_result *res, const audit_item *item)
 {
     (void) item;
+    static const slong num[] = { 1, 1, 3, 1, 11, 6, 13, 7, 143, 3, 31, 8, 2, 3, 5, 10 };
+    static const slong den[] = { 4, 2, 4, 1, 10, 5, 10, 5, 100, 2, 20, 5, 1, 1, 1, 1 };
+    const int n = (int) (sizeof num / sizeof num[0]);
     snprintf(res->how, sizeof res->how,
-             "counted from the closed forms on the lines x_c = 0 and y_c = 0 (items 2.1-x-physical, 2.1-y-plus, 2.1-y-minus, proven): "
-             "a <= R: none on the lines; R < a < sqrt(2) R: 1; a = sqrt(2) R: 3; sqrt(2) R < a < sqrt(1 + sqrt(2)) R: 5; "
-             "a >= sqrt(1 + sqrt(2)) R: 3. That no critical point lies off the two lines needs the certified equilibria "
-             "(poly/poly_equilibria.h)");
-    res->verdict = AUDIT_UNDECIDED;
-    audit_appendf(res->detail, sizeof res->detail,
-                  "On the lines the counts are 0, 1, 3 or 5 as stated. The certified solver poly_equilibria_solve was not "
-                  "available on main when this audit was built, so completeness (no critical points off the lines, which the "
-                  "paper itself calls an open question) is not certified: undecided.");
+             "on the lines x_c = 0 and y_c = 0 from the closed forms (items 2.1-x-physical, 2.1-y-plus, 2.1-y-minus, proven): "
+             "a <= R: none; R < a < sqrt(2) R: 1; a = sqrt(2) R: 3; sqrt(2) R < a < sqrt(1 + sqrt(2)) R: 5; a >= sqrt(1 + sqrt(2)) R: 3. "
+             "Completeness (no critical point off the lines) certified with the core's poly_equilibria_solve (provably complete "
+             "lists) on the stated set q1 = q2 = R = rho = 1, a = 1/4, 1/2, 3/4, 1, 1.1, 1.2, 1.3, 1.4, 1.43, 1.5, 1.55, 1.6, 2, 3, 5, 10 "
+             "(the count depends on a/R only and not on q); not proven for all a");
+    int all_ok = 1, undecided = 0;
+    audit_appendf(res->detail, sizeof res->detail, "Certified counts (a: count):");
+    for (int k = 0; k < n; k++)
+    {
+        foilx_params_t p;
+        foilx_params_init(p);
+        fmpq_set_si(p->a, num[k], (ulong) den[k]);
+        fmpq_one(p->q1);
+        fmpq_one(p->q2);
+        poly_equilibria_t E;
+        poly_equilibria_opts_t opts;
+        poly_equilibria_opts_init(opts);
+        poly_equilibria_init(E);
+        int st = poly_equilibria_solve(E, p, opts);
+        int expect = closed_form_count(p->a);
+        char *as = fmpq_get_str(NULL, 10, p->a);
+        if (st != POLY_CERTIFIED)
+        {
+            undecided = 1;
+            audit_appendf(res->detail, sizeof res->detail, " %s: undecided (%s);", as, E->reason);
+        }
+        else
+        {
+            int on_lines = 1;
+            for (slong j = 0; j < E->n; j++)
+                on_lines &= arb_contains_zero(E->eq[j].x) || arb_contains_zero(E->eq[j].y);
+            audit_appendf(res->detail, sizeof res->detail, " %s: %ld%s;", as, (long) E->n,
+                          E->n == expect ? "" : " (closed forms: other)");
+            if (E->n != expect || !on_lines) all_ok = 0;
+            if (!on_lines) audit_appendf(res->detail, sizeof res->detail, " (an equilibrium off the lines)");
+        }
+        flint_free(as);
+        poly_equilibria_clear(E);
+        foilx_params_clear(p);
+    }
+    if (undecided)
+        res->verdict = AUDIT_UNDECIDED;
+    else if (all_ok)
+    {
+        res->verdict = AUDIT_AGREES;
+        audit_appendf(res->detail, sizeof res->detail,
+                      " Every certified (complete) list has exactly as many points as the closed forms give on the lines, and the "
+                      "closed-form points are distinct equilibria, so the lists are exactly those points: on this set the counts are "
+                      "0 (a <= R), 1, 5 and 3 as the paper states, with no fixed point off the lines (the closed forms also give 3 at "
+                      "a = sqrt(2) R and a = sqrt(1 + sqrt(2)) R, not sampled).");
+    }
+    else
+    {
+        res->verdict = AUDIT_DISAGREES;
+        audit_appendf(res->detail, sizeof res->detail, " The certified counts contradict the statement at some a.");
+    }
     return 0;
 }
 
@@ -747,9 +1002,9 @@ int audit_claim_opposite_origin(audit_result *res, const audit_item *item)
         goto out;
     }
     audit_appendf(res->detail, sizeof res->detail, "U_xy(0, 0) = 0; U_xx(0, 0): ");
-    int mx = sign_profile(res->detail, sizeof res->detail, hxx, V("a"), 1, "R");
+    int mx = audit_sign_profile(res->detail, sizeof res->detail, hxx, V("a"), 1, "R");
     audit_appendf(res->detail, sizeof res->detail, "; U_yy(0, 0): ");
-    int my = sign_profile(res->detail, sizeof res->detail, hyy, V("a"), 1, "R");
+    int my = audit_sign_profile(res->detail, sizeof res->detail, hyy, V("a"), 1, "R");
     audit_appendf(res->detail, sizeof res->detail, ".");
     if ((mx == 1 && my == 2) || (mx == 2 && my == 1))
     {
@@ -796,7 +1051,7 @@ static int dipole_cubic(fmpq_mpoly_t f, char *err, size_t len)
             slong v = V("s");
             ulong e = 3;
             fmpq_mpoly_get_coeff_vars_ui(c, f, &v, &e, 1, CTX);
-            int sg = sign_pattern(c, "k M");
+            int sg = audit_sign_pattern(c, "k M");
             ok = fmpq_mpoly_degree_si(f, v, CTX) == 3 && sg != 0;
             if (!ok)
                 snprintf(err, len, "the cubic's leading coefficient has no definite sign");
@@ -830,7 +1085,7 @@ int audit_claim_cubic_one_real(audit_result *res, const audit_item *item)
     else
     {
         /* the discriminant is a rational function of the parameters: clear the denominators in k, pi */
-        int sg = sign_pattern(d, "k M");
+        int sg = audit_sign_pattern(d, "k M");
         audit_rf_t D;
         audit_rf_init(D);
         fmpq_mpoly_set(D->num, d, CTX);
@@ -880,7 +1135,7 @@ int audit_claim_cubic_positive(audit_result *res, const audit_item *item)
             slong v = V("s");
             ulong ue = (ulong) e;
             fmpq_mpoly_get_coeff_vars_ui(c, f, &v, &ue, 1, CTX);
-            sg[e] = sign_pattern(c, "k M");
+            sg[e] = audit_sign_pattern(c, "k M");
         }
         audit_appendf(res->detail, sizeof res->detail, "Signs of the coefficients of s^3, s^2, s, 1: %+d, %+d, %+d, %+d. ",
                       sg[3], sg[2], sg[1], sg[0]);
@@ -943,5 +1198,83 @@ int audit_claim_dipole_unstable(audit_result *res, const audit_item *item)
     audit_appendf(res->detail, sizeof res->detail, st == 1
                   ? "For every k != 0 (and M != 0) the fixed point of (3.3) is a saddle: unstable. For k = 0 there is none (item 3.4-k0)."
                   : "The identity failed: %s", err);
+    if (st == 1)
+    {
+        /* cross-check with the continuation module's independent dipole model (src/dipole.h) at (3.6) */
+        fmpq_t one, kq;
+        fmpq_init(one); fmpq_init(kq);
+        fmpq_one(one);
+        dipole_t D;
+        int ok = dipole_init(D, one, one, one, one), saddles = 0, coeffs = 1, tried = 0;
+        fmpq_mpoly_t f, c;
+        fmpq_mpoly_init(f, CTX); fmpq_mpoly_init(c, CTX);
+        ok = ok && dipole_cubic(f, err, sizeof err);
+        static const slong kn[3] = { 1, 1, 2 }, kd[3] = { 2, 1, 1 };
+        for (int j = 0; j < 3 && ok; j++)
+        {
+            const slong prec = 128;
+            fmpq_set_si(kq, kn[j], (ulong) kd[j]);
+            dipole_orbit_t o;
+            dipole_orbit_init(o);
+            dipole_arb_orbit(o, D, kq, 60, 2048);
+            tried++;
+            saddles += o->status == DIPOLE_ORBIT_CERTIFIED && o->type == DIPOLE_TYPE_SADDLE;
+            dipole_orbit_clear(o);
+            /* the s-cubic derived here at M = R = rho = m = 1, mu = 1 + pi, against dipole_arb_scubic */
+            arb_poly_t S;
+            arb_poly_init(S);
+            if (dipole_arb_scubic(S, D, kq, prec))
+            {
+                arb_t lead, v, pi, t;
+                arb_init(lead); arb_init(v); arb_init(pi); arb_init(t);
+                arb_const_pi(pi, prec);
+                for (int e = 3; e >= 0; e--)
+                {
+                    slong var = V("s");
+                    ulong ue = (ulong) e;
+                    fmpq_mpoly_get_coeff_vars_ui(c, f, &var, &ue, 1, CTX);
+                    /* evaluate c at M = R = rho = 1, mu = 1 + pi, k = kq; pi as a ball */
+                    arb_zero(v);
+                    slong nt = fmpq_mpoly_length(c, CTX), exps[AUDIT_NVARS];
+                    fmpq_t cf;
+                    fmpq_init(cf);
+                    for (slong i = 0; i < nt; i++)
+                    {
+                        fmpq_mpoly_get_term_coeff_fmpq(cf, c, i, CTX);
+                        fmpq_mpoly_get_term_exp_si(exps, c, i, CTX);
+                        arb_set_fmpq(t, cf, prec);
+                        arb_t pw, base;
+                        arb_init(pw); arb_init(base);
+                        arb_pow_ui(pw, pi, (ulong) exps[V("pi")], prec);
+                        arb_mul(t, t, pw, prec);
+                        arb_add_ui(base, pi, 1, prec);
+                        arb_pow_ui(pw, base, (ulong) exps[V("mu")], prec);
+                        arb_mul(t, t, pw, prec);
+                        arb_set_fmpq(base, kq, prec);
+                        arb_pow_ui(pw, base, (ulong) exps[V("k")], prec);
+                        arb_mul(t, t, pw, prec);
+                        arb_add(v, v, t, prec);
+                        arb_clear(pw); arb_clear(base);
+                    }
+                    fmpq_clear(cf);
+                    if (e == 3) arb_set(lead, v);
+                    arb_div(v, v, lead, prec);
+                    arb_poly_get_coeff_arb(t, S, e);
+                    if (!arb_overlaps(v, t)) coeffs = 0;
+                }
+                arb_clear(lead); arb_clear(v); arb_clear(pi); arb_clear(t);
+            }
+            else
+                coeffs = 0;
+            arb_poly_clear(S);
+        }
+        audit_appendf(res->detail, sizeof res->detail,
+                      " Cross-check with the dipole module (src/dipole.h, an independent derivation) at (3.6), k = 1/2, 1, 2: "
+                      "%d of %d certified saddles (dipole_arb_orbit); the cubic (3.5) derived here %s its dipole_arb_scubic.",
+                      saddles, tried, coeffs && ok ? "overlaps" : "does NOT overlap");
+        fmpq_mpoly_clear(f, CTX); fmpq_mpoly_clear(c, CTX);
+        dipole_clear(D);
+        fmpq_clear(one); fmpq_clear(kq);
+    }
     return 0;
 }

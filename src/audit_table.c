@@ -10,20 +10,25 @@
 #include "audit.h"
 #include "audit_claims.h"
 
+/* (1.4) and the explicit force after (1.1), as printed */
+#define U_TEXT "rho*q1^2/(4*pi)*log(1 - R^2/((x + a)^2 + y^2)) + rho*q2^2/(4*pi)*log(1 - R^2/((x - a)^2 + y^2))" \
+              " + rho*q1*q2/(4*pi)*log(1 + (R^4 - 2*R^2*(x^2 + y^2 - a^2))/(((x + a)^2 + y^2)*((x - a)^2 + y^2)))"
+
+#define F_TEXT "-rho*pi*R^2*udot + rho*q2^2*R^2*(a - zc)/(2*pi*|a - zc|^2*(|a - zc|^2 - R^2))" \
+              " - rho*q1^2*R^2*(a + zc)/(2*pi*|a + zc|^2*(|a + zc|^2 - R^2))" \
+              " + rho*q1*q2*R^2*(a + zc)/(2*pi*|a + zc|^2*((a - zc)*conj(a + zc) + R^2))" \
+              " - rho*q1*q2*R^2*(a - zc)/(2*pi*|a - zc|^2*((a + zc)*conj(a - zc) + R^2))"
+
 /* Global definitions. U is (1.4) exactly as printed: the model itself. */
 const audit_def audit_defs[] = {
     { "zc", "x + i*y" },
     { "udot", "ax + i*ay" },
-    { "U", "rho*q1^2/(4*pi)*log(1 - R^2/((x + a)^2 + y^2)) + rho*q2^2/(4*pi)*log(1 - R^2/((x - a)^2 + y^2))"
-           " + rho*q1*q2/(4*pi)*log(1 + (R^4 - 2*R^2*(x^2 + y^2 - a^2))/(((x + a)^2 + y^2)*((x - a)^2 + y^2)))" },
+    { "U", U_TEXT },
     /* the Lagrangian as printed, and its Legendre transform computed here */
     { "L", "mu/2*(vx^2 + vy^2) - U" },
     { "Hleg", "at(at(px*vx + py*vy - L, vx, px/mu), vy, py/mu)" },
     /* the explicit force as printed (checked by item 1-force) */
-    { "F", "-rho*pi*R^2*udot + rho*q2^2*R^2*(a - zc)/(2*pi*|a - zc|^2*(|a - zc|^2 - R^2))"
-           " - rho*q1^2*R^2*(a + zc)/(2*pi*|a + zc|^2*(|a + zc|^2 - R^2))"
-           " + rho*q1*q2*R^2*(a + zc)/(2*pi*|a + zc|^2*((a - zc)*conj(a + zc) + R^2))"
-           " - rho*q1*q2*R^2*(a - zc)/(2*pi*|a - zc|^2*((a + zc)*conj(a - zc) + R^2))" },
+    { "F", F_TEXT },
     /* the dipole Hamiltonian of §3 as printed (checked by item 3.1-H) */
     { "Hd", "1/(2*mu)*(px^2 + py^2) - rho*M^2*R^2/(4*pi*(R^2 - x^2 - y^2)^2)" },
     /* polar coordinates with t = tan(phi/2): cos and sin rational in t */
@@ -45,8 +50,11 @@ const audit_item audit_items[] = {
       NULL, NULL, NULL, NULL, NULL, NULL, NULL, AUDIT_CONTOUR, audit_contour_sources },
     { "1-force", "§1, explicit force after (1.1)",
       "F_x + i F_y = -rho pi R^2 du/dt + (the four source terms)",
-      "F", NULL, NULL, NULL, NULL,
+      F_TEXT, NULL, NULL, NULL, NULL,
       "-rho*pi*R^2*udot - (diff(U, x) + i*diff(U, y))", NULL, NULL, AUDIT_IDENTITY, NULL },
+    { "1.4", "§1, (1.4)",
+      "The scalar potential U of the Lagrangian; -grad U is the force of (1.1) without the added-mass term",
+      U_TEXT, NULL, NULL, NULL, NULL, NULL, NULL, NULL, AUDIT_CLAIM, audit_claim_potential },
     { "1.2-1.3", "§1, (1.2), (1.3) and L",
       "Newton's equations (1.2) with the explicit force are the Lagrange-Euler equations (1.3) of L = mu/2 (x'^2 + y'^2) - U, mu = m + rho pi R^2",
       "mu/2*(vx^2 + vy^2) - U", NULL, NULL, NULL,
@@ -74,6 +82,14 @@ const audit_item audit_items[] = {
       NULL, NULL, NULL, NULL, "-diff(Hleg, y)", RP2, NULL, AUDIT_IDENTITY, NULL },
 
     /* ---------------------------------------------------------------- §2 */
+    { "2.2", "§2, (2.2)",
+      "U tends to -infinity as the centre approaches the circles (x_c -+ a)^2 + y_c^2 = R^2; inside them U is undefined",
+      NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, AUDIT_CLAIM, audit_claim_circles },
+    { "2.5", "§2, (2.5)",
+      "p_x(0) = -V mu cos(phi), p_y(0) = -V mu sin(phi), phi = arctan(y_c(0), x_c(0)): the initial velocity has modulus V and points to O",
+      "-V*mu*cs; -V*mu*sn", NULL, NULL, NULL,
+      "P1/mu; P2/mu; (P1^2 + P2^2)/mu^2",
+      "-V*x/r; -V*y/r; V^2", "x = r*cs; y = r*sn", NULL, AUDIT_IDENTITY, NULL },
     { "2-negative", "§2, after (2.2)",
       "The potential (1.4) is always negative for any values of x_c, y_c and the parameters",
       NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, AUDIT_CLAIM, audit_claim_negative },
@@ -159,7 +175,7 @@ const audit_item audit_items[] = {
     { "3.1-xy", "§3, (3.1), first line",
       "x' = dH/dp_x = p_x/mu, y' = dH/dp_y = p_x/mu",
       "px/mu; px/mu", NULL, NULL, "px/mu; py/mu", NULL,
-      "diff(Hd, px); diff(Hd, py)", NULL, NULL, AUDIT_IDENTITY, NULL },
+      "diff(Hleg, px); diff(Hleg, py)", NULL, NULL, AUDIT_IDENTITY, NULL },
     { "3.1-p", "§3, (3.1), second line",
       "With q1 = M/(2a), q2 = -M/(2a) and a -> 0: p_x' = rho M^2 R^2 x/(pi (R^2 - x^2 - y^2)^3), p_y' likewise with y",
       "rho*M^2*R^2*x/(pi*(R^2 - x^2 - y^2)^3); rho*M^2*R^2*y/(pi*(R^2 - x^2 - y^2)^3)", NULL, NULL, NULL, NULL,
