@@ -87,7 +87,12 @@ static void write_text(FILE *fp, const foilx_params_t p, const poly_equilibria_t
         {
             char *h = foilx_arb_mid_str(e->h[k], digits), *re, *im;
             lambda_strings(&re, &im, e->lambda[k], digits);
-            fprintf(fp, "  h%d = %s  ->  lambda = +-(%s + %si)\n", k + 1, h, re, im);
+            if (!strcmp(im, "0"))
+                fprintf(fp, "  h%d = %s  ->  lambda = +-%s (real: a saddle direction)\n", k + 1, h, re);
+            else if (!strcmp(re, "0"))
+                fprintf(fp, "  h%d = %s  ->  lambda = +-%s i (imaginary: a centre direction)\n", k + 1, h, im);
+            else
+                fprintf(fp, "  h%d = %s  ->  lambda = +-(%s + %s i)\n", k + 1, h, re, im);
             flint_free(h); flint_free(re); flint_free(im);
         }
         flint_free(x); flint_free(y); flint_free(xr); flint_free(yr); flint_free(U);

@@ -176,6 +176,14 @@ char *foilx_arb_mid_str(const arb_t x, slong digits)
 {
     arb_t m;
     char *s;
+    /* A midpoint smaller than the radius is noise below the ball's accuracy
+       (e.g. 3e-40 +/- 1e-18 for a point on x = 0): print it as 0. */
+    if (arf_is_zero(arb_midref(x)) || arf_cmpabs_mag(arb_midref(x), arb_radref(x)) < 0)
+    {
+        s = flint_malloc(2);
+        strcpy(s, "0");
+        return s;
+    }
     arb_init(m);
     arf_set(arb_midref(m), arb_midref(x));
     s = arb_get_str(m, digits, ARB_STR_NO_RADIUS);
