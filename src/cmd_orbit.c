@@ -283,9 +283,15 @@ int reproduce_dyn_run(reproduce_t r, int (*cmd)(int, char **), const char *log, 
     st = dyn_cli_run_logged(cmd, argc, argv, logpath);
     if (st == 0)
     {
-        fprintf(r->index, "\nCommand: `foilx");
+        fprintf(r->index, "\nCommand (DIR = the output directory): `foilx");
         for (int k = 0; k < argc; k++)
-            fprintf(r->index, " %s", argv[k]);
+        {
+            const char *at = strchr(args[k], '@');
+            if (at != NULL)
+                fprintf(r->index, " %.*sDIR%s", (int) (at - args[k]), args[k], at + 1);
+            else
+                fprintf(r->index, " %s", args[k]);
+        }
         fprintf(r->index, "`\n\n");
         /* The values the command printed, in the index. */
         FILE *fp = fopen(logpath, "r");

@@ -225,8 +225,8 @@ int cmd_surface(int argc, char **argv)
             }
         if (!multi)
         {
-            surface_panel(F, zc, 35, 30, pts, np, "(a) seen from (+x, -y)", 0.0, 0.5, 0.48, 0.95);
-            surface_panel(F, zc, 35, 210, pts, np, "(b) seen from (-x, +y)", 0.5, 1.0, 0.48, 0.95);
+            surface_panel(F, zc, 35, 30, pts, np, "(a) view from azimuth 30 deg", 0.0, 0.5, 0.48, 0.95);
+            surface_panel(F, zc, 35, 210, pts, np, "(b) view from azimuth 210 deg", 0.5, 1.0, 0.48, 0.95);
             /* (c) shaded map with contours. */
             figx_field_t G;
             if (figx_field_init(G, 300, 300, xlo, xhi, ylo, yhi) == 0)
