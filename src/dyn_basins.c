@@ -147,6 +147,11 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
     int sym = bo->symmetry && fabs(bo->ylo + bo->yhi) <= 1e-12 * (bo->yhi - bo->ylo);
     int j0 = sym ? ny / 2 : 0;  /* first row computed */
     int nr = ny - j0;           /* rows in the computed band */
+    /* For q1 = q2, x -> -x maps U to itself and swaps the sources: columns i
+       and nx-1-i carry swapped labels when xlo = -xhi. */
+    int xsym = bo->symmetry && M->q1 == M->q2 && fabs(bo->xlo + bo->xhi) <= 1e-12 * (bo->xhi - bo->xlo);
+    int i0 = xsym ? nx / 2 : 0; /* first column computed */
+    int nc = nx - i0;           /* columns in the computed band */
 
     /* Capture annuli for the largest initial energy of the grid. */
     dyn_opts_struct ow = *o;
@@ -199,10 +204,11 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
         {
             if (!on_lattice(jr, s, nr))
                 continue;
-            for (int i = 0; i < nx; i++)
+            for (int ic = 0; ic < nc; ic++)
             {
-                if (!on_lattice(i, s, nx))
+                if (!on_lattice(ic, s, nc))
                     continue;
+                int i = i0 + ic;
                 int j = j0 + jr;
                 long k = (long) j * nx + i;
                 if (B->label[k] != DYN_LABEL_UNKNOWN)
@@ -217,11 +223,11 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
                 {
                     /* The enclosing cell of lattice 2s (widened by the halo). */
                     int S = 2 * s, h = bo->halo ? S : 0;
-                    int ia = lat_lo(i, S) - h, ib = lat_hi(i, S, nx) + h;
+                    int ia = lat_lo(ic, S) - h, ib = lat_hi(ic, S, nc) + h;
                     int ja = lat_lo(jr, S) - h, jb = lat_hi(jr, S, nr) + h;
                     if (ia < 0) ia = 0;
                     if (ja < 0) ja = 0;
-                    if (ib > nx - 1) ib = nx - 1;
+                    if (ib > nc - 1) ib = nc - 1;
                     if (jb > nr - 1) jb = nr - 1;
                     int lab = -1, same = 1;
                     for (int jj = ja; jj <= jb && same; jj++)
@@ -230,9 +236,9 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
                             continue;
                         for (int ii = ia; ii <= ib; ii++)
                         {
-                            if (!on_lattice(ii, S, nx))
+                            if (!on_lattice(ii, S, nc))
                                 continue;
-                            int l = B->label[(long) (j0 + jj) * nx + ii];
+                            int l = B->label[(long) (j0 + jj) * nx + i0 + ii];
                             if (l > DYN_ESCAPES || (lab >= 0 && l != lab))
                             {
                                 same = 0;
@@ -299,6 +305,17 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
         dyn_basins_clear(B);
         return -1;
     }
+    /* Mirror the computed columns (x -> -x, left <-> right), then the rows. */
+    if (xsym)
+        for (int j = j0; j < ny; j++)
+            for (int i = 0; i < i0; i++)
+            {
+                long k = (long) j * nx + i, km = (long) j * nx + (nx - 1 - i);
+                int l = B->label[km];
+                B->label[k] = l == DYN_FALLS_LEFT ? DYN_FALLS_RIGHT : l == DYN_FALLS_RIGHT ? DYN_FALLS_LEFT : l;
+                B->time[k] = B->time[km];
+                B->integrated[k] = B->integrated[km];
+            }
     /* Mirror the computed band into the other half. */
     if (sym)
         for (int j = 0; j < j0; j++)

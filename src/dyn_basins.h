@@ -9,6 +9,8 @@
      kinds of initial momenta are mirror-symmetric, so the trajectory from
      (x, -y) is the mirror image of the one from (x, y) and has the same
      outcome. Used when the grid is symmetric (ylo = -yhi). Exact.
+     For q1 = q2 also x -> -x (U is even in x and the sources swap): used
+     when xlo = -xhi, with the labels left/right swapped.
    - Refinement near basin boundaries (HEURISTIC): the grid is first computed
      on a coarse lattice of stride `stride` (a power of two), then halved
      level by level; a new node whose enclosing coarse cell (and, with halo

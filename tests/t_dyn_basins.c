@@ -62,6 +62,14 @@ int main(void)
         for (int i = 0; i < bo->nx; i++)
             bad += !swapped(B1->label[j * bo->nx + i], B1->label[j * bo->nx + bo->nx - 1 - i]);
     TEST_CHECK(bad == 0, "%d pixels are not the x-mirror (left <-> right) of their partner", bad);
+    /* ... and the run using both mirror symmetries gives the same grid. */
+    bo->symmetry = 1;
+    TEST_CHECK(dyn_basins_compute(B2, M, o, bo) == 0, "aimed, symmetric");
+    diff = 0;
+    for (long k = 0; k < (long) bo->nx * bo->ny; k++)
+        diff += B1->label[k] != B2->label[k];
+    TEST_CHECK(diff <= (long) bo->nx * bo->ny / 200 && B2->ntraj * 3 < B1->ntraj,
+               "with both symmetries: %ld pixels differ, %ld vs %ld trajectories", diff, B2->ntraj, B1->ntraj);
 
     /* Bad grids. */
     bo->nx = 0;
