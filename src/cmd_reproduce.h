@@ -31,6 +31,9 @@ void reproduce_add_figure(reproduce_t r, const char *name, const char *caption);
 int reproduce_equilibria(reproduce_t r);
 
 /* continuation, bifurcations, dipole */
+int reproduce_fig10(reproduce_t r);
+int reproduce_bifurcation(reproduce_t r);
+int reproduce_dipole(reproduce_t r);
 
 /* dynamics and figures */
 /* Runs the foilx command cmd with the NULL-terminated args (args[0] the
@@ -45,6 +48,7 @@ int reproduce_dyn_scatter(reproduce_t r);
 int reproduce_dyn_streamlines(reproduce_t r);
 
 /* paper audit */
+int reproduce_audit(reproduce_t r);
 
 
 #endif

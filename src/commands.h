@@ -14,6 +14,8 @@ int cmd_equilibria(int argc, char **argv);
 /* continuation, bifurcations, dipole (continuation/) */
 int cmd_continue(int argc, char **argv);
 int cmd_dipole(int argc, char **argv);
+int cmd_bifurcation(int argc, char **argv);
+int cmd_diagram(int argc, char **argv);
 
 /* dynamics and figures */
 int cmd_orbit(int argc, char **argv);
