@@ -186,7 +186,7 @@ int cmd_streamlines(int argc, char **argv)
         double sx[2] = { -M->a, M->a }, sy[2] = { 0, 0 };
         figx_points(2, sx, sy, 5, 1.0);
     }
-    const char *text[3] = { "streamlines", "foil", "sources" };
+    const char *text[3] = { "streamlines", "foil", M->q1 * M->q2 < 0 ? "source and sink" : "sources" };
     const char kind[3] = { 'l', 'b', 's' };
     const int col[3] = { 6, 4, 5 };
     figx_legend(3, text, kind, col, NULL, PL_POSITION_TOP | PL_POSITION_RIGHT);
