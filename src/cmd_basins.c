@@ -141,7 +141,7 @@ static int draw(const char *path, const model_d_t M, const foilx_params_t p, con
         }
     figx_points(nin, ex, ey, 7, 1.0);
     plcol0(1);
-    pllab("x#dc#u(0)", "y#dc#u(0)", "");
+    pllab("x#dc#u(0) [L]", "y#dc#u(0) [L]", "");
     plmtex("t", 1.0, 0.5, 0.5, title);
     const char *text[7] = { "falls onto the left source", "falls onto the right source", "escapes to infinity",
                             "undecided (time limit)", "contact circles (2.2)", "left/right boundary",

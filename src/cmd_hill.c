@@ -217,9 +217,9 @@ int cmd_hill(int argc, char **argv)
         snprintf(lab, sizeof lab, "(%c) E = %.5g", 'a' + e, E[e]);
         plmtex("t", 0.6, 0.5, 0.5, lab);
         if (row == nrow - 1)
-            plmtex("b", 2.6, 0.5, 0.5, "x#dc#u");
+            plmtex("b", 2.6, 0.5, 0.5, "x#dc#u [L]");
         if (col == 0)
-            plmtex("l", 3.0, 0.5, 0.5, "y#dc#u");
+            plmtex("l", 3.0, 0.5, 0.5, "y#dc#u [L]");
     }
     plFree2dGrid(img, F->nx, F->ny);
     plvpor(0, 1, 0, 1);

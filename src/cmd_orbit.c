@@ -110,7 +110,7 @@ static int draw(const char *path, const model_d_t M, const track_struct *tr, con
     int nl = figx_levels_quantile(lev, 16, F, 0.03, 0.97);
     plschr(0, 0.8);
     plenv(xlo, xhi, ylo, yhi, 1, 0);
-    pllab("x#dc#u (length units of R)", "y#dc#u", "");
+    pllab("x#dc#u [L]", "y#dc#u [L]", "");
     plmtex("t", 1.2, 0.5, 0.5, params);
     figx_contour(F, lev, nl, 3, 1, 1);
     figx_contact_circles(M, 5, 1, 2, 0);

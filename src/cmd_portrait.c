@@ -215,7 +215,7 @@ int cmd_portrait(int argc, char **argv)
         }
         plschr(0, 0.8);
         figx_frame(xlo, xhi, plo, phi, 0, 0.25);
-        pllab("x#dc#u (units of R)", "p#dx#u", "");
+        pllab("x#dc#u [L]", "p#dx#u [M L/T]", "");
         plmtex("t", 1.0, 0.5, 0.5, title);
         /* One field per interval of (2.4)'s domain, so that no contour is
            drawn along a contact boundary; common levels. */
@@ -378,7 +378,7 @@ int cmd_portrait(int argc, char **argv)
             double w = 0.88 / nk;
             figx_frame_at(xlo, xhi, plo, phi, 0.08 + kk * w + (kk ? 0.05 : 0), 0.08 + (kk + 1) * w - 0.01,
                           0.34, 0.90);
-            pllab("r (units of R)", "p#dr#u", "");
+            pllab("r [L]", "p#dr#u [M L/T]", "");
             char sub[64];
             snprintf(sub, sizeof sub, "(%c) k = %g", 'a' + kk, k);
             plmtex("t", 1.0, 0.5, 0.5, sub);

@@ -69,7 +69,7 @@ static int draw(const char *path, int which, int nE, const double *E, dyn_scatte
         return -1;
     plschr(0, 0.8);
     figx_frame(so->blo, so->bhi, lo, hi, 0, 0.12);
-    pllab("impact parameter b#d0#u (units of R)", which == 0 ? "scattering angle #gh (rad)" : "deviation b#d1#u (units of R)", "");
+    pllab("impact parameter b#d0#u [L]", which == 0 ? "scattering angle #gh [rad]" : "deviation b#d1#u [L]", "");
     plmtex("t", 1.0, 0.5, 0.5, title);
     char lab[MAX_E][64];
     const char *text[MAX_E + 1];

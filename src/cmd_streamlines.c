@@ -128,7 +128,7 @@ int cmd_streamlines(int argc, char **argv)
     }
     plschr(0, 0.8);
     figx_frame(xlo, xhi, ylo, yhi, 1, 0.10);
-    pllab("x", "y", "");
+    pllab("x [L]", "y [L]", "");
     plmtex("t", 1.0, 0.5, 0.5, title);
     enum { NMAX = 20000 };
     double *xs = malloc(2 * NMAX * sizeof(double)), *ys = xs + NMAX;

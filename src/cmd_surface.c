@@ -54,7 +54,7 @@ static void surface_panel(const figx_field_t F, double zc, double alt, double az
     plwind(-1.0, 1.0, -0.9, 1.5);
     plcol0(1);
     plw3d(1.0, 1.0, 1.0, F->xlo, F->xhi, F->ylo, F->yhi, zc, 0, alt, az);
-    plbox3("bnstu", "x#dc#u", 0, 0, "bnstu", "y#dc#u", 0, 0, "bnstuv", "U", 0, 4);
+    plbox3("bnstu", "x#dc#u [L]", 0, 0, "bnstu", "y#dc#u [L]", 0, 0, "bnstuv", "U [E]", 0, 4);
     figx_cmap1_grey(0.95, 0.25);
     PLFLT lev[1] = { 0 };
     plsurf3d(F->xg, F->yg, (PLFLT_MATRIX) F->z, F->nx, F->ny, MAG_COLOR | FACETED * 0, lev, 0);
@@ -252,9 +252,9 @@ int cmd_surface(int argc, char **argv)
                 figx_points(np, px, py, 1, 1.0);
                 plcol0(1);
                 plbox("bcnst", 0, 0, "bcnstv", 0, 0);
-                pllab("x#dc#u", "y#dc#u", "");
+                pllab("x#dc#u [L]", "y#dc#u [L]", "");
                 plmtex("t", 0.5, 0.5, 0.5, "(c) shaded map with contours (cut below at the lowest contour)");
-                figx_colorbar(lo2, hi2, "U");
+                figx_colorbar(lo2, hi2, "U [E]");
                 plFree2dGrid(img, G->nx, G->ny);
                 figx_field_clear(G);
             }
@@ -306,7 +306,7 @@ int cmd_surface(int argc, char **argv)
                 }
             figx_points(nc, cx, cu, 1, 1.0);
             plcol0(1);
-            pllab("y#dc#u", e == 0 ? "U(0, y#dc#u)" : "", "");
+            pllab("y#dc#u [L]", e == 0 ? "U(0, y#dc#u) [E]" : "", "");
         }
         figx_field_clear(F);
     }
