@@ -21,11 +21,13 @@
 #include <omp.h>
 #endif
 #include <flint/flint.h>
+#include <gsl/gsl_errno.h>
 #include "dyn_basins.h"
 #include "output.h"
 
 int main(int argc, char **argv)
 {
+    gsl_set_error_handler_off();
     int n = argc > 1 ? atoi(argv[1]) : 1000;
     long samples = argc > 2 ? atol(argv[2]) : 10000;
     int fig6 = argc > 3 && !strcmp(argv[3], "fig6");

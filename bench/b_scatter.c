@@ -8,10 +8,12 @@
 #include <omp.h>
 #endif
 #include <flint/flint.h>
+#include <gsl/gsl_errno.h>
 #include "dyn_scatter.h"
 
 int main(int argc, char **argv)
 {
+    gsl_set_error_handler_off();
     long n = argc > 1 ? atol(argv[1]) : 100000;
     double E = argc > 2 ? atof(argv[2]) : 1.0;
     foilx_params_t p;

@@ -5,6 +5,7 @@
    b1 ~ b0) and is odd in b0 for q1 = q2; fall ranges; bad grids refused. */
 #include <math.h>
 #include <string.h>
+#include <gsl/gsl_errno.h>
 #include "harness.h"
 #include "dyn_basins.h"
 #include "dyn_scatter.h"
@@ -18,6 +19,7 @@ static int swapped(int a, int b)
 
 int main(void)
 {
+    gsl_set_error_handler_off();
     foilx_params_t p;
     model_d_t M;
     dyn_opts_t o;

@@ -3,12 +3,14 @@
    capture annuli, the inequality holds at sampled points (double), and
    trajectories decided early agree with full integration. */
 #include <math.h>
+#include <gsl/gsl_errno.h>
 #include "harness.h"
 #include "dyn_early.h"
 #include "dyn_integrate.h"
 
 int main(void)
 {
+    gsl_set_error_handler_off();
     flint_rand_t st;
     foilx_params_t p;
     model_d_t M;

@@ -5,6 +5,7 @@
    agreeing, and the validation of bad options. */
 #include <math.h>
 #include <string.h>
+#include <gsl/gsl_errno.h>
 #include "harness.h"
 #include "dyn_integrate.h"
 #include "dyn_crit.h"
@@ -39,6 +40,7 @@ static void set_params(foilx_params_t p, const char *a, const char *q1, const ch
 
 int main(void)
 {
+    gsl_set_error_handler_off();
     flint_rand_t st;
     foilx_params_t p;
     model_d_t M;
