@@ -23,7 +23,9 @@
    - with opts->early (dyn_early.h): entering a proven capture annulus of a
      source while moving towards it decides the fall at once.
    The relative energy drift of a run is max over accepted steps of
-   |H(t) - H(0)| / (T(0) + |U(0)|) with T the kinetic energy. */
+   |H(t) - H(0)| / (T(0) + |U(0)|) with T the kinetic energy.
+   GSL reports errors through return codes here only if the program has called
+   gsl_set_error_handler_off() (foilx main does; so do the tests). */
 #ifndef FOILX_DYN_INTEGRATE_H
 #define FOILX_DYN_INTEGRATE_H
 
