@@ -185,7 +185,7 @@ int cmd_hill(int argc, char **argv)
     PLFLT **img;
     plAlloc2dGrid(&img, F->nx, F->ny);
     PLINT r[2] = { 255, 170 }, g[2] = { 255, 170 }, b[2] = { 255, 170 };
-    double top = 1 - 50.0 / height, bottom = 0.06;
+    double top = 1 - 40.0 / height, bottom = 0.08;
     double ph = (top - bottom) / nrow, pw = 0.92 / ncol;
     for (int e = 0; e < nE; e++)
     {
@@ -217,7 +217,7 @@ int cmd_hill(int argc, char **argv)
         snprintf(lab, sizeof lab, "(%c) E = %.5g", 'a' + e, E[e]);
         plmtex("t", 0.6, 0.5, 0.5, lab);
         if (row == nrow - 1)
-            plmtex("b", 2.6, 0.5, 0.5, "x#dc#u [L]");
+            plmtex("b", 3.4, 0.5, 0.5, "x#dc#u [L]");
         if (col == 0)
             plmtex("l", 3.0, 0.5, 0.5, "y#dc#u [L]");
     }
