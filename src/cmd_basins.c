@@ -183,14 +183,12 @@ int cmd_basins(int argc, char **argv)
     foilx_params_t p;
     dyn_opts_t o;
     dyn_basins_opts_t bo;
-    fmpq_t lo, hi;
     long n, nx, ny, stride, halo;
     const char *init;
     int st = cli_parse(c, "basins", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
     foilx_params_init(p);
-    fmpq_init(lo); fmpq_init(hi);
     dyn_opts_init(o);
     dyn_basins_opts_init(bo);
     if (!cli_params(p, c) || !dyn_cli_opts(o, c, 200)
@@ -200,12 +198,10 @@ int cmd_basins(int argc, char **argv)
         || !cli_choice(&init, c, "init", "rest", "rest|aimed")
         || !dyn_cli_number(&bo->V, c, "V", "1.5"))
         goto out;
-    if (!cli_range(lo, hi, c, "x", "-5:5"))
+    double w[4];
+    if (!dyn_cli_window(w, c, "-5:5", "-4:4"))
         goto out;
-    bo->xlo = fmpq_get_d(lo); bo->xhi = fmpq_get_d(hi);
-    if (!cli_range(lo, hi, c, "y", "-4:4"))
-        goto out;
-    bo->ylo = fmpq_get_d(lo); bo->yhi = fmpq_get_d(hi);
+    bo->xlo = w[0]; bo->xhi = w[1]; bo->ylo = w[2]; bo->yhi = w[3];
     bo->nx = (int) nx;
     bo->ny = (int) ny;
     bo->stride = (int) stride;
@@ -223,13 +219,10 @@ int cmd_basins(int argc, char **argv)
         cli_error(c, "%s", msg);
         goto out;
     }
-    const char *fig = cli_str(c, "out", NULL), *csv = cli_str(c, "csv", NULL), *grid = cli_str(c, "grid", NULL);
+    const char *fig, *csv = cli_str(c, "csv", NULL), *grid = cli_str(c, "grid", NULL);
     char csvbuf[4096];
-    if (fig != NULL && fig_device_for_path(fig) == NULL)
-    {
-        cli_error(c, "--out %s: unsupported figure format (use .png, .svg or .pdf)", fig);
+    if (!dyn_cli_figure(&fig, c, 0))
         goto out;
-    }
     if (fig != NULL && csv == NULL)
     {
         figx_data_path(csvbuf, sizeof csvbuf, fig, "");
@@ -313,7 +306,6 @@ done:
     dyn_basins_clear(B);
 out:
     foilx_params_clear(p);
-    fmpq_clear(lo); fmpq_clear(hi);
     return status;
 }
 

@@ -8,6 +8,7 @@
 #include "dyn_crit.h"
 #include "fig.h"
 #include "figx_plot.h"
+#include "dyn_cli.h"
 #include "output.h"
 
 #define MAX_E 9
@@ -42,7 +43,7 @@ int cmd_hill(int argc, char **argv)
 {
     cli_t c;
     foilx_params_t p;
-    fmpq_t lo, hi, q;
+    fmpq_t q;
     long n;
     double E[MAX_E];
     const char *why[MAX_E];
@@ -51,23 +52,16 @@ int cmd_hill(int argc, char **argv)
     if (st)
         return st == 1 ? 0 : st;
     foilx_params_init(p);
-    fmpq_init(lo); fmpq_init(hi); fmpq_init(q);
+    fmpq_init(q);
     if (!cli_params(p, c) || !cli_long(&n, c, "n", 300, 2, 4000))
         goto out;
-    double xlo, xhi, ylo, yhi;
-    if (!cli_range(lo, hi, c, "x", "-5:5"))
+    double w[4];
+    if (!dyn_cli_window(w, c, "-5:5", "-4:4"))
         goto out;
-    xlo = fmpq_get_d(lo); xhi = fmpq_get_d(hi);
-    if (!cli_range(lo, hi, c, "y", "-4:4"))
+    double xlo = w[0], xhi = w[1], ylo = w[2], yhi = w[3];
+    const char *fig;
+    if (!dyn_cli_figure(&fig, c, 1))
         goto out;
-    ylo = fmpq_get_d(lo); yhi = fmpq_get_d(hi);
-    const char *fig = cli_str(c, "out", NULL);
-    if (fig == NULL || fig_device_for_path(fig) == NULL)
-    {
-        cli_error(c, fig ? "--out %s: unsupported figure format (use .png, .svg or .pdf)"
-                         : "--out FIG is required%s", fig ? fig : "");
-        goto out;
-    }
     if (cli_has(c, "E"))
     {
         const char *s = cli_str(c, "E", "");
@@ -249,7 +243,7 @@ int cmd_hill(int argc, char **argv)
     status = 0;
 out:
     foilx_params_clear(p);
-    fmpq_clear(lo); fmpq_clear(hi); fmpq_clear(q);
+    fmpq_clear(q);
     return status;
 }
 

@@ -169,13 +169,10 @@ int cmd_orbit(int argc, char **argv)
         || !dyn_cli_number(s0 + 2, c, "px0", "0") || !dyn_cli_number(s0 + 3, c, "py0", "0")
         || !dyn_cli_opts(o, c, 200))
         goto out;
-    const char *csv = cli_str(c, "csv", NULL), *fig = cli_str(c, "out", NULL);
+    const char *csv = cli_str(c, "csv", NULL), *fig;
     char msg[512], csvbuf[4096];
-    if (fig != NULL && fig_device_for_path(fig) == NULL)
-    {
-        cli_error(c, "--out %s: unsupported figure format (use .png, .svg or .pdf)", fig);
+    if (!dyn_cli_figure(&fig, c, 0))
         goto out;
-    }
     if (fig != NULL && csv == NULL)
     {
         figx_data_path(csvbuf, sizeof csvbuf, fig, "");

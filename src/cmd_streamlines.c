@@ -59,14 +59,12 @@ int cmd_streamlines(int argc, char **argv)
 {
     cli_t c;
     foilx_params_t p;
-    fmpq_t lo, hi;
     long nl;
     double xc, yc;
     int st = cli_parse(c, "streamlines", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
     foilx_params_init(p);
-    fmpq_init(lo); fmpq_init(hi);
     if (!cli_params(p, c) || !cli_long(&nl, c, "lines", 12, 1, 1000))
         goto out;
     if (!cli_has(c, "xc") || !cli_has(c, "yc"))
@@ -76,20 +74,13 @@ int cmd_streamlines(int argc, char **argv)
     }
     if (!dyn_cli_number(&xc, c, "xc", NULL) || !dyn_cli_number(&yc, c, "yc", NULL))
         goto out;
-    double xlo, xhi, ylo, yhi;
-    if (!cli_range(lo, hi, c, "x", "-4:4"))
+    double w[4];
+    if (!dyn_cli_window(w, c, "-4:4", "-3:3"))
         goto out;
-    xlo = fmpq_get_d(lo); xhi = fmpq_get_d(hi);
-    if (!cli_range(lo, hi, c, "y", "-3:3"))
+    double xlo = w[0], xhi = w[1], ylo = w[2], yhi = w[3];
+    const char *fig;
+    if (!dyn_cli_figure(&fig, c, 1))
         goto out;
-    ylo = fmpq_get_d(lo); yhi = fmpq_get_d(hi);
-    const char *fig = cli_str(c, "out", NULL);
-    if (fig == NULL || fig_device_for_path(fig) == NULL)
-    {
-        cli_error(c, fig ? "--out %s: unsupported figure format (use .png, .svg or .pdf)"
-                         : "--out FIG is required%s", fig ? fig : "");
-        goto out;
-    }
     model_d_t M;
     model_d_init(M, p);
     if (!model_d_in_domain(M, xc, yc))
@@ -203,7 +194,6 @@ int cmd_streamlines(int argc, char **argv)
     status = 0;
 out:
     foilx_params_clear(p);
-    fmpq_clear(lo); fmpq_clear(hi);
     return status;
 }
 

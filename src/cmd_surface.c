@@ -10,6 +10,7 @@
 #include "dyn_crit.h"
 #include "fig.h"
 #include "figx_plot.h"
+#include "dyn_cli.h"
 #include "output.h"
 
 #define MAX_A 5
@@ -71,35 +72,28 @@ int cmd_surface(int argc, char **argv)
 {
     cli_t c;
     foilx_params_t p;
-    fmpq_t lo, hi, q;
+    fmpq_t q;
     long n;
     int st = cli_parse(c, "surface", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
     foilx_params_init(p);
-    fmpq_init(lo); fmpq_init(hi); fmpq_init(q);
+    fmpq_init(q);
     if (!cli_params(p, c) || !cli_long(&n, c, "n", 90, 4, 2000))
         goto out;
-    double xlo, xhi, ylo, yhi, clip = NAN;
-    if (!cli_range(lo, hi, c, "x", "-5:5"))
+    double w[4], clip = NAN;
+    if (!dyn_cli_window(w, c, "-5:5", "-4:4"))
         goto out;
-    xlo = fmpq_get_d(lo); xhi = fmpq_get_d(hi);
-    if (!cli_range(lo, hi, c, "y", "-4:4"))
-        goto out;
-    ylo = fmpq_get_d(lo); yhi = fmpq_get_d(hi);
+    double xlo = w[0], xhi = w[1], ylo = w[2], yhi = w[3];
     if (cli_has(c, "clip") && (!cli_double(&clip, c, "clip", 0) || !(clip < 0)))
     {
         if (isfinite(clip))
             cli_error(c, "--clip %g must be negative (U < 0 everywhere)", clip);
         goto out;
     }
-    const char *fig = cli_str(c, "out", NULL);
-    if (fig == NULL || fig_device_for_path(fig) == NULL)
-    {
-        cli_error(c, fig ? "--out %s: unsupported figure format (use .png, .svg or .pdf)"
-                         : "--out FIG is required%s", fig ? fig : "");
+    const char *fig;
+    if (!dyn_cli_figure(&fig, c, 1))
         goto out;
-    }
     /* The parameter sets: one, or one per a. */
     foilx_params_struct ps[MAX_A];
     const char *atext[MAX_A];
@@ -334,7 +328,7 @@ clear:
         foilx_params_clear(ps + k);
 out:
     foilx_params_clear(p);
-    fmpq_clear(lo); fmpq_clear(hi); fmpq_clear(q);
+    fmpq_clear(q);
     return status;
 }
 

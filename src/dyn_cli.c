@@ -2,6 +2,7 @@
 #include <unistd.h>
 #include <flint/fmpq.h>
 #include "output.h"
+#include "fig.h"
 #include "dyn_cli.h"
 
 int dyn_cli_number(double *res, const cli_t c, const char *name, const char *def)
@@ -14,6 +15,42 @@ int dyn_cli_number(double *res, const cli_t c, const char *name, const char *def
         *res = fmpq_get_d(q);
     fmpq_clear(q);
     return ok;
+}
+
+int dyn_cli_window(double *w, const cli_t c, const char *xdef, const char *ydef)
+{
+    fmpq_t lo, hi;
+    int ok;
+    fmpq_init(lo); fmpq_init(hi);
+    ok = cli_range(lo, hi, c, "x", xdef);
+    if (ok)
+    {
+        w[0] = fmpq_get_d(lo); w[1] = fmpq_get_d(hi);
+        ok = cli_range(lo, hi, c, "y", ydef);
+    }
+    if (ok)
+    {
+        w[2] = fmpq_get_d(lo); w[3] = fmpq_get_d(hi);
+    }
+    fmpq_clear(lo); fmpq_clear(hi);
+    return ok;
+}
+
+int dyn_cli_figure(const char **fig, const cli_t c, int required)
+{
+    const char *f = cli_str(c, "out", NULL);
+    *fig = f;
+    if (f == NULL && required)
+    {
+        cli_error(c, "--out FIG is required");
+        return 0;
+    }
+    if (f != NULL && fig_device_for_path(f) == NULL)
+    {
+        cli_error(c, "--out %s: unsupported figure format (use .png, .svg or .pdf)", f);
+        return 0;
+    }
+    return 1;
 }
 
 int dyn_cli_opts(dyn_opts_t o, const cli_t c, double tmax_def)

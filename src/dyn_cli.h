@@ -1,5 +1,7 @@
-/* Command-line options of the integrator, shared by orbit, basins and
-   scatter: --stepper --epsabs --epsrel --tmax --contact-gap --r-far. */
+/* Command-line helpers shared by the dynamics/figure commands: the options
+   of the integrator (orbit, basins, scatter: --stepper --epsabs --epsrel
+   --tmax --contact-gap --r-far), the plotting window --x/--y and the figure
+   path --out. */
 #ifndef FOILX_DYN_CLI_H
 #define FOILX_DYN_CLI_H
 
@@ -22,6 +24,16 @@ int dyn_cli_opts(dyn_opts_t o, const cli_t c, double tmax_def);
 /* Reads an initial-condition number (an exact rational, rounded to the
    nearest double); 1 on success. */
 int dyn_cli_number(double *res, const cli_t c, const char *name, const char *def);
+
+/* Reads the window --x LO:HI and --y LO:HI (exact rationals, rounded to
+   the nearest doubles; xdef, ydef the defaults) into w = { xlo, xhi, ylo,
+   yhi }; 1 on success, else 0 after a one-line error. */
+int dyn_cli_window(double *w, const cli_t c, const char *xdef, const char *ydef);
+
+/* Reads --out into *fig and checks that its extension names a figure format
+   (.png, .svg, .pdf). With required set, a missing --out is an error;
+   otherwise *fig may be NULL. 1 on success, else 0 after a one-line error. */
+int dyn_cli_figure(const char **fig, const cli_t c, int required);
 
 /* Runs cmd(argc, argv) with its standard output going to the file
    logpath (written whole or not at all: temporary file + rename); for the
