@@ -250,3 +250,13 @@ static void legend_impl(int n, const char *const *text, const char *kind, const 
              (PLCHAR_MATRIX) text, bcol, bpat, bscale, bwidth, lcol, ls, lw, scol, sscale, snum,
              (PLCHAR_MATRIX) sym);
 }
+
+int figx_close(fig_t f, const char *path, char *msg, size_t len)
+{
+    if (fig_close(f) != 0)
+    {
+        snprintf(msg, len, "%s: cannot be written", path);
+        return -1;
+    }
+    return 0;
+}

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <plplot/plplot.h>
 #include "model.h"
+#include "fig.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -74,6 +75,11 @@ void figx_frame_at(double xlo, double xhi, double ylo, double yhi, double vx0, d
    in ncol columns. */
 void figx_legend_below(int n, const char *const *text, const char *kind, const int *col0,
                        const int *lsty, int ncol);
+
+/* Closes the figure (fig_close: the file appears whole); returns 0, or -1
+   with "PATH: cannot be written" in msg. For the drawing functions of the
+   commands, which report through (msg, len). */
+int figx_close(fig_t f, const char *path, char *msg, size_t len);
 
 /* The data file beside an image: "dir/name.png" -> "dir/name<suffix>.csv". */
 void figx_data_path(char *buf, size_t len, const char *image_path, const char *suffix);
