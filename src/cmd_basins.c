@@ -169,12 +169,7 @@ static int draw(const char *path, const model_d_t M, const foilx_params_t p, con
     plscol0(4, 190, 190, 190);
     figx_legend_below(n2, t2, k2, c2, NULL, 2);
     plFree2dGrid(img, nx, ny);
-    if (fig_close(f) != 0)
-    {
-        snprintf(msg, len, "%s: cannot be written", path);
-        return -1;
-    }
-    return 0;
+    return figx_close(f, path, msg, len);
 }
 
 int cmd_basins(int argc, char **argv)
@@ -309,7 +304,7 @@ out:
     return status;
 }
 
-#include "cmd_reproduce.h"
+#include "dyn_reproduce.h"
 
 int reproduce_dyn_basins(reproduce_t r)
 {
@@ -317,22 +312,17 @@ int reproduce_dyn_basins(reproduce_t r)
                          "--out", "@/fig5.png", "--grid", "@/fig5.bin", NULL };
     const char *a6[] = { "basins", "--a", "1.5", "--init", "aimed", "--V", "1.5", "--n", "300",
                          "--x", "-6:6", "--y", "-6:6", "--no-progress", "--out", "@/fig6.png", NULL };
-    int st = reproduce_dyn_run(r, cmd_basins, "fig5.txt", a5);
+    int st = reproduce_dyn_figure(r, cmd_basins, "fig5.txt", a5, "fig5.png",
+                                  "Fig. 5. Dependence of the attraction of the trajectory to the sources on the "
+                                  "initial position (parameters (2.1), m = 1, p(0) = 0). Dark grey: falls onto the left "
+                                  "source; light grey: onto the right; red: the contact circles (2.2); black: the separating curve.",
+                                  "fig5.csv", "labels and event times per pixel");
     if (st == 0)
-    {
-        reproduce_add_figure(r, "fig5.png", "Fig. 5. Dependence of the attraction of the trajectory to the sources on the "
-                             "initial position (parameters (2.1), m = 1, p(0) = 0). Dark grey: falls onto the left "
-                             "source; light grey: onto the right; red: the contact circles (2.2); black: the separating curve.");
-        reproduce_add_file(r, "fig5.csv", "labels and event times per pixel");
         reproduce_add_file(r, "fig5.bin", "the same grid in binary (format in notes/dynamics.md)");
-    }
-    int st2 = reproduce_dyn_run(r, cmd_basins, "fig6.txt", a6);
-    if (st2 == 0)
-    {
-        reproduce_add_figure(r, "fig6.png", "Fig. 6. Dependence of the attraction of the trajectory to the sources on the "
-                             "initial position for a = 1.5: white escapes to infinity, grey falls onto a source; initial "
-                             "velocity of modulus V = 1.5 aimed at the origin (2.5) (the paper gives no V).");
-        reproduce_add_file(r, "fig6.csv", "labels and event times per pixel");
-    }
+    int st2 = reproduce_dyn_figure(r, cmd_basins, "fig6.txt", a6, "fig6.png",
+                                  "Fig. 6. Dependence of the attraction of the trajectory to the sources on the "
+                                  "initial position for a = 1.5: white escapes to infinity, grey falls onto a source; initial "
+                                  "velocity of modulus V = 1.5 aimed at the origin (2.5) (the paper gives no V).",
+                                  "fig6.csv", "labels and event times per pixel");
     return st || st2;
 }

@@ -247,17 +247,14 @@ out:
     return status;
 }
 
-#include "cmd_reproduce.h"
+#include "dyn_reproduce.h"
 
 int reproduce_dyn_hill(reproduce_t r)
 {
     const char *a4[] = { "hill", "--n", "300", "--out", "@/fig4.png", NULL };
-    int st = reproduce_dyn_run(r, cmd_hill, "fig4.txt", a4);
-    if (st == 0)
-    {
-        reproduce_add_figure(r, "fig4.png", "Fig. 4. The Hill regions with parameters (2.1) and different E (the paper "
-                             "gives no values: energies at and between the critical values of U, listed below).");
-        reproduce_add_file(r, "fig4.csv", "grid of U and the energies used");
-    }
+    int st = reproduce_dyn_figure(r, cmd_hill, "fig4.txt", a4, "fig4.png",
+                                  "Fig. 4. The Hill regions with parameters (2.1) and different E (the paper "
+                                  "gives no values: energies at and between the critical values of U, listed below).",
+                                  "fig4.csv", "grid of U and the energies used");
     return st;
 }

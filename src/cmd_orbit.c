@@ -10,7 +10,7 @@
 #include "fig.h"
 #include "figx_plot.h"
 #include "output.h"
-#include "cmd_reproduce.h"
+#include "dyn_reproduce.h"
 
 static const char usage_text[] =
     "Usage: foilx orbit --x0 X --y0 Y [--px0 P --py0 P] [--tmax T] [--csv FILE] [--out FIG]\n"
@@ -139,12 +139,7 @@ static int draw(const char *path, const model_d_t M, const track_struct *tr, con
     const int col[4] = { 6, 1, 5, 3 };
     figx_legend(4, text, kind, col, NULL, PL_POSITION_TOP | PL_POSITION_RIGHT);
     figx_field_clear(F);
-    if (fig_close(f) != 0)
-    {
-        snprintf(msg, len, "%s: cannot be written", path);
-        return -1;
-    }
-    return 0;
+    return figx_close(f, path, msg, len);
 }
 
 int cmd_orbit(int argc, char **argv)
@@ -305,5 +300,18 @@ int reproduce_dyn_run(reproduce_t r, int (*cmd)(int, char **), const char *log, 
     }
     for (int k = 0; k < argc; k++)
         free(argv[k]);
+    return st;
+}
+
+int reproduce_dyn_figure(reproduce_t r, int (*cmd)(int, char **), const char *log, const char *const *args,
+                         const char *fig, const char *caption, const char *csv, const char *csv_description)
+{
+    int st = reproduce_dyn_run(r, cmd, log, args);
+    if (st == 0)
+    {
+        reproduce_add_figure(r, fig, caption);
+        if (csv != NULL)
+            reproduce_add_file(r, csv, csv_description);
+    }
     return st;
 }

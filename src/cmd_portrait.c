@@ -430,27 +430,21 @@ out:
     return status;
 }
 
-#include "cmd_reproduce.h"
+#include "dyn_reproduce.h"
 
 int reproduce_dyn_portraits(reproduce_t r)
 {
     const char *a3[] = { "portrait", "--line", "--n", "400", "--out", "@/fig3.png", NULL };
     const char *a13[] = { "portrait", "--dipole", "--k", "0,1", "--n", "300", "--out", "@/fig13.png", NULL };
-    int st = reproduce_dyn_run(r, cmd_portrait, "fig3.txt", a3);
-    if (st == 0)
-    {
-        reproduce_add_figure(r, "fig3.png", "Fig. 3. Phase portrait of the system (2.4) for the parameters (2.1), m = 1. "
-                             "Red dashed: contact of the foil with a source; red dot: the fixed point (x*, 0) "
-                             "(certified, see fig3.txt); thick: the separatrices H = H*.");
-        reproduce_add_file(r, "fig3.csv", "grid of H(x, p_x)");
-    }
-    int st2 = reproduce_dyn_run(r, cmd_portrait, "fig13.txt", a13);
-    if (st2 == 0)
-    {
-        reproduce_add_figure(r, "fig13.png", "Fig. 13. Phase portraits of the system (3.3) with the parameters (3.6) "
-                             "M = R = m = rho = 1: (a) k = 0, (b) k = 1. Red dot: the unstable fixed point (certified "
-                             "enclosure by dipole_arb_orbit).");
-        reproduce_add_file(r, "fig13.csv", "grids of H_k(r, p_r)");
-    }
+    int st = reproduce_dyn_figure(r, cmd_portrait, "fig3.txt", a3, "fig3.png",
+                                  "Fig. 3. Phase portrait of the system (2.4) for the parameters (2.1), m = 1. "
+                                  "Red dashed: contact of the foil with a source; red dot: the fixed point (x*, 0) "
+                                  "(certified, see fig3.txt); thick: the separatrices H = H*.",
+                                  "fig3.csv", "grid of H(x, p_x)");
+    int st2 = reproduce_dyn_figure(r, cmd_portrait, "fig13.txt", a13, "fig13.png",
+                                  "Fig. 13. Phase portraits of the system (3.3) with the parameters (3.6) "
+                                  "M = R = m = rho = 1: (a) k = 0, (b) k = 1. Red dot: the unstable fixed point (certified "
+                                  "enclosure by dipole_arb_orbit).",
+                                  "fig13.csv", "grids of H_k(r, p_r)");
     return st || st2;
 }

@@ -136,12 +136,7 @@ static int draw(const char *path, int which, int nE, const double *E, dyn_scatte
     col[nE] = 3;
     sty[nE] = 3;
     figx_legend(nE + 1, text, kind, col, sty, PL_POSITION_TOP | PL_POSITION_RIGHT);
-    if (fig_close(f) != 0)
-    {
-        snprintf(msg, len, "%s: cannot be written", path);
-        return -1;
-    }
-    return 0;
+    return figx_close(f, path, msg, len);
 }
 
 int cmd_scatter(int argc, char **argv)
@@ -329,18 +324,20 @@ out:
     return status;
 }
 
-#include "cmd_reproduce.h"
+#include "dyn_reproduce.h"
 
 int reproduce_dyn_scatter(reproduce_t r)
 {
     const char *a7[] = { "scatter", "--E", "0.5,1,2,4", "--b0", "-6:6", "--n", "2401", "--no-progress",
                          "--out", "@/fig7.png", "--out-b1", "@/fig8.png", NULL };
-    int st = reproduce_dyn_run(r, cmd_scatter, "fig7.txt", a7);
+    /* The data file is listed after both figures (the same runs). */
+    int st = reproduce_dyn_figure(r, cmd_scatter, "fig7.txt", a7, "fig7.png",
+                                  "Fig. 7. Dependence of the scattering angle on the impact parameter b0 "
+                                  "(parameters (2.1), a = 2, y0 = -30; energies E = 0.5, 1, 2, 4 chosen here, the paper gives "
+                                  "none). Dotted lines bound the b0 ranges that fall onto a singularity.",
+                                  NULL, NULL);
     if (st == 0)
     {
-        reproduce_add_figure(r, "fig7.png", "Fig. 7. Dependence of the scattering angle on the impact parameter b0 "
-                             "(parameters (2.1), a = 2, y0 = -30; energies E = 0.5, 1, 2, 4 chosen here, the paper gives "
-                             "none). Dotted lines bound the b0 ranges that fall onto a singularity.");
         reproduce_add_figure(r, "fig8.png", "Fig. 8. Dependence of the deviation on the impact parameter b0 (same runs; "
                              "b1 signed, |b1| is the paper's distance).");
         reproduce_add_file(r, "fig7.csv", "every run: E, b0, outcome, theta, b1, time, drift");

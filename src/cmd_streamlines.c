@@ -197,7 +197,7 @@ out:
     return status;
 }
 
-#include "cmd_reproduce.h"
+#include "dyn_reproduce.h"
 #include "dyn_crit.h"
 
 int reproduce_dyn_streamlines(reproduce_t r)
@@ -205,10 +205,10 @@ int reproduce_dyn_streamlines(reproduce_t r)
     int st = 0;
     const char *a9a[] = { "streamlines", "--a", "2", "--q1", "1", "--q2", "1", "--xc", "0", "--yc", "0",
                           "--out", "@/fig9a.png", NULL };
-    if (reproduce_dyn_run(r, cmd_streamlines, "fig9a.txt", a9a) == 0)
-        reproduce_add_figure(r, "fig9a.png", "Fig. 9 (a). Equilibrium (0, 0) of the foil, R = 1, q1 = q2 = 1, a = 2, "
-                             "with streamlines.");
-    else
+    if (reproduce_dyn_figure(r, cmd_streamlines, "fig9a.txt", a9a, "fig9a.png",
+                             "Fig. 9 (a). Equilibrium (0, 0) of the foil, R = 1, q1 = q2 = 1, a = 2, "
+                             "with streamlines.",
+                             NULL, NULL) != 0)
         st = 1;
     /* (b), (c): a = sqrt(2) + 0.01, here the rational 1.4242136; the
        equilibria on x = 0 with y > 0, from the certified list (midpoints of
@@ -241,15 +241,15 @@ int reproduce_dyn_streamlines(reproduce_t r)
                               "--x", "-3.5:3.5", "--y", "-2.5:3.5", "--out", "@/fig9b.png", NULL };
         const char *a9c[] = { "streamlines", "--a", "1.4242136", "--q1", "1", "--q2", "1", "--xc", "0", "--yc", c,
                               "--x", "-3.5:3.5", "--y", "-2.5:3.5", "--out", "@/fig9c.png", NULL };
-        if (reproduce_dyn_run(r, cmd_streamlines, "fig9b.txt", a9b) == 0)
-            reproduce_add_figure(r, "fig9b.png", "Fig. 9 (b). Equilibrium (0, sqrt(R^2 + sqrt(a^4 - 2R^2a^2))) for "
-                                 "a = sqrt(2) + 0.01 (here 1.4242136), with streamlines (position: midpoint of the certified box).");
-        else
+        if (reproduce_dyn_figure(r, cmd_streamlines, "fig9b.txt", a9b, "fig9b.png",
+                                 "Fig. 9 (b). Equilibrium (0, sqrt(R^2 + sqrt(a^4 - 2R^2a^2))) for "
+                                 "a = sqrt(2) + 0.01 (here 1.4242136), with streamlines (position: midpoint of the certified box).",
+                                 NULL, NULL) != 0)
             st = 1;
-        if (reproduce_dyn_run(r, cmd_streamlines, "fig9c.txt", a9c) == 0)
-            reproduce_add_figure(r, "fig9c.png", "Fig. 9 (c). Equilibrium (0, sqrt(R^2 - sqrt(a^4 - 2R^2a^2))) for "
-                                 "a = sqrt(2) + 0.01 (here 1.4242136), with streamlines.");
-        else
+        if (reproduce_dyn_figure(r, cmd_streamlines, "fig9c.txt", a9c, "fig9c.png",
+                                 "Fig. 9 (c). Equilibrium (0, sqrt(R^2 - sqrt(a^4 - 2R^2a^2))) for "
+                                 "a = sqrt(2) + 0.01 (here 1.4242136), with streamlines.",
+                                 NULL, NULL) != 0)
             st = 1;
     }
     else
@@ -259,10 +259,10 @@ int reproduce_dyn_streamlines(reproduce_t r)
     }
     const char *a12[] = { "streamlines", "--a", "2", "--q1", "1", "--q2", "-1", "--xc", "0", "--yc", "0",
                           "--out", "@/fig12.png", NULL };
-    if (reproduce_dyn_run(r, cmd_streamlines, "fig12.txt", a12) == 0)
-        reproduce_add_figure(r, "fig12.png", "Fig. 12. Equilibrium point (0, 0) of a foil of radius R = 1, q1 = -q2 = 1, "
-                             "a = 2, together with streamlines.");
-    else
+    if (reproduce_dyn_figure(r, cmd_streamlines, "fig12.txt", a12, "fig12.png",
+                             "Fig. 12. Equilibrium point (0, 0) of a foil of radius R = 1, q1 = -q2 = 1, "
+                             "a = 2, together with streamlines.",
+                             NULL, NULL) != 0)
         st = 1;
     return st;
 }

@@ -332,28 +332,22 @@ out:
     return status;
 }
 
-#include "cmd_reproduce.h"
+#include "dyn_reproduce.h"
 
 int reproduce_dyn_surfaces(reproduce_t r)
 {
     const char *a2[] = { "surface", "--out", "@/fig2.png", NULL };
     const char *a11[] = { "surface", "--q1", "1", "--q2", "1", "--a-list", "1.2,1.4242136,1.6,2",
                           "--x", "-3:3", "--y", "-3:3", "--out", "@/fig11.png", NULL };
-    int st = reproduce_dyn_run(r, cmd_surface, "fig2.txt", a2);
-    if (st == 0)
-    {
-        reproduce_add_figure(r, "fig2.png", "Fig. 2. The surface of the potential (1.4) for the parameters (2.1) "
-                             "(on different sides). Black dots: the critical points (certified list of foilx equilibria, "
-                             "see fig2.txt).");
-        reproduce_add_file(r, "fig2.csv", "grid of U (a, x, y, U)");
-    }
-    int st2 = reproduce_dyn_run(r, cmd_surface, "fig11.txt", a11);
-    if (st2 == 0)
-    {
-        reproduce_add_figure(r, "fig11.png", "Fig. 11. Surfaces of the potential U for R = 1 and different values of the "
-                             "parameter a and sections formed by the intersection of this surface with the plane "
-                             "x_c = 0 (q1 = q2 = 1, rho = 1; a = 1.4242136 stands for sqrt(2) + 0.01).");
-        reproduce_add_file(r, "fig11.csv", "grids of U for each a");
-    }
+    int st = reproduce_dyn_figure(r, cmd_surface, "fig2.txt", a2, "fig2.png",
+                                  "Fig. 2. The surface of the potential (1.4) for the parameters (2.1) "
+                                  "(on different sides). Black dots: the critical points (certified list of foilx equilibria, "
+                                  "see fig2.txt).",
+                                  "fig2.csv", "grid of U (a, x, y, U)");
+    int st2 = reproduce_dyn_figure(r, cmd_surface, "fig11.txt", a11, "fig11.png",
+                                  "Fig. 11. Surfaces of the potential U for R = 1 and different values of the "
+                                  "parameter a and sections formed by the intersection of this surface with the plane "
+                                  "x_c = 0 (q1 = q2 = 1, rho = 1; a = 1.4242136 stands for sqrt(2) + 0.01).",
+                                  "fig11.csv", "grids of U for each a");
     return st || st2;
 }
