@@ -214,15 +214,11 @@ int cmd_basins(int argc, char **argv)
         cli_error(c, "%s", msg);
         goto out;
     }
-    const char *fig, *csv = cli_str(c, "csv", NULL), *grid = cli_str(c, "grid", NULL);
+    const char *fig, *grid = cli_str(c, "grid", NULL);
     char csvbuf[4096];
     if (!dyn_cli_figure(&fig, c, 0))
         goto out;
-    if (fig != NULL && csv == NULL)
-    {
-        figx_data_path(csvbuf, sizeof csvbuf, fig, "");
-        csv = csvbuf;
-    }
+    const char *csv = dyn_cli_csv(csvbuf, sizeof csvbuf, c, fig);
     model_d_t M;
     model_d_init(M, p);
     dyn_basins_t B;

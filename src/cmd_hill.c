@@ -225,12 +225,8 @@ int cmd_hill(int argc, char **argv)
     plmtex("t", -3.0, 0.5, 0.5, cert ? "grey: U < E; black line: U = E; dots: the critical points (certified complete list); red: contact circles"
                                      : "grey: U < E; black line: U = E; dots: critical points (floating point, not certified); red: contact circles");
     figx_field_clear(F);
-    if (fig_close(f) != 0 || foilx_outfile_commit(oc) != 0)
-    {
-        foilx_outfile_abort(oc);
-        cli_error(c, "%s: cannot be written", fig);
+    if (!dyn_cli_commit_figure(f, oc, c, fig, csvpath))
         goto out;
-    }
     printf("# foilx hill: %s (exact rationals, rounded to double)\n", title);
     for (int k = 0; k < np; k++)
         printf("critical point (%s): (%.12g, %.12g), U = %.12g, Morse index %d\n",

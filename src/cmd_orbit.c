@@ -164,15 +164,11 @@ int cmd_orbit(int argc, char **argv)
         || !dyn_cli_number(s0 + 2, c, "px0", "0") || !dyn_cli_number(s0 + 3, c, "py0", "0")
         || !dyn_cli_opts(o, c, 200))
         goto out;
-    const char *csv = cli_str(c, "csv", NULL), *fig;
+    const char *fig;
     char msg[512], csvbuf[4096];
     if (!dyn_cli_figure(&fig, c, 0))
         goto out;
-    if (fig != NULL && csv == NULL)
-    {
-        figx_data_path(csvbuf, sizeof csvbuf, fig, "");
-        csv = csvbuf;
-    }
+    const char *csv = dyn_cli_csv(csvbuf, sizeof csvbuf, c, fig);
     model_d_t M;
     model_d_init(M, p);
     if (!model_d_in_domain(M, s0[0], s0[1]))

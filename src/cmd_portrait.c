@@ -411,17 +411,8 @@ int cmd_portrait(int argc, char **argv)
         for (int e = 0; e < nk; e++)
             fmpq_clear(ksq + e);
     }
-    if (fig_close(f) != 0)
-    {
-        foilx_outfile_abort(oc);
-        cli_error(c, "%s: cannot be written", fig);
+    if (!dyn_cli_commit_figure(f, oc, c, fig, csvpath))
         goto out;
-    }
-    if (foilx_outfile_commit(oc) != 0)
-    {
-        cli_error(c, "%s: cannot be written", csvpath);
-        goto out;
-    }
     printf("figure: %s\ncsv: %s\n", fig, csvpath);
     status = 0;
 out:

@@ -203,18 +203,14 @@ int cmd_scatter(int argc, char **argv)
         cli_error(c, "%s", msg);
         goto out;
     }
-    const char *fig = cli_str(c, "out", NULL), *fig1 = cli_str(c, "out-b1", NULL), *csv = cli_str(c, "csv", NULL);
+    const char *fig = cli_str(c, "out", NULL), *fig1 = cli_str(c, "out-b1", NULL);
     char csvbuf[4096];
     if ((fig && !fig_device_for_path(fig)) || (fig1 && !fig_device_for_path(fig1)))
     {
         cli_error(c, "%s: unsupported figure format (use .png, .svg or .pdf)", fig && !fig_device_for_path(fig) ? fig : fig1);
         goto out;
     }
-    if (csv == NULL && (fig || fig1))
-    {
-        figx_data_path(csvbuf, sizeof csvbuf, fig ? fig : fig1, "");
-        csv = csvbuf;
-    }
+    const char *csv = dyn_cli_csv(csvbuf, sizeof csvbuf, c, fig ? fig : fig1);
     model_d_t M;
     model_d_init(M, p);
     for (long k = 0; k < so->n; k++)

@@ -181,12 +181,8 @@ int cmd_streamlines(int argc, char **argv)
     const char kind[3] = { 'l', 'b', 's' };
     const int col[3] = { 6, 4, 5 };
     figx_legend(3, text, kind, col, NULL, PL_POSITION_TOP | PL_POSITION_RIGHT);
-    if (fig_close(f) != 0 || foilx_outfile_commit(oc) != 0)
-    {
-        foilx_outfile_abort(oc);
-        cli_error(c, "%s: cannot be written", fig);
+    if (!dyn_cli_commit_figure(f, oc, c, fig, csvpath))
         goto out;
-    }
     printf("# foilx streamlines: %s (exact rationals, rounded to double)\n", title);
     printf("|grad U| at the foil's centre: %.3e (an equilibrium when ~0)\n", hypot(g[0], g[1]));
     printf("boundary is a streamline: max |u.n| / max |u| on |z - zc| = R: %.3e\n", check);

@@ -309,13 +309,9 @@ int cmd_surface(int argc, char **argv)
     plcol0(1);
     plschr(0, 0.75);
     plmtex("t", -1.2, 0.5, 0.5, title);
-    if (fig_close(f) != 0 || foilx_outfile_commit(oc) != 0)
-    {
-        opened = 0;
-        foilx_outfile_abort(oc);
-        cli_error(c, "%s: cannot be written", fig);
+    opened = 0;
+    if (!dyn_cli_commit_figure(f, oc, c, fig, csvpath))
         goto clear;
-    }
     printf("figure: %s\ncsv: %s\n", fig, csvpath);
     status = 0;
     goto clear;

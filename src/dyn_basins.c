@@ -274,7 +274,7 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
             dyn_basins_initial(s0, M, bo, i, j);
             dyn_integrator_run(r, I + tid, s0, NULL, NULL);
             B->label[k] = (unsigned char) r->outcome;
-            B->time[k] = (float) (r->early ? r->t_contact : r->t);
+            B->time[k] = (float) dyn_result_time(r);
             B->integrated[k] = r->early ? 2 : 1;
             nearly += r->early;
             ntraj++;

@@ -3,6 +3,7 @@
 #include <flint/fmpq.h>
 #include "output.h"
 #include "fig.h"
+#include "figx_plot.h"
 #include "dyn_cli.h"
 
 int dyn_cli_number(double *res, const cli_t c, const char *name, const char *def)
@@ -48,6 +49,33 @@ int dyn_cli_figure(const char **fig, const cli_t c, int required)
     if (f != NULL && fig_device_for_path(f) == NULL)
     {
         cli_error(c, "--out %s: unsupported figure format (use .png, .svg or .pdf)", f);
+        return 0;
+    }
+    return 1;
+}
+
+const char *dyn_cli_csv(char *buf, size_t len, const cli_t c, const char *fig)
+{
+    const char *csv = cli_str(c, "csv", NULL);
+    if (fig != NULL && csv == NULL)
+    {
+        figx_data_path(buf, len, fig, "");
+        csv = buf;
+    }
+    return csv;
+}
+
+int dyn_cli_commit_figure(fig_t f, foilx_outfile_t oc, const cli_t c, const char *fig, const char *csv)
+{
+    if (fig_close(f) != 0)
+    {
+        foilx_outfile_abort(oc);
+        cli_error(c, "%s: cannot be written", fig);
+        return 0;
+    }
+    if (foilx_outfile_commit(oc) != 0)
+    {
+        cli_error(c, "%s: cannot be written", csv);
         return 0;
     }
     return 1;

@@ -7,6 +7,8 @@
 
 #include "cli.h"
 #include "dyn_integrate.h"
+#include "fig.h"
+#include "output.h"
 
 #define DYN_CLI_OPTS \
     { "stepper", "NAME", "GSL stepper: rk8pd (default), rkck, rkf45, rk4, rk2, rk4imp, bsimp, msadams" }, \
@@ -34,6 +36,16 @@ int dyn_cli_window(double *w, const cli_t c, const char *xdef, const char *ydef)
    (.png, .svg, .pdf). With required set, a missing --out is an error;
    otherwise *fig may be NULL. 1 on success, else 0 after a one-line error. */
 int dyn_cli_figure(const char **fig, const cli_t c, int required);
+
+/* The data file: --csv if given, else (with a figure) the CSV beside fig
+   (figx_data_path, written into buf), else NULL. */
+const char *dyn_cli_csv(char *buf, size_t len, const cli_t c, const char *fig);
+
+/* Ends a figure command: closes the figure f (path fig), then commits its
+   data file oc (path csv). Both appear, or neither: on failure oc is
+   aborted and a one-line error names the file that could not be written.
+   1 on success, else 0. */
+int dyn_cli_commit_figure(fig_t f, foilx_outfile_t oc, const cli_t c, const char *fig, const char *csv);
 
 /* Runs cmd(argc, argv) with its standard output going to the file
    logpath (written whole or not at all: temporary file + rename); for the

@@ -103,6 +103,13 @@ dyn_result_struct;
 
 typedef dyn_result_struct dyn_result_t[1];
 
+/* The time a run is reported with (basins, scatter): t, or for a fall
+   decided early the proven upper bound t_contact of its contact time. */
+static inline double dyn_result_time(const dyn_result_t r)
+{
+    return r->early ? r->t_contact : r->t;
+}
+
 /* Called with every accepted state (t = 0 first, the event state last);
    a non-zero return stops the run as "undecided" (reason "stopped"). */
 typedef int (*dyn_observer)(void *arg, double t, const double *s);

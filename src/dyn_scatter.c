@@ -126,7 +126,7 @@ int dyn_scatter_compute(dyn_scatter_t S, const model_d_t M, const dyn_opts_t o,
             dyn_scatter_initial(s, M, so->E, S->b0[k], so->y0);
             dyn_integrator_run(r, I, s, NULL, NULL);
             S->outcome[k] = (unsigned char) r->outcome;
-            S->t[k] = r->early ? r->t_contact : r->t;
+            S->t[k] = dyn_result_time(r);
             nearly += r->early;
             S->drift[k] = r->drift;
             if (r->outcome == DYN_ESCAPES)
