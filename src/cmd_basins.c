@@ -143,7 +143,7 @@ static int draw(const char *path, const model_d_t M, const foilx_params_t p, con
     plcol0(1);
     pllab("x#dc#u(0) [L]", "y#dc#u(0) [L]", "");
     plmtex("t", 1.0, 0.5, 0.5, title);
-    const char *text[7] = { "falls onto the left source", "falls onto the right source", "escapes to infinity",
+    const char *text[7] = { "falls onto the left source", "falls onto the right source", "escapes to infinity (white)",
                             "undecided (time limit)", "contact circles (2.2)", "left/right boundary",
                             cert ? "equilibria (certified)" : "equilibria (floating point)" };
     const char kind[7] = { 'b', 'b', 'b', 'b', 'l', 'l', 's' };

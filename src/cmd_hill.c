@@ -175,7 +175,7 @@ int cmd_hill(int argc, char **argv)
         goto out;
     }
     pladv(0);
-    plschr(0, 0.6);
+    plschr(0, 0.7);
     PLFLT **img;
     plAlloc2dGrid(&img, F->nx, F->ny);
     PLINT r[2] = { 255, 170 }, g[2] = { 255, 170 }, b[2] = { 255, 170 };
@@ -216,14 +216,34 @@ int cmd_hill(int argc, char **argv)
             plmtex("l", 3.0, 0.5, 0.5, "y#dc#u [L]");
     }
     plFree2dGrid(img, F->nx, F->ny);
+    const char *key = cert ? "grey: U < E; black line: U = E; dots: the critical points (certified complete list); red: contact circles"
+                           : "grey: U < E; black line: U = E; dots: critical points (floating point, not certified); red: contact circles";
+    int free_cell = nE % ncol != 0;
+    if (free_cell)
+    {
+        /* The key as a legend in the empty last cell, readable at the
+           column width (the line under the title is small). */
+        int row = nrow - 1, col = ncol - 1;
+        plvpor(0.06 + col * pw + 0.02, 0.06 + (col + 1) * pw - 0.01, top - (row + 1) * ph + 0.03,
+               top - row * ph - 0.035);
+        plwind(0, 1, 0, 1);
+        const char *text[4] = { "U < E (grey)", "U = E", cert ? "critical points (certified)" : "critical points (not certified)",
+                                "contact circles (2.2)" };
+        const char kind[4] = { 'b', 'l', 's', 'l' };
+        const int kcol[4] = { 4, 1, 1, 5 };
+        plscol0(4, 170, 170, 170);  /* the grey of the regions */
+        figx_legend(4, text, kind, kcol, NULL, PL_POSITION_TOP | PL_POSITION_LEFT);
+    }
     plvpor(0, 1, 0, 1);
     plwind(0, 1, 0, 1);
     plcol0(1);
     plschr(0, 0.75);
     plmtex("t", -1.3, 0.5, 0.5, title);
-    plschr(0, 0.6);
-    plmtex("t", -3.0, 0.5, 0.5, cert ? "grey: U < E; black line: U = E; dots: the critical points (certified complete list); red: contact circles"
-                                     : "grey: U < E; black line: U = E; dots: critical points (floating point, not certified); red: contact circles");
+    if (!free_cell)
+    {
+        plschr(0, 0.6);
+        plmtex("t", -3.0, 0.5, 0.5, key);
+    }
     figx_field_clear(F);
     if (!dyn_cli_commit_figure(f, oc, c, fig, csvpath))
         goto out;

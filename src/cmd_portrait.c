@@ -378,7 +378,9 @@ int cmd_portrait(int argc, char **argv)
             double w = 0.88 / nk;
             figx_frame_at(xlo, xhi, plo, phi, 0.08 + kk * w + (kk ? 0.05 : 0), 0.08 + (kk + 1) * w - 0.01,
                           0.34, 0.90);
-            pllab("r [L]", "p#dr#u [M L/T]", "");
+            /* One p_r label: the panels share the window (a second would
+               run into the left panel). */
+            pllab("r [L]", kk == 0 ? "p#dr#u [M L/T]" : "", "");
             char sub[64];
             snprintf(sub, sizeof sub, "(%c) k = %g", 'a' + kk, k);
             plmtex("t", 1.0, 0.5, 0.5, sub);
@@ -400,9 +402,11 @@ int cmd_portrait(int argc, char **argv)
                                     "fixed point (certified)" };
             const char kind[4] = { 'l', 'l', 'l', 's' };
             const int col[4] = { 3, 1, 5, 5 }, sty[4] = { 1, 1, 2, 1 };
-            plvpor(0.09, 0.95, 0.02, 0.20);
+            /* Two columns below the panels (one column was cramped: the
+               subscripts ran into the next line). */
+            plvpor(0.09, 0.95, 0.30, 0.90);
             plwind(0, 1, 0, 1);
-            figx_legend(4, text, kind, col, sty, PL_POSITION_BOTTOM);
+            figx_legend_below(4, text, kind, col, sty, 2);
         }
         free(U0);
         figx_field_clear(F);

@@ -64,11 +64,11 @@ static int draw(const char *path, int which, int nE, const double *E, dyn_scatte
     }
     double pad = 0.05 * (hi - lo);
     lo -= pad;
-    hi += pad + 0.25 * (hi - lo);  /* room for the legend */
+    hi += pad;
     if (fig_open(f, path, FIG_COLUMN_WIDTH, FIG_COLUMN_HEIGHT, msg, len) != 0)
         return -1;
     plschr(0, 0.8);
-    figx_frame(so->blo, so->bhi, lo, hi, 0, 0.12);
+    figx_frame(so->blo, so->bhi, lo, hi, 0, 0.30);  /* the legend below: no curve hidden */
     pllab("impact parameter b#d0#u [L]", which == 0 ? "scattering angle #gh [rad]" : "deviation b#d1#u [L]", "");
     plmtex("t", 1.0, 0.5, 0.5, title);
     char lab[MAX_E][64];
@@ -131,11 +131,13 @@ static int draw(const char *path, int which, int nE, const double *E, dyn_scatte
     }
     free(x);
     free(y);
-    text[nE] = "bounds of the b0 ranges that fall (colour of E)";
+    text[nE] = "bounds of falling b#d0#u ranges (colour of E)";
     kind[nE] = 'l';
     col[nE] = 3;
     sty[nE] = 3;
-    figx_legend(nE + 1, text, kind, col, sty, PL_POSITION_TOP | PL_POSITION_RIGHT);
+    /* Below the axis label: placed from a viewport reaching lower. */
+    plvpor(0.11, 0.96, 0.24, 0.92);
+    figx_legend_below(nE + 1, text, kind, col, sty, 2);
     return figx_close(f, path, msg, len);
 }
 

@@ -55,7 +55,13 @@ static void surface_panel(const figx_field_t F, double zc, double alt, double az
     plwind(-1.0, 1.0, -0.9, 1.5);
     plcol0(1);
     plw3d(1.0, 1.0, 1.0, F->xlo, F->xhi, F->ylo, F->yhi, zc, 0, alt, az);
-    plbox3("bnstu", "x#dc#u [L]", 0, 0, "bnstu", "y#dc#u [L]", 0, 0, "bnstuv", "U [E]", 0, 4);
+    /* Two to four U ticks at a 1-2-5 step, in plain decimals (an exponent
+       label "(x10^k)" would run into the panel title). */
+    double zt = pow(10, floor(log10(-zc / 2)));
+    zt *= -zc / 2 > 5 * zt ? 5 : (-zc / 2 > 2 * zt ? 2 : 1);
+    plszax(6, 0);
+    plbox3("bnstu", "x#dc#u [L]", 0, 0, "bnstu", "y#dc#u [L]", 0, 0, "bnstu", "U [E]", zt, 2);
+    plszax(0, 0);
     figx_cmap1_grey(0.95, 0.25);
     PLFLT lev[1] = { 0 };
     plsurf3d(F->xg, F->yg, (PLFLT_MATRIX) F->z, F->nx, F->ny, MAG_COLOR | FACETED * 0, lev, 0);
@@ -160,7 +166,13 @@ int cmd_surface(int argc, char **argv)
         strcpy(title, t2);
     }
     fprintf(fc, "# foilx surface: %s\n", title);
-    int height = multi ? (int) (FIG_COLUMN_HEIGHT * 0.95) : (int) (FIG_COLUMN_HEIGHT * 1.25);
+    /* With --a-list: up to two a per row, each a cell with its surface above
+       its section, so that the 3-D panels stay readable at the column width
+       (four a: 2 x 2 cells on a page 504 x 680, within a journal page). */
+    int ncol = multi && na > 1 ? 2 : 1, nrow = (na + ncol - 1) / ncol;
+    int height = multi ? (int) (FIG_COLUMN_HEIGHT * (0.15 + 0.85 * nrow)) : (int) (FIG_COLUMN_HEIGHT * 1.25);
+    if (multi && na == 1)
+        height = (int) (FIG_COLUMN_HEIGHT * 1.25);
     if (fig_open(f, fig, FIG_COLUMN_WIDTH, height, msg, sizeof msg) != 0)
     {
         foilx_outfile_abort(oc);
@@ -169,7 +181,7 @@ int cmd_surface(int argc, char **argv)
     }
     opened = 1;
     pladv(0);
-    plschr(0, multi ? 0.5 : 0.65);
+    plschr(0, 0.65);
     printf("# foilx surface: %s (exact rationals, rounded to double)\n", title);
     for (int e = 0; e < na; e++)
     {
@@ -236,7 +248,7 @@ int cmd_surface(int argc, char **argv)
                         img[i][j] = isfinite(G->z[i][j]) ? fmax(lo2, G->z[i][j]) : lo2;
                 figx_cmap1_grey(0.25, 0.97);
                 plcol0(1);
-                plvpas(0.08, 0.86, 0.06, 0.42, (yhi - ylo) / (xhi - xlo));
+                plvpas(0.08, 0.86, 0.06, 0.44, (yhi - ylo) / (xhi - xlo));
                 plwind(xlo, xhi, ylo, yhi);
                 plimage((PLFLT_MATRIX) img, G->nx, G->ny, xlo, xhi, ylo, yhi, lo2, hi2, xlo, xhi, ylo, yhi);
                 figx_contour(G, lev, nl, 1, 1, 0.6);
@@ -247,7 +259,7 @@ int cmd_surface(int argc, char **argv)
                 plcol0(1);
                 plbox("bcnst", 0, 0, "bcnstv", 0, 0);
                 pllab("x#dc#u [L]", "y#dc#u [L]", "");
-                plmtex("t", 0.5, 0.5, 0.5, "(c) shaded map with contours (cut below at the lowest contour)");
+                plmtex("t", 1.2, 0.5, 0.5, "(c) shaded map with contours (cut below at the lowest contour)");
                 figx_colorbar(lo2, hi2, "U [E]");
                 plFree2dGrid(img, G->nx, G->ny);
                 figx_field_clear(G);
@@ -255,10 +267,14 @@ int cmd_surface(int argc, char **argv)
         }
         else
         {
-            double w = 1.0 / na;
+            /* Cell (row, col) of the page below the title strip. */
+            double top = 0.955, bottom = 0.015, cw = 1.0 / ncol, ch = (top - bottom) / nrow;
+            int row = e / ncol, col = e % ncol;
+            double cx0 = col * cw, cx1 = cx0 + cw, cy1 = top - row * ch, cy0 = cy1 - ch;
             char lab[80];
-            snprintf(lab, sizeof lab, "a = %s", atext[e]);
-            surface_panel(F, zc, 35, 30, pts, np, lab, e * w, (e + 1) * w, 0.45, 0.92);
+            snprintf(lab, sizeof lab, "(%c) a = %s: surface U(x#dc#u, y#dc#u)", 'a' + e, atext[e]);
+            surface_panel(F, zc, 35, 30, pts, np, lab, cx0 + 0.01 * cw, cx1 - 0.01 * cw, cy0 + 0.44 * ch,
+                          cy1 - 0.05 * ch);
             /* Section x = 0. */
             enum { NS = 400 };
             PLFLT sy[NS], su[NS];
@@ -283,9 +299,13 @@ int cmd_surface(int argc, char **argv)
             double slo = cmin < 0 ? 2 * cmin : smin;
             for (int k = 0; k < ns; k++)
                 su[k] = fmax(su[k], slo);
-            plvpor(e * w + 0.06, (e + 1) * w - 0.02, 0.10, 0.36);
+            plvpor(cx0 + 0.19 * cw, cx1 - 0.05 * cw, cy0 + 0.10 * ch, cy0 + 0.36 * ch);
             plwind(ylo, yhi, slo, 0.05 * fabs(slo));
+            /* Plain decimals on the U axis: no "(x10^-2)" above the box,
+               where it would run into the surface. */
+            plsyax(6, 0);
             plbox("bcnst", 0, 0, "bcnstv", 0, 0);
+            plsyax(0, 0);
             plcol0(6);
             plwidth(1.5);
             plline(ns, sy, su);
@@ -300,7 +320,8 @@ int cmd_surface(int argc, char **argv)
                 }
             figx_points(nc, cx, cu, 1, 1.0);
             plcol0(1);
-            pllab("y#dc#u [L]", e == 0 ? "U(0, y#dc#u) [E]" : "", "");
+            pllab("y#dc#u [L]", "U(0, y#dc#u) [E]", "");
+            plmtex("t", 1.0, 0.5, 0.5, "section x#dc#u = 0 (dots: critical points)");
         }
         figx_field_clear(F);
     }
@@ -308,7 +329,15 @@ int cmd_surface(int argc, char **argv)
     plwind(0, 1, 0, 1);
     plcol0(1);
     plschr(0, 0.75);
-    plmtex("t", -1.2, 0.5, 0.5, title);
+    if (multi)
+    {
+        char ftitle[600];
+        snprintf(ftitle, sizeof ftitle, "U of (1.4): q1=%s q2=%s R=%s rho=%s; each surface with its section x = 0 below",
+                 p->q1_text, p->q2_text, p->R_text, p->rho_text);
+        plmtex("t", -1.2, 0.5, 0.5, ftitle);
+    }
+    else
+        plmtex("t", -1.2, 0.5, 0.5, title);
     opened = 0;
     if (!dyn_cli_commit_figure(f, oc, c, fig, csvpath))
         goto clear;
