@@ -168,9 +168,10 @@ int cmd_surface(int argc, char **argv)
     fprintf(fc, "# foilx surface: %s\n", title);
     /* With --a-list: up to two a per row, each a cell with its surface above
        its section, so that the 3-D panels stay readable at the column width
-       (four a: 2 x 2 cells on a page 504 x 680, within a journal page). */
+       (four a: 2 x 2 cells on a page 504 x 635 points, within the text height
+       of a journal page). */
     int ncol = multi && na > 1 ? 2 : 1, nrow = (na + ncol - 1) / ncol;
-    int height = multi ? (int) (FIG_COLUMN_HEIGHT * (0.15 + 0.85 * nrow)) : (int) (FIG_COLUMN_HEIGHT * 1.25);
+    int height = multi ? (int) (FIG_COLUMN_HEIGHT * (0.12 + 0.78 * nrow)) : (int) (FIG_COLUMN_HEIGHT * 1.25);
     if (multi && na == 1)
         height = (int) (FIG_COLUMN_HEIGHT * 1.25);
     if (fig_open(f, fig, FIG_COLUMN_WIDTH, height, msg, sizeof msg) != 0)
