@@ -597,7 +597,10 @@ static int sedov_check(audit_result *res, const audit_item *item, int dipole, in
                       "minus sign and a conjugation bar over the first integral restored, the difference ball contains 0 at all "
                       "%d states (radius below %.1e), velocity-dependent terms included. Whether the extraction or the print "
                       "dropped the bar cannot be told from the text; the explicit force printed after (1.1) is the one this "
-                      "reading gives (item 1-force). ", nstates, rmaxrad > 0 ? rmaxrad : 1e-300);
+                      "reading gives (item 1-force). The reading in LaTeX: "
+                      "$F_x + iF_y = -\\frac{i\\rho}{2}\\oint_C \\overline{\\left(\\frac{dw}{dz}\\right)^2 dz} + "
+                      "\\frac{d}{dt}\\left(\\rho S u + i\\rho \\oint_C z \\frac{dw}{dz}\\, dz\\right)$. ",
+                      nstates, rmaxrad > 0 ? rmaxrad : 1e-300);
     }
     else if (disagree)
         verdict = 0;

@@ -631,13 +631,16 @@ static void rf_print(FILE *fp, const audit_rf_t f, int main_var, int latex)
         fputs("}", fp);
         return;
     }
-    if (has_den) fputs("(", fp);
+    int pn = has_den && fmpq_mpoly_length(f->num, CTX) > 1, pd = fmpq_mpoly_length(f->den, CTX) > 1
+             || fmpq_mpoly_total_degree_si(f->den, CTX) > 1;
+    if (pn) fputs("(", fp);
     audit_poly_print(fp, f->num, main_var, latex);
+    if (pn) fputs(")", fp);
     if (has_den)
     {
-        fputs(")/(", fp);
+        fputs(pd ? "/(" : "/", fp);
         audit_poly_print(fp, f->den, -1, latex);
-        fputs(")", fp);
+        if (pd) fputs(")", fp);
     }
 }
 
