@@ -360,6 +360,43 @@ int audit_sign_profile(char *buf, size_t len, const audit_rf_t f, int var, slong
 
 /* --------------------------------------------------------------- claims */
 
+int audit_claim_scaling(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    /* U(x, y; a, q1, q2, R, rho) = rho q2^2 U(x/R, y/R; a/R, q1/q2, 1, 1, 1): an identity with
+       logarithms, checked by the generic identity checker (placeholders l, s, c, t keep the
+       substitutions apart) */
+    audit_item it;
+    memset(&it, 0, sizeof it);
+    it.id = "scaling";
+    it.kind = AUDIT_IDENTITY;
+    it.printed = "U";
+    it.derived = "at(at(at(at(rho*q2^2*at(at(at(at(at(at(at(U, x, l), y, s), a, c), q1, t), q2, 1), R, 1), rho, 1),"
+                 " l, x/R), s, y/R), c, a/R), t, q1/q2)";
+    audit_result r;
+    memset(&r, 0, sizeof r);
+    audit_check_item(&r, &it);
+    snprintf(res->how, sizeof res->how,
+             "exact identity with logarithms (FLINT; both sides as rational function plus logarithms of rational functions): "
+             "U(x, y; a, q1, q2, R, rho) = rho q2^2 U(x/R, y/R; a/R, q1/q2, 1, 1, 1); then mu x'' = -grad U becomes "
+             "d^2 x'/d tau^2 = -grad' U(x'; a/R, q1/q2, 1, 1, 1) with x' = x/R and tau = t |q2| sqrt(rho/mu)/R");
+    if (r.verdict == AUDIT_AGREES)
+    {
+        res->verdict = AUDIT_AGREES;
+        audit_appendf(res->detail, sizeof res->detail,
+                      "The scaling identity holds exactly: the potential depends on a/R and q1/q2 only (times rho q2^2), and the "
+                      "time unit also absorbs mu, so the motion depends on a/R and q1/q2 alone. (With the paper's choice R = |q2| = "
+                      "rho = 1 the foil's mass still enters mu = m + pi; it is the further rescaling of time by sqrt(mu) that removes it.)");
+    }
+    else
+    {
+        res->verdict = AUDIT_UNDECIDED;
+        audit_appendf(res->detail, sizeof res->detail, "The scaling identity was not proven: %s", r.detail);
+    }
+    audit_result_clear(&r);
+    return 0;
+}
+
 int audit_claim_potential(audit_result *res, const audit_item *item)
 {
     (void) item;

@@ -49,6 +49,7 @@ int audit_sign_profile(char *buf, size_t len, const audit_rf_t f, int var, slong
 int audit_crosscheck_poly_system(char *err, size_t len);
 
 /* Claims (table entries of kind AUDIT_CLAIM). */
+int audit_claim_scaling(audit_result *res, const audit_item *item);
 int audit_claim_potential(audit_result *res, const audit_item *item);
 int audit_claim_circles(audit_result *res, const audit_item *item);
 int audit_claim_negative(audit_result *res, const audit_item *item);

@@ -82,6 +82,9 @@ const audit_item audit_items[] = {
       NULL, NULL, NULL, NULL, "-diff(Hleg, y)", RP2, NULL, AUDIT_IDENTITY, NULL },
 
     /* ---------------------------------------------------------------- §2 */
+    { "2-remark-2.1", "§2, Remark 2.1",
+      "Choosing units of mass, length and time gives R = 1, |q2| = 1, rho = 1; only a and q1 remain",
+      NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, AUDIT_CLAIM, audit_claim_scaling },
     { "2.2", "§2, (2.2)",
       "U tends to -infinity as the centre approaches the circles (x_c -+ a)^2 + y_c^2 = R^2; inside them U is undefined",
       NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, AUDIT_CLAIM, audit_claim_circles },

@@ -99,6 +99,30 @@ int main(void)
     TEST_CHECK(!ident("1 + (R^4 + 2*R^2*(x^2 + y^2 - a^2))/(((x + a)^2 + y^2)*((x - a)^2 + y^2))",
                       "(1 - al1*conj(al2))*(1 - al2*conj(al1))", defs), "altered cross-term accepted");
 
+    /* identities with logarithms (the scaling of Remark 2.1): correct and altered */
+    {
+        static const char *derived[3] = {
+            "at(at(at(at(rho*q2^2*at(at(at(at(at(at(at(U, x, l), y, s), a, c), q1, t), q2, 1), R, 1), rho, 1), l, x/R), s, y/R), c, a/R), t, q1/q2)",
+            "at(at(at(at(rho*q2*at(at(at(at(at(at(at(U, x, l), y, s), a, c), q1, t), q2, 1), R, 1), rho, 1), l, x/R), s, y/R), c, a/R), t, q1/q2)",
+            "at(at(at(at(rho*q2^2*at(at(at(at(at(at(at(U, x, l), y, s), a, c), q1, t), q2, 1), R, 1), rho, 1), l, x/R), s, y/R), c, a), t, q1/q2)",
+        };
+        for (int k = 0; k < 3; k++)
+        {
+            audit_item it;
+            memset(&it, 0, sizeof it);
+            it.id = "scaling";
+            it.kind = AUDIT_IDENTITY;
+            it.printed = "U";
+            it.derived = derived[k];
+            audit_result r;
+            memset(&r, 0, sizeof r);
+            audit_check_item(&r, &it);
+            TEST_CHECK(k == 0 ? r.verdict == AUDIT_AGREES : r.verdict != AUDIT_AGREES,
+                       "scaling identity %d: %s (%s)", k, audit_verdict_name(r.verdict), r.detail);
+            audit_result_clear(&r);
+        }
+    }
+
     /* the claims on the paper's statements */
     static const struct { const char *id; audit_verdict v; } expect[] = {
         { "2-negative", AUDIT_AGREES }, { "2-infinity", AUDIT_AGREES }, { "2-unstable", AUDIT_AGREES },
@@ -106,7 +130,7 @@ int main(void)
         { "2.6-type", AUDIT_AGREES }, { "2.1-y-plus", AUDIT_AGREES }, { "2.1-y-minus", AUDIT_AGREES_LOSS },
         { "2.7-origin", AUDIT_AGREES }, { "3.4-k0", AUDIT_AGREES }, { "3.4-one-real", AUDIT_AGREES },
         { "3.5-positive", AUDIT_AGREES }, { "3-unstable", AUDIT_AGREES }, { "2.2", AUDIT_AGREES },
-        { "2.1-counts", AUDIT_AGREES },
+        { "2.1-counts", AUDIT_AGREES }, { "2-remark-2.1", AUDIT_AGREES }, { "1.4", AUDIT_AGREES },
     };
     for (size_t k = 0; k < sizeof expect / sizeof expect[0]; k++)
         for (long i = 0; i < audit_items_count(); i++)
