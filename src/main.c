@@ -24,8 +24,17 @@ static const command commands[] = {
     /* continuation, bifurcations, dipole */
     { "continue", cmd_continue, "numerical continuation of the equilibria in a, q1 or q2 (heuristic)" },
     { "dipole", cmd_dipole, "the dipole limit: certified circular orbits, r(k)" },
+    { "bifurcation", cmd_bifurcation, "certified critical values of a and counts on every interval" },
+    { "diagram", cmd_diagram, "bifurcation diagram of the equilibria against a (figure)" },
 
     /* dynamics and figures */
+    { "orbit", cmd_orbit, "one trajectory: outcome, event time, energy drift, CSV, figure" },
+    { "portrait", cmd_portrait, "phase portraits: invariant line (Fig. 3), dipole (Fig. 13)" },
+    { "hill", cmd_hill, "Hill regions U < E (Fig. 4)" },
+    { "surface", cmd_surface, "the potential U as surface and shaded map (Figs. 2, 11)" },
+    { "streamlines", cmd_streamlines, "streamlines around the foil at rest (Figs. 9, 12)" },
+    { "basins", cmd_basins, "basins of the sources on the plane of initial positions (Figs. 5, 6)" },
+    { "scatter", cmd_scatter, "scattering angle and deviation against b0 (Figs. 7, 8)" },
 
     /* paper audit */
     { "audit", cmd_audit, "check the paper's formulas and claims against (1.4)" },
