@@ -530,6 +530,23 @@ static int sedov_check(audit_result *res, const audit_item *item, int dipole, in
             model_arb_clear(Mo);
             foilx_params_clear(p);
         }
+        if (it == 0)
+        {
+            char *x = NULL; size_t l = 0;
+            FILE *fp = open_memstream(&x, &l);
+            fprintf(fp, "first state: a = "); fmpq_fprint(fp, s.a);
+            fprintf(fp, ", q1 = "); fmpq_fprint(fp, dipole ? s.M : s.q1);
+            if (!dipole) { fprintf(fp, ", q2 = "); fmpq_fprint(fp, s.q2); }
+            fprintf(fp, ", R = "); fmpq_fprint(fp, s.R);
+            fprintf(fp, ", rho = "); fmpq_fprint(fp, s.rho);
+            fprintf(fp, ", z_c = "); fmpq_fprint(fp, s.x); fprintf(fp, " + i "); fmpq_fprint(fp, s.y);
+            fprintf(fp, ", u = "); fmpq_fprint(fp, s.ux); fprintf(fp, " + i "); fmpq_fprint(fp, s.uy);
+            fprintf(fp, ", du/dt = "); fmpq_fprint(fp, s.ax); fprintf(fp, " + i "); fmpq_fprint(fp, s.ay);
+            fclose(fp);
+            if (dipole) { char *q = strstr(x, "q1 ="); if (q) memcpy(q, "M  =", 4); }
+            audit_appendf(res->detail, sizeof res->detail, "States (seeded, exact rationals), %s. ", x);
+            free(x);
+        }
         acb_sub(F, F, ref_v, prec);
         acb_sub(Fr, Fr, ref_v, prec);
         for (int version = 0; version < 2; version++)
@@ -560,23 +577,6 @@ static int sedov_check(audit_result *res, const audit_item *item, int dipole, in
             }
         }
         acb_clear(I1); acb_clear(I2); acb_clear(Fr);
-        if (it == 0)
-        {
-            char *x = NULL; size_t l = 0;
-            FILE *fp = open_memstream(&x, &l);
-            fprintf(fp, "first state: a = "); fmpq_fprint(fp, s.a);
-            fprintf(fp, ", q1 = "); fmpq_fprint(fp, dipole ? s.M : s.q1);
-            if (!dipole) { fprintf(fp, ", q2 = "); fmpq_fprint(fp, s.q2); }
-            fprintf(fp, ", R = "); fmpq_fprint(fp, s.R);
-            fprintf(fp, ", rho = "); fmpq_fprint(fp, s.rho);
-            fprintf(fp, ", z_c = "); fmpq_fprint(fp, s.x); fprintf(fp, " + i "); fmpq_fprint(fp, s.y);
-            fprintf(fp, ", u = "); fmpq_fprint(fp, s.ux); fprintf(fp, " + i "); fmpq_fprint(fp, s.uy);
-            fprintf(fp, ", du/dt = "); fmpq_fprint(fp, s.ax); fprintf(fp, " + i "); fmpq_fprint(fp, s.ay);
-            fclose(fp);
-            if (dipole) { char *q = strstr(x, "q1 ="); if (q) memcpy(q, "M  =", 4); }
-            audit_appendf(res->detail, sizeof res->detail, "States (seeded, exact rationals), %s. ", x);
-            free(x);
-        }
         arb_clear(S);
         mag_clear(tol);
         acb_clear(F); acb_clear(lo); acb_clear(hi); acb_clear(udot); acb_clear(ref_v);
