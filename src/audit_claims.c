@@ -789,7 +789,7 @@ out:
 
 /* Certified Hessian signs at (0, y) with y^2 = 1 + s*sqrt(a^4 - 2a^2), q1 = q2 = R = rho = 1,
    over a list of a values. Returns a mask of types seen: 1 max, 2 saddle, 4 min, 8 undecided. */
-static int types_on_line(char *buf, size_t len, int s, const slong *num, const slong *den, int n)
+static int types_on_line_q(char *buf, size_t len, int s, const fmpq *as, int n, int describe)
 {
     int mask = 0;
     slong prec = 128;
@@ -797,7 +797,7 @@ static int types_on_line(char *buf, size_t len, int s, const slong *num, const s
     {
         foilx_params_t p;
         foilx_params_init(p);
-        fmpq_set_si(p->a, num[k], (ulong) den[k]);
+        fmpq_set(p->a, as + k);
         fmpq_set_si(p->q1, 1, 1);
         fmpq_set_si(p->q2, 1, 1);
         model_arb_t M;
@@ -829,8 +829,119 @@ static int types_on_line(char *buf, size_t len, int s, const slong *num, const s
         model_arb_clear(M);
         foilx_params_clear(p);
     }
-    audit_appendf(buf, len, "%s%s%s%s", mask & 1 ? " maximum of U (saddle-saddle)" : "", mask & 2 ? " saddle of U (saddle-center)" : "",
-                  mask & 4 ? " minimum of U" : "", mask & 8 ? " undecided at some a" : "");
+    if (describe)
+        audit_appendf(buf, len, "%s%s%s%s", mask & 1 ? " maximum of U (saddle-saddle)" : "", mask & 2 ? " saddle of U (saddle-center)" : "",
+                      mask & 4 ? " minimum of U" : "", mask & 8 ? " undecided at some a" : "");
+    return mask;
+}
+
+static int types_on_line(char *buf, size_t len, int s, const slong *num, const slong *den, int n)
+{
+    fmpq *as = _fmpq_vec_init(n);
+    for (int k = 0; k < n; k++) fmpq_set_si(as + k, num[k], (ulong) den[k]);
+    int m = types_on_line_q(buf, len, s, as, n, 1);
+    _fmpq_vec_clear(as, n);
+    return m;
+}
+
+/* Proof that the type of the branches (0, +-y) with y^2 = 1 + s sqrt(a^4 - 2a^2) (q1 = q2, R = 1)
+   is constant for a in (sqrt 2, hi) (hi = inf, or sqrt(1 + sqrt 2) when upper): U_xx(0, y) and
+   U_yy(0, y) can vanish on a branch only where the resultant in y of their numerator with
+   (y^2 - 1)^2 - (a^4 - 2a^2) vanishes; its real roots in the interval are isolated (Arb), and the
+   certified type at one rational a in each gap between them then holds on the whole gap.
+   Returns the type mask over the gaps (1 max, 2 saddle, 4 min, 8 undecided) and the number of
+   interior critical values in *ncrit; -1 when the computation failed. */
+static int branch_type_proof(char *buf, size_t len, int s, int upper, slong *ncrit)
+{
+    char err[256];
+    audit_rf_t h, Q;
+    audit_rf_init(h); audit_rf_init(Q);
+    fmpq_mpoly_t res, endp;
+    fmpq_mpoly_init(res, CTX); fmpq_mpoly_init(endp, CTX);
+    arb_struct crit[64];
+    slong nc = 0;
+    for (int k = 0; k < 64; k++) arb_init(crit + k);
+    int ok = audit_eval_str(Q, "(y^2 - 1)^2 - (a^4 - 2*a^2)", NULL, err, sizeof err)
+             && audit_eval_str(h, "(a^2 - 2)*(a^4 - 2*a^2 - 1)", NULL, err, sizeof err);
+    if (ok) fmpq_mpoly_set(endp, h->num, CTX);
+    arb_t lo, hi, t;
+    arb_init(lo); arb_init(hi); arb_init(t);
+    arb_set_ui(lo, 2);
+    arb_sqrt(lo, lo, 128);
+    arb_sqrt_ui(hi, 2, 128);
+    arb_add_ui(hi, hi, 1, 128);
+    arb_sqrt(hi, hi, 128);
+    static const char *hess[2] = { "at(diff(diff(U, x), x), x, 0)*pi", "at(diff(diff(U, y), y), x, 0)*pi" };
+    for (int j = 0; j < 2 && ok; j++)
+    {
+        ok = audit_eval_str(h, hess[j], "q1 = 1; q2 = 1; R = 1; rho = 1", err, sizeof err)
+             && fmpq_mpoly_resultant(res, h->num, Q->num, V("y"), CTX);
+        if (!ok || fmpq_mpoly_is_zero(res, CTX)) { ok = 0; break; }   /* a common factor: no information */
+        fmpq_poly_t u;
+        fmpz_poly_t z;
+        fmpz_poly_factor_t F;
+        fmpq_poly_init(u); fmpz_poly_init(z); fmpz_poly_factor_init(F);
+        if (!fmpq_mpoly_get_fmpq_poly(u, res, V("a"), CTX)) ok = 0;
+        else
+        {
+            fmpq_poly_get_numerator(z, u);
+            if (fmpz_poly_degree(z) > 0) fmpz_poly_factor(F, z);
+            for (slong f = 0; f < F->num && ok; f++)
+            {
+                /* factors of the end points' polynomials mark the ends, not interior changes */
+                fmpq_mpoly_t fm, qq;
+                fmpq_mpoly_init(fm, CTX); fmpq_mpoly_init(qq, CTX);
+                fmpq_poly_t fq;
+                fmpq_poly_init(fq);
+                fmpq_poly_set_fmpz_poly(fq, F->p + f);
+                fmpq_mpoly_set_fmpq_poly(fm, fq, V("a"), CTX);
+                int is_end = fmpq_mpoly_divides(qq, endp, fm, CTX);
+                fmpq_poly_clear(fq);
+                fmpq_mpoly_clear(fm, CTX); fmpq_mpoly_clear(qq, CTX);
+                if (is_end) continue;
+                slong d = fmpz_poly_degree(F->p + f);
+                acb_ptr r = _acb_vec_init(d);
+                arb_fmpz_poly_complex_roots(r, F->p + f, 0, 128);
+                for (slong k = 0; k < d; k++)
+                {
+                    if (!arb_is_zero(acb_imagref(r + k))) continue;
+                    arb_srcptr x = acb_realref(r + k);
+                    if (arb_le(x, lo) || (upper && arb_ge(x, hi))) continue;
+                    if (arb_gt(x, lo) && (!upper || arb_lt(x, hi)) && nc < 64)
+                        arb_set(crit + nc++, x);
+                    else
+                        ok = 0;   /* a root too close to an end to be placed */
+                }
+                _acb_vec_clear(r, d);
+            }
+        }
+        fmpq_poly_clear(u); fmpz_poly_clear(z); fmpz_poly_factor_clear(F);
+    }
+    int mask = -1;
+    if (ok)
+    {
+        for (slong i = 1; i < nc; i++)
+            for (slong j = i; j > 0 && arb_lt(crit + j, crit + j - 1); j--)
+                arb_swap(crit + j, crit + j - 1);
+        /* one rational sample in each gap (lo, c1), (c1, c2), ..., (ck, hi or inf) */
+        fmpq *as = _fmpq_vec_init(nc + 1);
+        for (slong i = 0; i <= nc; i++)
+        {
+            arb_set(t, i == 0 ? lo : crit + i - 1);
+            if (i < nc) arb_add(t, t, crit + i, 128);
+            else if (upper) arb_add(t, t, hi, 128);
+            else { arb_add(t, t, t, 128); arb_add_ui(t, t, 1, 128); }
+            arb_mul_2exp_si(t, t, -1);
+            arf_get_fmpq(as + i, arb_midref(t));
+        }
+        mask = types_on_line_q(buf, len, s, as, (int) nc + 1, 0);
+        _fmpq_vec_clear(as, nc + 1);
+    }
+    *ncrit = nc;
+    arb_clear(lo); arb_clear(hi); arb_clear(t);
+    for (int k = 0; k < 64; k++) arb_clear(crit + k);
+    fmpq_mpoly_clear(res, CTX); fmpq_mpoly_clear(endp, CTX);
+    audit_rf_clear(h); audit_rf_clear(Q);
     return mask;
 }
 
@@ -847,6 +958,18 @@ int audit_claim_yplus(audit_result *res, const audit_item *item)
              "(Arb Hessian of (1.4), model_arb_eval) at R = rho = q = 1 for a = 1.67, 1.92, ..., 11.42 (40 values; the type depends on a/R only)");
     audit_appendf(res->detail, sizeof res->detail, "Type found at every a tried:");
     int mask = types_on_line(res->detail, sizeof res->detail, +1, num, den, n);
+    slong nc = 0;
+    int proof = branch_type_proof(res->detail, sizeof res->detail, +1, 0, &nc);
+    if (proof == mask && mask == 2)
+    {
+        audit_appendf(res->detail, sizeof res->detail,
+                      ". Proven for every a > sqrt(2) R: the Hessian entries can vanish on the branch only at real roots of "
+                      "their resultants with the branch's quartic (%ld in the interval, isolated by Arb), and the certified type "
+                      "in each gap between them is the same", (long) nc);
+        audit_appendf(res->how, sizeof res->how,
+                      "; and proven for all a > sqrt(2) R by resultants (FLINT) of U_xx(0, y), U_yy(0, y) with the quartic, "
+                      "certified isolation of their real roots (Arb) and the certified type in each gap");
+    }
     audit_appendf(res->detail, sizeof res->detail,
                   ". At a = sqrt(2) R exactly the two branches y_+ and y_- meet at y_c = +-R (a degenerate critical point), which the paper's open interval a > sqrt(2) R leaves out.");
     res->verdict = mask == 2 ? AUDIT_AGREES : AUDIT_UNDECIDED;
@@ -886,6 +1009,18 @@ int audit_claim_yminus(audit_result *res, const audit_item *item)
                   "At a = sqrt(2) R the branch meets y_+; at a = sqrt(1 + sqrt(2)) R it reaches y_c = 0 and merges with (2.6). Type found:",
                   printed_agrees ? "agrees" : "does not agree (it does only for R = 1)", reading_agrees ? "agrees" : "does not agree");
     int mask = types_on_line(res->detail, sizeof res->detail, -1, num, den, n);
+    slong nc = 0;
+    int proof = branch_type_proof(res->detail, sizeof res->detail, -1, 1, &nc);
+    if (proof == mask && mask == 1)
+    {
+        audit_appendf(res->detail, sizeof res->detail,
+                      ". Proven for every a in (sqrt(2) R, sqrt(1 + sqrt(2)) R): the Hessian entries can vanish on the branch only "
+                      "at real roots of their resultants with the branch's quartic (%ld in the interval, isolated by Arb), and the "
+                      "certified type in each gap between them is the same", (long) nc);
+        audit_appendf(res->how, sizeof res->how,
+                      "; and proven on the whole interval by resultants (FLINT) of U_xx(0, y), U_yy(0, y) with the quartic, "
+                      "certified isolation of their real roots (Arb) and the certified type in each gap");
+    }
     audit_appendf(res->detail, sizeof res->detail, ".");
     if (mask == 1 && reading_agrees)
     {
