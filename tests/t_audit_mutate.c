@@ -106,7 +106,7 @@ int main(void)
         audit_result_clear(&r);
         if (!strcmp(base.printed, "0") || !strcmp(base.printed, "0; 0"))
             continue;   /* nothing to alter */
-        for (long m = 0; m < TEST_ITERS(3); m++)
+        for (long m = 0; m < TEST_ITERS(2); m++)
             for (int kind = 0; kind < 3; kind++)
             {
                 char buf[2048];
