@@ -23,7 +23,8 @@ extern "C" {
 extern const char *audit_rf_var_names[AUDIT_NVARS];
 enum { AUDIT_VAR_I = AUDIT_NVARS - 1 };
 
-/* The shared context (created on first use, freed by audit_rf_ctx_clear). */
+/* The shared context (created on first use, freed by audit_rf_ctx_clear;
+   one per process, so the audit is single-threaded). */
 const fmpq_mpoly_ctx_struct *audit_rf_ctx(void);
 void audit_rf_ctx_clear(void);
 /* Index of a symbol, or -1. */
