@@ -280,26 +280,6 @@ static void gradU_data_prec(gradU_data *d, slong prec)
     d->prec = prec;
 }
 
-/* grad U and Hess U (certified, model.h) */
-static void gradU_fn(arb_ptr f, arb_ptr J, const arb_t x, const arb_t y, void *data, slong prec)
-{
-    gradU_data *d = data;
-    arb_struct h[3];
-    gradU_data_prec(d, prec);
-    if (J == NULL)
-    {
-        model_arb_eval(NULL, f, NULL, d->M, x, y, prec);
-        return;
-    }
-    for (int i = 0; i < 3; i++) arb_init(h + i);
-    model_arb_eval(NULL, f, h, d->M, x, y, prec);
-    arb_set(J + 0, h + 0);
-    arb_set(J + 1, h + 1);
-    arb_set(J + 2, h + 1);
-    arb_set(J + 3, h + 2);
-    for (int i = 0; i < 3; i++) arb_clear(h + i);
-}
-
 typedef struct
 {
     const poly_bivar_struct *P, *G;
@@ -312,6 +292,37 @@ static void PG_fn(arb_ptr f, arb_ptr J, const arb_t x, const arb_t Y, void *data
     PG_data *d = data;
     poly_bivar_evaluate_arb(f ? f + 0 : NULL, J ? J + 0 : NULL, J ? J + 1 : NULL, d->P, x, Y, prec);
     poly_bivar_evaluate_arb(f ? f + 1 : NULL, J ? J + 2 : NULL, J ? J + 3 : NULL, d->G, x, Y, prec);
+}
+
+/* The cleared numerators of grad U in (x, y): F = (P(x, y^2), y G(x, y^2)).
+   In the physical domain the denominators do not vanish, so on a box inside
+   the domain the zeros of F are exactly the zeros of grad U; a Krawczyk
+   proof for F there is one for grad U (and polynomials are much cheaper to
+   evaluate than the logarithms). */
+static void numer_fn(arb_ptr f, arb_ptr J, const arb_t x, const arb_t y, void *data, slong prec)
+{
+    PG_data *d = data;
+    arb_t Y, p, px, pY, g, gx, gY;
+    arb_init(Y); arb_init(p); arb_init(px); arb_init(pY); arb_init(g); arb_init(gx); arb_init(gY);
+    arb_sqr(Y, y, prec);
+    poly_bivar_evaluate_arb(p, J ? px : NULL, J ? pY : NULL, d->P, x, Y, prec);
+    poly_bivar_evaluate_arb(g, J ? gx : NULL, J ? gY : NULL, d->G, x, Y, prec);
+    if (f != NULL)
+    {
+        arb_set(f + 0, p);
+        arb_mul(f + 1, y, g, prec);
+    }
+    if (J != NULL)
+    {
+        arb_set(J + 0, px);
+        arb_mul(J + 1, y, pY, prec);
+        arb_mul_2exp_si(J + 1, J + 1, 1);
+        arb_mul(J + 2, y, gx, prec);
+        arb_mul(J + 3, Y, gY, prec);
+        arb_mul_2exp_si(J + 3, J + 3, 1);
+        arb_add(J + 3, J + 3, g, prec);
+    }
+    arb_clear(Y); arb_clear(p); arb_clear(px); arb_clear(pY); arb_clear(g); arb_clear(gx); arb_clear(gY);
 }
 
 /* ------------------------------------------------------------------ */
@@ -746,8 +757,8 @@ static void ball_around(arb_t b, const arb_t m, const mag_t r)
 
 /* Krawczyk on grad U near (x, y): boxes tried from a little above the given
    radius; on success (bx, by) is the box proven to hold exactly one zero. */
-static int verify_gradU(arb_t bx, arb_t by, gradU_data *gd, const arb_t x, const arb_t y,
-                        slong prec)
+static int verify_gradU(arb_t bx, arb_t by, PG_data *pg, const prep_struct *W, const arb_t x,
+                        const arb_t y, slong prec)
 {
     arb_t kx, ky;
     mag_t r, s;
@@ -776,7 +787,9 @@ static int verify_gradU(arb_t bx, arb_t by, gradU_data *gd, const arb_t x, const
         ball_around(by, by, r);
         mag_add(arb_radref(bx), arb_radref(bx), arb_radref(x));
         mag_add(arb_radref(by), arb_radref(by), arb_radref(y));
-        if (poly_krawczyk_step(kx, ky, gradU_fn, gd, bx, by, prec) == POLY_KRAWCZYK_UNIQUE)
+        arb_sqr(kx, by, prec);
+        if (locate(bx, kx, W, prec) == 1   /* inside the domain: zeros of F = zeros of grad U */
+            && poly_krawczyk_step(kx, ky, numer_fn, pg, bx, by, prec) == POLY_KRAWCZYK_UNIQUE)
             ok = 1;
         else
             mag_mul_2exp_si(r, r, 4);
@@ -801,6 +814,7 @@ static int attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params
     slong rootprec = FLINT_MAX(32, prec / 2);
     arb_init(zero); arb_init(t); arb_init(u); arb_init(bx); arb_init(by); arb_init(Y0);
     rootlist_init(&xr); rootlist_init(&yr); rootlist_init(cr + 0); rootlist_init(cr + 1);
+    PG_data pg = { W->P, W->G };
     lists_reset(Ls);
     arb_set_fmpq(W->a, p->a, prec);
     arb_set_fmpq(W->R, p->R, prec);
@@ -835,7 +849,7 @@ static int attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params
                     arb_zero(e->y);
                     e->on_axis = 1;
                 }
-                else if (verify_gradU(bx, by, gd, rl.x + j, zero, prec))
+                else if (verify_gradU(bx, by, &pg, W, rl.x + j, zero, prec))
                 {
                     poly_equilibrium_struct *e = push_eq(Ls, &inf);
                     arb_set(e->x, bx);
@@ -934,7 +948,6 @@ static int attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params
             oncirc[hit] |= 1 << c;
         }
     }
-    PG_data pg = { W->P, W->G };
     for (slong i = 0; i < xr.n && ok; i++)
         for (slong j = 0; j < yr.n && ok; j++)
         {
@@ -1040,7 +1053,7 @@ static int attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params
             /* a physical pair (x*, +-sqrt(Y*)): verify on grad U */
             arb_t gx, gy;
             arb_init(gx); arb_init(gy);
-            if (!verify_gradU(gx, gy, gd, bx, u, prec))
+            if (!verify_gradU(gx, gy, &pg, W, bx, u, prec))
             {
                 describe_point(reason, rlen, "Krawczyk could not verify an off-axis equilibrium", bx, u);
                 ok = 0;
@@ -1263,6 +1276,7 @@ int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
     res->count_certified = 1;
 
     /* refine each box to the requested digits, then classify */
+    PG_data pg = { W.P, W.G };
     arb_t scale;
     arb_init(scale);
     arb_set_fmpq(scale, p->R, prec);
@@ -1284,7 +1298,7 @@ int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
         }
         else
         {
-            ok = poly_krawczyk_refine(e->x, e->y, gradU_fn, &gd, bits, scale, 2 * prec,
+            ok = poly_krawczyk_refine(e->x, e->y, numer_fn, &pg, bits, scale, FLINT_MAX(prec, bits + 32),
                                       FLINT_MAX(opts->prec_max, 2 * prec));
             if (e->on_axis)
                 arb_zero(e->y);   /* the unique zero in the box is the on-axis one */
@@ -1302,7 +1316,7 @@ int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
             if (decided || inf->kind != 0)
                 break;
             /* a tighter box for the Hessian's signs */
-            poly_krawczyk_refine(e->x, e->y, gradU_fn, &gd, 2 * cp, scale, 2 * cp, 4 * cp);
+            poly_krawczyk_refine(e->x, e->y, numer_fn, &pg, 2 * cp, scale, 2 * cp, 4 * cp);
             if (e->on_axis)
                 arb_zero(e->y);
         }

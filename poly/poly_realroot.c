@@ -268,18 +268,7 @@ static void refine(arb_t res, const fmpz_poly_t f, const fmpz_poly_t df, const a
                 arb_set_arf(X, m);   /* an exact root */
                 break;
             }
-            {
-                arb_t t;
-                arb_init(t);
-                arb_set_arf(t, l);
-                sl = sign_at(f, t, prec);
-                arb_clear(t);
-            }
-            if (sl == 0)
-            {
-                arb_set_arf(X, l);   /* an exact root at the endpoint */
-                break;
-            }
+            /* f has the sign sl of f(lo) on all of (lo, root): no other root there */
             if (sm == sl)
                 arf_set(l, m);
             else
