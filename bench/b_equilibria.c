@@ -4,6 +4,7 @@
    Usage: b_equilibria [repetitions for (2.1)] [number of random sets] */
 #include <stdio.h>
 #include <stdlib.h>
+#include <time.h>
 #include "output.h"
 #include "poly_equilibria.h"
 
@@ -13,10 +14,21 @@ static int cmp_d(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
+/* this thread's CPU time: less sensitive than wall time to a loaded machine */
+static double cpu_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static double last_cpu;
+
 static double time_one(const foilx_params_t p, const poly_equilibria_opts_t o, poly_equilibria_t r)
 {
-    double t = foilx_wall_seconds();
+    double t = foilx_wall_seconds(), c = cpu_seconds();
     poly_equilibria_solve(r, p, o);
+    last_cpu = cpu_seconds() - c;
     return foilx_wall_seconds() - t;
 }
 
@@ -28,6 +40,7 @@ int main(int argc, char **argv)
     poly_equilibria_opts_t o;
     flint_rand_t st;
     double *t = malloc(sizeof(double) * (reps > nrand ? reps : nrand));
+    double *c = malloc(sizeof(double) * (reps > nrand ? reps : nrand));
     foilx_params_init(p);
     poly_equilibria_init(r);
     poly_equilibria_opts_init(o);
@@ -35,11 +48,16 @@ int main(int argc, char **argv)
 
     time_one(p, o, r);  /* warm-up */
     for (long i = 0; i < reps; i++)
+    {
         t[i] = time_one(p, o, r);
+        c[i] = last_cpu;
+    }
     qsort(t, reps, sizeof(double), cmp_d);
-    printf("(2.1) a=2 q1=5 q2=1 R=rho=m=1: %ld equilibria, status %s; median %.3f ms, min %.3f ms, "
-           "max %.3f ms over %ld runs\n", r->n, r->status == POLY_CERTIFIED ? "certified" : "undecided",
-           1e3 * t[reps / 2], 1e3 * t[0], 1e3 * t[reps - 1], reps);
+    qsort(c, reps, sizeof(double), cmp_d);
+    printf("(2.1) a=2 q1=5 q2=1 R=rho=m=1: %ld equilibria, status %s; wall median %.3f ms (min %.3f, "
+           "max %.3f); thread CPU median %.3f ms (min %.3f) over %ld runs\n", r->n,
+           r->status == POLY_CERTIFIED ? "certified" : "undecided",
+           1e3 * t[reps / 2], 1e3 * t[0], 1e3 * t[reps - 1], 1e3 * c[reps / 2], 1e3 * c[0], reps);
 
     long und = 0, total = 0;
     for (long i = 0; i < nrand; i++)
@@ -53,14 +71,18 @@ int main(int argc, char **argv)
         fmpq_set_si(p->rho, 1 + n_randint(st, 5), 1 + n_randint(st, 3));
         fmpq_set_si(p->m, n_randint(st, 5), 1);
         t[i] = time_one(p, o, r);
+        c[i] = last_cpu;
         und += r->status != POLY_CERTIFIED;
         total += r->n;
     }
     qsort(t, nrand, sizeof(double), cmp_d);
-    printf("random rational sets (seed fixed): %ld sets, %ld equilibria, %ld undecided; median %.3f ms, "
-           "90%% %.3f ms, max %.3f ms\n", nrand, total, und, 1e3 * t[nrand / 2], 1e3 * t[(9 * nrand) / 10],
-           1e3 * t[nrand - 1]);
+    qsort(c, nrand, sizeof(double), cmp_d);
+    printf("random rational sets (seed fixed): %ld sets, %ld equilibria, %ld undecided; wall median %.3f ms "
+           "(90%% %.3f, max %.3f); thread CPU median %.3f ms (90%% %.3f)\n", nrand, total, und,
+           1e3 * t[nrand / 2], 1e3 * t[(9 * nrand) / 10], 1e3 * t[nrand - 1], 1e3 * c[nrand / 2],
+           1e3 * c[(9 * nrand) / 10]);
     free(t);
+    free(c);
     poly_equilibria_clear(r);
     foilx_params_clear(p);
     flint_randclear(st);
