@@ -150,8 +150,24 @@ static int range(cli_t c, const dipole_t D, const fmpq_t lo, const fmpq_t hi, lo
     dipole_orbit_init(o);
     fmpq_init(k);
     fmpq_init(t);
+    double dlo = fmpq_get_d(lo), dhi = fmpq_get_d(hi);
+    int logk = dlo > 0 && dhi / dlo >= 20;
     for (long i = 0; i < npts; i++)
     {
+        if (logk && i > 0 && i < npts - 1)
+        {
+            /* log-spaced: k is the double lo (hi/lo)^(i/(n-1)), taken exactly as a dyadic rational */
+            arf_t t2;
+            arf_init(t2);
+            arf_set_d(t2, dlo * pow(dhi / dlo, (double) i / (npts - 1)));
+            arf_get_fmpq(k, t2);
+            arf_clear(t2);
+            dipole_arb_orbit(o, D, k, 60, 4096);
+            kk[i] = fmpq_get_d(k);
+            rr[i] = o->status == DIPOLE_ORBIT_CERTIFIED ? arf_get_d(arb_midref(o->r), ARF_RND_NEAR) : NAN;
+            nundec += o->status != DIPOLE_ORBIT_CERTIFIED;
+            continue;
+        }
         /* k = lo + (hi - lo) i/(npts - 1), exact */
         fmpq_sub(t, hi, lo);
         fmpq_mul_si(t, t, i);
@@ -195,24 +211,31 @@ static int range(cli_t c, const dipole_t D, const fmpq_t lo, const fmpq_t hi, lo
         for (long i = 0; i < npts; i++)
             if (rr[i] > ymax)
                 ymax = rr[i];
-        plenv(kk[0], kk[npts - 1], 0, 1.08 * ymax, 0, 0);
-        pllab("k (angular momentum K)", "r of the circular orbit", "");
+        /* a logarithmic k-axis for wide positive ranges */
+        int logx = logk;
+        PLFLT *xk = flint_malloc(npts * sizeof(PLFLT));
+        for (long i = 0; i < npts; i++)
+            xk[i] = logx ? log10(kk[i]) : kk[i];
+        plenv(xk[0], xk[npts - 1], 0, 1.08 * ymax, 0, logx ? 10 : 0);
+        pllab("k (value of the integral K)", "r of the circular orbit", "");
         char title[160];
         snprintf(title, sizeof title, "Dipole: circular orbit radius, M=%s R=%s", cli_str(c, "M", "1"), cli_str(c, "R", "1"));
         plmtex("t", 1.5, 0.5, 0.5, title);
         pllsty(2);
         plcol0(5);
-        PLFLT xs[2] = { kk[0], kk[npts - 1] }, ys[2] = { R, R };
+        PLFLT xs[2] = { xk[0], xk[npts - 1] }, ys[2] = { R, R };
         plline(2, xs, ys);
         pllsty(1);
         plcol0(1);
         plwidth(2);
-        plline((PLINT) npts, kk, rr);
+        plline((PLINT) npts, xk, rr);
         plwidth(1);
+        double x0 = xk[0] + 0.45 * (xk[npts - 1] - xk[0]);
         plcol0(5);
-        plptex(kk[0] + 0.6 * (kk[npts - 1] - kk[0]), R + 0.03 * ymax, 1, 0, 0, "contact r = R");
+        plptex(x0, R + 0.03 * ymax, 1, 0, 0, "contact r = R");
         plcol0(1);
-        plptex(kk[0] + 0.6 * (kk[npts - 1] - kk[0]), 0.5 * ymax, 1, 0, 0, "certified r(k), unstable (saddle)");
+        plptex(x0, 0.6 * ymax, 1, 0, 0, "certified r(k), unstable (saddle)");
+        flint_free(xk);
         status = fig_close(f) ? 1 : 0;
         if (status == 0)
             printf("wrote %s (%ld certified points%s)\n", path, npts - nundec, nundec ? ", some undecided" : "");
@@ -296,5 +319,46 @@ int cmd_dipole(int argc, char **argv)
     dipole_clear(D);
 out:
     fmpq_clear(M); fmpq_clear(R); fmpq_clear(rho); fmpq_clear(m); fmpq_clear(k); fmpq_clear(lo); fmpq_clear(hi);
+    return status;
+}
+
+/* reproduce: the circular orbit for (3.6) with k = 1 and r(k) for k in [0.1, 10] */
+#include "cmd_reproduce.h"
+
+int reproduce_dipole(reproduce_t r)
+{
+    fmpq_t one, k, lo, hi;
+    dipole_t D;
+    dipole_orbit_t o;
+    int status = 1;
+    fmpq_init(one); fmpq_init(k); fmpq_init(lo); fmpq_init(hi);
+    fmpq_one(one);
+    fmpq_one(k);
+    fmpq_set_si(lo, 1, 10);
+    fmpq_set_si(hi, 10, 1);
+    dipole_orbit_init(o);
+    if (dipole_init(D, one, one, one, one) && dipole_arb_orbit(o, D, k, 60, 4096) == DIPOLE_ORBIT_CERTIFIED)
+    {
+        char *rs = foilx_arb_mid_str(o->r, 16), *rr = foilx_arb_rad_str(o->r), *ss = foilx_arb_mid_str(o->s, 16);
+        reproduce_add_text(r, "(3.6) M = R = m = rho = 1, k = 1: (3.5) has exactly one real root (discriminant < 0), "
+                              "positive (product of roots > 0): s = %s, r = %s +/- %s; the fixed point of (3.3) is a %s "
+                              "(the paper's red dot, Fig. 13 b). For k = 0 there is no fixed point (proven).",
+                           ss, rs, rr, dipole_orbit_type_name(o->type));
+        flint_free(rs); flint_free(rr); flint_free(ss);
+        /* r(k) figure through the command's range plotter */
+        char path[4096];
+        reproduce_path(path, sizeof path, r, "dipole_r_of_k.png");
+        char *argv[] = { "dipole", "--k", "1/10:10", "--points", "200", "--out", path, NULL };
+        if (cmd_dipole(7, argv) == 0)
+        {
+            reproduce_add_figure(r, "dipole_r_of_k.png",
+                                 "Radius r(k) of the dipole's circular orbit (certified at each of 200 points; "
+                                 "M = R = m = rho = 1); dashed: contact r = R.");
+            status = 0;
+        }
+    }
+    dipole_orbit_clear(o);
+    dipole_clear(D);
+    fmpq_clear(one); fmpq_clear(k); fmpq_clear(lo); fmpq_clear(hi);
     return status;
 }

@@ -20,13 +20,23 @@ job;
 
 static const job jobs[] = {
     /* exact systems and certified equilibria */
-    /* { "equilibria", "Certified equilibria of the paper's cases", reproduce_equilibria }, */
+    { "equilibria", "Certified equilibria of the paper's cases", reproduce_equilibria },
 
     /* continuation, bifurcations, dipole */
+    { "fig10", "Fig. 10: bifurcation diagram of the q1 = q2 equilibria", reproduce_fig10 },
+    { "bifurcation", "Certified bifurcation tables for q1 = q2 and (q1, q2) = (5, 1)", reproduce_bifurcation },
+    { "dipole", "The dipole limit (Sec. 3): certified circular orbit and r(k)", reproduce_dipole },
 
     /* dynamics and figures */
+    { "dyn-surfaces", "Surfaces of U (Figs. 2, 11)", reproduce_dyn_surfaces },
+    { "dyn-portraits", "Phase portraits (Figs. 3, 13)", reproduce_dyn_portraits },
+    { "dyn-hill", "Hill regions (Fig. 4)", reproduce_dyn_hill },
+    { "dyn-basins", "Basins of the sources (Figs. 5, 6)", reproduce_dyn_basins },
+    { "dyn-scatter", "Scattering (Figs. 7, 8)", reproduce_dyn_scatter },
+    { "dyn-streamlines", "Equilibria with streamlines (Figs. 9, 12)", reproduce_dyn_streamlines },
 
     /* paper audit */
+    { "audit", "Paper audit: the printed formulas and claims against (1.4)", reproduce_audit },
 
     { NULL, NULL, NULL }
 };
@@ -45,6 +55,7 @@ void reproduce_add_file(reproduce_t r, const char *name, const char *description
 void reproduce_add_text(reproduce_t r, const char *fmt, ...)
 {
     va_list ap;
+    fputc('\n', r->index);
     va_start(ap, fmt);
     vfprintf(r->index, fmt, ap);
     va_end(ap);

@@ -9,14 +9,25 @@ int cmd_eval(int argc, char **argv);
 
 /* exact systems and certified equilibria (poly/) */
 int cmd_system(int argc, char **argv);
+int cmd_equilibria(int argc, char **argv);
 
 /* continuation, bifurcations, dipole (continuation/) */
 int cmd_continue(int argc, char **argv);
 int cmd_dipole(int argc, char **argv);
+int cmd_bifurcation(int argc, char **argv);
+int cmd_diagram(int argc, char **argv);
 
 /* dynamics and figures */
+int cmd_orbit(int argc, char **argv);
+int cmd_portrait(int argc, char **argv);
+int cmd_hill(int argc, char **argv);
+int cmd_surface(int argc, char **argv);
+int cmd_streamlines(int argc, char **argv);
+int cmd_basins(int argc, char **argv);
+int cmd_scatter(int argc, char **argv);
 
 /* paper audit */
+int cmd_audit(int argc, char **argv);
 
 /* main job */
 int cmd_reproduce(int argc, char **argv);
