@@ -1302,6 +1302,22 @@ int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
                                       FLINT_MAX(opts->prec_max, 2 * prec));
             if (e->on_axis)
                 arb_zero(e->y);   /* the unique zero in the box is the on-axis one */
+            /* q1 = q2: U is even in x too. If Krawczyk proves a single zero in
+               the box made symmetric in x, that zero is its own mirror: x = 0 */
+            if (fmpq_equal(p->q1, p->q2) && arb_contains_zero(e->x))
+            {
+                arb_t sx, sy, kx, ky;
+                arb_init(sx); arb_init(sy); arb_init(kx); arb_init(ky);
+                arb_zero(sx);
+                arb_get_mag(arb_radref(sx), e->x);
+                arb_set(sy, e->y);
+                if (e->on_axis)
+                    mag_set(arb_radref(sy), arb_radref(sx));
+                if (poly_krawczyk_step(kx, ky, numer_fn, &pg, sx, sy, FLINT_MAX(prec, bits + 32))
+                    == POLY_KRAWCZYK_UNIQUE)
+                    arb_zero(e->x);
+                arb_clear(sx); arb_clear(sy); arb_clear(kx); arb_clear(ky);
+            }
         }
         if (!ok && res->status == POLY_CERTIFIED)
         {
