@@ -1003,7 +1003,9 @@ static int attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params
                     mag_mul_2exp_si(arb_radref(ey), arb_radref(ey), 4 * k);
                     if (!arb_contains(X, ex) || !arb_contains(Yc, ey))
                     {
-                        int alone = 1;
+                        /* a solution found in the enlarged box must be a grid
+                           candidate: Y > 0 there, and no other cell met */
+                        int alone = arb_is_positive(ey);
                         for (slong i2 = 0; i2 < xr.n; i2++)
                             alone &= i2 == i || !arb_overlaps(ex, xr.x + i2);
                         for (slong j2 = 0; j2 < yr.n; j2++)

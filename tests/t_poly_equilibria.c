@@ -497,6 +497,17 @@ static void test_random(flint_rand_t st)
     foilx_params_clear(q);
 }
 
+/* is the excluded point certainly outside the closed discs? (it must not be) */
+static int model_d_in_domain_check(const foilx_params_t p, const poly_excluded_struct *e)
+{
+    model_arb_t M;
+    int r;
+    model_arb_init(M, p, 128);
+    r = model_arb_box_in_domain(M, e->x, e->y, 128);
+    model_arb_clear(M);
+    return r;
+}
+
 static void test_digits_and_budget(void)
 {
     foilx_params_t p;
@@ -511,6 +522,22 @@ static void test_digits_and_budget(void)
                    "digits=40 not reached at box %ld (x=%s)", i, arb_get_str(r->eq[i].x, 50, 0));
     }
     TEST_CHECK(r->n == 3, "(2.1): %ld equilibria", r->n);
+    /* the roots of the cleared system at the sources (-+a, 0) are recognised exactly */
+    {
+        int left = 0, right = 0;
+        for (slong i = 0; i < r->nexcluded; i++)
+        {
+            const poly_excluded_struct *e = r->excluded + i;
+            if (arb_is_exact(e->x) && arb_is_zero(e->y) && strstr(e->reason, "(exact)") != NULL)
+            {
+                left += arf_equal_si(arb_midref(e->x), -2) && strstr(e->reason, "left source") != NULL;
+                right += arf_equal_si(arb_midref(e->x), 2) && strstr(e->reason, "right source") != NULL;
+            }
+        }
+        TEST_CHECK(left == 1 && right == 1, "(2.1): sources excluded exactly %d, %d times", left, right);
+        for (slong i = 0; i < r->nexcluded; i++)
+            TEST_CHECK(!model_d_in_domain_check(p, r->excluded + i), "(2.1): excluded root %ld is in the domain", i);
+    }
     /* a budget below the first precision level: undecided with a reason, never a guess */
     poly_equilibria_opts_init(o);
     o->prec_max = 32;
