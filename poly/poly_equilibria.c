@@ -1269,7 +1269,7 @@ int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
     {
         res->status = POLY_UNDECIDED;
         res->count_certified = 0;
-        snprintf(res->reason, sizeof res->reason, "%s (precision budget %ld bits exhausted)",
+        snprintf(res->reason, sizeof res->reason, "%.200s (precision budget %ld bits exhausted)",
                  reason, opts->prec_max);
         goto cleanup;
     }
