@@ -46,7 +46,8 @@ int main(int argc, char **argv)
     poly_equilibria_opts_init(o);
     flint_randinit(st);
 
-    time_one(p, o, r);  /* warm-up */
+    time_one(p, o, r);  /* warm-up: the first call derives the system directly, */
+    time_one(p, o, r);  /* the second derives the symbolic system once */
     for (long i = 0; i < reps; i++)
     {
         t[i] = time_one(p, o, r);

@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <stdatomic.h>
 #include <flint/fmpz_mpoly.h>
 #include <flint/fmpz_poly_factor.h>
 #include <arb_fmpz_poly.h>
@@ -416,6 +417,8 @@ static void geometric_poly(fmpz_poly_t r, const foilx_params_t p, int s, int cir
     fmpq_poly_clear(t); fmpq_poly_clear(u);
 }
 
+static atomic_long solve_calls = 0;
+
 static void prep_clear(prep_struct *W)
 {
     poly_system_clear(W->S);
@@ -446,7 +449,14 @@ static int prep_init(prep_struct *W, const foilx_params_t p)
     fmpq_t zero, v;
     int ok = 1;
 
-    poly_system_init_params_fast(W->S, p);
+    /* The first call of a process derives the numeric system directly (cheaper
+       than deriving the symbolic one); later calls use the symbolic derivation,
+       made once and specialised (poly_system_init_params_fast). Both give the
+       same canonical system (tests/t_poly_system.c). */
+    if (atomic_fetch_add(&solve_calls, 1) == 0)
+        poly_system_init_params(W->S, p);
+    else
+        poly_system_init_params_fast(W->S, p);
     poly_bivar_init(W->P);
     poly_bivar_init(W->G);
     W->lp = NULL; W->nlp = 0;
