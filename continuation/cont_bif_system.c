@@ -1,20 +1,95 @@
-/* The exact critical-point system in x, Y = y^2 and a, derived from (1.4)
-   with exact multivariate polynomials (the parameter a kept symbolic).
+/* The exact critical-point system in x, Y = y^2 and a, taken from the one
+   derivation of the system in the code base: the core's symbolic system
+   (poly_system.h, derived from the logarithms of (1.4) in the variables
+   x, y, a, q1, q2, R; its numerators are
+     (4 pi / rho) dU/dx = px / den,  (4 pi / rho) dU/dy = py / den = y g / den,
+   den = D1 D2 (D1 - R^2)(D2 - R^2) N3 generically).
 
-   (1.4) is U = rho/(4 pi) [q1^2 ln g1 + q2^2 ln g2 + q1 q2 ln g3] with
-   g1 = 1 - R^2/D1 = (D1 - R^2)/D1, g2 = (D2 - R^2)/D2 and
-   g3 = 1 + (R^4 - 2R^2(r^2 - a^2))/(D1 D2) = N3/(D1 D2). Hence
-   V = sum_i w_i ln f_i over f = (D1 - R^2, D1, D2 - R^2, D2, N3) with
-   w = (q1^2, -q1^2 - q1 q2, q2^2, -q2^2 - q1 q2, q1 q2), and
-   prod f * dV/dv = sum_i w_i (df_i/dv) prod_{j != i} f_j for v = x, y.
-   The program builds the f_i from their definitions, not from a typed-in
-   gradient. */
-#include <string.h>
+   Here q1, q2, R are specialised to the given exact rationals and a is kept
+   symbolic. Specialisation is a ring homomorphism, so the specialised px, py
+   equal prod f * dV/dx, prod f * dV/dy as polynomials in x, y, a for these
+   parameters (prod f = the specialised den). Their common factor is then
+   removed (it must divide a power of prod f, apart from a content in a alone,
+   e.g. a^2 for q1 = -q2: checked), the y-numerator is divided by y, both are
+   checked to be even in y term by term and rewritten in Y = y^2, and both are
+   made monic. */
+#include <pthread.h>
+#include <flint/fmpq_vec.h>
 #include <flint/fmpz_mpoly.h>
 #include "cont_bif.h"
+#include "poly_system.h"
+
+/* The symbolic system is derived once per process (it does not depend on
+   p); freed by flint_cleanup. */
+static pthread_mutex_t sym_lock = PTHREAD_MUTEX_INITIALIZER;
+static int sym_have = 0;
+static poly_system_t sym;
+
+static void sym_cleanup(void)
+{
+    pthread_mutex_lock(&sym_lock);
+    if (sym_have)
+        poly_system_clear(sym);
+    sym_have = 0;
+    pthread_mutex_unlock(&sym_lock);
+}
+
+static const poly_system_struct *sym_get(void)
+{
+    pthread_mutex_lock(&sym_lock);
+    if (!sym_have)
+    {
+        poly_system_init_symbolic(sym);
+        sym_have = 1;
+        flint_register_cleanup_function(sym_cleanup);
+    }
+    pthread_mutex_unlock(&sym_lock);
+    return sym;
+}
+
+/* res(x, y, a) = f(x, y, a, q1, q2, R) at par = (q1, q2, R), term by term
+   (poly_system_specialise substitutes a too, which is kept here). */
+static void specialise_keep_a(fmpq_mpoly_t res, const fmpq_mpoly_t f, const poly_system_struct *Ssym,
+                              const fmpq *par, const fmpq_mpoly_ctx_t ctx)
+{
+    slong n = fmpq_mpoly_length(f, Ssym->ctx), deg[3];
+    fmpq *pw[3];
+    fmpq_t c;
+    ulong e[6], ex[3];
+    fmpq_init(c);
+    for (int v = 0; v < 3; v++)
+    {
+        deg[v] = FLINT_MAX(0, fmpq_mpoly_degree_si(f, POLY_VAR_Q1 + v, Ssym->ctx));
+        pw[v] = _fmpq_vec_init(deg[v] + 1);
+        fmpq_one(pw[v] + 0);
+        for (slong k = 1; k <= deg[v]; k++)
+            fmpq_mul(pw[v] + k, pw[v] + k - 1, par + v);
+    }
+    fmpq_mpoly_zero(res, ctx);
+    for (slong i = 0; i < n; i++)
+    {
+        fmpq_mpoly_get_term_exp_ui(e, f, i, Ssym->ctx);
+        fmpq_mpoly_get_term_coeff_fmpq(c, f, i, Ssym->ctx);
+        for (int v = 0; v < 3; v++)
+            if (e[POLY_VAR_Q1 + v] > 0)
+                fmpq_mul(c, c, pw[v] + e[POLY_VAR_Q1 + v]);
+        if (fmpq_is_zero(c))
+            continue;
+        ex[BIF_VAR_X] = e[POLY_VAR_X];
+        ex[BIF_VAR_Y] = e[POLY_VAR_Y];
+        ex[BIF_VAR_A] = e[POLY_VAR_A];
+        fmpq_mpoly_push_term_fmpq_ui(res, c, ex, ctx);
+    }
+    fmpq_mpoly_sort_terms(res, ctx);
+    fmpq_mpoly_combine_like_terms(res, ctx);
+    for (int v = 0; v < 3; v++)
+        _fmpq_vec_clear(pw[v], deg[v] + 1);
+    fmpq_clear(c);
+}
 
 void bif_system_init(bif_system_t S, const foilx_params_t p)
 {
+    const poly_system_struct *C = sym_get();
     fmpq_mpoly_ctx_struct *ctx = S->ctx;
     fmpq_mpoly_ctx_init(ctx, 3, ORD_LEX);
     fmpq_mpoly_init(S->P, ctx);
@@ -24,75 +99,32 @@ void bif_system_init(bif_system_t S, const foilx_params_t p)
     fmpq_set(S->q1, p->q1); fmpq_set(S->q2, p->q2); fmpq_set(S->R, p->R);
     S->ok = 1;
 
-    fmpq_mpoly_t x, y, a, t, u, r2, num, f[5], df, term, grad[2];
-    fmpq_t R2, w[5], c;
-    fmpq_mpoly_init(x, ctx); fmpq_mpoly_init(y, ctx); fmpq_mpoly_init(a, ctx);
-    fmpq_mpoly_init(t, ctx); fmpq_mpoly_init(u, ctx); fmpq_mpoly_init(r2, ctx);
-    fmpq_mpoly_init(num, ctx); fmpq_mpoly_init(df, ctx); fmpq_mpoly_init(term, ctx);
+    fmpq_mpoly_t y, t, u, num, prodf, grad[2];
+    fmpq_t c;
+    fmpq par[3];
+    fmpq_mpoly_init(y, ctx); fmpq_mpoly_init(t, ctx); fmpq_mpoly_init(u, ctx);
+    fmpq_mpoly_init(num, ctx); fmpq_mpoly_init(prodf, ctx);
     fmpq_mpoly_init(grad[0], ctx); fmpq_mpoly_init(grad[1], ctx);
-    for (int i = 0; i < 5; i++)
-    {
-        fmpq_mpoly_init(f[i], ctx);
-        fmpq_init(w[i]);
-    }
-    fmpq_init(R2); fmpq_init(c);
+    fmpq_init(c);
     /* in this block variable 1 is y itself; it becomes Y = y^2 below */
-    fmpq_mpoly_gen(x, BIF_VAR_X, ctx);
     fmpq_mpoly_gen(y, BIF_VAR_Y, ctx);
-    fmpq_mpoly_gen(a, BIF_VAR_A, ctx);
     /* local copies through fmpz (avoids a GCC 12 -O3 false -Wstringop-overread) */
-    fmpq_t pq1, pq2, pR;
-    fmpq_init(pq1); fmpq_init(pq2); fmpq_init(pR);
-    fmpz_set(fmpq_numref(pq1), fmpq_numref(p->q1)); fmpz_set(fmpq_denref(pq1), fmpq_denref(p->q1));
-    fmpz_set(fmpq_numref(pq2), fmpq_numref(p->q2)); fmpz_set(fmpq_denref(pq2), fmpq_denref(p->q2));
-    fmpz_set(fmpq_numref(pR), fmpq_numref(p->R)); fmpz_set(fmpq_denref(pR), fmpq_denref(p->R));
-    fmpq_mul(R2, pR, pR);
-    /* D1 = (x + a)^2 + y^2 -> f[1], D2 = (x - a)^2 + y^2 -> f[3] */
-    fmpq_mpoly_mul(u, y, y, ctx);
-    fmpq_mpoly_add(t, x, a, ctx); fmpq_mpoly_mul(f[1], t, t, ctx); fmpq_mpoly_add(f[1], f[1], u, ctx);
-    fmpq_mpoly_sub(t, x, a, ctx); fmpq_mpoly_mul(f[3], t, t, ctx); fmpq_mpoly_add(f[3], f[3], u, ctx);
-    fmpq_mpoly_sub_fmpq(f[0], f[1], R2, ctx);
-    fmpq_mpoly_sub_fmpq(f[2], f[3], R2, ctx);
-    /* N3 = D1 D2 + R^4 - 2R^2 (x^2 + y^2 - a^2): g3 = N3/(D1 D2) */
-    fmpq_mpoly_mul(r2, x, x, ctx); fmpq_mpoly_add(r2, r2, u, ctx);
-    fmpq_mpoly_mul(t, a, a, ctx); fmpq_mpoly_sub(num, r2, t, ctx);
-    fmpq_mpoly_scalar_mul_fmpq(num, num, R2, ctx);
-    fmpq_mpoly_scalar_mul_si(num, num, -2, ctx);
-    fmpq_mul(c, R2, R2);
-    fmpq_mpoly_add_fmpq(num, num, c, ctx);        /* R^4 - 2R^2(r^2 - a^2) */
-    fmpq_mpoly_mul(f[4], f[1], f[3], ctx);
-    fmpq_mpoly_add(f[4], f[4], num, ctx);
-    /* weights: q1^2 ln(D1-R^2) - q1^2 ln D1 + q2^2 ln(D2-R^2) - q2^2 ln D2
-       + q1 q2 (ln N3 - ln D1 - ln D2) */
-    fmpq_mul(w[0], pq1, pq1);
-    fmpq_mul(c, pq1, pq2);
-    fmpq_add(w[1], w[0], c); fmpq_neg(w[1], w[1]);
-    fmpq_mul(w[2], pq2, pq2);
-    fmpq_add(w[3], w[2], c); fmpq_neg(w[3], w[3]);
-    fmpq_set(w[4], c);
-    for (int v = 0; v < 2; v++)
+    const fmpq *src[3] = { p->q1, p->q2, p->R };
+    for (int v = 0; v < 3; v++)
     {
-        fmpq_mpoly_zero(grad[v], ctx);
-        for (int i = 0; i < 5; i++)
-        {
-            if (fmpq_is_zero(w[i]))
-                continue;
-            fmpq_mpoly_derivative(df, f[i], v, ctx);
-            fmpq_mpoly_scalar_mul_fmpq(term, df, w[i], ctx);
-            for (int j = 0; j < 5; j++)
-                if (j != i)
-                    fmpq_mpoly_mul(term, term, f[j], ctx);
-            fmpq_mpoly_add(grad[v], grad[v], term, ctx);
-        }
+        fmpq_init(par + v);
+        fmpz_set(fmpq_numref(par + v), fmpq_numref(src[v]));
+        fmpz_set(fmpq_denref(par + v), fmpq_denref(src[v]));
     }
+    /* prod f * dV/dx and prod f * dV/dy for these q1, q2, R; prod f = den */
+    specialise_keep_a(grad[0], C->px, C, par, ctx);
+    specialise_keep_a(grad[1], C->py, C, par, ctx);
+    specialise_keep_a(prodf, C->den, C, par, ctx);
     /* remove common factors (they divide prod f: checked) */
     fmpq_mpoly_gcd(t, grad[0], grad[1], ctx);
     if (!fmpq_mpoly_is_fmpq(t, ctx))
     {
-        fmpq_mpoly_one(u, ctx);
-        for (int i = 0; i < 5; i++)
-            fmpq_mpoly_mul(u, u, f[i], ctx);
-        fmpq_mpoly_pow_ui(u, u, 8, ctx);
+        fmpq_mpoly_pow_ui(u, prodf, 8, ctx);
         /* the content in a (e.g. a^2 for q1 = -q2) is a nonzero factor for
            a > 0; the rest must divide a power of prod f */
         slong xyv[2] = { BIF_VAR_X, BIF_VAR_Y };
@@ -131,17 +163,12 @@ void bif_system_init(bif_system_t S, const foilx_params_t p)
     fmpq_zero(c);
     fmpq_mpoly_evaluate_one_fmpq(S->L, S->P, BIF_VAR_Y, c, ctx);
 
-    fmpq_mpoly_clear(x, ctx); fmpq_mpoly_clear(y, ctx); fmpq_mpoly_clear(a, ctx);
-    fmpq_mpoly_clear(t, ctx); fmpq_mpoly_clear(u, ctx); fmpq_mpoly_clear(r2, ctx);
-    fmpq_mpoly_clear(num, ctx); fmpq_mpoly_clear(df, ctx); fmpq_mpoly_clear(term, ctx);
+    fmpq_mpoly_clear(y, ctx); fmpq_mpoly_clear(t, ctx); fmpq_mpoly_clear(u, ctx);
+    fmpq_mpoly_clear(num, ctx); fmpq_mpoly_clear(prodf, ctx);
     fmpq_mpoly_clear(grad[0], ctx); fmpq_mpoly_clear(grad[1], ctx);
-    for (int i = 0; i < 5; i++)
-    {
-        fmpq_mpoly_clear(f[i], ctx);
-        fmpq_clear(w[i]);
-    }
-    fmpq_clear(R2); fmpq_clear(c);
-    fmpq_clear(pq1); fmpq_clear(pq2); fmpq_clear(pR);
+    fmpq_clear(c);
+    for (int v = 0; v < 3; v++)
+        fmpq_clear(par + v);
 }
 
 void bif_system_clear(bif_system_t S)
