@@ -2,8 +2,10 @@
    the physical equilibria on every interval between them, for exact
    rational q1, q2, R (rho and m do not move equilibria).
 
-   The exact system (bif_system_*): from (1.4), V = sum w_i ln f_i with
-   f = D1 - R^2, D1, D2 - R^2, D2, N3 and grad V = (P, y G)/prod f_i, where
+   The exact system (bif_system_*): the core's symbolic system (poly_system.h,
+   derived from (1.4)) specialised at q1, q2, R with a kept symbolic:
+   V = sum w_i ln f_i with f = D1 - R^2, D1, D2 - R^2, D2, N3 and
+   grad V = (P, y G)/prod f_i (up to common factors and constants), where
    P(x, Y, a) and G(x, Y, a) are polynomials in x, Y = y^2 and a (U is even
    in y). On-axis equilibria: roots of L(x, a) = P(x, 0, a); off-axis: common
    zeros of P and G with Y > 0. In the open physical domain prod f_i != 0,
