@@ -110,7 +110,7 @@ static int draw(const char *path, const model_d_t M, const track_struct *tr, con
     int nl = figx_levels_quantile(lev, 16, F, 0.03, 0.97);
     plschr(0, 0.8);
     plenv(xlo, xhi, ylo, yhi, 1, 0);
-    pllab("x#dc#u (length units of R)", "y#dc#u", "");
+    pllab("x#dc#u [L]", "y#dc#u [L]", "");
     plmtex("t", 1.2, 0.5, 0.5, params);
     figx_contour(F, lev, nl, 3, 1, 1);
     figx_contact_circles(M, 5, 1, 2, 0);
@@ -283,9 +283,15 @@ int reproduce_dyn_run(reproduce_t r, int (*cmd)(int, char **), const char *log, 
     st = dyn_cli_run_logged(cmd, argc, argv, logpath);
     if (st == 0)
     {
-        fprintf(r->index, "\nCommand: `foilx");
+        fprintf(r->index, "\nCommand (DIR = the output directory): `foilx");
         for (int k = 0; k < argc; k++)
-            fprintf(r->index, " %s", argv[k]);
+        {
+            const char *at = strchr(args[k], '@');
+            if (at != NULL)
+                fprintf(r->index, " %.*sDIR%s", (int) (at - args[k]), args[k], at + 1);
+            else
+                fprintf(r->index, " %s", args[k]);
+        }
         fprintf(r->index, "`\n\n");
         /* The values the command printed, in the index. */
         FILE *fp = fopen(logpath, "r");
