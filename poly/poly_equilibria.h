@@ -89,7 +89,11 @@ void poly_equilibria_opts_init(poly_equilibria_opts_t opts);
 void poly_equilibria_init(poly_equilibria_t res);
 void poly_equilibria_clear(poly_equilibria_t res);
 
-/* Returns res->status. p must be valid (foilx_params_validate). */
+/* Returns res->status. p must be valid (foilx_params_validate). res must have
+   been initialised; previous contents are cleared, so it can be reused.
+   eq is sorted by x, then y (midpoints); on-axis points have y exactly 0 and,
+   for q1 = q2, points on x = 0 have x exactly 0 when proven. The excluded
+   reasons are listed in notes/poly.md (section 6). Thread-safe. */
 int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
                           const poly_equilibria_opts_t opts);
 
