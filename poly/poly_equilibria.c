@@ -25,6 +25,7 @@
 #include "poly_bivar.h"
 #include "poly_krawczyk.h"
 #include "poly_realroot.h"
+#include "poly_classify.h"
 #include "model.h"
 
 /* ------------------------------------------------------------------ */
@@ -446,7 +447,7 @@ static int prep_init(prep_struct *W, const foilx_params_t p)
     fmpq_mpoly_t gy, y;
     fmpq_poly_t L, q, nx0, dx0;
     fmpz_poly_t Lz, G0, t, u, gz;
-    fmpq_t zero, v;
+    fmpq_t zero;
     int ok = 1;
 
     /* The first call of a process derives the numeric system directly (cheaper
@@ -475,7 +476,7 @@ static int prep_init(prep_struct *W, const foilx_params_t p)
     fmpq_mpoly_init(gy, ctx); fmpq_mpoly_init(y, ctx);
     fmpq_poly_init(L); fmpq_poly_init(q); fmpq_poly_init(nx0); fmpq_poly_init(dx0);
     fmpz_poly_init(Lz); fmpz_poly_init(G0); fmpz_poly_init(t); fmpz_poly_init(u); fmpz_poly_init(gz);
-    fmpq_init(zero); fmpq_init(v);
+    fmpq_init(zero);
 
     /* the cleared system in (x, Y): P = num(dU/dx), G = num(dU/dy)/y, each reduced */
     fmpq_mpoly_gen(y, POLY_VAR_Y, ctx);
@@ -701,12 +702,11 @@ static int prep_init(prep_struct *W, const foilx_params_t p)
         if (!ok)
             goto out;
     }
-    (void) v;
 out:
     fmpq_mpoly_clear(gy, ctx); fmpq_mpoly_clear(y, ctx);
     fmpq_poly_clear(L); fmpq_poly_clear(q); fmpq_poly_clear(nx0); fmpq_poly_clear(dx0);
     fmpz_poly_clear(Lz); fmpz_poly_clear(G0); fmpz_poly_clear(t); fmpz_poly_clear(u); fmpz_poly_clear(gz);
-    fmpq_clear(zero); fmpq_clear(v);
+    fmpq_clear(zero);
     return ok;
 }
 
@@ -1100,118 +1100,6 @@ static int cmp_ball(const arb_t a, const arb_t b)
     return arf_cmp(arb_midref(a), arb_midref(b));
 }
 
-static void set_lambda(acb_t lam, const arb_t h, int sign, const arb_t mu, slong prec)
-{
-    arb_t t;
-    arb_init(t);
-    arb_div(t, h, mu, prec);
-    if (sign < 0)      /* h < 0: lambda = sqrt(-h/mu) real */
-    {
-        arb_neg(t, t);
-        arb_sqrtpos(acb_realref(lam), t, prec);
-        arb_zero(acb_imagref(lam));
-    }
-    else if (sign > 0) /* h > 0: lambda = i sqrt(h/mu) */
-    {
-        arb_sqrtpos(acb_imagref(lam), t, prec);
-        arb_zero(acb_realref(lam));
-    }
-    else
-    {
-        acb_set_arb(lam, t);
-        acb_neg(lam, lam);
-        acb_sqrt(lam, lam, prec);
-    }
-    arb_clear(t);
-}
-
-/* Hessian, eigenvalues, types of e from its box. Returns 1 if the types are
-   decided (or exactly degenerate). */
-static int classify(poly_equilibrium_struct *e, const eq_info *inf, gradU_data *gd, slong prec)
-{
-    arb_t tr, det, disc, s, t;
-    arb_struct g[2];
-    int decided = 1;
-    arb_init(tr); arb_init(det); arb_init(disc); arb_init(s); arb_init(t);
-    arb_init(g + 0); arb_init(g + 1);
-    gradU_data_prec(gd, prec);
-    model_arb_eval(e->U, g, e->hess[0], gd->M, e->x, e->y, prec);
-    if (e->on_axis)
-        arb_zero(e->hess[1]);   /* U_xy = 0 on y = 0 exactly (U even in y) */
-    if (inf->kind != 0)
-    {
-        /* on the axis, Hess U = diag(U_xx, U_yy), with an exact zero */
-        if (inf->kind & 1) arb_zero(e->hess[0]);
-        if (inf->kind & 2) arb_zero(e->hess[2]);
-        int sg[2], k0 = 0, k1 = 2;
-        for (int k = 0; k < 2; k++)
-        {
-            const arb_struct *v = e->hess[2 * k];
-            sg[k] = arb_is_zero(v) ? 0 : arb_is_positive(v) ? 1 : arb_is_negative(v) ? -1 : 2;
-        }
-        /* order h[0] <= h[1] when provable, else by midpoints */
-        if (arb_gt(e->hess[0], e->hess[2])
-            || (!arb_le(e->hess[0], e->hess[2]) && cmp_ball(e->hess[0], e->hess[2]) > 0))
-        {
-            k0 = 2;
-            k1 = 0;
-        }
-        arb_set(e->h[0], e->hess[k0]);
-        arb_set(e->h[1], e->hess[k1]);
-        set_lambda(e->lambda[0], e->h[0], sg[k0 / 2] == 2 ? 0 : sg[k0 / 2], gd->M->mu, prec);
-        set_lambda(e->lambda[1], e->h[1], sg[k1 / 2] == 2 ? 0 : sg[k1 / 2], gd->M->mu, prec);
-        e->potential_type = POTENTIAL_DEGENERATE;
-        e->phase_type = PHASE_DEGENERATE;
-        goto out;
-    }
-    arb_add(tr, e->hess[0], e->hess[2], prec);
-    arb_mul(det, e->hess[0], e->hess[2], prec);
-    arb_submul(det, e->hess[1], e->hess[1], prec);
-    arb_sub(disc, e->hess[0], e->hess[2], prec);
-    arb_mul(disc, disc, disc, prec);
-    arb_mul(t, e->hess[1], e->hess[1], prec);
-    arb_mul_2exp_si(t, t, 2);
-    arb_add(disc, disc, t, prec);
-    arb_sqrtpos(s, disc, prec);
-    arb_sub(e->h[0], tr, s, prec);
-    arb_mul_2exp_si(e->h[0], e->h[0], -1);
-    arb_add(e->h[1], tr, s, prec);
-    arb_mul_2exp_si(e->h[1], e->h[1], -1);
-    int s0 = 0, s1 = 0;
-    if (arb_is_positive(det) && arb_is_negative(tr))
-    {
-        e->potential_type = POTENTIAL_MAXIMUM;
-        e->phase_type = PHASE_SADDLE_SADDLE;
-        s0 = s1 = -1;
-    }
-    else if (arb_is_positive(det) && arb_is_positive(tr))
-    {
-        e->potential_type = POTENTIAL_MINIMUM;
-        e->phase_type = PHASE_CENTER_CENTER;
-        s0 = s1 = 1;
-    }
-    else if (arb_is_negative(det))
-    {
-        e->potential_type = POTENTIAL_SADDLE;
-        e->phase_type = PHASE_SADDLE_CENTER;
-        s0 = -1;
-        s1 = 1;
-    }
-    else
-    {
-        e->potential_type = POTENTIAL_UNDECIDED;
-        e->phase_type = PHASE_UNDECIDED;
-        decided = 0;
-    }
-    /* h0 <= h1 with the proven signs: make the enclosures respect them */
-    set_lambda(e->lambda[0], e->h[0], s0, gd->M->mu, prec);
-    set_lambda(e->lambda[1], e->h[1], s1, gd->M->mu, prec);
-out:
-    arb_clear(tr); arb_clear(det); arb_clear(disc); arb_clear(s); arb_clear(t);
-    arb_clear(g + 0); arb_clear(g + 1);
-    return decided;
-}
-
 /* sort key: x, then y (midpoints) */
 static int cmp_eq(const void *A, const void *B)
 {
@@ -1340,7 +1228,8 @@ int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
         int decided = 0;
         for (slong cp = FLINT_MAX(prec, bits + 32); cp <= FLINT_MAX(opts->prec_max, bits + 32); cp *= 2)
         {
-            decided = classify(e, inf, &gd, cp);
+            gradU_data_prec(&gd, cp);
+            decided = poly_equilibrium_classify(e, inf->kind, gd.M, cp);
             if (decided || inf->kind != 0)
                 break;
             /* a tighter box for the Hessian's signs */
