@@ -5,6 +5,7 @@
    b1 ~ b0) and is odd in b0 for q1 = q2; fall ranges; bad grids refused. */
 #include <math.h>
 #include <string.h>
+#include <gsl/gsl_errno.h>
 #include "harness.h"
 #include "dyn_basins.h"
 #include "dyn_scatter.h"
@@ -18,6 +19,7 @@ static int swapped(int a, int b)
 
 int main(void)
 {
+    gsl_set_error_handler_off();
     foilx_params_t p;
     model_d_t M;
     dyn_opts_t o;
@@ -62,6 +64,14 @@ int main(void)
         for (int i = 0; i < bo->nx; i++)
             bad += !swapped(B1->label[j * bo->nx + i], B1->label[j * bo->nx + bo->nx - 1 - i]);
     TEST_CHECK(bad == 0, "%d pixels are not the x-mirror (left <-> right) of their partner", bad);
+    /* ... and the run using both mirror symmetries gives the same grid. */
+    bo->symmetry = 1;
+    TEST_CHECK(dyn_basins_compute(B2, M, o, bo) == 0, "aimed, symmetric");
+    diff = 0;
+    for (long k = 0; k < (long) bo->nx * bo->ny; k++)
+        diff += B1->label[k] != B2->label[k];
+    TEST_CHECK(diff <= (long) bo->nx * bo->ny / 200 && B2->ntraj * 3 < B1->ntraj,
+               "with both symmetries: %ld pixels differ, %ld vs %ld trajectories", diff, B2->ntraj, B1->ntraj);
 
     /* Bad grids. */
     bo->nx = 0;
