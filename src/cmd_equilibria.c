@@ -70,6 +70,8 @@ static void write_text(FILE *fp, const foilx_params_t p, const poly_equilibria_t
     write_params_line(fp, p, "# ");
     if (res->status == POLY_CERTIFIED)
         fprintf(fp, "# status: certified (the list is provably complete; each box contains exactly one equilibrium)\n");
+    else if (res->count_certified)
+        fprintf(fp, "# status: undecided (%s); the list and its boxes ARE proven complete, a type is not\n", res->reason);
     else
         fprintf(fp, "# status: undecided (%s); the list below is NOT proven complete\n", res->reason);
     fprintf(fp, "# count: %ld\n", (long) res->n);
@@ -114,7 +116,8 @@ static void write_json(FILE *fp, const foilx_params_t p, const poly_equilibria_t
 {
     fprintf(fp, "{\n  \"status\": \"%s\",\n  \"reason\": ", res->status == POLY_CERTIFIED ? "certified" : "undecided");
     foilx_json_string(fp, res->status == POLY_CERTIFIED ? "" : res->reason);
-    fprintf(fp, ",\n  \"count\": %ld,\n  \"digits\": %ld,\n  \"parameters\": {", (long) res->n, (long) digits);
+    fprintf(fp, ",\n  \"count\": %ld,\n  \"count_certified\": %s,\n  \"digits\": %ld,\n  \"parameters\": {",
+            (long) res->n, (res->status == POLY_CERTIFIED || res->count_certified) ? "true" : "false", (long) digits);
     for (int i = 0; i < 6; i++)
     {
         fprintf(fp, "%s\"%s\": ", i ? ", " : "", param_names[i]);
