@@ -98,6 +98,12 @@ void bif_system_init(bif_system_t S, const foilx_params_t p)
     fmpq_init(S->q1); fmpq_init(S->q2); fmpq_init(S->R);
     fmpq_set(S->q1, p->q1); fmpq_set(S->q2, p->q2); fmpq_set(S->R, p->R);
     S->ok = 1;
+    /* no sources: U = 0, no system to speak of (the gcd below would be 0) */
+    if (fmpq_is_zero(p->q1) && fmpq_is_zero(p->q2))
+    {
+        S->ok = 0;
+        return;
+    }
 
     fmpq_mpoly_t y, t, u, num, prodf, grad[2];
     fmpq_t c;

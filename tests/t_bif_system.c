@@ -139,6 +139,18 @@ int main(void)
         bif_system_clear(S);
         foilx_params_clear(p);
     }
+    /* no sources: the library reports failure instead of aborting */
+    {
+        foilx_params_t p;
+        bif_system_t S;
+        foilx_params_init(p);
+        fmpq_zero(p->q1);
+        fmpq_zero(p->q2);
+        bif_system_init(S, p);
+        TEST_CHECK(!S->ok, "q1 = q2 = 0 must give ok = 0");
+        bif_system_clear(S);
+        foilx_params_clear(p);
+    }
     flint_randclear(st);
     return foilx_test_finish("t_bif_system");
 }
