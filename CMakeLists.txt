@@ -36,7 +36,7 @@ file(GLOB FOILX_LIB_SOURCES CONFIGURE_DEPENDS
   src/*.c poly/*.c continuation/*.c)
 list(FILTER FOILX_LIB_SOURCES EXCLUDE REGEX "/src/(main|cmd_[^/]*)\\.c$")
 file(GLOB FOILX_PUBLIC_HEADERS CONFIGURE_DEPENDS src/*.h poly/*.h continuation/*.h)
-list(FILTER FOILX_PUBLIC_HEADERS EXCLUDE REGEX "/src/cmd[^/]*\\.h$")
+list(FILTER FOILX_PUBLIC_HEADERS EXCLUDE REGEX "/src/(cmd[^/]*|commands|dyn_reproduce)\\.h$")
 
 add_library(foilx ${FOILX_LIB_SOURCES})
 set_target_properties(foilx PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0

@@ -3,8 +3,14 @@
 #ifndef FOILX_H
 #define FOILX_H
 
-#include "params.h"
-#include "model.h"
+#include "params.h"          /* exact parameters */
+#include "model.h"           /* U, grad U, Hess U, the flow (double and balls) */
+#include "poly_system.h"     /* exact critical-point systems */
+#include "poly_equilibria.h" /* certified, complete lists of equilibria */
+#include "cont.h"            /* continuation of branches (heuristic) */
+#include "cont_bif.h"        /* certified bifurcation values */
+#include "dipole.h"          /* the dipole limit */
+#include "dyn_integrate.h"   /* trajectories (heuristic) */
 #include "output.h"
 
 #endif

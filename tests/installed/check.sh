@@ -12,3 +12,10 @@ cc -std=c17 -Wall -Wextra $extra -o "$prefix/consumer" "$here/consumer.c" $(pkg-
 LD_LIBRARY_PATH="$(dirname "$(find "$prefix" -name 'libfoilx.so*' | head -n 1)")" "$prefix/consumer"
 test -x "$prefix/bin/foilx"
 "$prefix/bin/foilx" --version
+# every installed header compiles on its own
+for h in "$prefix"/include/foilx/*.h; do
+    printf '#include <%s>\nint foilx_header_check;\n' "$(basename "$h")" > "$prefix/hc.c"
+    cc -std=c17 -Wall -Wextra $extra -fsyntax-only $(pkg-config --cflags foilx) "$prefix/hc.c" \
+        || { echo "installed header $(basename "$h") does not compile on its own"; exit 1; }
+done
+echo "installed_pkgconfig: PASS"
