@@ -75,43 +75,59 @@ void poly_bivar_get_fmpz_mpoly(fmpz_mpoly_t res, const poly_bivar_t B, const fmp
 void poly_bivar_evaluate_arb(arb_t v, arb_t vx, arb_t vY, const poly_bivar_t B,
                              const arb_t x, const arb_t Y, slong prec)
 {
-    arb_t t, s;
-    arb_init(t); arb_init(s);
+    /* Horner in Y over the values c[j](x) (and dc[j](x)). Each c[j](x) is
+       evaluated once and shared by v and vY: the same operations in the same
+       order as evaluating it separately for each, so the balls are the same. */
+    arb_t s, sY;
+    arb_struct cv[8];
+    arb_ptr c = B->len <= 8 ? cv : _arb_vec_init(B->len);
+    if (B->len <= 8)
+        for (slong j = 0; j < B->len; j++)
+            arb_init(c + j);
+    arb_init(s); arb_init(sY);
+    if (v != NULL || vY != NULL)
+        for (slong j = 0; j < B->len; j++)
+            if (v != NULL || j >= 1)
+                arb_fmpz_poly_evaluate_arb(c + j, B->c + j, x, prec);
     if (v != NULL)
     {
         arb_zero(s);
         for (slong j = B->len - 1; j >= 0; j--)
         {
-            arb_fmpz_poly_evaluate_arb(t, B->c + j, x, prec);
             arb_mul(s, s, Y, prec);
-            arb_add(s, s, t, prec);
+            arb_add(s, s, c + j, prec);
         }
-        arb_set(v, s);
+        arb_swap(v, s);
+    }
+    if (vY != NULL)
+    {
+        arb_zero(sY);
+        for (slong j = B->len - 1; j >= 1; j--)
+        {
+            arb_mul_si(c + j, c + j, j, prec);
+            arb_mul(sY, sY, Y, prec);
+            arb_add(sY, sY, c + j, prec);
+        }
     }
     if (vx != NULL)
     {
         arb_zero(s);
         for (slong j = B->len - 1; j >= 0; j--)
         {
-            arb_fmpz_poly_evaluate_arb(t, B->dc + j, x, prec);
+            arb_fmpz_poly_evaluate_arb(c + 0, B->dc + j, x, prec);
             arb_mul(s, s, Y, prec);
-            arb_add(s, s, t, prec);
+            arb_add(s, s, c + 0, prec);
         }
-        arb_set(vx, s);
+        arb_swap(vx, s);
     }
     if (vY != NULL)
-    {
-        arb_zero(s);
-        for (slong j = B->len - 1; j >= 1; j--)
-        {
-            arb_fmpz_poly_evaluate_arb(t, B->c + j, x, prec);
-            arb_mul_si(t, t, j, prec);
-            arb_mul(s, s, Y, prec);
-            arb_add(s, s, t, prec);
-        }
-        arb_set(vY, s);
-    }
-    arb_clear(t); arb_clear(s);
+        arb_swap(vY, sY);
+    arb_clear(s); arb_clear(sY);
+    if (B->len <= 8)
+        for (slong j = 0; j < B->len; j++)
+            arb_clear(c + j);
+    else
+        _arb_vec_clear(c, B->len);
 }
 
 void poly_bivar_compose_fmpq_poly(fmpq_poly_t res, const poly_bivar_t B, const fmpq_poly_t T)

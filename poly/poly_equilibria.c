@@ -307,7 +307,8 @@ static void numer_fn(arb_ptr f, arb_ptr J, const arb_t x, const arb_t y, void *d
     arb_t Y, p, px, pY, g, gx, gY;
     arb_init(Y); arb_init(p); arb_init(px); arb_init(pY); arb_init(g); arb_init(gx); arb_init(gY);
     arb_sqr(Y, y, prec);
-    poly_bivar_evaluate_arb(p, J ? px : NULL, J ? pY : NULL, d->P, x, Y, prec);
+    /* P's value only for f; G's value also for J (the y-derivative of y G) */
+    poly_bivar_evaluate_arb(f ? p : NULL, J ? px : NULL, J ? pY : NULL, d->P, x, Y, prec);
     poly_bivar_evaluate_arb(g, J ? gx : NULL, J ? gY : NULL, d->G, x, Y, prec);
     if (f != NULL)
     {
