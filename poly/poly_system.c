@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <flint/fmpq.h>
 #include <flint/fmpq_vec.h>
+#include <flint/fmpz_vec.h>
 #include "poly_system.h"
 
 static const char *var_names[6] = { "x", "y", "a", "q1", "q2", "R" };
@@ -217,41 +218,68 @@ slong poly_system_degree_xy(const fmpq_mpoly_t f, const poly_system_t S)
 void poly_system_specialise(fmpq_mpoly_t res, const fmpq_mpoly_t f, const poly_system_t Ssym,
                             const foilx_params_t p, const poly_system_t Snum)
 {
-    /* term by term: c x^i y^j a^k q1^l q2^m R^n -> (c a^k q1^l q2^m R^n) x^i y^j,
-       with tables of the parameters' powers (faster than a general compose) */
+    /* term by term: c x^i y^j a^k q1^l q2^m R^n -> (c a^k q1^l q2^m R^n) x^i y^j.
+       f = content * (integer polynomial) and a parameter n/d to the power k
+       is n^k d^(K-k) / d^K (K its degree in f): the terms are integers times
+       one common rational factor, from tables of integer powers (fmpz
+       products instead of fmpq products with their gcds); fmpq_mpoly_reduce
+       then gives the canonical form, the same as exact rational arithmetic. */
     const fmpq *par[4] = { p->a, p->q1, p->q2, p->R };
-    slong n = fmpq_mpoly_length(f, Ssym->ctx), deg[4];
-    fmpq *pw[4];
-    fmpq_t c;
+    const fmpz_mpoly_ctx_struct *zs = Ssym->ctx->zctx, *zn = Snum->ctx->zctx;
+    slong n = fmpz_mpoly_length(f->zpoly, zs), deg[4];
+    fmpz *pw[4];
+    fmpz_t c, den;
     ulong e[6], ex[2];
-    fmpq_init(c);
+    fmpz_init(c); fmpz_init(den);
+    fmpz_one(den);
     for (int v = 0; v < 4; v++)
     {
+        const fmpz *pn = fmpq_numref(par[v]), *pd = fmpq_denref(par[v]);
         deg[v] = FLINT_MAX(0, fmpq_mpoly_degree_si(f, 2 + v, Ssym->ctx));
-        pw[v] = _fmpq_vec_init(deg[v] + 1);
-        fmpq_one(pw[v] + 0);
+        pw[v] = _fmpz_vec_init(deg[v] + 1);
+        /* pw[v][k] = n^k d^(K-k) */
+        fmpz_one(pw[v] + 0);
         for (slong k = 1; k <= deg[v]; k++)
-            fmpq_mul(pw[v] + k, pw[v] + k - 1, par[v]);
+            fmpz_mul(pw[v] + k, pw[v] + k - 1, pn);
+        if (!fmpz_is_one(pd))
+        {
+            fmpz_one(c);
+            for (slong k = deg[v]; k >= 0; k--)
+            {
+                fmpz_mul(pw[v] + k, pw[v] + k, c);
+                fmpz_mul(c, c, pd);
+            }
+            /* c = d^(K+1): the common denominator takes d^K */
+            fmpz_divexact(c, c, pd);
+            fmpz_mul(den, den, c);
+        }
     }
     fmpq_mpoly_zero(res, Snum->ctx);
     for (slong i = 0; i < n; i++)
     {
-        fmpq_mpoly_get_term_exp_ui(e, f, i, Ssym->ctx);
-        fmpq_mpoly_get_term_coeff_fmpq(c, f, i, Ssym->ctx);
+        fmpz_mpoly_get_term_exp_ui(e, f->zpoly, i, zs);
+        fmpz_set(c, f->zpoly->coeffs + i);
         for (int v = 0; v < 4; v++)
-            if (e[2 + v] > 0)
-                fmpq_mul(c, c, pw[v] + e[2 + v]);
-        if (fmpq_is_zero(c))
+            if (deg[v] > 0)
+                fmpz_mul(c, c, pw[v] + e[2 + v]);
+        if (fmpz_is_zero(c))
             continue;
         ex[0] = e[0];
         ex[1] = e[1];
-        fmpq_mpoly_push_term_fmpq_ui(res, c, ex, Snum->ctx);
+        fmpz_mpoly_push_term_fmpz_ui(res->zpoly, c, ex, zn);
     }
-    fmpq_mpoly_sort_terms(res, Snum->ctx);
-    fmpq_mpoly_combine_like_terms(res, Snum->ctx);
+    fmpz_mpoly_sort_terms(res->zpoly, zn);
+    fmpz_mpoly_combine_like_terms(res->zpoly, zn);
+    if (fmpz_mpoly_is_zero(res->zpoly, zn))
+        fmpq_zero(res->content);
+    else
+    {
+        fmpq_div_fmpz(res->content, f->content, den);
+        fmpq_mpoly_reduce(res, Snum->ctx);
+    }
     for (int v = 0; v < 4; v++)
-        _fmpq_vec_clear(pw[v], deg[v] + 1);
-    fmpq_clear(c);
+        _fmpz_vec_clear(pw[v], deg[v] + 1);
+    fmpz_clear(c); fmpz_clear(den);
 }
 
 int poly_system_get_fmpq_poly_x(fmpq_poly_t res, const fmpq_mpoly_t f, const poly_system_t S)
@@ -316,38 +344,48 @@ static const poly_system_struct *cache_get(void)
     return cache_sym;
 }
 
-/* f /= F^e as long as F divides f, at most e times; returns the exponent left */
-/* a necessary condition for F | f, cheap: F | f on the line var = 0
-   (univariate division in the other variable) */
+static void restrict_to_line(fmpz_poly_t r, const fmpq_mpoly_t f, slong var, const fmpq_mpoly_ctx_t ctx)
+{
+    /* the terms of f's integer polynomial free of var, as a polynomial in the
+       other variable (the content is dropped: a nonzero scalar) */
+    const fmpz_mpoly_ctx_struct *z = ctx->zctx;
+    ulong e[2];
+    fmpz_poly_zero(r);
+    for (slong i = 0; i < fmpz_mpoly_length(f->zpoly, z); i++)
+    {
+        fmpz_mpoly_get_term_exp_ui(e, f->zpoly, i, z);
+        if (e[var] == 0)
+            fmpz_poly_set_coeff_fmpz(r, e[1 - var], f->zpoly->coeffs + i);
+    }
+}
+
+/* a necessary condition for F | f (numeric context in x, y), cheap: F | f on
+   the line var = 0, over Q (univariate, by the pseudo-remainder) */
 static int divides_on_line(const fmpq_mpoly_t f, const fmpq_mpoly_t F, slong var,
                            const fmpq_mpoly_ctx_t ctx)
 {
-    fmpq_mpoly_t a, b;
-    fmpq_poly_t u, v, r;
-    fmpq_t zero;
+    fmpz_poly_t u, v, r;
+    ulong d;
     int ok;
-    fmpq_mpoly_init(a, ctx); fmpq_mpoly_init(b, ctx);
-    fmpq_poly_init(u); fmpq_poly_init(v); fmpq_poly_init(r);
-    fmpq_init(zero);
-    fmpq_mpoly_evaluate_one_fmpq(a, f, var, zero, ctx);
-    fmpq_mpoly_evaluate_one_fmpq(b, F, var, zero, ctx);
-    fmpq_mpoly_get_fmpq_poly(u, a, 1 - var, ctx);
-    fmpq_mpoly_get_fmpq_poly(v, b, 1 - var, ctx);
-    if (fmpq_poly_is_zero(u))
+    fmpz_poly_init(u); fmpz_poly_init(v); fmpz_poly_init(r);
+    restrict_to_line(u, f, var, ctx);
+    restrict_to_line(v, F, var, ctx);
+    if (fmpz_poly_is_zero(u))
         ok = 1;
-    else if (fmpq_poly_is_zero(v))
+    else if (fmpz_poly_is_zero(v))
+        ok = 0;
+    else if (fmpz_poly_degree(v) > fmpz_poly_degree(u))
         ok = 0;
     else
     {
-        fmpq_poly_rem(r, u, v);
-        ok = fmpq_poly_is_zero(r);
+        fmpz_poly_pseudo_rem(r, &d, u, v);
+        ok = fmpz_poly_is_zero(r);
     }
-    fmpq_mpoly_clear(a, ctx); fmpq_mpoly_clear(b, ctx);
-    fmpq_poly_clear(u); fmpq_poly_clear(v); fmpq_poly_clear(r);
-    fmpq_clear(zero);
+    fmpz_poly_clear(u); fmpz_poly_clear(v); fmpz_poly_clear(r);
     return ok;
 }
 
+/* f /= F^e as long as F divides f, at most e times; returns the exponent left */
 static slong cancel(fmpq_mpoly_t f, const fmpq_mpoly_t F, slong e, const fmpq_mpoly_ctx_t ctx)
 {
     fmpq_mpoly_t q;
