@@ -254,22 +254,41 @@ void poly_system_specialise(fmpq_mpoly_t res, const fmpq_mpoly_t f, const poly_s
             fmpz_mul(den, den, c);
         }
     }
+    /* Both contexts are lex with x > y first, so the terms of f with the same
+       (i, j) are consecutive and come in the numeric context's order: sum
+       each run and push the nonzero sums, already sorted and combined. */
+    int sorted = zs->minfo->ord == ORD_LEX && zn->minfo->ord == ORD_LEX;
+    fmpz_t sum;
+    fmpz_init(sum);
     fmpq_mpoly_zero(res, Snum->ctx);
-    for (slong i = 0; i < n; i++)
+    ex[0] = ex[1] = 0;
+    for (slong i = 0; i <= n; i++)
     {
-        fmpz_mpoly_get_term_exp_ui(e, f->zpoly, i, zs);
+        if (i < n)
+            fmpz_mpoly_get_term_exp_ui(e, f->zpoly, i, zs);
+        if (i == n || !sorted || e[0] != ex[0] || e[1] != ex[1])
+        {
+            /* the run of (ex[0], ex[1]) ends */
+            if (i > 0 && !fmpz_is_zero(sum))
+                fmpz_mpoly_push_term_fmpz_ui(res->zpoly, sum, ex, zn);
+            fmpz_zero(sum);
+            if (i == n)
+                break;
+            ex[0] = e[0];
+            ex[1] = e[1];
+        }
         fmpz_set(c, f->zpoly->coeffs + i);
         for (int v = 0; v < 4; v++)
             if (deg[v] > 0)
                 fmpz_mul(c, c, pw[v] + e[2 + v]);
-        if (fmpz_is_zero(c))
-            continue;
-        ex[0] = e[0];
-        ex[1] = e[1];
-        fmpz_mpoly_push_term_fmpz_ui(res->zpoly, c, ex, zn);
+        fmpz_add(sum, sum, c);
     }
-    fmpz_mpoly_sort_terms(res->zpoly, zn);
-    fmpz_mpoly_combine_like_terms(res->zpoly, zn);
+    fmpz_clear(sum);
+    if (!sorted)
+    {
+        fmpz_mpoly_sort_terms(res->zpoly, zn);
+        fmpz_mpoly_combine_like_terms(res->zpoly, zn);
+    }
     if (fmpz_mpoly_is_zero(res->zpoly, zn))
         fmpq_zero(res->content);
     else
