@@ -78,10 +78,11 @@ int main(int argc, char **argv)
     }
     qsort(t, nrand, sizeof(double), cmp_d);
     qsort(c, nrand, sizeof(double), cmp_d);
-    printf("random rational sets (seed fixed): %ld sets, %ld equilibria, %ld undecided; wall median %.3f ms "
-           "(90%% %.3f, max %.3f); thread CPU median %.3f ms (90%% %.3f)\n", nrand, total, und,
-           1e3 * t[nrand / 2], 1e3 * t[(9 * nrand) / 10], 1e3 * t[nrand - 1], 1e3 * c[nrand / 2],
-           1e3 * c[(9 * nrand) / 10]);
+    if (nrand > 0)   /* no figures to report otherwise */
+        printf("random rational sets (seed fixed): %ld sets, %ld equilibria, %ld undecided; wall median %.3f ms "
+               "(90%% %.3f, max %.3f); thread CPU median %.3f ms (90%% %.3f)\n", nrand, total, und,
+               1e3 * t[nrand / 2], 1e3 * t[(9 * nrand) / 10], 1e3 * t[nrand - 1], 1e3 * c[nrand / 2],
+               1e3 * c[(9 * nrand) / 10]);
     free(t);
     free(c);
     poly_equilibria_clear(r);
