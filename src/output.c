@@ -176,15 +176,18 @@ char *foilx_arb_mid_str(const arb_t x, slong digits)
 {
     arb_t m;
     char *s;
-    /* A midpoint smaller than the radius is noise below the ball's accuracy
-       (e.g. 3e-40 +/- 1e-18 for a point on x = 0): print it as 0. */
-    if (arf_is_zero(arb_midref(x)) || arf_cmpabs_mag(arb_midref(x), arb_radref(x)) < 0)
+    arb_init(m);
+    /* A midpoint far below the radius is noise (e.g. 3e-40 +/- 1e-18 for a
+       point on x = 0): print it as 0. |mid| < rad/256 keeps "0 +/- radius"
+       an enclosure, since foilx_arb_rad_str rounds the radius up by > 0.4%. */
+    arf_mul_2exp_si(arb_midref(m), arb_midref(x), 8);
+    if (arf_is_zero(arb_midref(x)) || arf_cmpabs_mag(arb_midref(m), arb_radref(x)) < 0)
     {
+        arb_clear(m);
         s = flint_malloc(2);
         strcpy(s, "0");
         return s;
     }
-    arb_init(m);
     arf_set(arb_midref(m), arb_midref(x));
     s = arb_get_str(m, digits, ARB_STR_NO_RADIUS);
     arb_clear(m);

@@ -42,8 +42,8 @@ int foilx_mkdir_p(const char *path);
 /* Writes s as a JSON string literal (with quotes). */
 void foilx_json_string(FILE *fp, const char *s);
 /* Decimal string of the midpoint of x with digits significant digits, or
-   "0" when the midpoint is smaller than the radius; the caller frees it
-   with flint_free. */
+   "0" when |midpoint| < radius/256 (then "0 +/- foilx_arb_rad_str(x)" still
+   encloses x); the caller frees it with flint_free. */
 char *foilx_arb_mid_str(const arb_t x, slong digits);
 /* Upper bound of the radius of x as a short decimal string (flint_free). */
 char *foilx_arb_rad_str(const arb_t x);
