@@ -26,7 +26,8 @@ int main(void)
             snprintf(buf, sizeof buf, "%s +/- %s", m, r);
             /* The midpoint string is rounded to digits: allow that rounding. */
             TEST_CHECK(arb_set_str(y, buf, 256) == 0, "unparsable '%s'", buf);
-            arb_add_error_2exp_si(y, arf_abs_bound_lt_2exp_si(arb_midref(x)) - (slong) (digits * 3.32) + 4);
+            if (!arf_is_zero(arb_midref(x)))
+                arb_add_error_2exp_si(y, arf_abs_bound_lt_2exp_si(arb_midref(x)) - (slong) (digits * 3.32) + 4);
             TEST_CHECK(arb_contains(y, x), "'%s' (digits %ld) does not enclose the ball", buf, (long) digits);
             if (!strcmp(m, "0"))
             {
