@@ -54,6 +54,7 @@ int main(void)
     TEST_CHECK(dyn_integrator_init(I, M, o) == 0, "init");
 
     /* Energy: random rest and moving starts, paper's case (2.1). */
+    long n_undecided = 0;
     for (long it = 0; it < TEST_ITERS(40); it++)
     {
         double s[4];
@@ -67,7 +68,11 @@ int main(void)
         dyn_integrator_run(r, I, s, NULL, NULL);
         double H1 = model_d_hamiltonian(M, r->s), T0 = (s[2] * s[2] + s[3] * s[3]) / (2 * M->mu);
         double scale = T0 + fabs(model_d_U(M, s[0], s[1]));
-        TEST_CHECK(r->outcome <= DYN_ESCAPES, "outcome %s at (%g, %g, %g, %g)", dyn_outcome_name(r->outcome), s[0], s[1], s[2], s[3]);
+        /* A random start may legitimately reach tmax (a slow escape, a long
+           excursion): that is "undecided", never a failure; such runs still
+           have their energy checked, and they must stay rare. */
+        TEST_CHECK(r->outcome != DYN_FAILED, "outcome %s at (%g, %g, %g, %g)", dyn_outcome_name(r->outcome), s[0], s[1], s[2], s[3]);
+        n_undecided += (r->outcome == DYN_UNDECIDED);
         TEST_CHECK(r->drift < 1e-9, "drift %.3e at (%g, %g, %g, %g)", r->drift, s[0], s[1], s[2], s[3]);
         TEST_CHECK(fabs(H1 - r->H0) / scale <= r->drift * 1.0000001 + 1e-15,
                    "final energy error %.3e above the reported drift %.3e", fabs(H1 - r->H0) / scale, r->drift);
@@ -78,6 +83,8 @@ int main(void)
             TEST_CHECK(fabs(g) < 1e-9 && r->t_contact >= r->t, "event not located: gap %.3e at (%g, %g)", g, s[0], s[1]);
         }
     }
+    TEST_CHECK(10 * n_undecided <= TEST_ITERS(40), "%ld of %ld random starts undecided at tmax %g",
+               n_undecided, (long) TEST_ITERS(40), o->tmax);
 
     /* The fast gradient is model_d_eval's. */
     for (long it = 0; it < TEST_ITERS(200); it++)
