@@ -259,6 +259,14 @@ static void locate(double *t_ev, double *s_ev, dyn_integrator_struct *I, int k,
         if (!(c > a && c < b))
             c = 0.5 * (a + b);
         double gc = try_tau(I, k, t0, y0, c, y);
+        if (fabs(gc) < 1e-14)
+        {
+            /* c is at the event: take it, whichever side it fell on (keeping
+               the old b here could leave a much larger gap at b). */
+            b = c;
+            memcpy(yb, y, sizeof yb);
+            break;
+        }
         if (gc > 0)
         {
             a = c;
@@ -276,7 +284,7 @@ static void locate(double *t_ev, double *s_ev, dyn_integrator_struct *I, int k,
                 ga *= 0.5;
             side = 1;
         }
-        if (b - a <= 4e-16 * (fabs(t0) + h) || fabs(gc) < 1e-14)
+        if (b - a <= 4e-16 * (fabs(t0) + h))
             break;
     }
     /* b is at or just past the event; its state is the located one. */
