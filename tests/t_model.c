@@ -4,19 +4,8 @@
 #include <math.h>
 #include <flint/flint.h>
 #include "harness.h"
+#include "harness_params.h"
 #include "model.h"
-
-static void random_params(foilx_params_t p, flint_rand_t st)
-{
-    fmpq_set_si(p->a, 1 + n_randint(st, 40), 1 + n_randint(st, 10));
-    fmpq_set_si(p->q1, (slong) n_randint(st, 21) - 10, 1 + n_randint(st, 4));
-    fmpq_set_si(p->q2, (slong) n_randint(st, 21) - 10, 1 + n_randint(st, 4));
-    if (fmpq_is_zero(p->q1) && fmpq_is_zero(p->q2))
-        fmpq_one(p->q1);
-    fmpq_set_si(p->R, 1 + n_randint(st, 8), 1 + n_randint(st, 8));
-    fmpq_set_si(p->rho, 1 + n_randint(st, 5), 1 + n_randint(st, 3));
-    fmpq_set_si(p->m, n_randint(st, 5), 1);
-}
 
 /* A random rational point outside both contact discs. */
 static void random_point(fmpq_t x, fmpq_t y, const model_d_t M, flint_rand_t st)
@@ -45,7 +34,7 @@ int main(void)
     for (long iter = 0; iter < TEST_ITERS(300); iter++)
     {
         model_d_t M;
-        random_params(p, st);
+        foilx_test_random_params(p, st);
         model_d_init(M, p);
         random_point(x, y, M, st);
         double x0 = fmpq_get_d(x), y0 = fmpq_get_d(y), U, g[2], h[3], gp[2], gm[2];

@@ -11,20 +11,9 @@
 #include <math.h>
 #include <flint/flint.h>
 #include "harness.h"
+#include "harness_params.h"
 #include "model.h"
 #include "poly_system.h"
-
-static void random_params(foilx_params_t p, flint_rand_t st)
-{
-    fmpq_set_si(p->a, 1 + n_randint(st, 40), 1 + n_randint(st, 10));
-    fmpq_set_si(p->q1, (slong) n_randint(st, 21) - 10, 1 + n_randint(st, 4));
-    fmpq_set_si(p->q2, (slong) n_randint(st, 21) - 10, 1 + n_randint(st, 4));
-    if (fmpq_is_zero(p->q1) && fmpq_is_zero(p->q2))
-        fmpq_one(p->q1);
-    fmpq_set_si(p->R, 1 + n_randint(st, 8), 1 + n_randint(st, 8));
-    fmpq_set_si(p->rho, 1 + n_randint(st, 5), 1 + n_randint(st, 3));
-    fmpq_set_si(p->m, n_randint(st, 5), 1);
-}
 
 static void describe(char *buf, size_t n, const foilx_params_t p)
 {
@@ -65,7 +54,7 @@ int main(void)
     for (long iter = 0; iter < TEST_ITERS(60); iter++)
     {
         poly_system_t S;
-        random_params(p, st);
+        foilx_test_random_params(p, st);
         if (iter == 0)  /* the paper's (2.1) */
             foilx_params_init(p);
         switch (iter % 7)   /* special sets where more cancels */
