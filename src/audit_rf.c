@@ -261,26 +261,26 @@ void audit_rf_conj(audit_rf_t r, const audit_rf_t f)
     fmpq_mpoly_set(r->den, f->den, CTX);   /* real */
 }
 
-void audit_rf_re(audit_rf_t r, const audit_rf_t f)
+/* r = the real (k = 0) or imaginary (k = 1) part of f; the denominator is real. */
+static void audit_rf_part(audit_rf_t r, const audit_rf_t f, int k)
 {
     audit_rf_t t;
     audit_rf_init(t);
-    coeff_I(t->num, f->num, 0);
+    coeff_I(t->num, f->num, k);
     fmpq_mpoly_set(t->den, f->den, CTX);
     canon(t);
     audit_rf_set(r, t);
     audit_rf_clear(t);
 }
 
+void audit_rf_re(audit_rf_t r, const audit_rf_t f)
+{
+    audit_rf_part(r, f, 0);
+}
+
 void audit_rf_im(audit_rf_t r, const audit_rf_t f)
 {
-    audit_rf_t t;
-    audit_rf_init(t);
-    coeff_I(t->num, f->num, 1);
-    fmpq_mpoly_set(t->den, f->den, CTX);
-    canon(t);
-    audit_rf_set(r, t);
-    audit_rf_clear(t);
+    audit_rf_part(r, f, 1);
 }
 
 int audit_rf_has_var(const audit_rf_t f, int var)
