@@ -30,21 +30,26 @@ if(FOILX_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# One library from the pipeline's modules; each directory is globbed so that
-# adding a file needs no edit here.
-file(GLOB FOILX_LIB_SOURCES CONFIGURE_DEPENDS
-  src/*.c poly/*.c continuation/*.c)
-list(FILTER FOILX_LIB_SOURCES EXCLUDE REGEX "/src/(main|cmd_[^/]*)\\.c$")
-file(GLOB FOILX_PUBLIC_HEADERS CONFIGURE_DEPENDS src/*.h poly/*.h continuation/*.h)
-list(FILTER FOILX_PUBLIC_HEADERS EXCLUDE REGEX "/src/(cmd[^/]*|commands|dyn_reproduce)\\.h$")
+# The pipeline's modules, in order; each may include only the modules before it
+# (notes/architecture.md; tests/check_includes.sh enforces it). Each directory is
+# globbed so that adding a file needs no edit here.
+set(FOILX_MODULE_DIRS
+  src/model src/output poly continuation src/dipole src/dynamics src/audit src/figures)
+set(FOILX_LIB_SOURCES "")
+set(FOILX_PUBLIC_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/src/foilx.h")
+set(FOILX_BUILD_INCLUDES "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>")
+foreach(dir ${FOILX_MODULE_DIRS})
+  file(GLOB _c CONFIGURE_DEPENDS ${dir}/*.c)
+  file(GLOB _h CONFIGURE_DEPENDS ${dir}/*.h)
+  list(APPEND FOILX_LIB_SOURCES ${_c})
+  list(APPEND FOILX_PUBLIC_HEADERS ${_h})
+  list(APPEND FOILX_BUILD_INCLUDES "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${dir}>")
+endforeach()
 
 add_library(foilx ${FOILX_LIB_SOURCES})
 set_target_properties(foilx PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
   OUTPUT_NAME foilx)
-target_include_directories(foilx PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>"
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/poly>"
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/continuation>"
+target_include_directories(foilx PUBLIC ${FOILX_BUILD_INCLUDES}
   "$<INSTALL_INTERFACE:include/foilx>")
 target_link_libraries(foilx PUBLIC Calcium::Calcium Arb::Arb FLINT::FLINT GSL::gsl GSL::gslcblas
   PLplot::PLplot m)
@@ -52,9 +57,11 @@ if(OpenMP_C_FOUND)
   target_link_libraries(foilx PUBLIC OpenMP::OpenMP_C)
 endif()
 
-file(GLOB FOILX_CMD_SOURCES CONFIGURE_DEPENDS src/main.c src/cmd_*.c)
+# The command line: a client of the library, never part of it.
+file(GLOB FOILX_CMD_SOURCES CONFIGURE_DEPENDS src/cli/*.c)
 add_executable(foilx_cli ${FOILX_CMD_SOURCES})
 set_target_properties(foilx_cli PROPERTIES OUTPUT_NAME foilx)
+target_include_directories(foilx_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
 target_link_libraries(foilx_cli PRIVATE foilx)
 
 # Benchmarks: one program per bench/b_*.c (not tests; run by hand, see notes/performance.md).

@@ -1,15 +1,17 @@
 # One test program per t_*.c; FOILX_TEST_MULTIPLIER scales the random iterations.
-file(GLOB FOILX_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/t_*.c)
+# tests/MODULE/ mirrors the module folders of src/, poly/ and continuation/.
+file(GLOB FOILX_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/t_*.c)
 foreach(src ${FOILX_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE foilx)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endforeach()
 
 # Command-line tests: shell scripts run against the built foilx.
-file(GLOB FOILX_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*.sh)
+file(GLOB FOILX_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_*.sh)
 foreach(src ${FOILX_CLI_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_test(NAME ${name} COMMAND sh ${src} $<TARGET_FILE:foilx_cli> ${CMAKE_SOURCE_DIR})
