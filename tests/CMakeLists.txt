@@ -30,3 +30,6 @@ endif()
 add_test(NAME installed_pkgconfig
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/installed/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/installed "${FOILX_CONSUMER_FLAGS}")
 set_tests_properties(installed_pkgconfig PROPERTIES TIMEOUT 600)
+
+# The include rule of notes/architecture.md.
+add_test(NAME include_rule COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_includes_test.sh ${CMAKE_SOURCE_DIR})

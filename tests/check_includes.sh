@@ -1,0 +1,45 @@
+#!/bin/sh
+# The include rule of notes/architecture.md: every '#include "..."' of a module's
+# file names a header of the same module or of a module it may include.
+# Usage: check_includes.sh ROOT   (exit 0: rule kept; 1: a line per violation)
+set -u
+root=${1:-.}
+rules=$(sed -n '/^```rules$/,/^```$/p' "$root/notes/architecture.md" | sed '1d;$d')
+[ -n "$rules" ] || { echo "check_includes: no rules block in notes/architecture.md"; exit 1; }
+
+module_of() {
+    case $1 in
+        src/foilx.h) echo umbrella ;;
+        src/*/*) echo "$1" | cut -d/ -f2 ;;
+        poly/*) echo poly ;;
+        continuation/*) echo continuation ;;
+        bench/*) echo bench ;;
+        tests/harness*) echo harness ;;
+        tests/*/*) echo "$1" | cut -d/ -f2 ;;
+        *) echo unknown ;;
+    esac
+}
+
+cd "$root" || exit 1
+bad=0
+for f in src/foilx.h src/*/*.[ch] poly/*.[ch] continuation/*.[ch] bench/*.c tests/*/*.c; do
+    [ -f "$f" ] || continue
+    case $f in tests/installed/*) continue ;; esac   # a consumer: installed headers only
+    m=$(module_of "$f")
+    allowed=$(printf '%s\n' "$rules" | sed -n "s/^$m:\(.*\)$/\1/p")
+    if ! printf '%s\n' "$rules" | grep -q "^$m:"; then
+        echo "$f: module '$m' is not in the rules"; bad=1; continue
+    fi
+    for h in $(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$f"); do
+        hit=$(ls src/*/"$h" poly/"$h" continuation/"$h" src/"$h" tests/"$h" 2>/dev/null | head -n 1)
+        if [ -z "$hit" ]; then echo "$f: includes \"$h\", which is no header of foilx"; bad=1; continue; fi
+        hm=$(module_of "$hit")
+        [ "$hm" = "$m" ] && continue
+        [ "$hm" = harness ] && case $f in tests/*) continue ;; esac
+        case " $allowed " in *" $hm "*) continue ;; esac
+        echo "$f: module '$m' includes \"$h\" of module '$hm', which the rule does not allow"
+        bad=1
+    done
+done
+[ $bad = 0 ] && echo "include rule: kept"
+exit $bad
