@@ -18,6 +18,23 @@ foreach(src ${FOILX_CLI_TESTS})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endforeach()
 
+# Fuzz harnesses (tests/fuzz/): without libFuzzer each is a test replaying its
+# seed corpus and seeded mutations of it; with -DFOILX_FUZZ=ON and clang they
+# are coverage-guided libFuzzer programs (sh tools/foilx-dev fuzz).
+foreach(f rational solve)
+  add_executable(fuzz_${f} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${f}.c)
+  target_include_directories(fuzz_${f} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/poly)
+  target_link_libraries(fuzz_${f} PRIVATE foilx)
+  if(FOILX_FUZZ)
+    target_compile_definitions(fuzz_${f} PRIVATE FOILX_LIBFUZZER)
+    target_link_options(fuzz_${f} PRIVATE -fsanitize=fuzzer)
+  else()
+    file(GLOB _corpus CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_${f}/*)
+    add_test(NAME fuzz_${f} COMMAND fuzz_${f} ${_corpus})
+    set_tests_properties(fuzz_${f} PROPERTIES TIMEOUT 900)
+  endif()
+endforeach()
+
 if(FOILX_SANITIZE)
   get_property(_all_tests DIRECTORY PROPERTY TESTS)
   set_tests_properties(${_all_tests} PROPERTIES ENVIRONMENT

@@ -31,7 +31,7 @@ for f in src/foilx.h src/*/*.[ch] poly/*.[ch] continuation/*.[ch] bench/*.c test
         echo "$f: module '$m' is not in the rules"; bad=1; continue
     fi
     for h in $(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$f"); do
-        hit=$(ls src/*/"$h" poly/"$h" continuation/"$h" src/"$h" tests/"$h" 2>/dev/null | head -n 1)
+        hit=$(ls src/*/"$h" poly/"$h" continuation/"$h" src/"$h" tests/"$h" tests/*/"$h" 2>/dev/null | head -n 1)
         if [ -z "$hit" ]; then echo "$f: includes \"$h\", which is no header of foilx"; bad=1; continue; fi
         hm=$(module_of "$hit")
         [ "$hm" = "$m" ] && continue
