@@ -98,6 +98,14 @@ def command_line():
     if c in ("basins", "scatter", "surface", "streamlines", "hill", "portrait") and "--n" not in args \
             and any(o == "n" for o, _ in opts):
         args += ["--n", rng.choice(["4", "6", "8"])]
+    # the options a command cannot run without, in plausible lines
+    if valid_only:
+        names = {o for o, _ in opts}
+        for need, v in (("out", rng.choice(["o.png", "o.svg", "o.csv"])), ("xc", "2.5"), ("yc", "0.5"),
+                        ("x", "0"), ("y", "3"), ("a", "1:3") if c in ("diagram", "continue") else ("", "")):
+            if need in names and "--" + need not in args and not any(a.startswith("--%s=" % need) for a in args):
+                if need != "out" or c not in ("equilibria", "eval", "system", "bifurcation", "audit", "dipole"):
+                    args += ["--" + need, v]
     if c == "reproduce" and "--only" not in args:
         args += ["--only", "equilibria"]
     line = " ".join(shlex.quote(a) for a in args)
