@@ -442,14 +442,11 @@ static void prep_clear(prep_struct *W)
     arb_clear(W->a); arb_clear(W->R);
 }
 
-/* Everything exact: returns 1, or 0 with W->undecided set. */
-static int prep_init(prep_struct *W, const foilx_params_t p)
+/* The system S (exact), the cleared system in (x, Y): P = num(dU/dx),
+   G = num(dU/dy)/y, each reduced; every other field of W empty. */
+static void prep_system(prep_struct *W, const foilx_params_t p)
 {
     fmpq_mpoly_t gy, y;
-    fmpq_poly_t L, q, nx0, dx0;
-    fmpz_poly_t Lz, G0, t, u, gz;
-    fmpq_t zero;
-    int ok = 1;
 
     /* The first call of a process derives the numeric system directly (cheaper
        than deriving the symbolic one); later calls use the symbolic derivation,
@@ -475,59 +472,132 @@ static int prep_init(prep_struct *W, const foilx_params_t p)
 
     const fmpq_mpoly_ctx_struct *ctx = W->S->ctx;
     fmpq_mpoly_init(gy, ctx); fmpq_mpoly_init(y, ctx);
-    fmpq_poly_init(L); fmpq_poly_init(q); fmpq_poly_init(nx0); fmpq_poly_init(dx0);
-    fmpz_poly_init(Lz); fmpz_poly_init(G0); fmpz_poly_init(t); fmpz_poly_init(u); fmpz_poly_init(gz);
-    fmpq_init(zero);
-
-    /* the cleared system in (x, Y): P = num(dU/dx), G = num(dU/dy)/y, each reduced */
     fmpq_mpoly_gen(y, POLY_VAR_Y, ctx);
     if (!fmpq_mpoly_divides(gy, W->S->uy->num, y, ctx))
         flint_abort();  /* dU/dy is odd in y */
     poly_bivar_set_fmpq_mpoly_even(W->P, W->S->ux->num, ctx);
     poly_bivar_set_fmpq_mpoly_even(W->G, gy, ctx);
+    fmpq_mpoly_clear(gy, ctx); fmpq_mpoly_clear(y, ctx);
+}
 
-    /* ---- on the axis ---- */
+/* On the axis: the squarefree pieces of the line polynomial L, each split by
+   its gcd with G(x, 0), into W->lp. Lz (initialised by the caller) is set to
+   L made primitive. */
+static void prep_line_pieces(prep_struct *W, fmpz_poly_t Lz)
+{
+    fmpq_poly_t L;
+    fmpz_poly_t G0, t, u;
+    fmpz_poly_factor_t fac;
+    fmpq_poly_init(L);
+    fmpz_poly_init(G0); fmpz_poly_init(t); fmpz_poly_init(u);
+
     poly_system_get_fmpq_poly_x(L, W->S->line, W->S);
     fmpz_poly_from_fmpq_poly(Lz, L);
     if (W->G->len > 0)
         fmpz_poly_set(G0, W->G->c + 0);
+    fmpz_poly_factor_init(fac);
+    if (fmpz_poly_degree(Lz) >= 1)
+        fmpz_poly_factor_squarefree(fac, Lz);
+    W->lp = flint_malloc(2 * FLINT_MAX(fac->num, 1) * sizeof(line_piece));
+    for (slong i = 0; i < fac->num; i++)
     {
-        fmpz_poly_factor_t fac;
-        fmpz_poly_factor_init(fac);
-        if (fmpz_poly_degree(Lz) >= 1)
-            fmpz_poly_factor_squarefree(fac, Lz);
-        W->lp = flint_malloc(2 * FLINT_MAX(fac->num, 1) * sizeof(line_piece));
-        for (slong i = 0; i < fac->num; i++)
+        if (fmpz_poly_degree(fac->p + i) < 1)
+            continue;
+        /* split off the roots where U_yy = G(x,0)/den = 0 exactly */
+        fmpz_poly_gcd(t, fac->p + i, G0);
+        if (fmpz_poly_degree(t) >= 1)
         {
-            if (fmpz_poly_degree(fac->p + i) < 1)
-                continue;
-            /* split off the roots where U_yy = G(x,0)/den = 0 exactly */
-            fmpz_poly_gcd(t, fac->p + i, G0);
-            if (fmpz_poly_degree(t) >= 1)
-            {
-                fmpz_poly_init(W->lp[W->nlp].f);
-                fmpz_poly_set(W->lp[W->nlp].f, t);
-                W->lp[W->nlp].mult = fac->exp[i];
-                W->lp[W->nlp].yy_zero = 1;
-                W->nlp++;
-                fmpz_poly_divides(u, fac->p + i, t);
-            }
-            else
-                fmpz_poly_set(u, fac->p + i);
-            if (fmpz_poly_degree(u) >= 1)
-            {
-                fmpz_poly_init(W->lp[W->nlp].f);
-                fmpz_poly_set(W->lp[W->nlp].f, u);
-                W->lp[W->nlp].mult = fac->exp[i];
-                W->lp[W->nlp].yy_zero = 0;
-                W->nlp++;
-            }
+            fmpz_poly_init(W->lp[W->nlp].f);
+            fmpz_poly_set(W->lp[W->nlp].f, t);
+            W->lp[W->nlp].mult = fac->exp[i];
+            W->lp[W->nlp].yy_zero = 1;
+            W->nlp++;
+            fmpz_poly_divides(u, fac->p + i, t);
         }
-        fmpz_poly_factor_clear(fac);
+        else
+            fmpz_poly_set(u, fac->p + i);
+        if (fmpz_poly_degree(u) >= 1)
+        {
+            fmpz_poly_init(W->lp[W->nlp].f);
+            fmpz_poly_set(W->lp[W->nlp].f, u);
+            W->lp[W->nlp].mult = fac->exp[i];
+            W->lp[W->nlp].yy_zero = 0;
+            W->nlp++;
+        }
     }
+    fmpz_poly_factor_clear(fac);
 
-    /* spurious on-axis roots: px(x,0) = 0 where den_x(x,0) = 0 */
+    fmpq_poly_clear(L);
+    fmpz_poly_clear(G0); fmpz_poly_clear(t); fmpz_poly_clear(u);
+}
+
+/* Splits gz (the spurious on-axis roots, nonconstant) by the geometric
+   factors it shares (exact gcds), into W->sp: the sources x = -+a, the
+   circles (x +- a)^2 = R^2 (both at once when they meet on the axis), and
+   the rest (the factor N3). */
+static void prep_split_spurious(prep_struct *W, const foilx_params_t p, const fmpz_poly_t gz)
+{
+    static const char *names[5] = {
+        "on both contact circles: the cleared denominator vanishes (exact)",
+        "on the left contact circle: the cleared denominator vanishes (exact)",
+        "on the right contact circle: the cleared denominator vanishes (exact)",
+        "at the left source (-a, 0): the cleared denominator vanishes (exact)",
+        "at the right source (a, 0): the cleared denominator vanishes (exact)" };
+    fmpz_poly_t geo[5], sq, t, u;
+    fmpz_poly_init(sq); fmpz_poly_init(t); fmpz_poly_init(u);
+    for (int k = 0; k < 5; k++)
+        fmpz_poly_init(geo[k]);
+    geometric_poly(geo[1], p, 1, 1);
+    geometric_poly(geo[2], p, -1, 1);
+    fmpz_poly_gcd(geo[0], geo[1], geo[2]);
+    geometric_poly(geo[3], p, 1, 0);
+    geometric_poly(geo[4], p, -1, 0);
+    /* squarefree part of gz */
+    fmpz_poly_derivative(t, gz);
+    fmpz_poly_gcd(t, gz, t);
+    fmpz_poly_divides(sq, gz, t);
+    W->sp = flint_malloc(6 * sizeof(spurious_piece));
+    for (int k = 0; k < 6; k++)
+    {
+        if (k < 5)
+        {
+            if (fmpz_poly_degree(geo[k]) < 1)
+                continue;
+            fmpz_poly_gcd(u, sq, geo[k]);
+            if (fmpz_poly_degree(u) < 1)
+                continue;
+            fmpz_poly_divides(sq, sq, u);
+        }
+        else
+        {
+            if (fmpz_poly_degree(sq) < 1)
+                continue;
+            fmpz_poly_set(u, sq);
+        }
+        fmpz_poly_init(W->sp[W->nsp].f);
+        fmpz_poly_set(W->sp[W->nsp].f, u);
+        snprintf(W->sp[W->nsp].reason, sizeof W->sp[W->nsp].reason, "%s",
+                 k < 5 ? names[k] : "where the factor N3 of the cleared denominator vanishes (exact)");
+        W->nsp++;
+    }
+    for (int k = 0; k < 5; k++)
+        fmpz_poly_clear(geo[k]);
+    fmpz_poly_clear(sq); fmpz_poly_clear(t); fmpz_poly_clear(u);
+}
+
+/* Spurious on-axis roots: px(x,0) = 0 where den_x(x,0) = 0, those of L
+   (Lz) removed, split by prep_split_spurious. */
+static void prep_spurious_pieces(prep_struct *W, const foilx_params_t p, const fmpz_poly_t Lz)
+{
+    const fmpq_mpoly_ctx_struct *ctx = W->S->ctx;
+    fmpq_poly_t q, nx0, dx0;
+    fmpz_poly_t t, gz;
     fmpq_mpoly_t e;
+    fmpq_t zero;
+    fmpq_poly_init(q); fmpq_poly_init(nx0); fmpq_poly_init(dx0);
+    fmpz_poly_init(t); fmpz_poly_init(gz);
+    fmpq_init(zero);
+
     fmpq_mpoly_init(e, ctx);
     fmpq_mpoly_evaluate_one_fmpq(e, W->S->ux->num, POLY_VAR_Y, zero, ctx);
     poly_system_get_fmpq_poly_x(nx0, e, W->S);
@@ -545,119 +615,69 @@ static int prep_init(prep_struct *W, const foilx_params_t p)
         fmpz_poly_divides(gz, gz, t);
     }
     if (fmpz_poly_degree(gz) >= 1)
-    {
-        /* split gz by the geometric factors it shares (exact gcds): the
-           sources x = -+a, the circles (x +- a)^2 = R^2 (both at once when
-           they meet on the axis), and the rest (the factor N3) */
-        static const char *names[5] = {
-            "on both contact circles: the cleared denominator vanishes (exact)",
-            "on the left contact circle: the cleared denominator vanishes (exact)",
-            "on the right contact circle: the cleared denominator vanishes (exact)",
-            "at the left source (-a, 0): the cleared denominator vanishes (exact)",
-            "at the right source (a, 0): the cleared denominator vanishes (exact)" };
-        fmpz_poly_t geo[5], sq;
-        fmpz_poly_init(sq);
-        for (int k = 0; k < 5; k++)
-            fmpz_poly_init(geo[k]);
-        geometric_poly(geo[1], p, 1, 1);
-        geometric_poly(geo[2], p, -1, 1);
-        fmpz_poly_gcd(geo[0], geo[1], geo[2]);
-        geometric_poly(geo[3], p, 1, 0);
-        geometric_poly(geo[4], p, -1, 0);
-        /* squarefree part of gz */
-        fmpz_poly_derivative(t, gz);
-        fmpz_poly_gcd(t, gz, t);
-        fmpz_poly_divides(sq, gz, t);
-        W->sp = flint_malloc(6 * sizeof(spurious_piece));
-        for (int k = 0; k < 6; k++)
-        {
-            if (k < 5)
-            {
-                if (fmpz_poly_degree(geo[k]) < 1)
-                    continue;
-                fmpz_poly_gcd(u, sq, geo[k]);
-                if (fmpz_poly_degree(u) < 1)
-                    continue;
-                fmpz_poly_divides(sq, sq, u);
-            }
-            else
-            {
-                if (fmpz_poly_degree(sq) < 1)
-                    continue;
-                fmpz_poly_set(u, sq);
-            }
-            fmpz_poly_init(W->sp[W->nsp].f);
-            fmpz_poly_set(W->sp[W->nsp].f, u);
-            snprintf(W->sp[W->nsp].reason, sizeof W->sp[W->nsp].reason, "%s",
-                     k < 5 ? names[k] : "where the factor N3 of the cleared denominator vanishes (exact)");
-            W->nsp++;
-        }
-        for (int k = 0; k < 5; k++)
-            fmpz_poly_clear(geo[k]);
-        fmpz_poly_clear(sq);
-    }
+        prep_split_spurious(W, p, gz);
 
-    /* ---- off the axis ---- */
-    if (W->G->len == 0 || W->P->len == 0)
+    fmpq_poly_clear(q); fmpq_poly_clear(nx0); fmpq_poly_clear(dx0);
+    fmpz_poly_clear(t); fmpz_poly_clear(gz);
+    fmpq_clear(zero);
+}
+
+/* Off the axis: the squarefree factors of Res_Y(P, G) (W->rx, in x) and of
+   Res_x(P, G) with the factor Y removed (W->ry, in Y). Returns 1, or 0 with
+   W->undecided set when a resultant vanishes identically. */
+static int prep_resultants(prep_struct *W)
+{
+    fmpz_mpoly_ctx_t z;
+    fmpz_mpoly_t Pz, Gz, r;
+    fmpz_poly_t rp;
+    int ok = 1;
+    fmpz_mpoly_ctx_init(z, 2, ORD_LEX);
+    fmpz_mpoly_init(Pz, z); fmpz_mpoly_init(Gz, z); fmpz_mpoly_init(r, z);
+    fmpz_poly_init(rp);
+    poly_bivar_get_fmpz_mpoly(Pz, W->P, z);
+    poly_bivar_get_fmpz_mpoly(Gz, W->G, z);
+    /* P and G have a nonconstant common factor iff one of the two
+       resultants vanishes identically (a factor of positive degree in Y
+       kills Res_Y, one free of Y has positive degree in x and kills Res_x) */
+    if (!fmpz_mpoly_resultant(r, Pz, Gz, 1, z) || fmpz_mpoly_is_zero(r, z)
+        || !fmpz_mpoly_get_fmpz_poly(rp, r, 0, z))
     {
-        snprintf(W->undecided, sizeof W->undecided,
-                 "a cleared numerator is identically zero (dU/dx or dU/dy vanishes identically)");
+        snprintf(W->undecided, sizeof W->undecided, "the cleared numerators of dU/dx and dU/dy share a "
+                 "factor (Res_Y vanishes identically; the solution set contains a curve): not handled");
         ok = 0;
-        goto out;
     }
-    if (W->G->len == 1 && fmpz_poly_degree(W->G->c + 0) == 0)
+    else
+        W->nrx = sqfree_parts(&W->rx, rp);
+    if (ok && (!fmpz_mpoly_resultant(r, Pz, Gz, 0, z) || fmpz_mpoly_is_zero(r, z)
+               || !fmpz_mpoly_get_fmpz_poly(rp, r, 1, z)))
     {
-        W->offaxis_none = 1;   /* G is a nonzero constant */
-        goto out;
+        snprintf(W->undecided, sizeof W->undecided, "the cleared numerators of dU/dx and dU/dy share a "
+                 "factor (Res_x vanishes identically; the solution set contains a curve): not handled");
+        ok = 0;
     }
+    else if (ok)
     {
-        fmpz_mpoly_ctx_t z;
-        fmpz_mpoly_t Pz, Gz, g, r;
-        fmpz_poly_t rp;
-        fmpz_mpoly_ctx_init(z, 2, ORD_LEX);
-        fmpz_mpoly_init(Pz, z); fmpz_mpoly_init(Gz, z); fmpz_mpoly_init(g, z); fmpz_mpoly_init(r, z);
-        fmpz_poly_init(rp);
-        poly_bivar_get_fmpz_mpoly(Pz, W->P, z);
-        poly_bivar_get_fmpz_mpoly(Gz, W->G, z);
-        /* P and G have a nonconstant common factor iff one of the two
-           resultants vanishes identically (a factor of positive degree in Y
-           kills Res_Y, one free of Y has positive degree in x and kills Res_x) */
-        {
-            if (!fmpz_mpoly_resultant(r, Pz, Gz, 1, z) || fmpz_mpoly_is_zero(r, z)
-                || !fmpz_mpoly_get_fmpz_poly(rp, r, 0, z))
-            {
-                snprintf(W->undecided, sizeof W->undecided, "the cleared numerators of dU/dx and dU/dy share a "
-                         "factor (Res_Y vanishes identically; the solution set contains a curve): not handled");
-                ok = 0;
-            }
-            else
-                W->nrx = sqfree_parts(&W->rx, rp);
-            if (ok && (!fmpz_mpoly_resultant(r, Pz, Gz, 0, z) || fmpz_mpoly_is_zero(r, z)
-                       || !fmpz_mpoly_get_fmpz_poly(rp, r, 1, z)))
-            {
-                snprintf(W->undecided, sizeof W->undecided, "the cleared numerators of dU/dx and dU/dy share a "
-                         "factor (Res_x vanishes identically; the solution set contains a curve): not handled");
-                ok = 0;
-            }
-            else if (ok)
-            {
-                /* Y = 0 is not off the axis: remove the factor Y exactly */
-                while (fmpz_poly_length(rp) > 0 && fmpz_is_zero(rp->coeffs + 0))
-                    fmpz_poly_shift_right(rp, rp, 1);
-                W->nry = sqfree_parts(&W->ry, rp);
-            }
-        }
-        fmpz_mpoly_clear(Pz, z); fmpz_mpoly_clear(Gz, z); fmpz_mpoly_clear(g, z); fmpz_mpoly_clear(r, z);
-        fmpz_mpoly_ctx_clear(z);
-        fmpz_poly_clear(rp);
-        if (!ok)
-            goto out;
+        /* Y = 0 is not off the axis: remove the factor Y exactly */
+        while (fmpz_poly_length(rp) > 0 && fmpz_is_zero(rp->coeffs + 0))
+            fmpz_poly_shift_right(rp, rp, 1);
+        W->nry = sqfree_parts(&W->ry, rp);
     }
-    /* exact roots of the cleared system on the contact circles, Y = R^2 - (x +- a)^2 */
+    fmpz_mpoly_clear(Pz, z); fmpz_mpoly_clear(Gz, z); fmpz_mpoly_clear(r, z);
+    fmpz_mpoly_ctx_clear(z);
+    fmpz_poly_clear(rp);
+    return ok;
+}
+
+/* Exact roots of the cleared system on the contact circles, Y = R^2 - (x +- a)^2:
+   W->T[c] and the x of those off the axis, W->hcirc[c] (squarefree). Returns
+   1, or 0 with W->undecided set when the system vanishes on a whole circle. */
+static int prep_circle_roots(prep_struct *W, const foilx_params_t p)
+{
     for (int c = 0; c < 2; c++)
     {
         fmpq_poly_t pc, gc, h, tc;
         fmpq_t R2;
+        int ok = 1;
         fmpq_poly_init(pc); fmpq_poly_init(gc); fmpq_poly_init(h); fmpq_poly_init(tc);
         fmpq_init(R2);
         fmpq_mul(R2, p->R, p->R);
@@ -701,14 +721,37 @@ static int prep_init(prep_struct *W, const foilx_params_t p)
         fmpq_poly_clear(pc); fmpq_poly_clear(gc); fmpq_poly_clear(h); fmpq_poly_clear(tc);
         fmpq_clear(R2);
         if (!ok)
-            goto out;
+            return 0;
     }
-out:
-    fmpq_mpoly_clear(gy, ctx); fmpq_mpoly_clear(y, ctx);
-    fmpq_poly_clear(L); fmpq_poly_clear(q); fmpq_poly_clear(nx0); fmpq_poly_clear(dx0);
-    fmpz_poly_clear(Lz); fmpz_poly_clear(G0); fmpz_poly_clear(t); fmpz_poly_clear(u); fmpz_poly_clear(gz);
-    fmpq_clear(zero);
-    return ok;
+    return 1;
+}
+
+/* Everything exact: returns 1, or 0 with W->undecided set. */
+static int prep_init(prep_struct *W, const foilx_params_t p)
+{
+    fmpz_poly_t Lz;
+
+    prep_system(W, p);
+
+    /* ---- on the axis ---- */
+    fmpz_poly_init(Lz);
+    prep_line_pieces(W, Lz);
+    prep_spurious_pieces(W, p, Lz);
+    fmpz_poly_clear(Lz);
+
+    /* ---- off the axis ---- */
+    if (W->G->len == 0 || W->P->len == 0)
+    {
+        snprintf(W->undecided, sizeof W->undecided,
+                 "a cleared numerator is identically zero (dU/dx or dU/dy vanishes identically)");
+        return 0;
+    }
+    if (W->G->len == 1 && fmpz_poly_degree(W->G->c + 0) == 0)
+    {
+        W->offaxis_none = 1;   /* G is a nonzero constant */
+        return 1;
+    }
+    return prep_resultants(W) && prep_circle_roots(W, p);
 }
 
 /* ------------------------------------------------------------------ */
@@ -815,23 +858,15 @@ static void describe_point(char *buf, size_t n, const char *what, const arb_t x,
              arf_get_d(arb_midref(x), ARF_RND_NEAR), arf_get_d(arb_midref(y), ARF_RND_NEAR));
 }
 
-/* Returns 1 when every candidate was decided at this precision. */
-static int attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params_t p, slong prec,
-                   char *reason, size_t rlen)
+/* On the axis: the real roots of each piece of L, located; a physical one is
+   an equilibrium, verified by Krawczyk unless exactly degenerate. Returns 1,
+   or 0 with reason set. */
+static int attempt_axis(lists *Ls, const prep_struct *W, PG_data *pg, slong prec, slong rootprec,
+                        char *reason, size_t rlen)
 {
-    rootlist xr, yr, cr[2];
-    arb_t zero, t, u, bx, by, Y0;
+    arb_t zero, bx, by;
     int ok = 1;
-    slong rootprec = FLINT_MAX(32, prec / 2);
-    arb_init(zero); arb_init(t); arb_init(u); arb_init(bx); arb_init(by); arb_init(Y0);
-    rootlist_init(&xr); rootlist_init(&yr); rootlist_init(cr + 0); rootlist_init(cr + 1);
-    PG_data pg = { W->P, W->G };
-    lists_reset(Ls);
-    arb_set_fmpq(W->a, p->a, prec);
-    arb_set_fmpq(W->R, p->R, prec);
-    gradU_data_prec(gd, prec);
-
-    /* ---- on the axis: roots of L ---- */
+    arb_init(zero); arb_init(bx); arb_init(by);
     for (slong i = 0; i < W->nlp && ok; i++)
     {
         rootlist rl;
@@ -860,7 +895,7 @@ static int attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params
                     arb_zero(e->y);
                     e->on_axis = 1;
                 }
-                else if (verify_gradU(bx, by, &pg, W, rl.x + j, zero, prec))
+                else if (verify_gradU(bx, by, pg, W, rl.x + j, zero, prec))
                 {
                     poly_equilibrium_struct *e = push_eq(Ls, &inf);
                     arb_set(e->x, bx);
@@ -877,8 +912,16 @@ static int attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params
         }
         rootlist_clear(&rl);
     }
-    /* spurious on-axis roots (a cleared denominator vanishes) */
-    for (slong i = 0; i < W->nsp && ok; i++)
+    arb_clear(zero); arb_clear(bx); arb_clear(by);
+    return ok;
+}
+
+/* spurious on-axis roots (a cleared denominator vanishes): all excluded */
+static void attempt_spurious(lists *Ls, const prep_struct *W, slong rootprec)
+{
+    arb_t zero;
+    arb_init(zero);
+    for (slong i = 0; i < W->nsp; i++)
     {
         rootlist rl;
         rootlist_init(&rl);
@@ -887,36 +930,49 @@ static int attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params
             push_ex(Ls, rl.x + j, zero, W->sp[i].reason);
         rootlist_clear(&rl);
     }
-    if (!ok || W->offaxis_none)
-        goto out;
+    arb_clear(zero);
+}
 
-    /* ---- off the axis: the grid ---- */
-    if (!real_roots(&xr, W->rx, W->nrx, 1, rootprec) || !real_roots(&yr, W->ry, W->nry, 1, rootprec))
+/* Off the axis, the grid: xr, the real roots of the resultant in x; yr, the
+   positive real roots of the one in Y; each sorted and disjoint. Returns 1,
+   or 0 with reason set. */
+static int attempt_grid_setup(rootlist *xr, rootlist *yr, const prep_struct *W, slong prec,
+                              slong rootprec, char *reason, size_t rlen)
+{
+    if (!real_roots(xr, W->rx, W->nrx, 1, rootprec) || !real_roots(yr, W->ry, W->nry, 1, rootprec))
     {
         snprintf(reason, rlen, "the real roots of the resultants are not separated at %ld bits", prec);
-        ok = 0;
-        goto out;
+        return 0;
     }
     /* keep the positive Y roots (0 is not a root: removed exactly); the list
        stays sorted and disjoint */
+    slong k = 0;
+    for (slong j = 0; j < yr->n; j++)
     {
-        slong k = 0;
-        for (slong j = 0; j < yr.n; j++)
+        if (arb_is_positive(yr->x + j))
+            arb_swap(yr->x + k++, yr->x + j);
+        else if (!arb_is_negative(yr->x + j))
         {
-            if (arb_is_positive(yr.x + j))
-                arb_swap(yr.x + k++, yr.x + j);
-            else if (!arb_is_negative(yr.x + j))
-            {
-                snprintf(reason, rlen, "the sign of a root Y = y^2 of the x-resultant is not decided at %ld bits", prec);
-                ok = 0;
-                goto out;
-            }
+            snprintf(reason, rlen, "the sign of a root Y = y^2 of the x-resultant is not decided at %ld bits", prec);
+            return 0;
         }
-        yr.n = k;   /* the allocation (yr.alloc) is unchanged */
     }
-    /* exact on-circle roots: locate each in exactly one cell */
-    slong ncell = xr.n * yr.n;
-    int *oncirc = flint_calloc(FLINT_MAX(ncell, 1), sizeof(int));   /* bit 1: left, bit 2: right */
+    yr->n = k;   /* the allocation (yr->alloc) is unchanged */
+    return 1;
+}
+
+/* Exact on-circle roots: locates each in exactly one cell of the grid
+   (xr, yr), marking oncirc[i * yr->n + j] (bit 1: left, bit 2: right).
+   Returns 1, or 0 with reason set. */
+static int attempt_match_circle_roots(int *oncirc, const rootlist *xr, const rootlist *yr,
+                                      const prep_struct *W, slong prec, slong rootprec,
+                                      char *reason, size_t rlen)
+{
+    rootlist cr[2];
+    arb_t Y0;
+    int ok = 1;
+    arb_init(Y0);
+    rootlist_init(cr + 0); rootlist_init(cr + 1);
     for (int c = 0; c < 2 && ok; c++)
     {
         real_roots(cr + c, W->hcirc[c], 1, 0, rootprec);
@@ -942,12 +998,12 @@ static int attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params
                 break;
             }
             slong hit = -1, nhit = 0;
-            for (slong i = 0; i < xr.n; i++)
-                if (arb_overlaps(xr.x + i, cr[c].x + k))
-                    for (slong j = 0; j < yr.n; j++)
-                        if (arb_overlaps(yr.x + j, Y0))
+            for (slong i = 0; i < xr->n; i++)
+                if (arb_overlaps(xr->x + i, cr[c].x + k))
+                    for (slong j = 0; j < yr->n; j++)
+                        if (arb_overlaps(yr->x + j, Y0))
                         {
-                            hit = i * yr.n + j;
+                            hit = i * yr->n + j;
                             nhit++;
                         }
             if (nhit != 1)
@@ -959,137 +1015,197 @@ static int attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params
             oncirc[hit] |= 1 << c;
         }
     }
-    for (slong i = 0; i < xr.n && ok; i++)
-        for (slong j = 0; j < yr.n && ok; j++)
-        {
-            slong cell = i * yr.n + j;
-            arb_ptr X = xr.x + i, Yc = yr.x + j;
-            arb_sqrtpos(u, Yc, prec);
-            if (oncirc[cell])
-            {
-                const char *why = oncirc[cell] == 3 ? "on both contact circles (exact)"
-                                : oncirc[cell] == 1 ? "on the left contact circle (exact)"
-                                                    : "on the right contact circle (exact)";
-                push_ex(Ls, X, u, why);
-                arb_neg(t, u);
-                push_ex(Ls, X, t, why);
-                continue;
-            }
-            /* cheap exclusion */
-            poly_bivar_evaluate_arb(t, NULL, NULL, W->P, X, Yc, prec);
-            if (!arb_contains_zero(t))
-                continue;
-            poly_bivar_evaluate_arb(t, NULL, NULL, W->G, X, Yc, prec);
-            if (!arb_contains_zero(t))
-                continue;
-            /* Krawczyk on the cell (given a positive radius: exact roots come as
-               points), then on enlarged boxes; a box that is not inside the cell
-               must meet no other cell, so that a solution found in it is the
-               cell's candidate */
-            int st = POLY_KRAWCZYK_UNKNOWN;
-            {
-                arb_t ex, ey;
-                mag_t ux, uy;
-                arb_init(ex); arb_init(ey); mag_init(ux); mag_init(uy);
-                arb_get_mag(ux, X);
-                arb_get_mag(uy, Yc);
-                {
-                    mag_t one;
-                    mag_init(one);
-                    mag_one(one);
-                    arb_get_mag(uy, Yc);
-                    mag_max(ux, ux, one);
-                    mag_max(uy, uy, one);
-                    mag_clear(one);
-                }
-                mag_mul_2exp_si(ux, ux, -rootprec);
-                mag_mul_2exp_si(uy, uy, -rootprec);
-                for (int k = 0; k < 5 && st != POLY_KRAWCZYK_UNIQUE; k++)
-                {
-                    arb_set(ex, X);
-                    arb_set(ey, Yc);
-                    mag_max(arb_radref(ex), arb_radref(ex), ux);
-                    mag_max(arb_radref(ey), arb_radref(ey), uy);
-                    mag_mul_2exp_si(arb_radref(ex), arb_radref(ex), 4 * k);
-                    mag_mul_2exp_si(arb_radref(ey), arb_radref(ey), 4 * k);
-                    if (!arb_contains(X, ex) || !arb_contains(Yc, ey))
-                    {
-                        /* a solution found in the enlarged box must be a grid
-                           candidate: Y > 0 there, and no other cell met */
-                        int alone = arb_is_positive(ey);
-                        for (slong i2 = 0; i2 < xr.n; i2++)
-                            alone &= i2 == i || !arb_overlaps(ex, xr.x + i2);
-                        for (slong j2 = 0; j2 < yr.n; j2++)
-                            alone &= j2 == j || !arb_overlaps(ey, yr.x + j2);
-                        if (!alone)
-                            break;
-                    }
-                    st = poly_krawczyk_step(bx, by, PG_fn, &pg, ex, ey, prec);
-                    if (st == POLY_KRAWCZYK_NONE)
-                        break;   /* no solution in a box containing the cell */
-                }
-                arb_clear(ex); arb_clear(ey); mag_clear(ux); mag_clear(uy);
-            }
-            if (st == POLY_KRAWCZYK_NONE)
-                continue;
-            if (st != POLY_KRAWCZYK_UNIQUE)
-            {
-                describe_point(reason, rlen, "a cell of the resultant grid is undecided (possibly a multiple solution)",
-                               X, u);
-                ok = 0;
-                break;
-            }
-            /* a solution (x*, Y*) in (bx, by): where is it? */
-            int loc = locate(bx, by, W, prec);
-            for (int k = 0; k < 8 && loc == 0; k++)
-            {
-                poly_krawczyk_step(t, u, PG_fn, &pg, bx, by, prec);
-                arb_intersection(bx, bx, t, prec);
-                arb_intersection(by, by, u, prec);
-                loc = locate(bx, by, W, prec);
-            }
-            arb_sqrtpos(u, by, prec);
-            if (loc == 0)
-            {
-                describe_point(reason, rlen, "could not decide whether an off-axis solution lies outside the contact discs",
-                               bx, u);
-                ok = 0;
-                break;
-            }
-            if (loc < 0)
-            {
-                push_ex(Ls, bx, u, inside_reason(loc));
-                arb_neg(t, u);
-                push_ex(Ls, bx, t, inside_reason(loc));
-                continue;
-            }
-            /* a physical pair (x*, +-sqrt(Y*)): verify on grad U */
-            arb_t gx, gy;
-            arb_init(gx); arb_init(gy);
-            if (!verify_gradU(gx, gy, &pg, W, bx, u, prec))
-            {
-                describe_point(reason, rlen, "Krawczyk could not verify an off-axis equilibrium", bx, u);
-                ok = 0;
-            }
-            else
-            {
-                eq_info inf = { 0, -1, -1 };
-                poly_equilibrium_struct *e = push_eq(Ls, &inf);
-                arb_set(e->x, gx);
-                arb_set(e->y, gy);
-                e = push_eq(Ls, &inf);   /* U is even in y: the mirror box */
-                arb_set(e->x, gx);
-                arb_neg(e->y, gy);
-            }
-            arb_clear(gx); arb_clear(gy);
-        }
-    flint_free(oncirc);
+    rootlist_clear(cr + 0); rootlist_clear(cr + 1);
+    arb_clear(Y0);
+    return ok;
+}
 
+/* Krawczyk on the cell (i, j) of the grid (given a positive radius: exact
+   roots come as points), then on enlarged boxes; a box that is not inside the
+   cell must meet no other cell, so that a solution found in it is the cell's
+   candidate. Returns the status of the last step; (bx, by) = K when UNIQUE. */
+static int attempt_cell_krawczyk(arb_t bx, arb_t by, PG_data *pg, const rootlist *xr,
+                                 const rootlist *yr, slong i, slong j, slong prec, slong rootprec)
+{
+    arb_srcptr X = xr->x + i, Yc = yr->x + j;
+    int st = POLY_KRAWCZYK_UNKNOWN;
+    arb_t ex, ey;
+    mag_t ux, uy;
+    arb_init(ex); arb_init(ey); mag_init(ux); mag_init(uy);
+    arb_get_mag(ux, X);
+    arb_get_mag(uy, Yc);
+    {
+        mag_t one;
+        mag_init(one);
+        mag_one(one);
+        arb_get_mag(uy, Yc);
+        mag_max(ux, ux, one);
+        mag_max(uy, uy, one);
+        mag_clear(one);
+    }
+    mag_mul_2exp_si(ux, ux, -rootprec);
+    mag_mul_2exp_si(uy, uy, -rootprec);
+    for (int k = 0; k < 5 && st != POLY_KRAWCZYK_UNIQUE; k++)
+    {
+        arb_set(ex, X);
+        arb_set(ey, Yc);
+        mag_max(arb_radref(ex), arb_radref(ex), ux);
+        mag_max(arb_radref(ey), arb_radref(ey), uy);
+        mag_mul_2exp_si(arb_radref(ex), arb_radref(ex), 4 * k);
+        mag_mul_2exp_si(arb_radref(ey), arb_radref(ey), 4 * k);
+        if (!arb_contains(X, ex) || !arb_contains(Yc, ey))
+        {
+            /* a solution found in the enlarged box must be a grid
+               candidate: Y > 0 there, and no other cell met */
+            int alone = arb_is_positive(ey);
+            for (slong i2 = 0; i2 < xr->n; i2++)
+                alone &= i2 == i || !arb_overlaps(ex, xr->x + i2);
+            for (slong j2 = 0; j2 < yr->n; j2++)
+                alone &= j2 == j || !arb_overlaps(ey, yr->x + j2);
+            if (!alone)
+                break;
+        }
+        st = poly_krawczyk_step(bx, by, PG_fn, pg, ex, ey, prec);
+        if (st == POLY_KRAWCZYK_NONE)
+            break;   /* no solution in a box containing the cell */
+    }
+    arb_clear(ex); arb_clear(ey); mag_clear(ux); mag_clear(uy);
+    return st;
+}
+
+/* A solution (x*, Y*) proven unique in (bx, by): located (tightening the box
+   if needed); inside a disc, the pair (x*, +-sqrt(Y*)) is excluded, outside it
+   is verified on grad U and pushed with its mirror. t and u are the caller's
+   scratch balls. Returns 1, or 0 with reason set. */
+static int attempt_cell_solution(lists *Ls, const prep_struct *W, PG_data *pg, arb_t bx, arb_t by,
+                                 arb_t t, arb_t u, slong prec, char *reason, size_t rlen)
+{
+    int ok = 1;
+    int loc = locate(bx, by, W, prec);
+    for (int k = 0; k < 8 && loc == 0; k++)
+    {
+        poly_krawczyk_step(t, u, PG_fn, pg, bx, by, prec);
+        arb_intersection(bx, bx, t, prec);
+        arb_intersection(by, by, u, prec);
+        loc = locate(bx, by, W, prec);
+    }
+    arb_sqrtpos(u, by, prec);
+    if (loc == 0)
+    {
+        describe_point(reason, rlen, "could not decide whether an off-axis solution lies outside the contact discs",
+                       bx, u);
+        return 0;
+    }
+    if (loc < 0)
+    {
+        push_ex(Ls, bx, u, inside_reason(loc));
+        arb_neg(t, u);
+        push_ex(Ls, bx, t, inside_reason(loc));
+        return 1;
+    }
+    /* a physical pair (x*, +-sqrt(Y*)): verify on grad U */
+    arb_t gx, gy;
+    arb_init(gx); arb_init(gy);
+    if (!verify_gradU(gx, gy, pg, W, bx, u, prec))
+    {
+        describe_point(reason, rlen, "Krawczyk could not verify an off-axis equilibrium", bx, u);
+        ok = 0;
+    }
+    else
+    {
+        eq_info inf = { 0, -1, -1 };
+        poly_equilibrium_struct *e = push_eq(Ls, &inf);
+        arb_set(e->x, gx);
+        arb_set(e->y, gy);
+        e = push_eq(Ls, &inf);   /* U is even in y: the mirror box */
+        arb_set(e->x, gx);
+        arb_neg(e->y, gy);
+    }
+    arb_clear(gx); arb_clear(gy);
+    return ok;
+}
+
+/* Decides the cell (i, j) of the grid (oncirc: its mark from
+   attempt_match_circle_roots): on a circle, by exclusion, or by Krawczyk
+   and then located and verified. Returns 1, or 0 with reason set. */
+static int attempt_decide_cell(lists *Ls, const prep_struct *W, PG_data *pg, const rootlist *xr,
+                               const rootlist *yr, slong i, slong j, int oncirc, slong prec,
+                               slong rootprec, char *reason, size_t rlen)
+{
+    arb_srcptr X = xr->x + i, Yc = yr->x + j;
+    arb_t t, u, bx, by;
+    int ok = 1, st;
+    arb_init(t); arb_init(u); arb_init(bx); arb_init(by);
+    arb_sqrtpos(u, Yc, prec);
+    if (oncirc)
+    {
+        const char *why = oncirc == 3 ? "on both contact circles (exact)"
+                        : oncirc == 1 ? "on the left contact circle (exact)"
+                                      : "on the right contact circle (exact)";
+        push_ex(Ls, X, u, why);
+        arb_neg(t, u);
+        push_ex(Ls, X, t, why);
+        goto out;
+    }
+    /* cheap exclusion */
+    poly_bivar_evaluate_arb(t, NULL, NULL, W->P, X, Yc, prec);
+    if (!arb_contains_zero(t))
+        goto out;
+    poly_bivar_evaluate_arb(t, NULL, NULL, W->G, X, Yc, prec);
+    if (!arb_contains_zero(t))
+        goto out;
+    st = attempt_cell_krawczyk(bx, by, pg, xr, yr, i, j, prec, rootprec);
+    if (st == POLY_KRAWCZYK_NONE)
+        goto out;
+    if (st != POLY_KRAWCZYK_UNIQUE)
+    {
+        describe_point(reason, rlen, "a cell of the resultant grid is undecided (possibly a multiple solution)",
+                       X, u);
+        ok = 0;
+        goto out;
+    }
+    /* a solution (x*, Y*) in (bx, by): where is it? */
+    ok = attempt_cell_solution(Ls, W, pg, bx, by, t, u, prec, reason, rlen);
 out:
+    arb_clear(t); arb_clear(u); arb_clear(bx); arb_clear(by);
+    return ok;
+}
+
+/* Returns 1 when every candidate was decided at this precision. */
+static int attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params_t p, slong prec,
+                   char *reason, size_t rlen)
+{
+    rootlist xr, yr;
+    int ok;
+    slong rootprec = FLINT_MAX(32, prec / 2);
+    rootlist_init(&xr); rootlist_init(&yr);
+    PG_data pg = { W->P, W->G };
+    lists_reset(Ls);
+    arb_set_fmpq(W->a, p->a, prec);
+    arb_set_fmpq(W->R, p->R, prec);
+    gradU_data_prec(gd, prec);
+
+    /* ---- on the axis: roots of L, then the spurious roots ---- */
+    ok = attempt_axis(Ls, W, &pg, prec, rootprec, reason, rlen);
+    if (ok)
+        attempt_spurious(Ls, W, rootprec);
+
+    /* ---- off the axis: the grid, its exact on-circle roots, each cell ---- */
+    if (ok && !W->offaxis_none)
+        ok = attempt_grid_setup(&xr, &yr, W, prec, rootprec, reason, rlen);
+    if (ok && !W->offaxis_none)
+    {
+        slong ncell = xr.n * yr.n;
+        int *oncirc = flint_calloc(FLINT_MAX(ncell, 1), sizeof(int));
+        ok = attempt_match_circle_roots(oncirc, &xr, &yr, W, prec, rootprec, reason, rlen);
+        for (slong i = 0; i < xr.n && ok; i++)
+            for (slong j = 0; j < yr.n && ok; j++)
+                ok = attempt_decide_cell(Ls, W, &pg, &xr, &yr, i, j, oncirc[i * yr.n + j], prec,
+                                         rootprec, reason, rlen);
+        flint_free(oncirc);
+    }
     rootlist_clear(&xr);
     rootlist_clear(&yr);
-    rootlist_clear(cr + 0); rootlist_clear(cr + 1);
-    arb_clear(zero); arb_clear(t); arb_clear(u); arb_clear(bx); arb_clear(by); arb_clear(Y0);
     return ok;
 }
 
@@ -1133,6 +1249,120 @@ static void sort_eq(lists *Ls)
     qsort(r->excluded, r->nexcluded, sizeof(poly_excluded_struct), cmp_ex);
 }
 
+/* Refines the box of e (found at prec) to bits; on the axis y = 0 exactly,
+   and for q1 = q2 x = 0 exactly when proven. Returns 0 when the box could
+   not reach bits (it is still valid). */
+static int solve_refine_box(poly_equilibrium_struct *e, const eq_info *inf, const prep_struct *W,
+                            PG_data *pg, const foilx_params_t p, const poly_equilibria_opts_t opts,
+                            slong prec, slong bits, const arb_t scale)
+{
+    int ok;
+    if (inf->kind != 0)
+    {
+        /* exactly degenerate on-axis point: the root of its piece of L, to the digits */
+        rootlist rl;
+        rootlist_init(&rl);
+        real_roots(&rl, W->lp[inf->piece].f, 1, 0, bits + 16);
+        arb_set(e->x, rl.x + inf->root);
+        arb_zero(e->y);
+        rootlist_clear(&rl);
+        ok = 1;
+    }
+    else
+    {
+        ok = poly_krawczyk_refine(e->x, e->y, numer_fn, pg, bits, scale, FLINT_MAX(prec, bits + 32),
+                                  FLINT_MAX(opts->prec_max, 2 * prec));
+        if (e->on_axis)
+            arb_zero(e->y);   /* the unique zero in the box is the on-axis one */
+        /* q1 = q2: U is even in x too. If Krawczyk proves a single zero in
+           the box made symmetric in x, that zero is its own mirror: x = 0 */
+        if (fmpq_equal(p->q1, p->q2) && arb_contains_zero(e->x))
+        {
+            arb_t sx, sy, kx, ky;
+            arb_init(sx); arb_init(sy); arb_init(kx); arb_init(ky);
+            arb_zero(sx);
+            arb_get_mag(arb_radref(sx), e->x);
+            arb_set(sy, e->y);
+            if (e->on_axis)
+                mag_set(arb_radref(sy), arb_radref(sx));
+            if (poly_krawczyk_step(kx, ky, numer_fn, pg, sx, sy, FLINT_MAX(prec, bits + 32))
+                == POLY_KRAWCZYK_UNIQUE)
+                arb_zero(e->x);
+            arb_clear(sx); arb_clear(sy); arb_clear(kx); arb_clear(ky);
+        }
+    }
+    return ok;
+}
+
+/* Classifies e, refining its box further (Krawczyk-verified points only)
+   and raising the precision up to the budget until the signs are proven.
+   Returns 1 when the type is decided. */
+static int solve_classify_box(poly_equilibrium_struct *e, const eq_info *inf, gradU_data *gd,
+                              PG_data *pg, const poly_equilibria_opts_t opts, slong prec,
+                              slong bits, const arb_t scale)
+{
+    int decided = 0;
+    for (slong cp = FLINT_MAX(prec, bits + 32); cp <= FLINT_MAX(opts->prec_max, bits + 32); cp *= 2)
+    {
+        gradU_data_prec(gd, cp);
+        decided = poly_equilibrium_classify(e, inf->kind, gd->M, cp);
+        if (decided || inf->kind != 0)
+            break;
+        /* a tighter box for the Hessian's signs */
+        poly_krawczyk_refine(e->x, e->y, numer_fn, pg, 2 * cp, scale, 2 * cp, 4 * cp);
+        if (e->on_axis)
+            arb_zero(e->y);
+    }
+    return decided;
+}
+
+/* refine each box to the requested digits, then classify; the first failure
+   makes the status undecided, with its reason */
+static void solve_refine_classify(lists *Ls, const prep_struct *W, gradU_data *gd,
+                                  const foilx_params_t p, const poly_equilibria_opts_t opts,
+                                  slong prec, slong bits)
+{
+    poly_equilibria_struct *res = Ls->res;
+    PG_data pg = { W->P, W->G };
+    arb_t scale;
+    arb_init(scale);
+    arb_set_fmpq(scale, p->R, prec);
+    for (slong i = 0; i < res->n; i++)
+    {
+        poly_equilibrium_struct *e = res->eq + i;
+        eq_info *inf = Ls->info + i;
+        int ok = solve_refine_box(e, inf, W, &pg, p, opts, prec, bits, scale);
+        if (!ok && res->status == POLY_CERTIFIED)
+        {
+            res->status = POLY_UNDECIDED;
+            describe_point(res->reason, sizeof res->reason,
+                           "an equilibrium box could not be refined to the requested digits", e->x, e->y);
+        }
+        int decided = solve_classify_box(e, inf, gd, &pg, opts, prec, bits, scale);
+        if (!decided && res->status == POLY_CERTIFIED)
+        {
+            res->status = POLY_UNDECIDED;
+            describe_point(res->reason, sizeof res->reason,
+                           "the sign of det Hess U could not be proven (type undecided)", e->x, e->y);
+        }
+    }
+    arb_clear(scale);
+}
+
+/* distinct zeros must have disjoint boxes (each holds exactly one) */
+static void solve_check_disjoint(poly_equilibria_struct *res)
+{
+    for (slong i = 0; i < res->n; i++)
+        for (slong j = i + 1; j < res->n; j++)
+            if (arb_overlaps(res->eq[i].x, res->eq[j].x) && arb_overlaps(res->eq[i].y, res->eq[j].y))
+            {
+                res->status = POLY_UNDECIDED;
+                res->count_certified = 0;
+                describe_point(res->reason, sizeof res->reason, "two equilibrium boxes overlap",
+                               res->eq[i].x, res->eq[i].y);
+            }
+}
+
 int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
                           const poly_equilibria_opts_t opts)
 {
@@ -1170,94 +1400,16 @@ int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
         res->count_certified = 0;
         snprintf(res->reason, sizeof res->reason, "%.200s (precision budget %ld bits exhausted)",
                  reason, opts->prec_max);
-        goto cleanup;
     }
-    res->prec = prec;
-    res->status = POLY_CERTIFIED;
-    res->count_certified = 1;
-
-    /* refine each box to the requested digits, then classify */
-    PG_data pg = { W.P, W.G };
-    arb_t scale;
-    arb_init(scale);
-    arb_set_fmpq(scale, p->R, prec);
-    for (slong i = 0; i < res->n; i++)
+    else
     {
-        poly_equilibrium_struct *e = res->eq + i;
-        eq_info *inf = Ls.info + i;
-        int ok;
-        if (inf->kind != 0)
-        {
-            /* exactly degenerate on-axis point: the root of its piece of L, to the digits */
-            rootlist rl;
-            rootlist_init(&rl);
-            real_roots(&rl, W.lp[inf->piece].f, 1, 0, bits + 16);
-            arb_set(e->x, rl.x + inf->root);
-            arb_zero(e->y);
-            rootlist_clear(&rl);
-            ok = 1;
-        }
-        else
-        {
-            ok = poly_krawczyk_refine(e->x, e->y, numer_fn, &pg, bits, scale, FLINT_MAX(prec, bits + 32),
-                                      FLINT_MAX(opts->prec_max, 2 * prec));
-            if (e->on_axis)
-                arb_zero(e->y);   /* the unique zero in the box is the on-axis one */
-            /* q1 = q2: U is even in x too. If Krawczyk proves a single zero in
-               the box made symmetric in x, that zero is its own mirror: x = 0 */
-            if (fmpq_equal(p->q1, p->q2) && arb_contains_zero(e->x))
-            {
-                arb_t sx, sy, kx, ky;
-                arb_init(sx); arb_init(sy); arb_init(kx); arb_init(ky);
-                arb_zero(sx);
-                arb_get_mag(arb_radref(sx), e->x);
-                arb_set(sy, e->y);
-                if (e->on_axis)
-                    mag_set(arb_radref(sy), arb_radref(sx));
-                if (poly_krawczyk_step(kx, ky, numer_fn, &pg, sx, sy, FLINT_MAX(prec, bits + 32))
-                    == POLY_KRAWCZYK_UNIQUE)
-                    arb_zero(e->x);
-                arb_clear(sx); arb_clear(sy); arb_clear(kx); arb_clear(ky);
-            }
-        }
-        if (!ok && res->status == POLY_CERTIFIED)
-        {
-            res->status = POLY_UNDECIDED;
-            describe_point(res->reason, sizeof res->reason,
-                           "an equilibrium box could not be refined to the requested digits", e->x, e->y);
-        }
-        int decided = 0;
-        for (slong cp = FLINT_MAX(prec, bits + 32); cp <= FLINT_MAX(opts->prec_max, bits + 32); cp *= 2)
-        {
-            gradU_data_prec(&gd, cp);
-            decided = poly_equilibrium_classify(e, inf->kind, gd.M, cp);
-            if (decided || inf->kind != 0)
-                break;
-            /* a tighter box for the Hessian's signs */
-            poly_krawczyk_refine(e->x, e->y, numer_fn, &pg, 2 * cp, scale, 2 * cp, 4 * cp);
-            if (e->on_axis)
-                arb_zero(e->y);
-        }
-        if (!decided && res->status == POLY_CERTIFIED)
-        {
-            res->status = POLY_UNDECIDED;
-            describe_point(res->reason, sizeof res->reason,
-                           "the sign of det Hess U could not be proven (type undecided)", e->x, e->y);
-        }
+        res->prec = prec;
+        res->status = POLY_CERTIFIED;
+        res->count_certified = 1;
+        solve_refine_classify(&Ls, &W, &gd, p, opts, prec, bits);
+        sort_eq(&Ls);
+        solve_check_disjoint(res);
     }
-    arb_clear(scale);
-    sort_eq(&Ls);
-    /* distinct zeros must have disjoint boxes (each holds exactly one) */
-    for (slong i = 0; i < res->n; i++)
-        for (slong j = i + 1; j < res->n; j++)
-            if (arb_overlaps(res->eq[i].x, res->eq[j].x) && arb_overlaps(res->eq[i].y, res->eq[j].y))
-            {
-                res->status = POLY_UNDECIDED;
-                res->count_certified = 0;
-                describe_point(res->reason, sizeof res->reason, "two equilibrium boxes overlap",
-                               res->eq[i].x, res->eq[i].y);
-            }
-cleanup:
     flint_free(Ls.info);
     prep_clear(&W);
     gradU_data_clear(&gd);
