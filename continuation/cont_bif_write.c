@@ -149,7 +149,7 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
         fprintf(fp, "  c%ld = %s", (long) i + 1, m);
         if (c->closed[0])
             fprintf(fp, " = %s", c->closed);
-        char *rad = foilx_arb_rad_str(c->value);
+        char *rad = foilx_arb_rad_str(c->value, 17);
         fprintf(fp, "\n      the only root of %s in the ball %s +/- %s (exact rational ends in the JSON)\n", pol, m, rad);
         flint_free(rad);
         long nl = (long) (T->cell[i].count.n_axis + T->cell[i].count.n_off);

@@ -562,7 +562,7 @@ static int sedov_check(audit_result *res, const audit_item *item, int dipole, in
                 if (version == 0 && it < 2)
                 {
                     char *re = foilx_arb_mid_str(acb_realref(D), 6), *im = foilx_arb_mid_str(acb_imagref(D), 6);
-                    char *rr = foilx_arb_rad_str(acb_imagref(D));
+                    char *rr = foilx_arb_rad_str(acb_imagref(D), 6);
                     audit_appendf(res->detail, sizeof res->detail,
                                   "State %d: (1.1) as printed minus the reference = %s + (%s +/- %s) i, a ball excluding 0. ",
                                   it + 1, re, im, rr);

@@ -38,7 +38,8 @@ static void print_poly(FILE *fp, const arb_poly_t P, const char *var, slong digi
 {
     for (slong i = arb_poly_degree(P); i >= 0; i--)
     {
-        char *m = foilx_arb_mid_str(P->coeffs + i, digits), *r = foilx_arb_rad_str(P->coeffs + i);
+        char *m, *r;
+        foilx_arb_get_strs(&m, &r, P->coeffs + i, digits);
         fprintf(fp, "%s(%s +/- %s)*%s^%ld", i == arb_poly_degree(P) ? "" : " + ", m, r, var, (long) i);
         flint_free(m);
         flint_free(r);
@@ -47,7 +48,8 @@ static void print_poly(FILE *fp, const arb_poly_t P, const char *var, slong digi
 
 static void ball(FILE *fp, const char *name, const arb_t x, slong digits)
 {
-    char *m = foilx_arb_mid_str(x, digits), *r = foilx_arb_rad_str(x);
+    char *m, *r;
+    foilx_arb_get_strs(&m, &r, x, digits);
     fprintf(fp, "%s = %s +/- %s\n", name, m, r);
     flint_free(m);
     flint_free(r);
@@ -55,7 +57,8 @@ static void ball(FILE *fp, const char *name, const arb_t x, slong digits)
 
 static void jball(FILE *fp, const char *name, const arb_t x, slong digits, int last)
 {
-    char *m = foilx_arb_mid_str(x, digits), *r = foilx_arb_rad_str(x);
+    char *m, *r;
+    foilx_arb_get_strs(&m, &r, x, digits);
     fprintf(fp, "\"%s\": \"%s\", \"%s_radius\": \"%s\"%s", name, m, name, r, last ? "" : ", ");
     flint_free(m);
     flint_free(r);
@@ -339,7 +342,8 @@ int reproduce_dipole(reproduce_t r)
     dipole_orbit_init(o);
     if (dipole_init(D, one, one, one, one) && dipole_arb_orbit(o, D, k, 60, 4096) == DIPOLE_ORBIT_CERTIFIED)
     {
-        char *rs = foilx_arb_mid_str(o->r, 16), *rr = foilx_arb_rad_str(o->r), *ss = foilx_arb_mid_str(o->s, 16);
+        char *rs, *rr, *ss = foilx_arb_mid_str(o->s, 16);
+        foilx_arb_get_strs(&rs, &rr, o->r, 16);
         reproduce_add_text(r, "(3.6) M = R = m = rho = 1, k = 1: (3.5) has exactly one real root (discriminant < 0), "
                               "positive (product of roots > 0): s = %s, r = %s +/- %s; the fixed point of (3.3) is a %s "
                               "(the paper's red dot, Fig. 13 b). For k = 0 there is no fixed point (proven).",

@@ -79,7 +79,7 @@ static void write_text(FILE *fp, const foilx_params_t p, const poly_equilibria_t
     {
         const poly_equilibrium_struct *e = res->eq + i;
         char *x = foilx_arb_mid_str(e->x, digits), *y = foilx_arb_mid_str(e->y, digits);
-        char *xr = foilx_arb_rad_str(e->x), *yr = foilx_arb_rad_str(e->y);
+        char *xr = foilx_arb_rad_str(e->x, digits), *yr = foilx_arb_rad_str(e->y, digits);
         char *U = foilx_arb_mid_str(e->U, digits);
         fprintf(fp, "\nequilibrium %ld%s\n", (long) i + 1, e->on_axis ? " (on the axis y = 0)" : "");
         fprintf(fp, "  x = %s +/- %s\n  y = %s +/- %s\n  U = %s\n", x, xr, y, yr, U);
@@ -135,8 +135,8 @@ static void write_json(FILE *fp, const foilx_params_t p, const poly_equilibria_t
     {
         const poly_equilibrium_struct *e = res->eq + i;
         char *x = foilx_arb_mid_str(e->x, digits), *y = foilx_arb_mid_str(e->y, digits);
-        char *xr = foilx_arb_rad_str(e->x), *yr = foilx_arb_rad_str(e->y);
-        char *U = foilx_arb_mid_str(e->U, digits), *Ur = foilx_arb_rad_str(e->U);
+        char *xr = foilx_arb_rad_str(e->x, digits), *yr = foilx_arb_rad_str(e->y, digits);
+        char *U = foilx_arb_mid_str(e->U, digits), *Ur = foilx_arb_rad_str(e->U, digits);
         fprintf(fp, "%s\n    {\"x\": \"%s\", \"y\": \"%s\", \"x_radius\": \"%s\", \"y_radius\": \"%s\", "
                     "\"U\": \"%s\", \"U_radius\": \"%s\", \"on_axis\": %s,\n     \"potential_type\": \"%s\", "
                     "\"phase_type\": \"%s\",\n     \"hessian_eigenvalues\": [",
@@ -193,7 +193,7 @@ static void write_csv(FILE *fp, const poly_equilibria_t res, slong digits, int a
         const poly_equilibrium_struct *e = res->eq + i;
         char *v[13];
         v[0] = foilx_arb_mid_str(e->x, digits); v[1] = foilx_arb_mid_str(e->y, digits);
-        v[2] = foilx_arb_rad_str(e->x); v[3] = foilx_arb_rad_str(e->y);
+        v[2] = foilx_arb_rad_str(e->x, digits); v[3] = foilx_arb_rad_str(e->y, digits);
         v[4] = foilx_arb_mid_str(e->U, digits);
         v[5] = foilx_arb_mid_str(e->h[0], digits); v[6] = foilx_arb_mid_str(e->h[1], digits);
         lambda_strings(&v[7], &v[8], e->lambda[0], digits);

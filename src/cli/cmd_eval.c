@@ -112,7 +112,8 @@ int cmd_eval(int argc, char **argv)
             fprintf(fp, "{\"status\": \"%s\", \"digits\": %ld", ok ? "certified" : "undecided", digits);
             for (int i = 0; i < 6; i++)
             {
-                char *m = foilx_arb_mid_str(v + i, digits), *r = foilx_arb_rad_str(v + i);
+                char *m, *r;
+                foilx_arb_get_strs(&m, &r, v + i, digits);
                 fprintf(fp, ", \"%s\": \"%s\", \"%s_radius\": \"%s\"", names[i], m, names[i], r);
                 flint_free(m); flint_free(r);
             }
@@ -127,7 +128,8 @@ int cmd_eval(int argc, char **argv)
                                              : "undecided (requested accuracy not reached)");
             for (int i = 0; i < 6; i++)
             {
-                char *m = foilx_arb_mid_str(v + i, digits), *r = foilx_arb_rad_str(v + i);
+                char *m, *r;
+                foilx_arb_get_strs(&m, &r, v + i, digits);
                 fprintf(fp, "%-5s = %s +/- %s\n", names[i], m, r);
                 flint_free(m); flint_free(r);
             }

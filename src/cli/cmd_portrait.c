@@ -359,7 +359,8 @@ int cmd_portrait(int argc, char **argv)
             char cert[256];
             if (orb->status == DIPOLE_ORBIT_CERTIFIED)
             {
-                char *mid = foilx_arb_mid_str(orb->r, 17), *rad = foilx_arb_rad_str(orb->r);
+                char *mid, *rad;
+                foilx_arb_get_strs(&mid, &rad, orb->r, 17);
                 rs[0] = arf_get_d(arb_midref(orb->r), ARF_RND_NEAR);
                 Hs[0] = ks[kk] * ks[kk] / (2 * D->mu * rs[0] * rs[0]) + dipole_d_U(DX, rs[0], 0);
                 nfix = rs[0] < xhi ? 1 : 0;

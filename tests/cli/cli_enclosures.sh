@@ -20,6 +20,7 @@ from fractions import Fraction as F
 foilx = sys.argv[1]
 fails = 0
 checked = 0
+per = {}
 NUM = r'(-?[0-9]+(?:\.[0-9]*)?(?:e[-+]?[0-9]+)?)'
 BALL = re.compile(NUM + r' \+/- ([0-9.]+e[-+][0-9]+|inf)')
 
@@ -39,12 +40,15 @@ def fail(msg):
         print('FAIL: ' + msg, file=sys.stderr)
 
 def contains(lo_ball, hi_ball):
-    """[m - r, m + r] of lo_ball contains the whole of hi_ball (an exact rational interval)."""
+    """[m - r, m + r] of lo_ball contains the whole of hi_ball (an exact rational interval);
+    a point (r = 0, an exact value such as x = 0 on the axis) must lie in hi_ball."""
     (m, r), (a, b) = lo_ball, hi_ball
     if r is None:
         return True
     if b is None:
         return False
+    if r == 0:
+        return a - b <= m <= a + b
     return m - r <= a - b and a + b <= m + r
 
 def compare(what, low, high):
@@ -55,6 +59,7 @@ def compare(what, low, high):
         return
     for (ln, lm, lr), (hn, hm, hr) in zip(low, high):
         checked += 1
+        per[what.split()[0]] = per.get(what.split()[0], 0) + 1
         if ln != hn:
             fail('%s: labels differ: %s vs %s' % (what, ln, hn))
         elif not contains((dec(lm), dec(lr)), (dec(hm), dec(hr))):
@@ -223,6 +228,7 @@ for ps in bif_sets:
             continue
         for (pol, m, r), c in zip(balls, crit):
             checked += 1
+            per['bifurcation'] = per.get('bifurcation', 0) + 1
             lo, hi = refine(c['polynomial'], F(c['interval'][0]), F(c['interval'][1]), F(1, 10 ** 40))
             if not contains((dec(m), dec(r)), ((lo + hi) / 2, (hi - lo) / 2)):
                 fail('%s: %s: %s +/- %s does not contain the root in [%s, %s]'
@@ -230,7 +236,11 @@ for ps in bif_sets:
     except Exception as e:
         fail('%s: %s' % (what, e))
 
-print('cli_enclosures: %d printed balls checked, %d failures' % (checked, fails))
+print('cli_enclosures: %d printed balls checked (%s), %d failures'
+      % (checked, ', '.join('%s %d' % kv for kv in sorted(per.items())), fails))
+for cmd in ('equilibria', 'eval', 'dipole', 'bifurcation'):
+    if per.get(cmd, 0) == 0:
+        fail('no ball of %s was checked' % cmd)
 print('cli_enclosures: ' + ('PASS' if fails == 0 else 'FAIL'))
 sys.exit(1 if fails else 0)
 EOF

@@ -1,46 +1,265 @@
-/* output: printed "midpoint +/- radius" encloses the ball (random balls,
-   including midpoints far below the radius, printed as 0); outfiles appear
-   only on commit and leave nothing on abort; JSON strings are escaped. */
+/* output: the printed pair "mid +/- rad" of foilx_arb_get_strs encloses the
+   whole ball, checked exactly (both decimals read as rationals) on random
+   balls at 1..60 digits: tiny and zero radii, midpoints far below the radius
+   (printed as 0), near powers of 10, zero, exact points; outfiles appear only
+   on commit and leave nothing on abort; JSON strings are escaped. */
 #include <string.h>
 #include <unistd.h>
 #include <sys/stat.h>
+#include <flint/fmpq.h>
 #include "harness.h"
 #include "output.h"
+
+/* s = n 10^e as an exact rational; 0 if s is not a decimal. */
+static int decimal_to_fmpq(fmpq_t q, const char *s)
+{
+    char *digits = flint_malloc(strlen(s) + 1);
+    const char *p = s;
+    size_t k = 0;
+    long frac = 0, e = 0;
+    int neg = 0, dot = 0, ok = 1;
+    fmpz_t t;
+    if (*p == '-')
+    {
+        neg = 1;
+        p++;
+    }
+    for (; *p && *p != 'e'; p++)
+        if (*p == '.' && !dot)
+            dot = 1;
+        else if (*p >= '0' && *p <= '9')
+        {
+            digits[k++] = *p;
+            frac += dot;
+        }
+        else
+            ok = 0;
+    digits[k] = '\0';
+    if (*p == 'e')
+    {
+        char *end;
+        e = strtol(p + 1, &end, 10);
+        if (end == p + 1 || *end)
+            ok = 0;
+    }
+    fmpz_init(t);
+    if (!ok || k == 0 || fmpz_set_str(fmpq_numref(q), digits, 10))
+        ok = 0;
+    else
+    {
+        e -= frac;
+        fmpz_one(fmpq_denref(q));
+        fmpz_ui_pow_ui(t, 10, (ulong) (e < 0 ? -e : e));
+        if (e >= 0)
+            fmpz_mul(fmpq_numref(q), fmpq_numref(q), t);
+        else
+            fmpz_set(fmpq_denref(q), t);
+        fmpq_canonicalise(q);
+        if (neg)
+            fmpq_neg(q, q);
+    }
+    fmpz_clear(t);
+    flint_free(digits);
+    return ok;
+}
+
+/* [m - r, m + r] (exact) contains the ball x: m - r <= mid - rad and mid + rad <= m + r. */
+static int pair_encloses(const fmpq_t m, const fmpq_t r, const arb_t x)
+{
+    fmpq_t a, b, lo, hi;
+    int ok;
+    fmpq_init(a); fmpq_init(b); fmpq_init(lo); fmpq_init(hi);
+    arf_get_fmpq(a, arb_midref(x));
+    arf_t t;
+    arf_init(t);
+    arf_set_mag(t, arb_radref(x));
+    arf_get_fmpq(b, t);
+    arf_clear(t);
+    fmpq_sub(lo, m, r);
+    fmpq_add(hi, m, r);
+    fmpq_sub(a, a, b);           /* lower end of x */
+    ok = fmpq_cmp(lo, a) <= 0;
+    fmpq_add(a, a, b);
+    fmpq_add(a, a, b);           /* upper end of x */
+    ok = ok && fmpq_cmp(a, hi) <= 0;
+    fmpq_clear(a); fmpq_clear(b); fmpq_clear(lo); fmpq_clear(hi);
+    return ok;
+}
+
+/* One random ball of the kinds that matter. */
+static void random_ball(arb_t x, flint_rand_t st, slong digits)
+{
+    switch (n_randint(st, 8))
+    {
+        case 0:  /* anything */
+            arb_randtest(x, st, 200, 10);
+            break;
+        case 1:  /* tiny midpoint, wide radius (printed as 0) */
+            arb_randtest(x, st, 200, 10);
+            arf_mul_2exp_si(arb_midref(x), arb_midref(x), -(slong) n_randint(st, 100));
+            break;
+        case 2:  /* radius far below the digits (the case of issue 9) */
+            arb_randtest(x, st, 300, 6);
+            mag_mul_2exp_si(arb_radref(x), arb_radref(x), -(slong) (digits * 3.33) - 30 - (slong) n_randint(st, 200));
+            break;
+        case 3:  /* exact point */
+            arb_randtest_exact(x, st, 1 + n_randint(st, 300), 8);
+            break;
+        case 4:  /* zero midpoint */
+            arf_zero(arb_midref(x));
+            mag_randtest(arb_radref(x), st, 10);
+            break;
+        case 5:  /* near a power of 10: 10^k (1 +- eps), eps tiny */
+        {
+            arb_t t;
+            arb_init(t);
+            arb_ui_pow_ui(x, 10, n_randint(st, 40), 400);
+            if (n_randint(st, 2))
+                arb_inv(x, x, 400);
+            arb_randtest(t, st, 100, 4);
+            arb_mul_2exp_si(t, t, -(slong) n_randint(st, 250));
+            arb_add_ui(t, t, 1, 400);
+            arb_mul(x, x, t, 400);
+            if (n_randint(st, 2))
+                arb_neg(x, x);
+            if (n_randint(st, 2))
+                mag_zero(arb_radref(x));
+            else
+                mag_mul_2exp_si(arb_radref(x), arb_radref(x), -(slong) n_randint(st, 200));
+            arb_clear(t);
+            break;
+        }
+        case 6:  /* exact decimal with few digits (printed exactly: radius 0) */
+        {
+            fmpz_t n;
+            fmpz_init(n);
+            fmpz_randtest(n, st, 20);
+            arb_set_fmpz(x, n);
+            arb_mul_2exp_si(x, x, -(slong) n_randint(st, 10));
+            fmpz_clear(n);
+            break;
+        }
+        default:  /* a value of the size foilx prints, radius near the digits */
+            arb_randtest(x, st, 200, 3);
+            mag_set_ui_2exp_si(arb_radref(x), 1 + n_randint(st, 1000),
+                               -(slong) (digits * 3.33) - (slong) n_randint(st, 20) + 5);
+            break;
+    }
+}
 
 int main(void)
 {
     flint_rand_t st;
     flint_randinit(st);
-    for (long iter = 0; iter < TEST_ITERS(2000); iter++)
+    fmpq_t qm, qr;
+    fmpq_init(qm); fmpq_init(qr);
+    for (long iter = 0; iter < TEST_ITERS(20000); iter++)
     {
-        arb_t x, y;
-        char buf[256];
-        slong digits = 1 + n_randint(st, 30);
-        arb_init(x); arb_init(y);
-        arb_randtest(x, st, 200, 12);
-        if (n_randint(st, 3) == 0)   /* tiny midpoint, wide radius */
-            arb_mul_2exp_si(x, x, -(slong) n_randint(st, 100));
-        if (arb_is_finite(x))
+        arb_t x;
+        slong digits = iter % 5 == 0 ? 1 + n_randint(st, 60) : 1 + n_randint(st, 20);
+        arb_init(x);
+        random_ball(x, st, digits);
+        char *m, *r;
+        int finite = foilx_arb_get_strs(&m, &r, x, digits);
+        if (!arb_is_finite(x))
+            TEST_CHECK(!finite && !strcmp(r, "inf"), "'%s +/- %s' for a non-finite ball", m, r);
+        else if (!strcmp(r, "inf"))
+            TEST_CHECK(0, "finite ball printed with radius inf: %s (digits %ld)", m, (long) digits);
+        else
         {
-            char *m = foilx_arb_mid_str(x, digits), *r = foilx_arb_rad_str(x);
-            snprintf(buf, sizeof buf, "%s +/- %s", m, r);
-            /* The midpoint string is rounded to digits: allow that rounding. */
-            TEST_CHECK(arb_set_str(y, buf, 256) == 0, "unparsable '%s'", buf);
-            if (!arf_is_zero(arb_midref(x)))
-                arb_add_error_2exp_si(y, arf_abs_bound_lt_2exp_si(arb_midref(x)) - (slong) (digits * 3.32) + 4);
-            TEST_CHECK(arb_contains(y, x), "'%s' (digits %ld) does not enclose the ball", buf, (long) digits);
-            if (!strcmp(m, "0"))
+            int okm = decimal_to_fmpq(qm, m), okr = decimal_to_fmpq(qr, r);
+            TEST_CHECK(okm && okr, "unparsable '%s +/- %s'", m, r);
+            if (okm && okr && !pair_encloses(qm, qr, x))
             {
-                /* printed as 0: 0 +/- r must enclose the ball without any allowance */
-                snprintf(buf, sizeof buf, "0 +/- %s", r);
-                arb_set_str(y, buf, 256);
-                TEST_CHECK(arb_contains(y, x), "'%s' does not enclose the ball", buf);
+                char *xs = arb_get_str(x, 80, 0);
+                TEST_CHECK(0, "'%s +/- %s' (digits %ld) does not enclose the ball %s (mid ", m, r, (long) digits, xs);
+                arf_fprint(stderr, arb_midref(x));
+                fprintf(stderr, ", rad ");
+                arf_t rr;
+                arf_init(rr);
+                arf_set_mag(rr, arb_radref(x));
+                arf_fprint(stderr, rr);
+                arf_clear(rr);
+                fprintf(stderr, ")\n");
+                flint_free(xs);
             }
-            flint_free(m);
-            flint_free(r);
+            /* the radius is the short d.dd e+-XX of %.2e */
+            TEST_CHECK(strlen(r) >= 8 && r[1] == '.' && r[4] == 'e', "radius '%s' not in d.dd e+-XX form", r);
+            /* not wasteful: below 1.02 (rad + 6 |mid| 10^-digits), the midpoint's
+               rounding being at most 5 |mid| 10^-digits */
+            if (okm && okr && strcmp(m, "0"))
+            {
+                fmpq_t qb, t;
+                fmpz_t p10;
+                arf_t rr;
+                fmpq_init(qb); fmpq_init(t);
+                fmpz_init(p10);
+                arf_init(rr);
+                arf_get_fmpq(t, arb_midref(x));
+                fmpq_abs(t, t);
+                fmpq_mul_ui(t, t, 6);
+                fmpz_ui_pow_ui(p10, 10, digits);
+                fmpq_div_fmpz(t, t, p10);
+                arf_set_mag(rr, arb_radref(x));
+                arf_get_fmpq(qb, rr);
+                fmpq_add(qb, qb, t);
+                fmpq_mul_ui(qb, qb, 51);
+                fmpz_set_ui(p10, 50);
+                fmpq_div_fmpz(qb, qb, p10);
+                TEST_CHECK(fmpq_cmp(qr, qb) <= 0, "radius '%s' for '%s' (digits %ld) is wasteful", r, m, (long) digits);
+                fmpq_clear(qb); fmpq_clear(t);
+                fmpz_clear(p10);
+                arf_clear(rr);
+            }
+            /* exact and printed exactly: radius 0 */
+            if (arb_is_exact(x) && okm && strcmp(m, "0"))
+            {
+                fmpq_t a;
+                fmpq_init(a);
+                arf_get_fmpq(a, arb_midref(x));
+                if (fmpq_equal(a, qm))
+                    TEST_CHECK(!strcmp(r, "0.00e+00"), "exact '%s' printed with radius %s", m, r);
+                fmpq_clear(a);
+            }
         }
-        arb_clear(x); arb_clear(y);
+        /* the single strings are the pair's */
+        char *m1 = foilx_arb_mid_str(x, digits), *r1 = foilx_arb_rad_str(x, digits);
+        TEST_CHECK(!strcmp(m1, m) && !strcmp(r1, r), "'%s +/- %s' vs '%s +/- %s'", m1, r1, m, r);
+        flint_free(m1); flint_free(r1);
+        flint_free(m);
+        flint_free(r);
+        arb_clear(x);
     }
+    {
+        /* the two reproductions of issue 9, in miniature: 40 digits of a ball of radius 2e-50 */
+        arb_t x;
+        char *m, *r;
+        arb_init(x);
+        arb_set_str(x, "0.79648596367058896863573925606730381076430832213762867266544242222474412748686520 +/- 2e-60", 300);
+        foilx_arb_get_strs(&m, &r, x, 40);
+        TEST_CHECK(!strcmp(m, "0.7964859636705889686357392560673038107643"), "midpoint %s", m);
+        TEST_CHECK(decimal_to_fmpq(qm, m) && decimal_to_fmpq(qr, r) && pair_encloses(qm, qr, x), "%s +/- %s", m, r);
+        flint_free(m); flint_free(r);
+        arb_set_str(x, "-0.18738384934051704 +/- 1.3e-25", 300);
+        foilx_arb_get_strs(&m, &r, x, 15);
+        TEST_CHECK(!strcmp(m, "-0.187383849340517"), "midpoint %s", m);
+        TEST_CHECK(decimal_to_fmpq(qm, m) && decimal_to_fmpq(qr, r) && pair_encloses(qm, qr, x), "%s +/- %s", m, r);
+        flint_free(m); flint_free(r);
+        /* exact zero and exact short decimals */
+        arb_zero(x);
+        foilx_arb_get_strs(&m, &r, x, 15);
+        TEST_CHECK(!strcmp(m, "0") && !strcmp(r, "0.00e+00"), "%s +/- %s", m, r);
+        flint_free(m); flint_free(r);
+        arb_set_d(x, -2.5);
+        foilx_arb_get_strs(&m, &r, x, 12);
+        TEST_CHECK(!strcmp(r, "0.00e+00"), "-2.5 printed %s +/- %s", m, r);
+        flint_free(m); flint_free(r);
+        arb_indeterminate(x);
+        TEST_CHECK(foilx_arb_get_strs(NULL, &r, x, 15) == 0 && !strcmp(r, "inf"), "nan radius %s", r);
+        flint_free(r);
+        arb_clear(x);
+    }
+    fmpq_clear(qm); fmpq_clear(qr);
 
     char dir[] = "/tmp/foilx_t_output_XXXXXX", path[128];
     TEST_CHECK(mkdtemp(dir) != NULL, "mkdtemp");
