@@ -6,7 +6,7 @@
 # among them, each interval printed at the default digits must contain the interval printed
 # at high digits (which contains the true value); bifurcation (fixed digits) is checked
 # against its roots refined exactly from the JSON's isolating intervals. Decimals are read
-# exactly (python3 fractions).
+# exactly (python3 fractions). The printed boxes of distinct equilibria must be disjoint.
 set -u
 foilx=$1
 if ! command -v python3 > /dev/null 2>&1; then
@@ -139,6 +139,13 @@ for ps in eq_sets:
             jl, jh = json.loads(run(base + ['--format', 'json'])), json.loads(run(hi + ['--format', 'json']))
             if jl['count'] > 0:
                 compare(what + ' --format json', json_balls(jl), json_balls(jh))
+                # the printed boxes of distinct equilibria are disjoint
+                boxes = [[(dec(e[k]), dec(e[k + '_radius'])) for k in ('x', 'y')] for e in jl['equilibria']]
+                for i in range(len(boxes)):
+                    for j in range(i):
+                        if all(r1 is None or r2 is None or abs(m1 - m2) <= r1 + r2
+                               for (m1, r1), (m2, r2) in zip(boxes[i], boxes[j])):
+                            fail('%s: the printed boxes of equilibria %d and %d meet' % (what, j + 1, i + 1))
                 compare(what + ' --format csv', csv_balls(run(base + ['--format', 'csv'])),
                         csv_balls(run(hi + ['--format', 'csv'])))
                 # LaTeX prints the midpoints only: they are the text's, so the text's radii cover them
