@@ -26,8 +26,19 @@ void cont_d_eval(double *F, double *J, const model_d_t base, cont_param param, c
     if (J == NULL)
         return;
     /* U depends smoothly on lambda; a central difference is accurate to
-       ~1e-10 relative, enough for the Newton matrix and the tangent. */
+       ~1e-10 relative, enough for the Newton matrix and the tangent. For
+       lambda = a the step moves the contact circles by h: near a circle the
+       gradient varies on the scale of the gap g (it blows up like 1/g), so
+       the step is kept below g / 1000 (relative truncation error ~1e-6);
+       otherwise dF/da is wrong there, the corrector converges slowly and the
+       steps stop growing (issue 9). U is quadratic in q1, q2: no limit. */
     double h = 1e-6 * (1.0 + fabs(u[2])), Fp[2], Fm[2];
+    if (param == CONT_PARAM_A)
+    {
+        double dl, dr;
+        model_d_source_distances(&dl, &dr, M, u[0], u[1]);
+        h = fmin(h, 1e-3 * (fmin(dl, dr) - M->R));
+    }
     cont_d_model_at(M, base, param, u[2] + h);
     model_d_eval(NULL, Fp, NULL, M, u[0], u[1]);
     cont_d_model_at(M, base, param, u[2] - h);
