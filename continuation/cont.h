@@ -70,7 +70,14 @@ typedef struct
     int branch;            /* branch on which it was met (-1: none) */
     slong index;           /* index of the point after it on that branch */
     int refined;           /* 1 if Newton on the extended system converged */
-    char note[96];
+    /* contact and escape events: where the branch meets the boundary, estimated
+       by extrapolating along the last tangent (contact: the gap to 0; escape:
+       1/|(x, y)| to 0); NAN if the branch does not head there */
+    double lambda_end;
+    double gap;            /* contact: distance to the nearest circle minus R at the last point */
+    int circle;            /* contact: -1 the circle around (-a, 0), +1 around (a, 0), 2 both
+                              (they touch at the origin, a = R); 0 otherwise */
+    char note[160];
 }
 cont_special_struct;
 

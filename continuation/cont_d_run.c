@@ -219,6 +219,9 @@ static int special_add(cont_result_t r, cont_special_kind kind, const double *u,
     s->refined = refined;
     s->dlambda = dlam;
     s->residual = res;
+    s->lambda_end = NAN;
+    s->gap = NAN;
+    s->circle = 0;
     snprintf(s->note, sizeof s->note, "%s", note ? note : "");
     return (int) r->nspecial++;
 }
@@ -270,6 +273,70 @@ static double domain_gap(const model_d_t base, cont_param param, const double *u
     return fmin(dl, dr) - M->R;
 }
 
+/* Gaps g[i] = |(x, y) - c_i| - R to the circles around c_0 = (-a, 0) and
+   c_1 = (a, 0) at u, and their derivatives dg[i] along t (for lambda = a the
+   centres move too). */
+static void circle_gaps(double *g, double *dg, const model_d_t base, cont_param param, const double *u,
+                        const double *t)
+{
+    model_d_t M;
+    cont_d_model_at(M, base, param, u[2]);
+    for (int i = 0; i < 2; i++)
+    {
+        double dx = u[0] - (i ? M->a : -M->a), d = hypot(dx, u[1]);
+        double dlam = param == CONT_PARAM_A ? (i ? -dx / d : dx / d) : 0;
+        g[i] = d - M->R;
+        dg[i] = (dx * t[0] + u[1] * t[1]) / d + dlam * t[2];
+    }
+}
+
+/* Arclength from u along t to the nearest circle it heads into (INFINITY if
+   none), and that circle's index in *ic. */
+static double contact_distance(int *ic, const model_d_t base, cont_param param, const double *u, const double *t)
+{
+    double g[2], dg[2], s = INFINITY;
+    circle_gaps(g, dg, base, param, u, t);
+    *ic = g[1] < g[0];
+    for (int i = 0; i < 2; i++)
+        if (dg[i] < 0 && g[i] / -dg[i] < s)
+        {
+            s = g[i] / -dg[i];
+            *ic = i;
+        }
+    return s;
+}
+
+/* Ends branch b at the contact circle: the last point u (tangent t) stays the
+   branch's end; the event names the circle (both when the equilibrium is
+   where they touch, a = R, at the origin), the gap there and the parameter
+   where the extrapolated branch meets the circle. how says why it stopped
+   (NULL: the gap fell below 1e-9 R). */
+static void contact_end(cont_result_t r, cont_branch_struct *b, int bi, const double *u, const double *t,
+                        const model_d_t base, cont_param param, const char *how)
+{
+    model_d_t M;
+    double g[2], dg[2], s;
+    int ic;
+    cont_d_model_at(M, base, param, u[2]);
+    circle_gaps(g, dg, base, param, u, t);
+    s = contact_distance(&ic, base, param, u, t);
+    int in = g[1] < g[0];   /* the nearest circle */
+    if (dg[in] < 0)
+        s = g[in] / -dg[in];
+    int circle = fmax(g[0], g[1]) < 1e-6 * M->R ? 2 : in ? 1 : -1;
+    double lend = isfinite(s) ? u[2] + s * t[2] : NAN;
+    char note[160];
+    snprintf(note, sizeof note, "the equilibrium reaches %s: gap %.1e R at the last point%s%s; contact at %s = %.12g",
+             circle == 2 ? "both contact circles (they touch at the origin, a = R)"
+                         : circle > 0 ? "the contact circle around (a, 0)" : "the contact circle around (-a, 0)",
+             fmin(g[0], g[1]) / M->R, how ? ", " : "", how ? how : "", cont_param_name(param), lend);
+    b->end = CONT_SP_CONTACT;
+    int k = special_add(r, CONT_SP_CONTACT, u, bi, b->n - 1, 0, 0, 0, note);
+    r->sp[k].lambda_end = lend;
+    r->sp[k].gap = fmin(g[0], g[1]);
+    r->sp[k].circle = circle;
+}
+
 static void type_note(char *buf, size_t n, cont_pot_type a, cont_pot_type b)
 {
     if (a != b)
@@ -284,17 +351,15 @@ static void trace(cont_result_t r, tasks_struct *T, slong k, const model_d_t bas
 {
     cont_param param = o->param;
     double u[3], t[3], hmax = o->hmax > 0 ? o->hmax : (o->hi - o->lo) / 40;
-    double escape;
     model_d_t M0;
     memcpy(u, T->v[k].u, sizeof u);
     memcpy(t, T->v[k].t, sizeof t);
     cont_d_model_at(M0, base, param, u[2]);
-    escape = o->escape > 0 ? o->escape : 50 * (fabs(M0->a) + M0->R);
     int bi = (int) r->nbranch;
     cont_branch_struct *b = branch_new(r, T->v[k].sp);
     branch_push(b, base, param, u);
     double h = fmin(o->h0, hmax), tl = 0, bd = 0;
-    int have_tests = 0;
+    int have_tests = 0, creep = 0;
     if (T->v[k].sp < 0)
     {
         tl = t[2];
@@ -304,8 +369,20 @@ static void trace(cont_result_t r, tasks_struct *T, slong k, const model_d_t bas
     for (slong step = 0; ; step++)
     {
         double v[3], tn[3];
+        /* the size of the configuration at this lambda (for lambda = a it moves) */
+        model_d_t Mu;
+        cont_d_model_at(Mu, base, param, u[2]);
+        double size = fabs(Mu->a) + Mu->R, ru = hypot(u[0], u[1]);
+        double escape = o->escape > 0 ? o->escape : 50 * size;
+        int ic;
+        double sc = contact_distance(&ic, base, param, u, t);
         if (step >= o->max_steps)
         {
+            if (domain_gap(base, param, u) < 1e-5 * M0->R && isfinite(sc))
+            {
+                contact_end(r, b, bi, u, t, base, param, "the step limit met near it");
+                return;
+            }
             b->end = CONT_SP_STALLED;
             special_add(r, CONT_SP_STALLED, u, bi, b->n, 0, 0, 0, "maximum number of steps");
             return;
@@ -317,11 +394,13 @@ static void trace(cont_result_t r, tasks_struct *T, slong k, const model_d_t bas
             h *= 0.5;
             if (h < o->hmin)
             {
-                double gap = domain_gap(base, param, u);
-                b->end = gap < 1e-5 * M0->R ? CONT_SP_CONTACT : CONT_SP_STALLED;
-                special_add(r, b->end, u, bi, b->n, 0, 0, 0,
-                            b->end == CONT_SP_CONTACT ? "the equilibrium reaches a contact circle"
-                                                      : "step size below the minimum");
+                if (domain_gap(base, param, u) < 1e-5 * M0->R)
+                    contact_end(r, b, bi, u, t, base, param, "steps below the minimum near it");
+                else
+                {
+                    b->end = CONT_SP_STALLED;
+                    special_add(r, b->end, u, bi, b->n, 0, 0, 0, "step size below the minimum");
+                }
                 return;
             }
             continue;
@@ -341,11 +420,20 @@ static void trace(cont_result_t r, tasks_struct *T, slong k, const model_d_t bas
             b->end = CONT_SP_RANGE_END;
             return;
         }
-        if (hypot(v[0], v[1]) > escape)
+        double rv = hypot(v[0], v[1]);
+        if (rv > escape && rv > ru)
         {
+            /* 1/|(x, y)| along the tangent, extrapolated to 0 */
+            double dr = (v[0] * tn[0] + v[1] * tn[1]) / rv, lend = NAN;
+            char enote[160];
+            if (dr > 0)
+                lend = v[2] + tn[2] * rv / dr;
+            snprintf(enote, sizeof enote, "the equilibrium escapes to infinity: |(x, y)| = %.3g (a + R) and growing; "
+                     "1/|(x, y)| -> 0 at %s = %.6g (extrapolated)", rv / size, cont_param_name(param), lend);
             branch_push(b, base, param, v);
             b->end = CONT_SP_ESCAPE;
-            special_add(r, CONT_SP_ESCAPE, v, bi, b->n - 1, 0, 0, 0, "the equilibrium escapes to infinity");
+            int ke = special_add(r, CONT_SP_ESCAPE, v, bi, b->n - 1, 0, 0, 0, enote);
+            r->sp[ke].lambda_end = lend;
             return;
         }
         /* exact symmetry: keep symmetric branches exactly symmetric */
@@ -435,14 +523,31 @@ static void trace(cont_result_t r, tasks_struct *T, slong k, const model_d_t bas
         have_tests = 1;
         if (domain_gap(base, param, v) < 1e-9 * M0->R)
         {
-            b->end = CONT_SP_CONTACT;
-            special_add(r, CONT_SP_CONTACT, v, bi, b->n - 1, 0, 0, 0, "the equilibrium reaches a contact circle");
+            contact_end(r, b, bi, v, tn, base, param, NULL);
+            return;
+        }
+        /* heading into a circle with steps far below the arclength left to it:
+           the step control is stuck (before issue 9 this crept to the step
+           limit); after 25 such steps end at the circle, extrapolated */
+        double scn = contact_distance(&ic, base, param, v, tn);
+        creep = domain_gap(base, param, v) < 1e-5 * M0->R && h < 1e-3 * scn ? creep + 1 : 0;
+        if (creep >= 25)
+        {
+            contact_end(r, b, bi, v, tn, base, param, "the steps stalled near it");
             return;
         }
         memcpy(u, v, sizeof u);
         memcpy(t, tn, sizeof t);
-        if (its <= 2)
-            h = fmin(1.5 * h, hmax);
+        /* far out (beyond 5 (a + R)) the configuration looks the same on the
+           scale |(x, y)|: the cap grows with it there (2% of |(x, y)|) and
+           so does the step after three iterations (the corrector's step test
+           needs three there when the steps are a fixed fraction of the
+           scale), so that an escape to infinity takes O(log) steps rather
+           than |(x, y)| / hmax */
+        int far = rv > 5 * size;
+        double hcap = far ? fmax(hmax, 0.02 * rv) : hmax;
+        if (its <= 2 || (far && its == 3))
+            h = fmin(1.5 * h, hcap);
         else if (its >= 5)
             h *= 0.7;
     }

@@ -70,6 +70,17 @@ void cont_write_json(FILE *fp, const cont_result_t r, cont_param param, const ch
         json_num(fp, s->dlambda);
         fprintf(fp, ", \"residual\": ");
         json_num(fp, s->residual);
+        if (s->kind == CONT_SP_CONTACT)
+        {
+            fprintf(fp, ", \"circle\": \"%s\", \"gap\": ",
+                    s->circle == 2 ? "both" : s->circle > 0 ? "right" : s->circle < 0 ? "left" : "none");
+            json_num(fp, s->gap);
+        }
+        if (s->kind == CONT_SP_CONTACT || s->kind == CONT_SP_ESCAPE)
+        {
+            fprintf(fp, ", \"%s_end\": ", cont_param_name(param));
+            json_num(fp, s->lambda_end);
+        }
         fprintf(fp, ", \"note\": ");
         foilx_json_string(fp, s->note);
         fprintf(fp, "}%s\n", i + 1 < r->nspecial ? "," : "");
