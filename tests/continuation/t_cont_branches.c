@@ -10,6 +10,7 @@
 #include "harness.h"
 #include "cont.h"
 #include "poly_equilibria.h"
+#include "cont_bif.h"
 
 static void run(cont_result_t r, const char *q1, const char *q2, const char *R, double lo, double hi, int seeds,
                 model_d_t M)
@@ -168,6 +169,116 @@ static void check_against_core(const char *q1, const char *q2, const char *his, 
     foilx_params_clear(p);
 }
 
+/* Physical ends (issue 9): for lambda = a over lo:hi crossing a = R every
+   branch ends with a named reason well under the step limit, and the branch
+   that runs into the contact circles ends with one "contact" event where the
+   two circles touch (the origin, a = R: the closed form) and where the
+   certified table has a critical value from the contact polynomials. Before
+   the fix (5, 1), (1, 5), (-3, 1), (2, -1) crept to the step limit at
+   a = 1.00005 and ended "stalled". */
+static void check_boundary_ends(const char *q1, const char *q2, const char *Rs, double R, double lo, double hi)
+{
+    cont_result_t r;
+    model_d_t M;
+    cont_opts_t o;
+    cont_opts_init(o);
+    run(r, q1, q2, Rs, lo, hi, 5, M);
+    slong total = 0;
+    int ncontact = 0;
+    for (slong i = 0; i < r->nbranch; i++)
+    {
+        const cont_branch_struct *b = r->br + i;
+        total += b->n;
+        TEST_CHECK(b->end == CONT_SP_RANGE_END || b->end == CONT_SP_CONTACT || b->end == CONT_SP_ESCAPE
+                   || b->end == CONT_SP_PITCHFORK_Y || b->end == CONT_SP_PITCHFORK_X,
+                   "(%s,%s,R=%s) branch %ld ends '%s' at a=%.10g", q1, q2, Rs, (long) i,
+                   cont_special_kind_name(b->end), b->pt[b->n - 1].lambda);
+        TEST_CHECK(b->n < o->max_steps / 4, "(%s,%s,R=%s) branch %ld: %ld points (step limit %ld)", q1, q2, Rs,
+                   (long) i, (long) b->n, (long) o->max_steps);
+    }
+    TEST_CHECK(total < 2000, "(%s,%s,R=%s): %ld points in all", q1, q2, Rs, (long) total);
+    /* the certified contact value: a critical value whose origin names a contact circle, near R */
+    foilx_params_t p;
+    foilx_params_init(p);
+    foilx_params_set_str(p, "q1", q1);
+    foilx_params_set_str(p, "q2", q2);
+    foilx_params_set_str(p, "R", Rs);
+    bif_table_t T;
+    bif_opts_t bo;
+    bif_opts_init(bo);
+    fmpq_set_si(bo->lo, 1, 10);
+    fmpq_set_si(bo->hi, 4, 1);
+    bif_table_init(T);
+    TEST_CHECK(bif_table_compute(T, p, bo) == BIF_OK, "(%s,%s,R=%s) table: %s", q1, q2, Rs, T->reason);
+    double acert = NAN;
+    for (slong i = 0; i < T->ncrit; i++)
+    {
+        double c = arf_get_d(arb_midref(T->crit[i].value), ARF_RND_NEAR);
+        if (strstr(T->crit[i].origin, "contact circle") && fabs(c - R) < 1e-6 * R)
+            acert = c;
+    }
+    TEST_CHECK(fabs(acert - R) < 1e-15 * R, "(%s,%s,R=%s): certified contact value %.17g, expected R", q1, q2, Rs, acert);
+    for (slong i = 0; i < r->nspecial; i++)
+    {
+        const cont_special_struct *s = r->sp + i;
+        TEST_CHECK(s->kind != CONT_SP_STALLED, "(%s,%s,R=%s) stalled at a=%.10g: %s", q1, q2, Rs, s->lambda, s->note);
+        if (s->kind != CONT_SP_CONTACT)
+            continue;
+        ncontact++;
+        TEST_CHECK(s->circle == 2, "(%s,%s,R=%s) contact with circle %d, expected both (the origin)", q1, q2, Rs,
+                   s->circle);
+        TEST_CHECK(s->gap >= 0 && s->gap < 1e-9 * R, "(%s,%s,R=%s) contact gap %g", q1, q2, Rs, s->gap);
+        TEST_CHECK(fabs(s->lambda - acert) < 1e-7 * R && fabs(s->lambda_end - acert) < 1e-8 * R,
+                   "(%s,%s,R=%s) contact at a=%.17g (extrapolated %.17g), certified %.17g", q1, q2, Rs, s->lambda,
+                   s->lambda_end, acert);
+        TEST_CHECK(hypot(s->x, s->y) < 1e-6 * R, "(%s,%s,R=%s) contact at (%g, %g), expected the origin", q1, q2, Rs,
+                   s->x, s->y);
+    }
+    TEST_CHECK(ncontact == 1, "(%s,%s,R=%s): %d contact events, expected 1", q1, q2, Rs, ncontact);
+    bif_table_clear(T);
+    bif_opts_clear(bo);
+    foilx_params_clear(p);
+    cont_result_clear(r);
+}
+
+/* Escape (lambda = q2, q1 = 2, a = 2, q2 in [-3, -1]): the two far equilibria
+   on each side run to infinity as q2 -> -q1 (for q1 = -q2 there are none
+   off x = 0): four "escape" events, 1/|z| extrapolating to q2 = -2, and no
+   branch near the step limit. */
+static void check_escape(void)
+{
+    foilx_params_t p;
+    model_d_t M;
+    foilx_params_init(p);
+    foilx_params_set_str(p, "q1", "2");
+    foilx_params_set_str(p, "q2", "-1");
+    foilx_params_set_str(p, "a", "2");
+    model_d_init(M, p);
+    cont_opts_t o;
+    cont_opts_init(o);
+    o->param = CONT_PARAM_Q2;
+    o->lo = -3;
+    o->hi = -1;
+    cont_result_t r;
+    cont_result_init(r);
+    cont_d_run(r, M, NULL, 0, 0, o);
+    int nesc = 0;
+    for (slong i = 0; i < r->nbranch; i++)
+        TEST_CHECK(r->br[i].end != CONT_SP_STALLED && r->br[i].n < o->max_steps / 4,
+                   "escape run: branch %ld ends '%s' after %ld points", (long) i,
+                   cont_special_kind_name(r->br[i].end), (long) r->br[i].n);
+    for (slong i = 0; i < r->nspecial; i++)
+        if (r->sp[i].kind == CONT_SP_ESCAPE)
+        {
+            nesc++;
+            TEST_CHECK(fabs(r->sp[i].lambda_end + 2) < 5e-3, "escape extrapolated to q2=%.10g, expected -2",
+                       r->sp[i].lambda_end);
+        }
+    TEST_CHECK(nesc == 4, "%d escape events, expected 4", nesc);
+    cont_result_clear(r);
+    foilx_params_clear(p);
+}
+
 int main(void)
 {
     check_against_core("1", "1", "3", 3.0);
@@ -235,6 +346,57 @@ int main(void)
             }
         TEST_CHECK(npitch == 1, "(5,1): %d pitchforks", npitch);
         cont_result_clear(r);
+    }
+    check_boundary_ends("1", "1", "1", 1.0, 0.2, 4);
+    check_boundary_ends("1", "-1", "1", 1.0, 0.2, 4);
+    check_boundary_ends("5", "1", "1", 1.0, 0.2, 4);
+    check_boundary_ends("1", "5", "1", 1.0, 0.2, 4);
+    check_boundary_ends("-3", "1", "1", 1.0, 0.2, 4);
+    check_boundary_ends("2", "-1", "1", 1.0, 0.2, 4);
+    check_boundary_ends("5", "1", "3/2", 1.5, 0.3, 4);
+    check_escape();
+    /* q2 = 0: U = c q1^2 ln(1 - R^2/D1) is monotone in D1, no equilibrium, no branch */
+    {
+        cont_result_t r;
+        model_d_t M;
+        run(r, "1", "0", "1", 0.2, 4, 5, M);
+        TEST_CHECK(r->nbranch == 0, "q2 = 0: %ld branches", (long) r->nbranch);
+        cont_result_clear(r);
+    }
+    /* lambda = q2 -> 0 (q1 = 2, a = 2, q2 in [-0.2, 1]): from both sides the
+       axis equilibrium runs into the weak source's circle alone, at q2 = 0
+       (closed form: the q2 terms vanish; the gap goes like q2^2) */
+    {
+        foilx_params_t p;
+        model_d_t M;
+        foilx_params_init(p);
+        foilx_params_set_str(p, "q1", "2");
+        foilx_params_set_str(p, "q2", "1");
+        foilx_params_set_str(p, "a", "2");
+        model_d_init(M, p);
+        cont_opts_t o;
+        cont_opts_init(o);
+        o->param = CONT_PARAM_Q2;
+        o->lo = -0.2;
+        o->hi = 1;
+        cont_result_t r;
+        cont_result_init(r);
+        cont_d_run(r, M, NULL, 0, 0, o);
+        int nc = 0;
+        for (slong i = 0; i < r->nbranch; i++)
+            TEST_CHECK(r->br[i].end != CONT_SP_STALLED && r->br[i].n < o->max_steps / 4, "q2 run: branch %ld '%s', %ld points",
+                       (long) i, cont_special_kind_name(r->br[i].end), (long) r->br[i].n);
+        for (slong i = 0; i < r->nspecial; i++)
+            if (r->sp[i].kind == CONT_SP_CONTACT)
+            {
+                nc++;
+                TEST_CHECK(r->sp[i].circle == 1 && fabs(r->sp[i].lambda) < 1e-4 && fabs(r->sp[i].lambda_end) < 1e-4,
+                           "q2 contact: circle %d at q2=%g (extrapolated %g)", r->sp[i].circle, r->sp[i].lambda,
+                           r->sp[i].lambda_end);
+            }
+        TEST_CHECK(nc == 2, "q2 -> 0: %d contact events, expected 2", nc);
+        cont_result_clear(r);
+        foilx_params_clear(p);
     }
     return foilx_test_finish("t_cont_branches");
 }
