@@ -101,9 +101,6 @@ void audit_report_markdown(FILE *fp, const audit_result *res, long n, double sec
 audit_result *audit_run_all(long *n, double *seconds);
 void audit_results_free(audit_result *res, long n);
 
-/* Appends formatted text to a fixed buffer (never overflows). */
-void audit_appendf(char *buf, size_t len, const char *fmt, ...);
-
 #ifdef __cplusplus
 }
 #endif

@@ -1,27 +1,14 @@
 /* The generic checkers of the audit: exact identities, equations, roots and
    limits (see audit.h), and the verdict logic around a printed formula, its
    reading after an extraction loss, and a likely intended misprint. */
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include "audit.h"
 #include "audit_expr.h"
 #include "audit_rf.h"
-#include "audit_claims.h"
+#include "audit_eval.h"
 #include "output.h"
-
-#define MAXPARTS 8
-
-void audit_appendf(char *buf, size_t len, const char *fmt, ...)
-{
-    size_t used = strlen(buf);
-    if (used + 1 >= len) return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf + used, len - used, fmt, ap);
-    va_end(ap);
-}
 
 const char *audit_verdict_name(audit_verdict v)
 {
@@ -39,84 +26,6 @@ void audit_result_clear(audit_result *res)
     free(res->corrected);
     free(res->corrected_latex);
     res->corrected = res->corrected_latex = NULL;
-}
-
-/* Splits text at ';' into at most MAXPARTS pieces (copies). */
-static int split(char parts[MAXPARTS][1024], const char *text)
-{
-    int n = 0;
-    const char *p = text;
-    while (p && *p && n < MAXPARTS)
-    {
-        const char *q = strchr(p, ';');
-        size_t len = q ? (size_t) (q - p) : strlen(p);
-        if (len >= 1024) len = 1023;
-        memcpy(parts[n], p, len);
-        parts[n][len] = 0;
-        n++;
-        p = q ? q + 1 : NULL;
-    }
-    return n;
-}
-
-int audit_env_build(audit_arena_t A, audit_env_t env, const audit_item *item, const char *printed,
-                    char *err, size_t len)
-{
-    audit_env_init(env);
-    for (const audit_def *d = audit_defs; d->name != NULL; d++)
-    {
-        audit_expr e = audit_expr_parse(A, d->text, err, len);
-        if (e == NULL || !audit_env_set(env, d->name, e))
-            return 0;
-    }
-    if (item != NULL && item->defs != NULL)
-    {
-        char parts[MAXPARTS][1024];
-        int n = split(parts, item->defs);
-        for (int k = 0; k < n; k++)
-        {
-            char *eq = strchr(parts[k], '=');
-            if (eq == NULL) { snprintf(err, len, "definition without '=': %s", parts[k]); return 0; }
-            *eq = 0;
-            char name[AUDIT_NAME_LEN];
-            if (sscanf(parts[k], " %15[A-Za-z0-9_]", name) != 1) { snprintf(err, len, "bad name"); return 0; }
-            audit_expr e = audit_expr_parse(A, eq + 1, err, len);
-            if (e == NULL || !audit_env_set(env, name, e))
-                return 0;
-        }
-    }
-    if (printed != NULL)
-    {
-        /* P1, P2, ... for the parts of a printed system; P is the first */
-        char parts[MAXPARTS][1024];
-        int n = split(parts, printed);
-        for (int k = 0; k < n; k++)
-        {
-            char name[16];
-            snprintf(name, sizeof name, "P%d", k + 1);
-            audit_expr e = audit_expr_parse(A, parts[k], err, len);
-            if (e == NULL || !audit_env_set(env, name, e) || (k == 0 && !audit_env_set(env, "P", e)))
-                return 0;
-        }
-    }
-    return 1;
-}
-
-/* Parses, expands and evaluates each ';'-part of text. Returns the number of
-   parts, or -1 with err. */
-int audit_eval_list(audit_rf_struct *out, audit_arena_t A, const audit_env_t env, const char *text,
-                    char *err, size_t len)
-{
-    char parts[MAXPARTS][1024];
-    int n = split(parts, text);
-    for (int k = 0; k < n; k++)
-    {
-        audit_expr e = audit_expr_parse(A, parts[k], err, len);
-        if (e == NULL) return -1;
-        e = audit_expr_expand(A, e, env, err, len);
-        if (e == NULL || !audit_rf_eval(out + k, e, err, len)) return -1;
-    }
-    return n;
 }
 
 static int var_list(int *vars, const char *text)
@@ -263,8 +172,8 @@ static int loglin_eval(loglin *v, audit_expr e, char *err, size_t len)
 static int identity_with_logs(audit_arena_t A, const audit_env_t env, const char *lhs, const char *rhs,
                               char *err, size_t len)
 {
-    char pl[MAXPARTS][1024], pr[MAXPARTS][1024];
-    int nl = split(pl, lhs), nr = split(pr, rhs), status = 1;
+    char pl[AUDIT_MAXPARTS][1024], pr[AUDIT_MAXPARTS][1024];
+    int nl = audit_split(pl, lhs), nr = audit_split(pr, rhs), status = 1;
     if (nl != nr) { snprintf(err, len, "different numbers of parts"); return -1; }
     for (int k = 0; k < nl && status == 1; k++)
     {
@@ -301,10 +210,10 @@ static int check_version(audit_result *res, const audit_item *item, const char *
 {
     audit_arena_t A;
     audit_env_t env;
-    audit_rf_struct L[MAXPARTS], D[MAXPARTS];
+    audit_rf_struct L[AUDIT_MAXPARTS], D[AUDIT_MAXPARTS];
     int vars[8], nv = var_list(vars, item->vars), status = -1, nl = 0, nd = 0;
     audit_arena_init(A);
-    for (int k = 0; k < MAXPARTS; k++) { audit_rf_init(L + k); audit_rf_init(D + k); }
+    for (int k = 0; k < AUDIT_MAXPARTS; k++) { audit_rf_init(L + k); audit_rf_init(D + k); }
     if (!audit_env_build(A, env, item, item->kind == AUDIT_ROOTS ? NULL : printed, err, len))
         goto out;
     nd = audit_eval_list(D, A, env, item->derived, err, len);
@@ -342,8 +251,8 @@ static int check_version(audit_result *res, const audit_item *item, const char *
     }
     char deflhs[128] = "";
     {
-        char parts[MAXPARTS][1024];
-        int n = split(parts, printed);
+        char parts[AUDIT_MAXPARTS][1024];
+        int n = audit_split(parts, printed);
         for (int k = 0; k < n; k++)
             audit_appendf(deflhs, sizeof deflhs, "%sP%d", k ? "; " : "", k + 1);
     }
@@ -424,7 +333,7 @@ static int check_version(audit_result *res, const audit_item *item, const char *
     if (status == 0 && want_fix)
         set_corrected(res, D, nd, nv > 0 && item->kind == AUDIT_EQUATION ? vars[0] : -1);
 out:
-    for (int k = 0; k < MAXPARTS; k++) { audit_rf_clear(L + k); audit_rf_clear(D + k); }
+    for (int k = 0; k < AUDIT_MAXPARTS; k++) { audit_rf_clear(L + k); audit_rf_clear(D + k); }
     audit_arena_clear(A);
     return status;
 }

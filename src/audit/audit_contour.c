@@ -20,6 +20,7 @@
 #include <acb_calc.h>
 #include <flint/fmpq.h>
 #include "audit_claims.h"
+#include "audit_eval.h"
 #include "model.h"
 #include "params.h"
 #include "output.h"
