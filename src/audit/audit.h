@@ -16,7 +16,7 @@
      the exact series in that variable);
    - AUDIT_CONTOUR: Sedov's formula (1.1) evaluated by certified contour
      integration (audit_contour.c) against the force derived from (1.4);
-   - AUDIT_CLAIM: a claim checked by its own function (audit_claims.c).
+   - AUDIT_CLAIM: a claim checked by its own function (audit_claims_*.c).
    Verdicts: agrees, disagrees (with the corrected formula derived by foilx),
    agrees after correcting an extraction loss (with the reading checked), and
    undecided (with the reason). */

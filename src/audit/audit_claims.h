@@ -1,5 +1,13 @@
 /* The claims of the paper checked by their own functions (the table's
-   AUDIT_CLAIM and AUDIT_CONTOUR entries, audit_table.c). */
+   AUDIT_CLAIM and AUDIT_CONTOUR entries, audit_table.c), one file per
+   section: audit_claims_potential.c (§1, §2), audit_claims_equal.c (§2.1),
+   audit_claims_opposite.c (§2.2), audit_claims_dipole.c (§3).
+
+   A claim about all parameter values is proven in code where a short
+   argument exists (exact identities, sign patterns, discriminants,
+   Descartes' rule, certified real-root isolation in one variable after the
+   scaling R = 1), otherwise certified on a stated set of parameters with
+   ball arithmetic (model_arb_*), and the report says which. */
 #ifndef FOILX_AUDIT_CLAIMS_H
 #define FOILX_AUDIT_CLAIMS_H
 
