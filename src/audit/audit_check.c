@@ -202,6 +202,112 @@ static int identity_with_logs(audit_arena_t A, const audit_env_t env, const char
     return status;
 }
 
+/* A roots item: the product of the annihilating polynomials of the printed
+   roots against the numerator of the derived side D[0]; D[1] receives that
+   numerator (the corrected formula). Returns as check_version. */
+static int check_roots(audit_result *res, audit_arena_t A, const audit_env_t env, const char *printed,
+                       audit_rf_struct *D, int var, int want_fix, char *err, size_t len)
+{
+    int status = -1;
+    audit_rf_t prod;
+    audit_rf_init(prod);
+    int ok = audit_roots_product(prod, A, env, printed, var, err, len);
+    if (ok == 2)
+    {
+        snprintf(err, len, "the printed roots are not closed under conjugation of their inner square roots, "
+                 "so they are not the complete root set of a polynomial with rational coefficients");
+        status = 0;
+        if (want_fix)
+        {
+            fmpq_mpoly_set(D[1].num, D[0].num, audit_rf_ctx());
+            set_corrected(res, D + 1, 1, var);
+        }
+    }
+    else if (ok)
+    {
+        audit_rf_t q;
+        audit_rf_init(q);
+        fmpq_mpoly_set(D[1].num, D[0].num, audit_rf_ctx());   /* numerator of the derived side */
+        audit_rf_div(q, D + 1, prod);
+        status = !audit_rf_has_var(q, var);
+        if (!status && want_fix)
+            set_corrected(res, D + 1, 1, var);
+        audit_rf_clear(q);
+    }
+    audit_rf_clear(prod);
+    return status;
+}
+
+/* One part of an identity: 1 when L - D is zero. */
+static int identity_part(const audit_rf_t L, const audit_rf_t D)
+{
+    audit_rf_t t;
+    audit_rf_init(t);
+    audit_rf_sub(t, L, D);
+    int agrees = audit_rf_is_zero(t);
+    audit_rf_clear(t);
+    return agrees;
+}
+
+/* One part of an equation: 1 when the numerator of D divided by L is free of
+   the state variables. With want_fix D becomes the corrected equation. */
+static int equation_part(const audit_rf_t L, audit_rf_t D, const int *vars, int nv, int want_fix)
+{
+    int agrees = 1;
+    audit_rf_t t, num;
+    audit_rf_init(t);
+    audit_rf_init(num);
+    fmpq_mpoly_set(num->num, D->num, audit_rf_ctx());
+    if (audit_rf_is_zero(L) || !audit_rf_div(t, num, L))
+        agrees = 0;
+    else
+        for (int v = 0; v < nv; v++)
+            if (audit_rf_has_var(t, vars[v])) agrees = 0;
+    /* the corrected equation: the derived numerator scaled like the printed one */
+    if (want_fix)
+    {
+        audit_rf_t lp, ld, sc;
+        audit_rf_init(lp); audit_rf_init(ld); audit_rf_init(sc);
+        audit_rf_lead(lp, L, vars[0]);
+        audit_rf_lead(ld, num, vars[0]);
+        if (!audit_rf_is_zero(ld) && audit_rf_div(sc, lp, ld))
+        {
+            audit_rf_mul(sc, sc, num);
+            if (fmpq_mpoly_is_one(sc->den, audit_rf_ctx()))
+                audit_rf_set(num, sc);
+        }
+        audit_rf_set(D, num);
+        audit_rf_clear(lp); audit_rf_clear(ld); audit_rf_clear(sc);
+    }
+    audit_rf_clear(num);
+    audit_rf_clear(t);
+    return agrees;
+}
+
+/* Part k of a limit: D becomes the leading term of the derived side as
+   var -> 0 (zero when it vanishes there); 1 when it equals L. */
+static int limit_part(const audit_rf_t L, audit_rf_t D, int k, int var, char *err, size_t len)
+{
+    int agrees = 1;
+    slong order;
+    audit_rf_t t;
+    audit_rf_init(t);
+    audit_rf_leading(t, &order, D, var);
+    if (order < 0)
+    {
+        snprintf(err, len, "part %d of the derived side diverges as %s -> 0 (order %ld)", k + 1,
+                 audit_rf_var_names[var], (long) order);
+        agrees = 0;
+    }
+    else if (order > 0)
+        audit_rf_set_si(t, 0);
+    audit_rf_set(D, t);
+    audit_rf_sub(t, L, D);
+    if (!audit_rf_is_zero(t)) agrees = 0;
+    audit_rf_clear(t);
+    return agrees;
+}
+
 /* Checks one version (printed, reading or intended) of a formula. Returns 1
    agrees, 0 disagrees (corrected formula set when want_fix), -1 could not
    be checked (reason in err). */
@@ -220,33 +326,7 @@ static int check_version(audit_result *res, const audit_item *item, const char *
     if (nd < 0 && item->kind != AUDIT_IDENTITY) goto out;
     if (item->kind == AUDIT_ROOTS)
     {
-        /* product of the annihilating polynomials of the printed roots */
-        audit_rf_t prod;
-        audit_rf_init(prod);
-        int ok = audit_roots_product(prod, A, env, printed, vars[0], err, len);
-        if (ok == 2)
-        {
-            snprintf(err, len, "the printed roots are not closed under conjugation of their inner square roots, "
-                     "so they are not the complete root set of a polynomial with rational coefficients");
-            status = 0;
-            if (want_fix)
-            {
-                fmpq_mpoly_set(D[1].num, D[0].num, audit_rf_ctx());
-                set_corrected(res, D + 1, 1, vars[0]);
-            }
-        }
-        else if (ok)
-        {
-            audit_rf_t q;
-            audit_rf_init(q);
-            fmpq_mpoly_set(D[1].num, D[0].num, audit_rf_ctx());   /* numerator of the derived side */
-            audit_rf_div(q, D + 1, prod);
-            status = !audit_rf_has_var(q, vars[0]);
-            if (!status && want_fix)
-                set_corrected(res, D + 1, 1, vars[0]);
-            audit_rf_clear(q);
-        }
-        audit_rf_clear(prod);
+        status = check_roots(res, A, env, printed, D, vars[0], want_fix, err, len);
         goto out;
     }
     char deflhs[128] = "";
@@ -277,58 +357,14 @@ static int check_version(audit_result *res, const audit_item *item, const char *
     status = 1;
     for (int k = 0; k < nl; k++)
     {
-        audit_rf_t t;
-        audit_rf_init(t);
+        int agrees = 1;
         if (item->kind == AUDIT_IDENTITY)
-        {
-            audit_rf_sub(t, L + k, D + k);
-            if (!audit_rf_is_zero(t)) status = 0;
-        }
+            agrees = identity_part(L + k, D + k);
         else if (item->kind == AUDIT_EQUATION)
-        {
-            audit_rf_t num;
-            audit_rf_init(num);
-            fmpq_mpoly_set(num->num, D[k].num, audit_rf_ctx());
-            if (audit_rf_is_zero(L + k) || !audit_rf_div(t, num, L + k))
-                status = 0;
-            else
-                for (int v = 0; v < nv; v++)
-                    if (audit_rf_has_var(t, vars[v])) status = 0;
-            /* the corrected equation: the derived numerator scaled like the printed one */
-            if (want_fix)
-            {
-                audit_rf_t lp, ld, sc;
-                audit_rf_init(lp); audit_rf_init(ld); audit_rf_init(sc);
-                audit_rf_lead(lp, L + k, vars[0]);
-                audit_rf_lead(ld, num, vars[0]);
-                if (!audit_rf_is_zero(ld) && audit_rf_div(sc, lp, ld))
-                {
-                    audit_rf_mul(sc, sc, num);
-                    if (fmpq_mpoly_is_one(sc->den, audit_rf_ctx()))
-                        audit_rf_set(num, sc);
-                }
-                audit_rf_set(D + k, num);
-                audit_rf_clear(lp); audit_rf_clear(ld); audit_rf_clear(sc);
-            }
-            audit_rf_clear(num);
-        }
+            agrees = equation_part(L + k, D + k, vars, nv, want_fix);
         else if (item->kind == AUDIT_LIMIT)
-        {
-            slong order;
-            audit_rf_leading(t, &order, D + k, vars[0]);
-            if (order < 0)
-            {
-                snprintf(err, len, "part %d of the derived side diverges as %s -> 0 (order %ld)", k + 1,
-                         audit_rf_var_names[vars[0]], (long) order);
-                status = 0;
-            }
-            else if (order > 0)
-                audit_rf_set_si(t, 0);
-            audit_rf_set(D + k, t);
-            audit_rf_sub(t, L + k, D + k);
-            if (!audit_rf_is_zero(t)) status = 0;
-        }
-        audit_rf_clear(t);
+            agrees = limit_part(L + k, D + k, k, vars[0], err, len);
+        if (!agrees) status = 0;
     }
     if (status == 0 && want_fix)
         set_corrected(res, D, nd, nv > 0 && item->kind == AUDIT_EQUATION ? vars[0] : -1);
