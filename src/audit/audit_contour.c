@@ -340,6 +340,244 @@ static void rf_at_state(acb_t res, const audit_rf_t f, const state *s, slong pre
     audit_rf_clear(g); audit_rf_clear(c);
 }
 
+/* The printed complex potential w of the item ("w = ...; zd = ..."), with
+   the item's other definitions substituted; NULL (with err) if unreadable. */
+static audit_expr read_potential(audit_arena_t A, const char *printed, char *err, size_t len)
+{
+    audit_env_t env;
+    audit_env_init(env);
+    char buf[2048];
+    snprintf(buf, sizeof buf, "%s", printed);
+    audit_expr w = NULL;
+    for (char *part = strtok(buf, ";"); part; part = strtok(NULL, ";"))
+    {
+        char *eq = strchr(part, '=');
+        if (!eq) continue;
+        *eq = 0;
+        char name[AUDIT_NAME_LEN];
+        if (sscanf(part, " %15[A-Za-z0-9_]", name) != 1) continue;
+        audit_expr e = audit_expr_parse(A, eq + 1, err, len);
+        if (e == NULL) break;
+        if (!strcmp(name, "w")) w = e;
+        else audit_env_set(env, name, e);
+    }
+    if (w) w = audit_expr_expand(A, w, env, err, len);
+    return w;
+}
+
+/* The reference force F_x + i F_y for the dipole: the exact a -> 0 limit of
+   -grad U with q1 = M/(2a), q2 = -M/(2a), plus -rho pi R^2 udot. Returns 0
+   (with a note in res) when the limit cannot be formed or is not finite. */
+static int dipole_reference(audit_rf_t ref, audit_result *res, char *err, size_t len)
+{
+    audit_rf_t fx, fy;
+    audit_rf_init(fx); audit_rf_init(fy);
+    int ok = 0;
+    if (!audit_eval_str(fx, "-diff(U, x)", "q1 = M/(2*a); q2 = -M/(2*a)", err, len)
+        || !audit_eval_str(fy, "-diff(U, y)", "q1 = M/(2*a); q2 = -M/(2*a)", err, len))
+        audit_appendf(res->detail, sizeof res->detail, "%s. ", err);
+    else
+    {
+        slong o1, o2;
+        audit_rf_leading(fx, &o1, fx, audit_rf_var("a"));
+        audit_rf_leading(fy, &o2, fy, audit_rf_var("a"));
+        audit_rf_t I, c;
+        audit_rf_init(I); audit_rf_init(c);
+        audit_rf_set_var(I, AUDIT_VAR_I);
+        audit_rf_mul(fy, fy, I);
+        audit_rf_add(ref, fx, fy);
+        audit_eval_str(c, "-rho*pi*R^2*udot", NULL, err, len);
+        audit_rf_add(ref, ref, c);
+        audit_rf_clear(I); audit_rf_clear(c);
+        if (o1 != 0 || o2 != 0)
+            audit_appendf(res->detail, sizeof res->detail, "The a -> 0 limit of -grad U is not finite. ");
+        else
+            ok = 1;
+    }
+    audit_rf_clear(fx); audit_rf_clear(fy);
+    return ok;
+}
+
+static void sedov_param_init(sedov_param *P, audit_expr w, slong prec)
+{
+    memset(P, 0, sizeof *P);
+    P->w = w;
+    hd_init(P->z); hd_init(P->zc); hd_init(P->u);
+    for (int k = 0; k < 8; k++) hd_init(P->sym[k]);
+    P->zc0 = _acb_vec_init(1); P->u0 = _acb_vec_init(1);
+    arb_init(P->R); arb_init(P->rho);
+    arb_init(P->env.pi);
+    arb_const_pi(P->env.pi, prec);
+    static const char *symnames[6] = { "a", "q1", "q2", "R", "M", "rho" };
+    P->env.n = 0;
+    P->env.b[P->env.n++] = (hd_binding) { "z", P->z };
+    P->env.b[P->env.n++] = (hd_binding) { "zc", P->zc };
+    P->env.b[P->env.n++] = (hd_binding) { "u", P->u };
+    for (int k = 0; k < 6; k++) P->env.b[P->env.n++] = (hd_binding) { symnames[k], P->sym[k] };
+}
+
+static void sedov_param_clear(sedov_param *P)
+{
+    hd_clear(P->z); hd_clear(P->zc); hd_clear(P->u);
+    for (int k = 0; k < 8; k++) hd_clear(P->sym[k]);
+    _acb_vec_clear(P->zc0, 1); _acb_vec_clear(P->u0, 1);
+    arb_clear(P->R); arb_clear(P->rho); arb_clear(P->env.pi);
+}
+
+/* A random exact state: sources/dipole outside the foil by at least R/4. */
+static void random_state(state *s, flint_rand_t st, int dipole)
+{
+    rand_q(s->a, st, 1, 3, 4);
+    rand_q(s->R, st, 1, 2, 2);
+    do { rand_q(s->q1, st, -4, 4, 2); } while (fmpq_is_zero(s->q1));
+    do { rand_q(s->q2, st, -4, 4, 2); } while (fmpq_is_zero(s->q2));
+    rand_q(s->M, st, 1, 3, 2);
+    rand_q(s->rho, st, 1, 2, 3);
+    fmpq_t d, ma, zero;
+    fmpq_init(d); fmpq_init(ma); fmpq_init(zero);
+    fmpq_set_si(d, 5, 4);
+    fmpq_mul(d, d, s->R);
+    fmpq_neg(ma, s->a);
+    do
+    {
+        rand_q(s->x, st, -5, 5, 8);
+        rand_q(s->y, st, -5, 5, 8);
+    }
+    while (dipole ? !farther(s->x, s->y, zero, d) : !(farther(s->x, s->y, s->a, d) && farther(s->x, s->y, ma, d)));
+    rand_q(s->ux, st, -2, 2, 4);
+    rand_q(s->uy, st, -2, 2, 4);
+    rand_q(s->ax, st, -2, 2, 4);
+    rand_q(s->ay, st, -2, 2, 4);
+    fmpq_clear(d); fmpq_clear(ma); fmpq_clear(zero);
+}
+
+/* Binds the state for the integrand: constants, z_c (moving with u) and u
+   (with du/dt as its time derivative). */
+static void bind_state(sedov_param *P, const state *s, slong prec)
+{
+    const fmpq *sv[6] = { s->a, s->q1, s->q2, s->R, s->M, s->rho };
+    for (int k = 0; k < 6; k++)
+    {
+        acb_set_fmpq(P->sym[k]->v, sv[k], prec);
+        acb_zero(P->sym[k]->d1); acb_zero(P->sym[k]->d2); acb_zero(P->sym[k]->d12);
+    }
+    arb_set_fmpq(P->R, s->R, prec);
+    arb_set_fmpq(P->rho, s->rho, prec);
+    arb_set_fmpq(acb_realref(P->zc0), s->x, prec);
+    arb_set_fmpq(acb_imagref(P->zc0), s->y, prec);
+    arb_set_fmpq(acb_realref(P->u0), s->ux, prec);
+    arb_set_fmpq(acb_imagref(P->u0), s->uy, prec);
+    acb_set(P->zc->v, P->zc0); acb_zero(P->zc->d1); acb_set(P->zc->d2, P->u0); acb_zero(P->zc->d12);
+    acb_set(P->u->v, P->u0); acb_zero(P->u->d1);
+    arb_set_fmpq(acb_realref(P->u->d2), s->ax, prec);
+    arb_set_fmpq(acb_imagref(P->u->d2), s->ay, prec);
+    acb_zero(P->u->d12);
+}
+
+/* (1.1) at the bound state: F as printed and Fr as read (conjugate of the
+   first term), each plus rho S udot (rhoS = rho pi R^2). Sets P->failed
+   when the integrand could not be evaluated. */
+static void sedov_forces(acb_t F, acb_t Fr, sedov_param *P, const acb_t udot, const arb_t rhoS, slong prec)
+{
+    acb_t lo, hi, I1, I2;
+    acb_init(lo); acb_init(hi); acb_init(I1); acb_init(I2);
+    mag_t tol;
+    mag_init(tol);
+    mag_set_ui_2exp_si(tol, 1, -prec + 8);
+    acb_calc_integrate_opt_t opt;
+    acb_calc_integrate_opt_init(opt);
+    acb_zero(lo);
+    acb_set_arb(hi, P->env.pi);
+    acb_mul_2exp_si(hi, hi, 1);
+    P->failed = 0;
+    /* part 1: (i rho/2) oint (w')^2 dz; part 2: i rho d/dt oint z w' dz */
+    P->part = 1;
+    acb_calc_integrate(I1, sedov_integrand, P, lo, hi, prec, tol, opt, prec);
+    P->part = 2;
+    acb_calc_integrate(I2, sedov_integrand, P, lo, hi, prec, tol, opt, prec);
+    P->part = 0;
+    acb_add(F, I1, I2, prec);
+    acb_addmul_arb(F, udot, rhoS, prec);          /* (1.1) as printed */
+    acb_conj(Fr, I1);
+    acb_add(Fr, Fr, I2, prec);
+    acb_addmul_arb(Fr, udot, rhoS, prec);         /* the reading: conjugate of the first term */
+    acb_clear(lo); acb_clear(hi); acb_clear(I1); acb_clear(I2);
+    mag_clear(tol);
+}
+
+/* The reference force F_x + i F_y for two sources: -grad U certified by the
+   model (model_arb_eval) minus rho S udot. */
+static void sources_reference(acb_t ref, const state *s, const acb_t udot, const arb_t rhoS, slong prec)
+{
+    foilx_params_t p;
+    foilx_params_init(p);
+    fmpq_set(p->a, s->a); fmpq_set(p->q1, s->q1); fmpq_set(p->q2, s->q2);
+    fmpq_set(p->R, s->R); fmpq_set(p->rho, s->rho);
+    model_arb_t Mo;
+    model_arb_init(Mo, p, prec);
+    arb_t bx, by;
+    arb_struct g[2];
+    arb_init(bx); arb_init(by); arb_init(g); arb_init(g + 1);
+    arb_set_fmpq(bx, s->x, prec);
+    arb_set_fmpq(by, s->y, prec);
+    model_arb_eval(NULL, g, NULL, Mo, bx, by, prec);
+    arb_neg(acb_realref(ref), g);
+    arb_neg(acb_imagref(ref), g + 1);
+    acb_submul_arb(ref, udot, rhoS, prec);
+    arb_clear(bx); arb_clear(by); arb_clear(g); arb_clear(g + 1);
+    model_arb_clear(Mo);
+    foilx_params_clear(p);
+}
+
+/* Appends the first state to the report (M in place of q1 for the dipole). */
+static void describe_state(audit_result *res, const state *s, int dipole)
+{
+    char *x = NULL; size_t l = 0;
+    FILE *fp = open_memstream(&x, &l);
+    fprintf(fp, "first state: a = "); fmpq_fprint(fp, s->a);
+    fprintf(fp, ", q1 = "); fmpq_fprint(fp, dipole ? s->M : s->q1);
+    if (!dipole) { fprintf(fp, ", q2 = "); fmpq_fprint(fp, s->q2); }
+    fprintf(fp, ", R = "); fmpq_fprint(fp, s->R);
+    fprintf(fp, ", rho = "); fmpq_fprint(fp, s->rho);
+    fprintf(fp, ", z_c = "); fmpq_fprint(fp, s->x); fprintf(fp, " + i "); fmpq_fprint(fp, s->y);
+    fprintf(fp, ", u = "); fmpq_fprint(fp, s->ux); fprintf(fp, " + i "); fmpq_fprint(fp, s->uy);
+    fprintf(fp, ", du/dt = "); fmpq_fprint(fp, s->ax); fprintf(fp, " + i "); fmpq_fprint(fp, s->ay);
+    fclose(fp);
+    if (dipole) { char *q = strstr(x, "q1 ="); if (q) memcpy(q, "M  =", 4); }
+    audit_appendf(res->detail, sizeof res->detail, "States (seeded, exact rationals), %s. ", x);
+    free(x);
+}
+
+/* Tallies the difference D between one version of (1.1) (0 as printed, 1 as
+   read) and the reference at state it: a ball excluding 0 disagrees (the
+   printed version's first two are reported), a ball containing 0 agrees
+   while its radius stays below 1e-15 (largest radius in *maxrad). */
+static void tally(audit_result *res, acb_srcptr D, int failed, int it, int version, int *ag, int *dis, double *maxrad)
+{
+    if (failed || !acb_is_finite(D))
+        *ag = 0;
+    else if (!acb_contains_zero(D))
+    {
+        *dis = 1;
+        *ag = 0;
+        if (version == 0 && it < 2)
+        {
+            char *re = foilx_arb_mid_str(acb_realref(D), 6), *im = foilx_arb_mid_str(acb_imagref(D), 6);
+            char *rr = foilx_arb_rad_str(acb_imagref(D));
+            audit_appendf(res->detail, sizeof res->detail,
+                          "State %d: (1.1) as printed minus the reference = %s + (%s +/- %s) i, a ball excluding 0. ",
+                          it + 1, re, im, rr);
+            flint_free(re); flint_free(im); flint_free(rr);
+        }
+    }
+    else
+    {
+        double r = mag_get_d(arb_radref(acb_realref(D))) + mag_get_d(arb_radref(acb_imagref(D)));
+        if (r > *maxrad) *maxrad = r;
+        if (r > 1e-15) *ag = 0;
+    }
+}
+
 /* Runs the Sedov check at nstates random states. dipole: 0 two sources
    (reference -grad U from model_arb), 1 the dipole (reference: the exact
    a -> 0 limit of -grad U). Returns 1 agrees as printed, 2 disagrees as
@@ -350,26 +588,8 @@ static int sedov_check(audit_result *res, const audit_item *item, int dipole, in
     const slong prec = 96;
     char err[256] = "";
     audit_arena_t A;
-    audit_env_t env;
     audit_arena_init(A);
-    audit_env_init(env);
-    /* the item's printed text: "w = ...; zd = ..." */
-    char buf[2048];
-    snprintf(buf, sizeof buf, "%s", item->printed);
-    audit_expr w = NULL;
-    for (char *part = strtok(buf, ";"); part; part = strtok(NULL, ";"))
-    {
-        char *eq = strchr(part, '=');
-        if (!eq) continue;
-        *eq = 0;
-        char name[AUDIT_NAME_LEN];
-        if (sscanf(part, " %15[A-Za-z0-9_]", name) != 1) continue;
-        audit_expr e = audit_expr_parse(A, eq + 1, err, sizeof err);
-        if (e == NULL) break;
-        if (!strcmp(name, "w")) w = e;
-        else audit_env_set(env, name, e);
-    }
-    if (w) w = audit_expr_expand(A, w, env, err, sizeof err);
+    audit_expr w = read_potential(A, item->printed, err, sizeof err);
     int verdict = -1;
     if (w == NULL)
     {
@@ -377,210 +597,45 @@ static int sedov_check(audit_result *res, const audit_item *item, int dipole, in
         audit_arena_clear(A);
         return -1;
     }
-
-    /* reference force for the dipole: exact limit of -grad U, plus -rho pi R^2 udot */
-    audit_rf_t fx, fy, ref;
-    audit_rf_init(fx); audit_rf_init(fy); audit_rf_init(ref);
-    if (dipole)
-    {
-        slong o1, o2;
-        if (!audit_eval_str(fx, "-diff(U, x)", "q1 = M/(2*a); q2 = -M/(2*a)", err, sizeof err)
-            || !audit_eval_str(fy, "-diff(U, y)", "q1 = M/(2*a); q2 = -M/(2*a)", err, sizeof err))
-        {
-            audit_appendf(res->detail, sizeof res->detail, "%s. ", err);
-            goto done;
-        }
-        audit_rf_leading(fx, &o1, fx, audit_rf_var("a"));
-        audit_rf_leading(fy, &o2, fy, audit_rf_var("a"));
-        audit_rf_t I, c;
-        audit_rf_init(I); audit_rf_init(c);
-        audit_rf_set_var(I, AUDIT_VAR_I);
-        audit_rf_mul(fy, fy, I);
-        audit_rf_add(ref, fx, fy);
-        audit_eval_str(c, "-rho*pi*R^2*udot", NULL, err, sizeof err);
-        audit_rf_add(ref, ref, c);
-        audit_rf_clear(I); audit_rf_clear(c);
-        if (o1 != 0 || o2 != 0)
-        {
-            audit_appendf(res->detail, sizeof res->detail, "The a -> 0 limit of -grad U is not finite. ");
-            goto done;
-        }
-    }
+    audit_rf_t ref;
+    audit_rf_init(ref);
+    if (dipole && !dipole_reference(ref, res, err, sizeof err))
+        goto done;
 
     flint_rand_t st;
     flint_randinit(st);
     flint_randseed(st, 20250406UL, 1UL);
     sedov_param P;
-    memset(&P, 0, sizeof P);
-    P.w = w;
-    hd_init(P.z); hd_init(P.zc); hd_init(P.u);
-    for (int k = 0; k < 8; k++) hd_init(P.sym[k]);
-    P.zc0 = _acb_vec_init(1); P.u0 = _acb_vec_init(1);
-    arb_init(P.R); arb_init(P.rho);
-    arb_init(P.env.pi);
-    arb_const_pi(P.env.pi, prec);
-    static const char *symnames[6] = { "a", "q1", "q2", "R", "M", "rho" };
-    P.env.n = 0;
-    P.env.b[P.env.n++] = (hd_binding) { "z", P.z };
-    P.env.b[P.env.n++] = (hd_binding) { "zc", P.zc };
-    P.env.b[P.env.n++] = (hd_binding) { "u", P.u };
-    for (int k = 0; k < 6; k++) P.env.b[P.env.n++] = (hd_binding) { symnames[k], P.sym[k] };
-
+    sedov_param_init(&P, w, prec);
     int agree = 1, disagree = 0, ragree = 1, rdisagree = 0;
     double maxrad = 0, rmaxrad = 0;
     for (int it = 0; it < nstates; it++)
     {
         state s;
         state_init(&s);
-        /* random exact state: sources/dipole outside the foil by at least R/4 */
-        rand_q(s.a, st, 1, 3, 4);
-        rand_q(s.R, st, 1, 2, 2);
-        do { rand_q(s.q1, st, -4, 4, 2); } while (fmpq_is_zero(s.q1));
-        do { rand_q(s.q2, st, -4, 4, 2); } while (fmpq_is_zero(s.q2));
-        rand_q(s.M, st, 1, 3, 2);
-        rand_q(s.rho, st, 1, 2, 3);
-        fmpq_t d, ma, zero;
-        fmpq_init(d); fmpq_init(ma); fmpq_init(zero);
-        fmpq_set_si(d, 5, 4);
-        fmpq_mul(d, d, s.R);
-        fmpq_neg(ma, s.a);
-        do
-        {
-            rand_q(s.x, st, -5, 5, 8);
-            rand_q(s.y, st, -5, 5, 8);
-        }
-        while (dipole ? !farther(s.x, s.y, zero, d) : !(farther(s.x, s.y, s.a, d) && farther(s.x, s.y, ma, d)));
-        rand_q(s.ux, st, -2, 2, 4);
-        rand_q(s.uy, st, -2, 2, 4);
-        rand_q(s.ax, st, -2, 2, 4);
-        rand_q(s.ay, st, -2, 2, 4);
-        fmpq_clear(d); fmpq_clear(ma); fmpq_clear(zero);
-
-        /* bindings */
-        const fmpq *sv[6] = { s.a, s.q1, s.q2, s.R, s.M, s.rho };
-        for (int k = 0; k < 6; k++)
-        {
-            acb_set_fmpq(P.sym[k]->v, sv[k], prec);
-            acb_zero(P.sym[k]->d1); acb_zero(P.sym[k]->d2); acb_zero(P.sym[k]->d12);
-        }
-        arb_set_fmpq(P.R, s.R, prec);
-        arb_set_fmpq(P.rho, s.rho, prec);
-        arb_set_fmpq(acb_realref(P.zc0), s.x, prec);
-        arb_set_fmpq(acb_imagref(P.zc0), s.y, prec);
-        arb_set_fmpq(acb_realref(P.u0), s.ux, prec);
-        arb_set_fmpq(acb_imagref(P.u0), s.uy, prec);
-        acb_set(P.zc->v, P.zc0); acb_zero(P.zc->d1); acb_set(P.zc->d2, P.u0); acb_zero(P.zc->d12);
-        acb_set(P.u->v, P.u0); acb_zero(P.u->d1);
-        arb_set_fmpq(acb_realref(P.u->d2), s.ax, prec);
-        arb_set_fmpq(acb_imagref(P.u->d2), s.ay, prec);
-        acb_zero(P.u->d12);
-
-        acb_t F, lo, hi, udot, ref_v;
-        acb_init(F); acb_init(lo); acb_init(hi); acb_init(udot); acb_init(ref_v);
-        mag_t tol;
-        mag_init(tol);
-        mag_set_ui_2exp_si(tol, 1, -prec + 8);
-        acb_calc_integrate_opt_t opt;
-        acb_calc_integrate_opt_init(opt);
-        acb_zero(lo);
-        acb_set_arb(hi, P.env.pi);
-        acb_mul_2exp_si(hi, hi, 1);
-        P.failed = 0;
-        /* part 1: (i rho/2) oint (w')^2 dz; part 2: i rho d/dt oint z w' dz */
-        acb_t I1, I2, Fr;
-        acb_init(I1); acb_init(I2); acb_init(Fr);
-        P.part = 1;
-        acb_calc_integrate(I1, sedov_integrand, &P, lo, hi, prec, tol, opt, prec);
-        P.part = 2;
-        acb_calc_integrate(I2, sedov_integrand, &P, lo, hi, prec, tol, opt, prec);
-        P.part = 0;
-        /* + rho S udot, S = pi R^2 */
+        random_state(&s, st, dipole);
+        bind_state(&P, &s, prec);
+        acb_t F, Fr, udot, ref_v;
+        arb_t rhoS;
+        acb_init(F); acb_init(Fr); acb_init(udot); acb_init(ref_v);
+        arb_init(rhoS);
         acb_set(udot, P.u->d2);
-        arb_t S;
-        arb_init(S);
-        arb_sqr(S, P.R, prec);
-        arb_mul(S, S, P.env.pi, prec);
-        arb_mul(S, S, P.rho, prec);
-        acb_add(F, I1, I2, prec);
-        acb_addmul_arb(F, udot, S, prec);           /* (1.1) as printed */
-        acb_conj(Fr, I1);
-        acb_add(Fr, Fr, I2, prec);
-        acb_addmul_arb(Fr, udot, S, prec);          /* the reading: conjugate of the first term */
-
-        /* reference */
+        arb_sqr(rhoS, P.R, prec);
+        arb_mul(rhoS, rhoS, P.env.pi, prec);
+        arb_mul(rhoS, rhoS, P.rho, prec);
+        sedov_forces(F, Fr, &P, udot, rhoS, prec);
         if (dipole)
             rf_at_state(ref_v, ref, &s, prec);
         else
-        {
-            foilx_params_t p;
-            foilx_params_init(p);
-            fmpq_set(p->a, s.a); fmpq_set(p->q1, s.q1); fmpq_set(p->q2, s.q2);
-            fmpq_set(p->R, s.R); fmpq_set(p->rho, s.rho);
-            model_arb_t Mo;
-            model_arb_init(Mo, p, prec);
-            arb_t bx, by;
-            arb_struct g[2];
-            arb_init(bx); arb_init(by); arb_init(g); arb_init(g + 1);
-            arb_set_fmpq(bx, s.x, prec);
-            arb_set_fmpq(by, s.y, prec);
-            model_arb_eval(NULL, g, NULL, Mo, bx, by, prec);
-            arb_neg(acb_realref(ref_v), g);
-            arb_neg(acb_imagref(ref_v), g + 1);
-            acb_submul_arb(ref_v, udot, S, prec);
-            arb_clear(bx); arb_clear(by); arb_clear(g); arb_clear(g + 1);
-            model_arb_clear(Mo);
-            foilx_params_clear(p);
-        }
+            sources_reference(ref_v, &s, udot, rhoS, prec);
         if (it == 0)
-        {
-            char *x = NULL; size_t l = 0;
-            FILE *fp = open_memstream(&x, &l);
-            fprintf(fp, "first state: a = "); fmpq_fprint(fp, s.a);
-            fprintf(fp, ", q1 = "); fmpq_fprint(fp, dipole ? s.M : s.q1);
-            if (!dipole) { fprintf(fp, ", q2 = "); fmpq_fprint(fp, s.q2); }
-            fprintf(fp, ", R = "); fmpq_fprint(fp, s.R);
-            fprintf(fp, ", rho = "); fmpq_fprint(fp, s.rho);
-            fprintf(fp, ", z_c = "); fmpq_fprint(fp, s.x); fprintf(fp, " + i "); fmpq_fprint(fp, s.y);
-            fprintf(fp, ", u = "); fmpq_fprint(fp, s.ux); fprintf(fp, " + i "); fmpq_fprint(fp, s.uy);
-            fprintf(fp, ", du/dt = "); fmpq_fprint(fp, s.ax); fprintf(fp, " + i "); fmpq_fprint(fp, s.ay);
-            fclose(fp);
-            if (dipole) { char *q = strstr(x, "q1 ="); if (q) memcpy(q, "M  =", 4); }
-            audit_appendf(res->detail, sizeof res->detail, "States (seeded, exact rationals), %s. ", x);
-            free(x);
-        }
+            describe_state(res, &s, dipole);
         acb_sub(F, F, ref_v, prec);
         acb_sub(Fr, Fr, ref_v, prec);
-        for (int version = 0; version < 2; version++)
-        {
-            acb_srcptr D = version ? Fr : F;
-            int *ag = version ? &ragree : &agree, *dis = version ? &rdisagree : &disagree;
-            if (P.failed || !acb_is_finite(D))
-                *ag = 0;
-            else if (!acb_contains_zero(D))
-            {
-                *dis = 1;
-                *ag = 0;
-                if (version == 0 && it < 2)
-                {
-                    char *re = foilx_arb_mid_str(acb_realref(D), 6), *im = foilx_arb_mid_str(acb_imagref(D), 6);
-                    char *rr = foilx_arb_rad_str(acb_imagref(D));
-                    audit_appendf(res->detail, sizeof res->detail,
-                                  "State %d: (1.1) as printed minus the reference = %s + (%s +/- %s) i, a ball excluding 0. ",
-                                  it + 1, re, im, rr);
-                    flint_free(re); flint_free(im); flint_free(rr);
-                }
-            }
-            else
-            {
-                double r = mag_get_d(arb_radref(acb_realref(D))) + mag_get_d(arb_radref(acb_imagref(D)));
-                if (r > (version ? rmaxrad : maxrad)) *(version ? &rmaxrad : &maxrad) = r;
-                if (r > 1e-15) *ag = 0;
-            }
-        }
-        acb_clear(I1); acb_clear(I2); acb_clear(Fr);
-        arb_clear(S);
-        mag_clear(tol);
-        acb_clear(F); acb_clear(lo); acb_clear(hi); acb_clear(udot); acb_clear(ref_v);
+        tally(res, F, P.failed, it, 0, &agree, &disagree, &maxrad);
+        tally(res, Fr, P.failed, it, 1, &ragree, &rdisagree, &rmaxrad);
+        acb_clear(F); acb_clear(Fr); acb_clear(udot); acb_clear(ref_v);
+        arb_clear(rhoS);
         state_clear(&s);
     }
     if (agree)
@@ -608,13 +663,10 @@ static int sedov_check(audit_result *res, const audit_item *item, int dipole, in
     else
         audit_appendf(res->detail, sizeof res->detail, "Some integral could not be enclosed tightly enough. ");
 
-    hd_clear(P.z); hd_clear(P.zc); hd_clear(P.u);
-    for (int k = 0; k < 8; k++) hd_clear(P.sym[k]);
-    _acb_vec_clear(P.zc0, 1); _acb_vec_clear(P.u0, 1);
-    arb_clear(P.R); arb_clear(P.rho); arb_clear(P.env.pi);
+    sedov_param_clear(&P);
     flint_randclear(st);
 done:
-    audit_rf_clear(fx); audit_rf_clear(fy); audit_rf_clear(ref);
+    audit_rf_clear(ref);
     audit_arena_clear(A);
     return verdict;
 }
