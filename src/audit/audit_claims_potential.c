@@ -50,12 +50,50 @@ int audit_claim_scaling(audit_result *res, const audit_item *item)
     return 0;
 }
 
+/* A component f of the exact grad U at the state names[v] = vals[v], as a
+   ball: there it is r/pi or 0 (anything else gives an indeterminate ball). */
+static void gradient_at_state(arb_t t, const audit_rf_t f, const char *const *names, const fmpq *const *vals, int n,
+                              const arb_t pi)
+{
+    audit_rf_t h, c;
+    audit_rf_init(h); audit_rf_init(c);
+    audit_rf_set(h, f);
+    for (int v = 0; v < n; v++)
+    {
+        fmpq_mpoly_set_fmpq(c->num, vals[v], CTX);
+        fmpq_mpoly_one(c->den, CTX);
+        audit_rf_subs(h, h, V(names[v]), c);
+    }
+    /* h = r/pi or 0 */
+    fmpq_t r;
+    fmpq_init(r);
+    fmpq_mpoly_t num;
+    fmpq_mpoly_init(num, CTX);
+    if (fmpq_mpoly_is_zero(h->num, CTX))
+        arb_zero(t);
+    else
+    {
+        fmpq_mpoly_gen(num, V("pi"), CTX);
+        if (fmpq_mpoly_is_fmpq(h->num, CTX) && fmpq_mpoly_equal(h->den, num, CTX))
+        {
+            fmpq_mpoly_get_fmpq(r, h->num, CTX);
+            arb_set_fmpq(t, r, 128);
+            arb_div(t, t, pi, 128);
+        }
+        else
+            arb_indeterminate(t);
+    }
+    fmpq_mpoly_clear(num, CTX);
+    fmpq_clear(r);
+    audit_rf_clear(h); audit_rf_clear(c);
+}
+
 int audit_claim_potential(audit_result *res, const audit_item *item)
 {
     (void) item;
     char err[256];
-    audit_rf_t ux, uy, c;
-    audit_rf_init(ux); audit_rf_init(uy); audit_rf_init(c);
+    audit_rf_t ux, uy;
+    audit_rf_init(ux); audit_rf_init(uy);
     snprintf(res->how, sizeof res->how,
              "the printed (1.4) is the definition of U used everywhere in foilx; checked: its exact gradient (FLINT, from the "
              "printed text) against the certified gradient of the program's own evaluator of (1.4) (src/model.h, jets in Arb) "
@@ -92,38 +130,8 @@ int audit_claim_potential(audit_result *res, const audit_item *item)
             model_arb_eval(NULL, g, NULL, Mo, bx, by, 128);
             for (int k = 0; k < 2; k++)
             {
-                audit_rf_t h;
-                audit_rf_init(h);
-                audit_rf_set(h, k ? uy : ux);
-                for (int v = 0; v < 7; v++)
-                {
-                    fmpq_mpoly_set_fmpq(c->num, vals[v], CTX);
-                    fmpq_mpoly_one(c->den, CTX);
-                    audit_rf_subs(h, h, V(names[v]), c);
-                }
-                /* h = r/pi or 0 */
-                fmpq_t r;
-                fmpq_init(r);
-                fmpq_mpoly_t num;
-                fmpq_mpoly_init(num, CTX);
-                if (fmpq_mpoly_is_zero(h->num, CTX))
-                    arb_zero(t);
-                else
-                {
-                    fmpq_mpoly_gen(num, V("pi"), CTX);
-                    if (fmpq_mpoly_is_fmpq(h->num, CTX) && fmpq_mpoly_equal(h->den, num, CTX))
-                    {
-                        fmpq_mpoly_get_fmpq(r, h->num, CTX);
-                        arb_set_fmpq(t, r, 128);
-                        arb_div(t, t, pi, 128);
-                    }
-                    else
-                        arb_indeterminate(t);
-                }
+                gradient_at_state(t, k ? uy : ux, names, vals, 7, pi);
                 if (!arb_is_finite(t) || !arb_is_finite(g + k) || !arb_overlaps(t, g + k)) agree = 0;
-                fmpq_mpoly_clear(num, CTX);
-                fmpq_clear(r);
-                audit_rf_clear(h);
             }
             tried++;
         }
@@ -138,7 +146,7 @@ int audit_claim_potential(audit_result *res, const audit_item *item)
                   "At %d states in the domain the exact gradient of the printed U lies in the model's certified balls%s. "
                   "With the reading of (1.1) (item 1.1-w) the force is -grad U - rho pi R^2 du/dt, so (1.4) is the potential of the motion.",
                   tried, agree ? "" : " NOT at every state");
-    audit_rf_clear(ux); audit_rf_clear(uy); audit_rf_clear(c);
+    audit_rf_clear(ux); audit_rf_clear(uy);
     return 0;
 }
 
@@ -172,7 +180,7 @@ int audit_claim_negative(audit_result *res, const audit_item *item)
     int i1 = audit_identity("1 - R^2/((x + a)^2 + y^2)", "1 - al1*conj(al1)", defs, err, sizeof err);
     int i2 = audit_identity("1 - R^2/((x - a)^2 + y^2)", "1 - al2*conj(al2)", defs, err, sizeof err);
     int i3 = audit_identity("1 + (R^4 - 2*R^2*(x^2 + y^2 - a^2))/(((x + a)^2 + y^2)*((x - a)^2 + y^2))",
-                      "(1 - al1*conj(al2))*(1 - al2*conj(al1))", defs, err, sizeof err);
+                            "(1 - al1*conj(al2))*(1 - al2*conj(al1))", defs, err, sizeof err);
     snprintf(res->how, sizeof res->how,
              "proven for all parameters: exact identities (FLINT) show that the three logarithms of (1.4) are "
              "log|1 - al_i conj(al_j)| with al_1 = R/(-a - z_c), al_2 = R/(a - z_c), |al_i| < 1 in the domain, so "
