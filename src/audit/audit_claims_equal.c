@@ -115,6 +115,56 @@ static int types_on_line(char *buf, size_t len, int s, const slong *num, const s
     return m;
 }
 
+/* Appends to crit (at most 64 in all, *nc of them used) the real roots in
+   (lo, inf), or (lo, hi) when upper, of the polynomial res in a, leaving out
+   the factors of endp (the end points' polynomial). Returns 0 when res is not
+   a polynomial in a alone or a root is too close to an end to be placed. */
+static int interior_roots(arb_ptr crit, slong *nc, const fmpq_mpoly_t res, const fmpq_mpoly_t endp,
+                          const arb_t lo, const arb_t hi, int upper)
+{
+    int ok = 1;
+    fmpq_poly_t u;
+    fmpz_poly_t z;
+    fmpz_poly_factor_t F;
+    fmpq_poly_init(u); fmpz_poly_init(z); fmpz_poly_factor_init(F);
+    if (!fmpq_mpoly_get_fmpq_poly(u, res, V("a"), CTX)) ok = 0;
+    else
+    {
+        fmpq_poly_get_numerator(z, u);
+        if (fmpz_poly_degree(z) > 0) fmpz_poly_factor(F, z);
+        for (slong f = 0; f < F->num && ok; f++)
+        {
+            /* factors of the end points' polynomials mark the ends, not interior changes */
+            fmpq_mpoly_t fm, qq;
+            fmpq_mpoly_init(fm, CTX); fmpq_mpoly_init(qq, CTX);
+            fmpq_poly_t fq;
+            fmpq_poly_init(fq);
+            fmpq_poly_set_fmpz_poly(fq, F->p + f);
+            fmpq_mpoly_set_fmpq_poly(fm, fq, V("a"), CTX);
+            int is_end = fmpq_mpoly_divides(qq, endp, fm, CTX);
+            fmpq_poly_clear(fq);
+            fmpq_mpoly_clear(fm, CTX); fmpq_mpoly_clear(qq, CTX);
+            if (is_end) continue;
+            slong d = fmpz_poly_degree(F->p + f);
+            acb_ptr r = _acb_vec_init(d);
+            arb_fmpz_poly_complex_roots(r, F->p + f, 0, 128);
+            for (slong k = 0; k < d; k++)
+            {
+                if (!arb_is_zero(acb_imagref(r + k))) continue;
+                arb_srcptr x = acb_realref(r + k);
+                if (arb_le(x, lo) || (upper && arb_ge(x, hi))) continue;
+                if (arb_gt(x, lo) && (!upper || arb_lt(x, hi)) && *nc < 64)
+                    arb_set(crit + (*nc)++, x);
+                else
+                    ok = 0;   /* a root too close to an end to be placed */
+            }
+            _acb_vec_clear(r, d);
+        }
+    }
+    fmpq_poly_clear(u); fmpz_poly_clear(z); fmpz_poly_factor_clear(F);
+    return ok;
+}
+
 /* Proof that the type of the branches (0, +-y) with y^2 = 1 + s sqrt(a^4 - 2a^2) (q1 = q2, R = 1)
    is constant for a in (sqrt 2, hi) (hi = inf, or sqrt(1 + sqrt 2) when upper): U_xx(0, y) and
    U_yy(0, y) can vanish on a branch only where the resultant in y of their numerator with
@@ -148,45 +198,7 @@ static int branch_type_proof(char *buf, size_t len, int s, int upper, slong *ncr
         ok = audit_eval_str(h, hess[j], "q1 = 1; q2 = 1; R = 1; rho = 1", err, sizeof err)
              && fmpq_mpoly_resultant(res, h->num, Q->num, V("y"), CTX);
         if (!ok || fmpq_mpoly_is_zero(res, CTX)) { ok = 0; break; }   /* a common factor: no information */
-        fmpq_poly_t u;
-        fmpz_poly_t z;
-        fmpz_poly_factor_t F;
-        fmpq_poly_init(u); fmpz_poly_init(z); fmpz_poly_factor_init(F);
-        if (!fmpq_mpoly_get_fmpq_poly(u, res, V("a"), CTX)) ok = 0;
-        else
-        {
-            fmpq_poly_get_numerator(z, u);
-            if (fmpz_poly_degree(z) > 0) fmpz_poly_factor(F, z);
-            for (slong f = 0; f < F->num && ok; f++)
-            {
-                /* factors of the end points' polynomials mark the ends, not interior changes */
-                fmpq_mpoly_t fm, qq;
-                fmpq_mpoly_init(fm, CTX); fmpq_mpoly_init(qq, CTX);
-                fmpq_poly_t fq;
-                fmpq_poly_init(fq);
-                fmpq_poly_set_fmpz_poly(fq, F->p + f);
-                fmpq_mpoly_set_fmpq_poly(fm, fq, V("a"), CTX);
-                int is_end = fmpq_mpoly_divides(qq, endp, fm, CTX);
-                fmpq_poly_clear(fq);
-                fmpq_mpoly_clear(fm, CTX); fmpq_mpoly_clear(qq, CTX);
-                if (is_end) continue;
-                slong d = fmpz_poly_degree(F->p + f);
-                acb_ptr r = _acb_vec_init(d);
-                arb_fmpz_poly_complex_roots(r, F->p + f, 0, 128);
-                for (slong k = 0; k < d; k++)
-                {
-                    if (!arb_is_zero(acb_imagref(r + k))) continue;
-                    arb_srcptr x = acb_realref(r + k);
-                    if (arb_le(x, lo) || (upper && arb_ge(x, hi))) continue;
-                    if (arb_gt(x, lo) && (!upper || arb_lt(x, hi)) && nc < 64)
-                        arb_set(crit + nc++, x);
-                    else
-                        ok = 0;   /* a root too close to an end to be placed */
-                }
-                _acb_vec_clear(r, d);
-            }
-        }
-        fmpq_poly_clear(u); fmpz_poly_clear(z); fmpz_poly_factor_clear(F);
+        ok = interior_roots(crit, &nc, res, endp, lo, hi, upper);
     }
     int mask = -1;
     if (ok)
