@@ -191,13 +191,71 @@ int audit_claim_dipole_k0(audit_result *res, const audit_item *item)
     return 0;
 }
 
+/* Whether the s-cubic f derived here, made monic at M = R = rho = m = 1,
+   mu = 1 + pi and k = kq (pi as a ball), overlaps the dipole module's
+   dipole_arb_scubic coefficient by coefficient. */
+static int scubic_overlaps(const fmpq_mpoly_t f, const dipole_t D, const fmpq_t kq, slong prec)
+{
+    int coeffs = 1;
+    fmpq_mpoly_t c;
+    fmpq_mpoly_init(c, CTX);
+    arb_poly_t S;
+    arb_poly_init(S);
+    if (dipole_arb_scubic(S, D, kq, prec))
+    {
+        arb_t lead, v, pi, t;
+        arb_init(lead); arb_init(v); arb_init(pi); arb_init(t);
+        arb_const_pi(pi, prec);
+        for (int e = 3; e >= 0; e--)
+        {
+            slong var = V("s");
+            ulong ue = (ulong) e;
+            fmpq_mpoly_get_coeff_vars_ui(c, f, &var, &ue, 1, CTX);
+            /* evaluate c at M = R = rho = 1, mu = 1 + pi, k = kq; pi as a ball */
+            arb_zero(v);
+            slong nt = fmpq_mpoly_length(c, CTX), exps[AUDIT_NVARS];
+            fmpq_t cf;
+            fmpq_init(cf);
+            for (slong i = 0; i < nt; i++)
+            {
+                fmpq_mpoly_get_term_coeff_fmpq(cf, c, i, CTX);
+                fmpq_mpoly_get_term_exp_si(exps, c, i, CTX);
+                arb_set_fmpq(t, cf, prec);
+                arb_t pw, base;
+                arb_init(pw); arb_init(base);
+                arb_pow_ui(pw, pi, (ulong) exps[V("pi")], prec);
+                arb_mul(t, t, pw, prec);
+                arb_add_ui(base, pi, 1, prec);
+                arb_pow_ui(pw, base, (ulong) exps[V("mu")], prec);
+                arb_mul(t, t, pw, prec);
+                arb_set_fmpq(base, kq, prec);
+                arb_pow_ui(pw, base, (ulong) exps[V("k")], prec);
+                arb_mul(t, t, pw, prec);
+                arb_add(v, v, t, prec);
+                arb_clear(pw); arb_clear(base);
+            }
+            fmpq_clear(cf);
+            if (e == 3) arb_set(lead, v);
+            arb_div(v, v, lead, prec);
+            arb_poly_get_coeff_arb(t, S, e);
+            if (!arb_overlaps(v, t)) coeffs = 0;
+        }
+        arb_clear(lead); arb_clear(v); arb_clear(pi); arb_clear(t);
+    }
+    else
+        coeffs = 0;
+    arb_poly_clear(S);
+    fmpq_mpoly_clear(c, CTX);
+    return coeffs;
+}
+
 int audit_claim_dipole_unstable(audit_result *res, const audit_item *item)
 {
     (void) item;
     char err[256] = "";
     /* p_r' = k^2 f(s) / (mu r^3 s^3), f the monic cubic of (3.5), s = r^2 - R^2 */
     int st = audit_identity("at(-diff(Hpd, r), pphi, k)",
-                      "k^2*(s^3 - rho*mu*M^2*R^2/(pi*k^2)*(s + R^2)^2)/(mu*r^3*s^3)", "s = r^2 - R^2", err, sizeof err);
+                            "k^2*(s^3 - rho*mu*M^2*R^2/(pi*k^2)*(s + R^2)^2)/(mu*r^3*s^3)", "s = r^2 - R^2", err, sizeof err);
     snprintf(res->how, sizeof res->how,
              "proven for all parameters: exact identity (FLINT) p_r' = k^2 f(s)/(mu r^3 s^3) with s = r^2 - R^2 > 0 and "
              "f(s) = s^3 - (rho mu M^2 R^2/(pi k^2))(s + R^2)^2; f(0) < 0, f -> +inf and f has exactly one positive root "
@@ -214,8 +272,8 @@ int audit_claim_dipole_unstable(audit_result *res, const audit_item *item)
         fmpq_one(one);
         dipole_t D;
         int ok = dipole_init(D, one, one, one, one), saddles = 0, coeffs = 1, tried = 0;
-        fmpq_mpoly_t f, c;
-        fmpq_mpoly_init(f, CTX); fmpq_mpoly_init(c, CTX);
+        fmpq_mpoly_t f;
+        fmpq_mpoly_init(f, CTX);
         ok = ok && dipole_cubic(f, err, sizeof err);
         static const slong kn[3] = { 1, 1, 2 }, kd[3] = { 2, 1, 1 };
         for (int j = 0; j < 3 && ok; j++)
@@ -228,59 +286,13 @@ int audit_claim_dipole_unstable(audit_result *res, const audit_item *item)
             tried++;
             saddles += o->status == DIPOLE_ORBIT_CERTIFIED && o->type == DIPOLE_TYPE_SADDLE;
             dipole_orbit_clear(o);
-            /* the s-cubic derived here at M = R = rho = m = 1, mu = 1 + pi, against dipole_arb_scubic */
-            arb_poly_t S;
-            arb_poly_init(S);
-            if (dipole_arb_scubic(S, D, kq, prec))
-            {
-                arb_t lead, v, pi, t;
-                arb_init(lead); arb_init(v); arb_init(pi); arb_init(t);
-                arb_const_pi(pi, prec);
-                for (int e = 3; e >= 0; e--)
-                {
-                    slong var = V("s");
-                    ulong ue = (ulong) e;
-                    fmpq_mpoly_get_coeff_vars_ui(c, f, &var, &ue, 1, CTX);
-                    /* evaluate c at M = R = rho = 1, mu = 1 + pi, k = kq; pi as a ball */
-                    arb_zero(v);
-                    slong nt = fmpq_mpoly_length(c, CTX), exps[AUDIT_NVARS];
-                    fmpq_t cf;
-                    fmpq_init(cf);
-                    for (slong i = 0; i < nt; i++)
-                    {
-                        fmpq_mpoly_get_term_coeff_fmpq(cf, c, i, CTX);
-                        fmpq_mpoly_get_term_exp_si(exps, c, i, CTX);
-                        arb_set_fmpq(t, cf, prec);
-                        arb_t pw, base;
-                        arb_init(pw); arb_init(base);
-                        arb_pow_ui(pw, pi, (ulong) exps[V("pi")], prec);
-                        arb_mul(t, t, pw, prec);
-                        arb_add_ui(base, pi, 1, prec);
-                        arb_pow_ui(pw, base, (ulong) exps[V("mu")], prec);
-                        arb_mul(t, t, pw, prec);
-                        arb_set_fmpq(base, kq, prec);
-                        arb_pow_ui(pw, base, (ulong) exps[V("k")], prec);
-                        arb_mul(t, t, pw, prec);
-                        arb_add(v, v, t, prec);
-                        arb_clear(pw); arb_clear(base);
-                    }
-                    fmpq_clear(cf);
-                    if (e == 3) arb_set(lead, v);
-                    arb_div(v, v, lead, prec);
-                    arb_poly_get_coeff_arb(t, S, e);
-                    if (!arb_overlaps(v, t)) coeffs = 0;
-                }
-                arb_clear(lead); arb_clear(v); arb_clear(pi); arb_clear(t);
-            }
-            else
-                coeffs = 0;
-            arb_poly_clear(S);
+            if (!scubic_overlaps(f, D, kq, prec)) coeffs = 0;
         }
         audit_appendf(res->detail, sizeof res->detail,
                       " Cross-check with the dipole module (src/dipole.h, an independent derivation) at (3.6), k = 1/2, 1, 2: "
                       "%d of %d certified saddles (dipole_arb_orbit); the cubic (3.5) derived here %s its dipole_arb_scubic.",
                       saddles, tried, coeffs && ok ? "overlaps" : "does NOT overlap");
-        fmpq_mpoly_clear(f, CTX); fmpq_mpoly_clear(c, CTX);
+        fmpq_mpoly_clear(f, CTX);
         dipole_clear(D);
         fmpq_clear(one); fmpq_clear(kq);
     }
