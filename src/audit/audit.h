@@ -16,7 +16,7 @@
      the exact series in that variable);
    - AUDIT_CONTOUR: Sedov's formula (1.1) evaluated by certified contour
      integration (audit_contour.c) against the force derived from (1.4);
-   - AUDIT_CLAIM: a claim checked by its own function (audit_claims.c).
+   - AUDIT_CLAIM: a claim checked by its own function (audit_claims_*.c).
    Verdicts: agrees, disagrees (with the corrected formula derived by foilx),
    agrees after correcting an extraction loss (with the reading checked), and
    undecided (with the reason). */
@@ -100,9 +100,6 @@ void audit_report_markdown(FILE *fp, const audit_result *res, long n, double sec
 /* Runs every item; returns the array (free with audit_results_free). */
 audit_result *audit_run_all(long *n, double *seconds);
 void audit_results_free(audit_result *res, long n);
-
-/* Appends formatted text to a fixed buffer (never overflows). */
-void audit_appendf(char *buf, size_t len, const char *fmt, ...);
 
 #ifdef __cplusplus
 }

@@ -1,27 +1,14 @@
 /* The generic checkers of the audit: exact identities, equations, roots and
    limits (see audit.h), and the verdict logic around a printed formula, its
    reading after an extraction loss, and a likely intended misprint. */
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include "audit.h"
 #include "audit_expr.h"
 #include "audit_rf.h"
-#include "audit_claims.h"
+#include "audit_eval.h"
 #include "output.h"
-
-#define MAXPARTS 8
-
-void audit_appendf(char *buf, size_t len, const char *fmt, ...)
-{
-    size_t used = strlen(buf);
-    if (used + 1 >= len) return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf + used, len - used, fmt, ap);
-    va_end(ap);
-}
 
 const char *audit_verdict_name(audit_verdict v)
 {
@@ -39,84 +26,6 @@ void audit_result_clear(audit_result *res)
     free(res->corrected);
     free(res->corrected_latex);
     res->corrected = res->corrected_latex = NULL;
-}
-
-/* Splits text at ';' into at most MAXPARTS pieces (copies). */
-static int split(char parts[MAXPARTS][1024], const char *text)
-{
-    int n = 0;
-    const char *p = text;
-    while (p && *p && n < MAXPARTS)
-    {
-        const char *q = strchr(p, ';');
-        size_t len = q ? (size_t) (q - p) : strlen(p);
-        if (len >= 1024) len = 1023;
-        memcpy(parts[n], p, len);
-        parts[n][len] = 0;
-        n++;
-        p = q ? q + 1 : NULL;
-    }
-    return n;
-}
-
-int audit_env_build(audit_arena_t A, audit_env_t env, const audit_item *item, const char *printed,
-                    char *err, size_t len)
-{
-    audit_env_init(env);
-    for (const audit_def *d = audit_defs; d->name != NULL; d++)
-    {
-        audit_expr e = audit_expr_parse(A, d->text, err, len);
-        if (e == NULL || !audit_env_set(env, d->name, e))
-            return 0;
-    }
-    if (item != NULL && item->defs != NULL)
-    {
-        char parts[MAXPARTS][1024];
-        int n = split(parts, item->defs);
-        for (int k = 0; k < n; k++)
-        {
-            char *eq = strchr(parts[k], '=');
-            if (eq == NULL) { snprintf(err, len, "definition without '=': %s", parts[k]); return 0; }
-            *eq = 0;
-            char name[AUDIT_NAME_LEN];
-            if (sscanf(parts[k], " %15[A-Za-z0-9_]", name) != 1) { snprintf(err, len, "bad name"); return 0; }
-            audit_expr e = audit_expr_parse(A, eq + 1, err, len);
-            if (e == NULL || !audit_env_set(env, name, e))
-                return 0;
-        }
-    }
-    if (printed != NULL)
-    {
-        /* P1, P2, ... for the parts of a printed system; P is the first */
-        char parts[MAXPARTS][1024];
-        int n = split(parts, printed);
-        for (int k = 0; k < n; k++)
-        {
-            char name[16];
-            snprintf(name, sizeof name, "P%d", k + 1);
-            audit_expr e = audit_expr_parse(A, parts[k], err, len);
-            if (e == NULL || !audit_env_set(env, name, e) || (k == 0 && !audit_env_set(env, "P", e)))
-                return 0;
-        }
-    }
-    return 1;
-}
-
-/* Parses, expands and evaluates each ';'-part of text. Returns the number of
-   parts, or -1 with err. */
-int audit_eval_list(audit_rf_struct *out, audit_arena_t A, const audit_env_t env, const char *text,
-                    char *err, size_t len)
-{
-    char parts[MAXPARTS][1024];
-    int n = split(parts, text);
-    for (int k = 0; k < n; k++)
-    {
-        audit_expr e = audit_expr_parse(A, parts[k], err, len);
-        if (e == NULL) return -1;
-        e = audit_expr_expand(A, e, env, err, len);
-        if (e == NULL || !audit_rf_eval(out + k, e, err, len)) return -1;
-    }
-    return n;
 }
 
 static int var_list(int *vars, const char *text)
@@ -263,8 +172,8 @@ static int loglin_eval(loglin *v, audit_expr e, char *err, size_t len)
 static int identity_with_logs(audit_arena_t A, const audit_env_t env, const char *lhs, const char *rhs,
                               char *err, size_t len)
 {
-    char pl[MAXPARTS][1024], pr[MAXPARTS][1024];
-    int nl = split(pl, lhs), nr = split(pr, rhs), status = 1;
+    char pl[AUDIT_MAXPARTS][1024], pr[AUDIT_MAXPARTS][1024];
+    int nl = audit_split(pl, lhs), nr = audit_split(pr, rhs), status = 1;
     if (nl != nr) { snprintf(err, len, "different numbers of parts"); return -1; }
     for (int k = 0; k < nl && status == 1; k++)
     {
@@ -293,6 +202,112 @@ static int identity_with_logs(audit_arena_t A, const audit_env_t env, const char
     return status;
 }
 
+/* A roots item: the product of the annihilating polynomials of the printed
+   roots against the numerator of the derived side D[0]; D[1] receives that
+   numerator (the corrected formula). Returns as check_version. */
+static int check_roots(audit_result *res, audit_arena_t A, const audit_env_t env, const char *printed,
+                       audit_rf_struct *D, int var, int want_fix, char *err, size_t len)
+{
+    int status = -1;
+    audit_rf_t prod;
+    audit_rf_init(prod);
+    int ok = audit_roots_product(prod, A, env, printed, var, err, len);
+    if (ok == 2)
+    {
+        snprintf(err, len, "the printed roots are not closed under conjugation of their inner square roots, "
+                 "so they are not the complete root set of a polynomial with rational coefficients");
+        status = 0;
+        if (want_fix)
+        {
+            fmpq_mpoly_set(D[1].num, D[0].num, audit_rf_ctx());
+            set_corrected(res, D + 1, 1, var);
+        }
+    }
+    else if (ok)
+    {
+        audit_rf_t q;
+        audit_rf_init(q);
+        fmpq_mpoly_set(D[1].num, D[0].num, audit_rf_ctx());   /* numerator of the derived side */
+        audit_rf_div(q, D + 1, prod);
+        status = !audit_rf_has_var(q, var);
+        if (!status && want_fix)
+            set_corrected(res, D + 1, 1, var);
+        audit_rf_clear(q);
+    }
+    audit_rf_clear(prod);
+    return status;
+}
+
+/* One part of an identity: 1 when L - D is zero. */
+static int identity_part(const audit_rf_t L, const audit_rf_t D)
+{
+    audit_rf_t t;
+    audit_rf_init(t);
+    audit_rf_sub(t, L, D);
+    int agrees = audit_rf_is_zero(t);
+    audit_rf_clear(t);
+    return agrees;
+}
+
+/* One part of an equation: 1 when the numerator of D divided by L is free of
+   the state variables. With want_fix D becomes the corrected equation. */
+static int equation_part(const audit_rf_t L, audit_rf_t D, const int *vars, int nv, int want_fix)
+{
+    int agrees = 1;
+    audit_rf_t t, num;
+    audit_rf_init(t);
+    audit_rf_init(num);
+    fmpq_mpoly_set(num->num, D->num, audit_rf_ctx());
+    if (audit_rf_is_zero(L) || !audit_rf_div(t, num, L))
+        agrees = 0;
+    else
+        for (int v = 0; v < nv; v++)
+            if (audit_rf_has_var(t, vars[v])) agrees = 0;
+    /* the corrected equation: the derived numerator scaled like the printed one */
+    if (want_fix)
+    {
+        audit_rf_t lp, ld, sc;
+        audit_rf_init(lp); audit_rf_init(ld); audit_rf_init(sc);
+        audit_rf_lead(lp, L, vars[0]);
+        audit_rf_lead(ld, num, vars[0]);
+        if (!audit_rf_is_zero(ld) && audit_rf_div(sc, lp, ld))
+        {
+            audit_rf_mul(sc, sc, num);
+            if (fmpq_mpoly_is_one(sc->den, audit_rf_ctx()))
+                audit_rf_set(num, sc);
+        }
+        audit_rf_set(D, num);
+        audit_rf_clear(lp); audit_rf_clear(ld); audit_rf_clear(sc);
+    }
+    audit_rf_clear(num);
+    audit_rf_clear(t);
+    return agrees;
+}
+
+/* Part k of a limit: D becomes the leading term of the derived side as
+   var -> 0 (zero when it vanishes there); 1 when it equals L. */
+static int limit_part(const audit_rf_t L, audit_rf_t D, int k, int var, char *err, size_t len)
+{
+    int agrees = 1;
+    slong order;
+    audit_rf_t t;
+    audit_rf_init(t);
+    audit_rf_leading(t, &order, D, var);
+    if (order < 0)
+    {
+        snprintf(err, len, "part %d of the derived side diverges as %s -> 0 (order %ld)", k + 1,
+                 audit_rf_var_names[var], (long) order);
+        agrees = 0;
+    }
+    else if (order > 0)
+        audit_rf_set_si(t, 0);
+    audit_rf_set(D, t);
+    audit_rf_sub(t, L, D);
+    if (!audit_rf_is_zero(t)) agrees = 0;
+    audit_rf_clear(t);
+    return agrees;
+}
+
 /* Checks one version (printed, reading or intended) of a formula. Returns 1
    agrees, 0 disagrees (corrected formula set when want_fix), -1 could not
    be checked (reason in err). */
@@ -301,49 +316,23 @@ static int check_version(audit_result *res, const audit_item *item, const char *
 {
     audit_arena_t A;
     audit_env_t env;
-    audit_rf_struct L[MAXPARTS], D[MAXPARTS];
+    audit_rf_struct L[AUDIT_MAXPARTS], D[AUDIT_MAXPARTS];
     int vars[8], nv = var_list(vars, item->vars), status = -1, nl = 0, nd = 0;
     audit_arena_init(A);
-    for (int k = 0; k < MAXPARTS; k++) { audit_rf_init(L + k); audit_rf_init(D + k); }
+    for (int k = 0; k < AUDIT_MAXPARTS; k++) { audit_rf_init(L + k); audit_rf_init(D + k); }
     if (!audit_env_build(A, env, item, item->kind == AUDIT_ROOTS ? NULL : printed, err, len))
         goto out;
     nd = audit_eval_list(D, A, env, item->derived, err, len);
     if (nd < 0 && item->kind != AUDIT_IDENTITY) goto out;
     if (item->kind == AUDIT_ROOTS)
     {
-        /* product of the annihilating polynomials of the printed roots */
-        audit_rf_t prod;
-        audit_rf_init(prod);
-        int ok = audit_roots_product(prod, A, env, printed, vars[0], err, len);
-        if (ok == 2)
-        {
-            snprintf(err, len, "the printed roots are not closed under conjugation of their inner square roots, "
-                     "so they are not the complete root set of a polynomial with rational coefficients");
-            status = 0;
-            if (want_fix)
-            {
-                fmpq_mpoly_set(D[1].num, D[0].num, audit_rf_ctx());
-                set_corrected(res, D + 1, 1, vars[0]);
-            }
-        }
-        else if (ok)
-        {
-            audit_rf_t q;
-            audit_rf_init(q);
-            fmpq_mpoly_set(D[1].num, D[0].num, audit_rf_ctx());   /* numerator of the derived side */
-            audit_rf_div(q, D + 1, prod);
-            status = !audit_rf_has_var(q, vars[0]);
-            if (!status && want_fix)
-                set_corrected(res, D + 1, 1, vars[0]);
-            audit_rf_clear(q);
-        }
-        audit_rf_clear(prod);
+        status = check_roots(res, A, env, printed, D, vars[0], want_fix, err, len);
         goto out;
     }
     char deflhs[128] = "";
     {
-        char parts[MAXPARTS][1024];
-        int n = split(parts, printed);
+        char parts[AUDIT_MAXPARTS][1024];
+        int n = audit_split(parts, printed);
         for (int k = 0; k < n; k++)
             audit_appendf(deflhs, sizeof deflhs, "%sP%d", k ? "; " : "", k + 1);
     }
@@ -368,63 +357,19 @@ static int check_version(audit_result *res, const audit_item *item, const char *
     status = 1;
     for (int k = 0; k < nl; k++)
     {
-        audit_rf_t t;
-        audit_rf_init(t);
+        int agrees = 1;
         if (item->kind == AUDIT_IDENTITY)
-        {
-            audit_rf_sub(t, L + k, D + k);
-            if (!audit_rf_is_zero(t)) status = 0;
-        }
+            agrees = identity_part(L + k, D + k);
         else if (item->kind == AUDIT_EQUATION)
-        {
-            audit_rf_t num;
-            audit_rf_init(num);
-            fmpq_mpoly_set(num->num, D[k].num, audit_rf_ctx());
-            if (audit_rf_is_zero(L + k) || !audit_rf_div(t, num, L + k))
-                status = 0;
-            else
-                for (int v = 0; v < nv; v++)
-                    if (audit_rf_has_var(t, vars[v])) status = 0;
-            /* the corrected equation: the derived numerator scaled like the printed one */
-            if (want_fix)
-            {
-                audit_rf_t lp, ld, sc;
-                audit_rf_init(lp); audit_rf_init(ld); audit_rf_init(sc);
-                audit_rf_lead(lp, L + k, vars[0]);
-                audit_rf_lead(ld, num, vars[0]);
-                if (!audit_rf_is_zero(ld) && audit_rf_div(sc, lp, ld))
-                {
-                    audit_rf_mul(sc, sc, num);
-                    if (fmpq_mpoly_is_one(sc->den, audit_rf_ctx()))
-                        audit_rf_set(num, sc);
-                }
-                audit_rf_set(D + k, num);
-                audit_rf_clear(lp); audit_rf_clear(ld); audit_rf_clear(sc);
-            }
-            audit_rf_clear(num);
-        }
+            agrees = equation_part(L + k, D + k, vars, nv, want_fix);
         else if (item->kind == AUDIT_LIMIT)
-        {
-            slong order;
-            audit_rf_leading(t, &order, D + k, vars[0]);
-            if (order < 0)
-            {
-                snprintf(err, len, "part %d of the derived side diverges as %s -> 0 (order %ld)", k + 1,
-                         audit_rf_var_names[vars[0]], (long) order);
-                status = 0;
-            }
-            else if (order > 0)
-                audit_rf_set_si(t, 0);
-            audit_rf_set(D + k, t);
-            audit_rf_sub(t, L + k, D + k);
-            if (!audit_rf_is_zero(t)) status = 0;
-        }
-        audit_rf_clear(t);
+            agrees = limit_part(L + k, D + k, k, vars[0], err, len);
+        if (!agrees) status = 0;
     }
     if (status == 0 && want_fix)
         set_corrected(res, D, nd, nv > 0 && item->kind == AUDIT_EQUATION ? vars[0] : -1);
 out:
-    for (int k = 0; k < MAXPARTS; k++) { audit_rf_clear(L + k); audit_rf_clear(D + k); }
+    for (int k = 0; k < AUDIT_MAXPARTS; k++) { audit_rf_clear(L + k); audit_rf_clear(D + k); }
     audit_arena_clear(A);
     return status;
 }

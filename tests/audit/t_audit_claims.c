@@ -7,6 +7,7 @@
 #include "harness.h"
 #include "audit.h"
 #include "audit_claims.h"
+#include "audit_eval.h"
 
 #define CTX audit_rf_ctx()
 

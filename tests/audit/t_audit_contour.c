@@ -7,6 +7,7 @@
 #include "harness.h"
 #include "audit.h"
 #include "audit_claims.h"
+#include "audit_eval.h"
 
 static audit_verdict run(const audit_item *base, const char *printed)
 {

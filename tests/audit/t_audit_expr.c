@@ -6,6 +6,7 @@
 #include "audit_expr.h"
 #include "audit_rf.h"
 #include "audit_claims.h"
+#include "audit_eval.h"
 #include "model.h"
 
 static int eq_str(const char *t1, const char *t2)

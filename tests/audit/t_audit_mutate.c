@@ -9,6 +9,7 @@
 #include "harness.h"
 #include "audit.h"
 #include "audit_claims.h"
+#include "audit_eval.h"
 
 /* Applies mutation kind k at the n-th candidate position; returns 0 if there is none. */
 static int mutate(char *out, size_t len, const char *in, int kind, ulong pick)
