@@ -13,39 +13,10 @@
    e.g. a^2 for q1 = -q2: checked), the y-numerator is divided by y, both are
    checked to be even in y term by term and rewritten in Y = y^2, and both are
    made monic. */
-#include <pthread.h>
 #include <flint/fmpq_vec.h>
 #include <flint/fmpz_mpoly.h>
 #include "cont_bif.h"
 #include "poly_system.h"
-
-/* The symbolic system is derived once per process (it does not depend on
-   p); freed by flint_cleanup. */
-static pthread_mutex_t sym_lock = PTHREAD_MUTEX_INITIALIZER;
-static int sym_have = 0;
-static poly_system_t sym;
-
-static void sym_cleanup(void)
-{
-    pthread_mutex_lock(&sym_lock);
-    if (sym_have)
-        poly_system_clear(sym);
-    sym_have = 0;
-    pthread_mutex_unlock(&sym_lock);
-}
-
-static const poly_system_struct *sym_get(void)
-{
-    pthread_mutex_lock(&sym_lock);
-    if (!sym_have)
-    {
-        poly_system_init_symbolic(sym);
-        sym_have = 1;
-        flint_register_cleanup_function(sym_cleanup);
-    }
-    pthread_mutex_unlock(&sym_lock);
-    return sym;
-}
 
 /* res(x, y, a) = f(x, y, a, q1, q2, R) at par = (q1, q2, R), term by term
    (poly_system_specialise substitutes a too, which is kept here). */
@@ -89,7 +60,7 @@ static void specialise_keep_a(fmpq_mpoly_t res, const fmpq_mpoly_t f, const poly
 
 void bif_system_init(bif_system_t S, const foilx_params_t p)
 {
-    const poly_system_struct *C = sym_get();
+    const poly_system_struct *C = poly_system_symbolic_shared();   /* process-wide, read-only */
     fmpq_mpoly_ctx_struct *ctx = S->ctx;
     fmpq_mpoly_ctx_init(ctx, 3, ORD_LEX);
     fmpq_mpoly_init(S->P, ctx);

@@ -1,6 +1,7 @@
 /* Derivation of the critical-point system from the logarithms of (1.4):
    see poly_system.h and notes/poly.md. */
 #include <pthread.h>
+#include <stdlib.h>
 #include <flint/fmpq.h>
 #include <flint/fmpq_vec.h>
 #include <flint/fmpz_vec.h>
@@ -314,18 +315,31 @@ int poly_system_get_fmpq_poly_x(fmpq_poly_t res, const fmpq_mpoly_t f, const pol
    special parameter set can add are by the known denominator factors, which
    are tested by exact division. */
 
+/* The cache is process-wide: built once under cache_lock by whichever thread
+   first needs it, then only read (by any number of threads at once: the
+   readers take cache_lock to learn that it is built, which orders the build
+   before their reads). It is never registered with
+   flint_register_cleanup_function: FLINT keeps that list per thread and runs
+   it in flint_cleanup(), which every thread may call when it exits, so the
+   cache would be freed under the feet of the other threads (issue 9). It is
+   freed at process exit (atexit) or by poly_system_cache_clear(). */
 static pthread_mutex_t cache_lock = PTHREAD_MUTEX_INITIALIZER;
-static int cache_have = 0;
+static int cache_have = 0, cache_atexit = 0;
 static poly_system_t cache_sym;
 static slong cache_ex[8], cache_ey[8];   /* exponent of each den factor in den_x, den_y */
 
-static void cache_cleanup(void)
+void poly_system_cache_clear(void)
 {
     pthread_mutex_lock(&cache_lock);
     if (cache_have)
         poly_system_clear(cache_sym);
     cache_have = 0;
     pthread_mutex_unlock(&cache_lock);
+}
+
+static void cache_at_exit(void)
+{
+    poly_system_cache_clear();
 }
 
 static slong multiplicity(const fmpq_mpoly_t f, const fmpq_mpoly_t d, const fmpq_mpoly_ctx_t ctx)
@@ -343,7 +357,7 @@ static slong multiplicity(const fmpq_mpoly_t f, const fmpq_mpoly_t d, const fmpq
     return e;
 }
 
-static const poly_system_struct *cache_get(void)
+const poly_system_struct *poly_system_symbolic_shared(void)
 {
     pthread_mutex_lock(&cache_lock);
     if (!cache_have)
@@ -357,7 +371,8 @@ static const poly_system_struct *cache_get(void)
             cache_ey[k] = multiplicity(cache_sym->uy->den, cache_sym->den_factors->poly + k, cache_sym->ctx);
         }
         cache_have = 1;
-        flint_register_cleanup_function(cache_cleanup);
+        if (!cache_atexit && atexit(cache_at_exit) == 0)
+            cache_atexit = 1;
     }
     pthread_mutex_unlock(&cache_lock);
     return cache_sym;
@@ -469,7 +484,7 @@ static void mul_pow(fmpq_mpoly_t r, const fmpq_mpoly_t F, slong e, const fmpq_mp
 
 void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p)
 {
-    const poly_system_struct *C = cache_get();
+    const poly_system_struct *C = poly_system_symbolic_shared();
     slong nf = C->den_factors->num, ex[8], ey[8], ed[8];
     fmpq_mpoly_t F[8], t, y;
     fmpq_t lc;

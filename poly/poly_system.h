@@ -27,7 +27,17 @@
      x, y, a, q1, q2, R (indices POLY_VAR_X .. POLY_VAR_R), for elimination
      in a parameter. The symbolic system is valid for generic parameters;
      for a specific parameter set it equals the numeric one up to factors
-     that cancel at those values (the rational functions px/den agree). */
+     that cancel at those values (the rational functions px/den agree).
+
+   Threads (the rule of the library; notes/poly.md, "Threads"): any thread
+   may call any entry point concurrently on its own objects; objects (systems,
+   parameters, results) are not shared between threads without the caller's
+   locking; any thread may call flint_cleanup() when it exits. The one piece
+   of process-wide data, the symbolic system shared by
+   poly_system_init_params_fast and bif_system_init, is built once under a
+   mutex, then only read, and never registered with FLINT's (per-thread)
+   cleanup list: it lives until process exit (an atexit handler frees it) or
+   until poly_system_cache_clear(). */
 #ifndef FOILX_POLY_SYSTEM_H
 #define FOILX_POLY_SYSTEM_H
 
@@ -63,7 +73,7 @@ typedef poly_system_struct poly_system_t[1];
    only scale U or do not enter). */
 void poly_system_init_params(poly_system_t S, const foilx_params_t p);
 /* The same system, much faster: the symbolic system is derived once per
-   process (thread-safe; freed by flint_cleanup) and specialised at p, and the
+   process (poly_system_symbolic_shared) and specialised at p, and the
    factors of its denominator that divide a specialised numerator are
    cancelled by exact division. The result equals poly_system_init_params
    (same canonical forms; tests/t_poly_system.c checks it). */
@@ -71,6 +81,16 @@ void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p);
 /* Symbolic parameters: context in x, y, a, q1, q2, R (this order). */
 void poly_system_init_symbolic(poly_system_t S);
 void poly_system_clear(poly_system_t S);
+
+/* The symbolic system of the process (poly_system_init_symbolic), built on
+   the first call (under a mutex) and then read-only: callers must not modify
+   it or its context. Safe to call from any thread. */
+const poly_system_struct *poly_system_symbolic_shared(void);
+/* Frees the shared symbolic system now (the next use builds it again).
+   Optional: an atexit handler frees it anyway, so programs are clean under
+   valgrind / LeakSanitizer without it. Call it only while no other thread
+   uses the library (e.g. at the end of main, after joining the threads). */
+void poly_system_cache_clear(void);
 
 /* Names of the context's variables ("x", "y", "a", "q1", "q2", "R"). */
 const char **poly_system_var_names(void);

@@ -1,5 +1,6 @@
 # One test program per t_*.c; FOILX_TEST_MULTIPLIER scales the random iterations.
 # tests/MODULE/ mirrors the module folders of src/, poly/ and continuation/.
+find_package(Threads REQUIRED)
 file(GLOB FOILX_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/t_*.c)
 foreach(src ${FOILX_TESTS})
   get_filename_component(name ${src} NAME_WE)
@@ -9,6 +10,8 @@ foreach(src ${FOILX_TESTS})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endforeach()
+# t_threads starts pthreads of its own
+target_link_libraries(t_threads PRIVATE Threads::Threads)
 
 # Command-line tests: shell scripts run against the built foilx.
 file(GLOB FOILX_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_*.sh)
