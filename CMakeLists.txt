@@ -10,6 +10,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(FOILX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FOILX_TSAN "Build with ThreadSanitizer (tools/foilx-dev tsan; not with FOILX_SANITIZE)" OFF)
 option(FOILX_WERROR "Treat warnings as errors" OFF)
 option(BUILD_SHARED_LIBS "Build libfoilx as a shared library" ON)
 
@@ -28,6 +29,13 @@ endif()
 if(FOILX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(FOILX_TSAN)
+  if(FOILX_SANITIZE)
+    message(FATAL_ERROR "FOILX_TSAN and FOILX_SANITIZE cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # The pipeline's modules, in order; each may include only the modules before it

@@ -28,6 +28,14 @@ if(FOILX_SANITIZE)
   set(FOILX_CONSUMER_FLAGS "-fsanitize=address,undefined")
 endif()
 
+if(FOILX_TSAN)
+  # races inside uninstrumented third-party code only (tests/tsan.supp says why)
+  get_property(_all_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${_all_tests} PROPERTIES ENVIRONMENT
+    "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp:halt_on_error=1:exitcode=66")
+  set(FOILX_CONSUMER_FLAGS "-fsanitize=thread")
+endif()
+
 # The installed package is usable: install into a scratch prefix and build a
 # consumer through pkg-config.
 add_test(NAME installed_pkgconfig
