@@ -33,7 +33,17 @@
 extern "C" {
 #endif
 
-enum { BIF_OK = 0, BIF_UNDECIDED = 1 };
+/* BIF_ERROR: the input was refused (bif_params_check); reason says why. */
+enum { BIF_OK = 0, BIF_UNDECIDED = 1, BIF_ERROR = 2 };
+
+/* The size limit of the exact inputs of the bifurcation tables: n1, n2 in
+   (q1, q2) = s (n1, n2) (coprime integers), R and the ends of the range of a
+   have numerator and denominator of at most this many decimal digits (the
+   eliminations grow fast with the size of the coefficients; measurements in
+   notes/poly.md: the slowest accepted inputs take well under a minute). */
+#define BIF_MAX_DIGITS 40
+#define BIF_PREC_MIN 32
+#define BIF_PREC_MAX 8192
 enum { BIF_VAR_X = 0, BIF_VAR_Y = 1, BIF_VAR_A = 2 };   /* Y = y^2 */
 
 typedef struct
@@ -47,7 +57,9 @@ bif_system_struct;
 
 typedef bif_system_struct bif_system_t[1];
 
-/* Derives the system for q1, q2, R of p (a is the variable). */
+/* Derives the system for q1, q2, R of p (a is the variable). When p is
+   refused by bif_params_check (o = NULL), S is initialised with S->ok = 0
+   (bif_system_clear it as usual) and nothing is derived. */
 void bif_system_init(bif_system_t S, const foilx_params_t p);
 void bif_system_clear(bif_system_t S);
 
@@ -67,7 +79,10 @@ typedef struct
 bif_count_struct;
 
 /* Certified number of physical equilibria at a = a0 (not a critical value;
-   otherwise the result may be undecided), computed twice: by this module
+   otherwise the result may be undecided; BIF_ERROR with a reason when p is
+   refused by bif_params_check, or a0 <= 0, or a0 has more digits than
+   FOILX_PARAM_MAX_DIGITS: the witnesses of the table are the simplest
+   rationals of their cells, as long as the cells are narrow), computed twice: by this module
    (boxes from the two projections) and by the core's poly_equilibria_solve.
    BIF_OK when at least one is certified and no two certified counts differ. */
 int bif_count_at(bif_count_struct *res, const bif_system_t S, const fmpq_t a0, const foilx_params_t p);
@@ -120,6 +135,14 @@ typedef struct
 bif_opts_struct;
 
 typedef bif_opts_struct bif_opts_t[1];
+
+/* Checks the inputs of the bifurcation entry points: q1, q2, R, rho, m of p
+   as foilx_params_check does (a is not used: not checked), the size limit
+   BIF_MAX_DIGITS, and, when o is not NULL, the range (0 <= lo < hi, ends of
+   at most BIF_MAX_DIGITS digits) and the precision (BIF_PREC_MIN ..
+   BIF_PREC_MAX bits). Returns FOILX_PARAMS_OK (0) or an error code of
+   params.h with a one-line reason in msg (if not NULL). */
+int bif_params_check(char *msg, size_t len, const foilx_params_t p, const bif_opts_struct *o);
 
 void bif_opts_init(bif_opts_t o);
 void bif_opts_clear(bif_opts_t o);

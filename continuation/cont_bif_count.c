@@ -467,6 +467,22 @@ done:
 int bif_count_at(bif_count_struct *res, const bif_system_t S, const fmpq_t a0, const foilx_params_t p)
 {
     int own = 0;
+    char m[400];
+    if (fmpq_sgn(a0) <= 0 || foilx_fmpq_digits(a0) > FOILX_PARAM_MAX_DIGITS || !S->ok
+        || bif_params_check(m, sizeof m, p, NULL) != FOILX_PARAMS_OK)
+    {
+        memset(res, 0, sizeof *res);
+        res->status = BIF_ERROR;
+        if (fmpq_sgn(a0) <= 0)
+            snprintf(res->reason, sizeof res->reason, "a must be positive");
+        else if (foilx_fmpq_digits(a0) > FOILX_PARAM_MAX_DIGITS)
+            snprintf(res->reason, sizeof res->reason, "a is too large: at most %d digits", FOILX_PARAM_MAX_DIGITS);
+        else if (!S->ok)
+            snprintf(res->reason, sizeof res->reason, "the system was not derived (refused input or a failed check)");
+        else
+            snprintf(res->reason, sizeof res->reason, "%.150s", m);
+        return res->status;
+    }
     for (slong prec = 128; prec <= 2048 && !own; prec *= 2)
         own = count_at_prec(res, S, a0, p, prec);
     res->own_certified = own;

@@ -129,6 +129,13 @@ static void res_cofactors(fmpq_mpoly_t res, const fmpq_mpoly_t A, const fmpq_mpo
 slong bif_critical_polys(fmpz_poly_struct **polys, char ***labels, const bif_system_t S, char *reason,
                          size_t reason_len)
 {
+    if (!S->ok)
+    {
+        snprintf(reason, reason_len, "the system was not derived (refused input or a failed check)");
+        *polys = NULL;
+        *labels = NULL;
+        return -1;
+    }
     const fmpq_mpoly_ctx_struct *ctx = S->ctx;
     plist_struct L;
     memset(&L, 0, sizeof L);

@@ -58,9 +58,10 @@ static void specialise_keep_a(fmpq_mpoly_t res, const fmpq_mpoly_t f, const poly
     fmpq_clear(c);
 }
 
+static void derive(bif_system_t S, const foilx_params_t p);
+
 void bif_system_init(bif_system_t S, const foilx_params_t p)
 {
-    const poly_system_struct *C = poly_system_symbolic_shared();   /* process-wide, read-only */
     fmpq_mpoly_ctx_struct *ctx = S->ctx;
     fmpq_mpoly_ctx_init(ctx, 3, ORD_LEX);
     fmpq_mpoly_init(S->P, ctx);
@@ -69,13 +70,19 @@ void bif_system_init(bif_system_t S, const foilx_params_t p)
     fmpq_init(S->q1); fmpq_init(S->q2); fmpq_init(S->R);
     fmpq_set(S->q1, p->q1); fmpq_set(S->q2, p->q2); fmpq_set(S->R, p->R);
     S->ok = 1;
-    /* no sources: U = 0, no system to speak of (the gcd below would be 0) */
-    if (fmpq_is_zero(p->q1) && fmpq_is_zero(p->q2))
-    {
+    /* refused input (bif_params_check), among them no sources: U = 0, no
+       system to speak of (the gcd below would be 0) */
+    if (bif_params_check(NULL, 0, p, NULL) != FOILX_PARAMS_OK || (fmpq_is_zero(p->q1) && fmpq_is_zero(p->q2)))
         S->ok = 0;
-        return;
-    }
+    else
+        derive(S, p);
+}
 
+/* the derivation proper (S initialised, p accepted) */
+static void derive(bif_system_t S, const foilx_params_t p)
+{
+    const poly_system_struct *C = poly_system_symbolic_shared();   /* process-wide, read-only */
+    fmpq_mpoly_ctx_struct *ctx = S->ctx;
     fmpq_mpoly_t y, t, u, num, prodf, grad[2];
     fmpq_t c;
     fmpq par[3];
@@ -85,14 +92,14 @@ void bif_system_init(bif_system_t S, const foilx_params_t p)
     fmpq_init(c);
     /* in this block variable 1 is y itself; it becomes Y = y^2 below */
     fmpq_mpoly_gen(y, BIF_VAR_Y, ctx);
-    /* local copies through fmpz (avoids a GCC 12 -O3 false -Wstringop-overread) */
-    const fmpq *src[3] = { p->q1, p->q2, p->R };
+    /* (q1, q2) = s (n1, n2), n1, n2 coprime integers: P and G are made monic
+       below, so the system of (n1, n2) is the system of (q1, q2), derived at
+       the cost of the small pair (foilx_params_normalise_q) */
     for (int v = 0; v < 3; v++)
-    {
         fmpq_init(par + v);
-        fmpz_set(fmpq_numref(par + v), fmpq_numref(src[v]));
-        fmpz_set(fmpq_denref(par + v), fmpq_denref(src[v]));
-    }
+    foilx_params_normalise_q(par + 0, par + 1, c, p);
+    fmpz_set(fmpq_numref(par + 2), fmpq_numref(p->R));   /* through fmpz: avoids a GCC 12 -O3 */
+    fmpz_set(fmpq_denref(par + 2), fmpq_denref(p->R));   /* false -Wstringop-overread */
     /* prod f * dV/dx and prod f * dV/dy for these q1, q2, R; prod f = den */
     specialise_keep_a(grad[0], C->px, C, par, ctx);
     specialise_keep_a(grad[1], C->py, C, par, ctx);

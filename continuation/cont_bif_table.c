@@ -112,6 +112,11 @@ static int sign_on_positive(const fmpz_poly_t c, int *strict)
 
 int bif_claim_axes(char *text, size_t len, const bif_system_t S)
 {
+    if (!S->ok)
+    {
+        snprintf(text, len, "not checked: the system was not derived (refused input or a failed check)");
+        return 0;
+    }
     const fmpq_mpoly_ctx_struct *ctx = S->ctx;
     fmpq_mpoly_t x, Pt, Gt, Rs, C;
     fmpq_mpoly_factor_t F;
@@ -265,6 +270,12 @@ int bif_table_compute(bif_table_t T, const foilx_params_t p, const bif_opts_t o)
     T->status = BIF_UNDECIDED;
     fmpq_set(T->lo, o->lo);
     fmpq_set(T->hi, o->hi);
+    if (bif_params_check(T->reason, sizeof T->reason, p, o) != FOILX_PARAMS_OK)
+    {
+        T->status = BIF_ERROR;
+        T->seconds = foilx_wall_seconds() - t0;
+        return T->status;
+    }
     bif_system_init(S, p);
     if (!S->ok)
     {

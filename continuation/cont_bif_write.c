@@ -59,7 +59,7 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
     if (!strcmp(format, "json"))
     {
         fprintf(fp, "{\n  \"q1\": \"%s\", \"q2\": \"%s\", \"R\": \"%s\", \"exact\": true,\n", p->q1_text, p->q2_text, p->R_text);
-        fprintf(fp, "  \"status\": \"%s\", \"reason\": ", T->status == BIF_OK ? "certified" : "undecided");
+        fprintf(fp, "  \"status\": \"%s\", \"reason\": ", T->status == BIF_OK ? "certified" : T->status == BIF_ERROR ? "refused" : "undecided");
         foilx_json_string(fp, T->reason);
         fprintf(fp, ",\n  \"critical_polynomials\": %ld, \"seconds\": %.3f,\n  \"critical_values\": [\n", (long) T->npolys, T->seconds);
         for (slong i = 0; i < T->ncrit; i++)
@@ -112,7 +112,7 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
     if (!strcmp(format, "latex"))
     {
         fprintf(fp, "%% foilx bifurcation: q1=%s, q2=%s, R=%s (exact); status %s\n", p->q1_text, p->q2_text, p->R_text,
-                T->status == BIF_OK ? "certified" : "undecided");
+                T->status == BIF_OK ? "certified" : T->status == BIF_ERROR ? "refused" : "undecided");
         fprintf(fp, "\\begin{tabular}{llll}\n\\hline\ncell & witness $a$ & equilibria & types (of $U$)\\\\\n\\hline\n");
         for (slong i = 0; i < T->ncell; i++)
         {
@@ -138,7 +138,7 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
     }
     fprintf(fp, "# certified bifurcation table in a: q1=%s q2=%s R=%s (exact rationals; rho, m do not move equilibria)\n",
             p->q1_text, p->q2_text, p->R_text);
-    fprintf(fp, "# status: %s%s%s; %ld critical polynomials, %.2f s\n", T->status == BIF_OK ? "certified" : "undecided",
+    fprintf(fp, "# status: %s%s%s; %ld critical polynomials, %.2f s\n", T->status == BIF_OK ? "certified" : T->status == BIF_ERROR ? "refused" : "undecided",
             T->reason[0] ? ": " : "", T->reason, (long) T->npolys, T->seconds);
     fprintf(fp, "critical values (every a where the number of equilibria can change; certified isolating intervals):\n");
     for (slong i = 0; i < T->ncrit; i++)

@@ -160,20 +160,54 @@ static void build(poly_system_t S, const fmpq_mpoly_t a, const fmpq_mpoly_t q1,
     }
 }
 
+/* The parameters the exact systems are derived from: (q1, q2) = s (n1, n2)
+   with n1, n2 coprime integers (foilx_params_normalise_q). The gradient
+   numerators are homogeneous of degree 2 in (q1, q2) and the denominators do
+   not depend on them, so the system of p is that of pn with every numerator
+   times s^2; in fmpq_mpoly (content times a primitive integer polynomial)
+   that product only touches the content: q1 = 10^100, q2 = 5 10^100 costs
+   what (1, 5) costs, and the result is the same canonical system. */
+static void normalised(foilx_params_t pn, fmpq_t s2, const foilx_params_t p)
+{
+    fmpq_t s;
+    fmpq_init(s);
+    foilx_params_init(pn);
+    foilx_params_set(pn, p);
+    foilx_params_normalise_q(pn->q1, pn->q2, s, p);
+    fmpq_mul(s2, s, s);
+    fmpq_clear(s);
+}
+
+static void scale_numerators(poly_system_t S, const fmpq_t s2)
+{
+    if (fmpq_is_one(s2))
+        return;
+    fmpq_mpoly_struct *num[6] = { S->ux->num, S->uy->num, S->px, S->py, S->g, S->line };
+    for (int i = 0; i < 6; i++)
+        fmpq_mpoly_scalar_mul_fmpq(num[i], num[i], s2, S->ctx);
+}
+
 void poly_system_init_params(poly_system_t S, const foilx_params_t p)
 {
     fmpq_mpoly_t a, q1, q2, R;
+    foilx_params_t pn;
+    fmpq_t s2;
+    fmpq_init(s2);
+    normalised(pn, s2, p);
     fmpq_mpoly_ctx_init(S->ctx, 2, ORD_LEX);
     S->symbolic = 0;
     fmpq_mpoly_init(a, S->ctx); fmpq_mpoly_init(q1, S->ctx);
     fmpq_mpoly_init(q2, S->ctx); fmpq_mpoly_init(R, S->ctx);
-    fmpq_mpoly_set_fmpq(a, p->a, S->ctx);
-    fmpq_mpoly_set_fmpq(q1, p->q1, S->ctx);
-    fmpq_mpoly_set_fmpq(q2, p->q2, S->ctx);
-    fmpq_mpoly_set_fmpq(R, p->R, S->ctx);
+    fmpq_mpoly_set_fmpq(a, pn->a, S->ctx);
+    fmpq_mpoly_set_fmpq(q1, pn->q1, S->ctx);
+    fmpq_mpoly_set_fmpq(q2, pn->q2, S->ctx);
+    fmpq_mpoly_set_fmpq(R, pn->R, S->ctx);
     build(S, a, q1, q2, R);
+    scale_numerators(S, s2);
     fmpq_mpoly_clear(a, S->ctx); fmpq_mpoly_clear(q1, S->ctx);
     fmpq_mpoly_clear(q2, S->ctx); fmpq_mpoly_clear(R, S->ctx);
+    foilx_params_clear(pn);
+    fmpq_clear(s2);
 }
 
 void poly_system_init_symbolic(poly_system_t S)
@@ -482,9 +516,13 @@ static void mul_pow(fmpq_mpoly_t r, const fmpq_mpoly_t F, slong e, const fmpq_mp
         fmpq_mpoly_mul(r, r, F, ctx);
 }
 
-void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p)
+void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p_given)
 {
     const poly_system_struct *C = poly_system_symbolic_shared();
+    foilx_params_t p;   /* normalised (q1, q2); the numerators are scaled back at the end */
+    fmpq_t s2;
+    fmpq_init(s2);
+    normalised(p, s2, p_given);
     slong nf = C->den_factors->num, ex[8], ey[8], ed[8];
     fmpq_mpoly_t F[8], t, y;
     fmpq_t lc;
@@ -544,9 +582,12 @@ void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p)
         }
     fmpq_mpoly_factor_sort(S->den_factors, S->ctx);
     line_univariate(S);
+    scale_numerators(S, s2);
 
     for (slong k = 0; k < nf; k++)
         fmpq_mpoly_clear(F[k], S->ctx);
+    foilx_params_clear(p);
+    fmpq_clear(s2);
     fmpq_mpoly_clear(t, S->ctx); fmpq_mpoly_clear(y, S->ctx);
     fmpq_clear(lc);
 }
