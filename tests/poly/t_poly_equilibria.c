@@ -538,11 +538,13 @@ static void test_digits_and_budget(void)
         for (slong i = 0; i < r->nexcluded; i++)
             TEST_CHECK(!model_d_in_domain_check(p, r->excluded + i), "(2.1): excluded root %ld is in the domain", i);
     }
-    /* a budget below the first precision level: undecided with a reason, never a guess */
+    /* a budget below the first precision level: never a certificate, always a reason
+       (undecided; or refused once poly_equilibria_solve checks its options first:
+       poly_equilibria_opts_check refuses prec_max < POLY_PREC_MIN = 64) */
     poly_equilibria_opts_init(o);
     o->prec_max = 32;
     int stt = poly_equilibria_solve(r, p, o);
-    TEST_CHECK(stt == POLY_UNDECIDED && r->status == POLY_UNDECIDED && strlen(r->reason) > 0 && !r->count_certified,
+    TEST_CHECK(stt != POLY_CERTIFIED && r->status == stt && strlen(r->reason) > 0 && !r->count_certified,
                "prec_max = 32: status %d reason '%s'", stt, r->reason);
     poly_equilibria_clear(r);
     foilx_params_clear(p);
