@@ -24,6 +24,7 @@
 #include "poly_equilibria_internal.h"
 #include "poly_krawczyk.h"
 #include "poly_classify.h"
+#include "poly_opts_check.h"
 
 /* ------------------------------------------------------------------ */
 /* options, init, clear, names                                          */
@@ -348,6 +349,12 @@ int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
     int done = 0;
 
     poly_equilibria_clear(res);
+    if (poly_equilibria_input_check(res->reason, sizeof res->reason, p, opts) != FOILX_PARAMS_OK)
+    {
+        res->status = POLY_ERROR;     /* refused: res->reason says why */
+        res->count_certified = 0;
+        return res->status;
+    }
     Ls.res = res;
     Ls.info = NULL;
     Ls.alloc_eq = Ls.alloc_ex = 0;

@@ -23,7 +23,8 @@
 extern "C" {
 #endif
 
-enum { POLY_CERTIFIED = 0, POLY_UNDECIDED = 1 };
+/* POLY_ERROR: the input was refused (res->reason says why); nothing is certified. */
+enum { POLY_CERTIFIED = 0, POLY_UNDECIDED = 1, POLY_ERROR = 2 };
 
 typedef enum
 {
@@ -61,7 +62,7 @@ poly_excluded_struct;
 
 typedef struct
 {
-    int status;           /* POLY_CERTIFIED or POLY_UNDECIDED */
+    int status;           /* POLY_CERTIFIED, POLY_UNDECIDED or POLY_ERROR */
     char reason[256];     /* why undecided; empty when certified */
     slong n;
     poly_equilibrium_struct *eq;   /* sorted by x, then y */
@@ -89,7 +90,8 @@ void poly_equilibria_opts_init(poly_equilibria_opts_t opts);
 void poly_equilibria_init(poly_equilibria_t res);
 void poly_equilibria_clear(poly_equilibria_t res);
 
-/* Returns res->status. p must be valid (foilx_params_validate). res must have
+/* Returns res->status. p and opts are checked first (poly_equilibria_input_check):
+   invalid or too large input gives POLY_ERROR with the reason in plain words. res must have
    been initialised; previous contents are cleared, so it can be reused.
    eq is sorted by x, then y (midpoints); on-axis points have y exactly 0 and,
    for q1 = q2, points on x = 0 have x exactly 0 when proven. The excluded

@@ -1,5 +1,6 @@
 # One test program per t_*.c; FOILX_TEST_MULTIPLIER scales the random iterations.
 # tests/MODULE/ mirrors the module folders of src/, poly/ and continuation/.
+find_package(Threads REQUIRED)
 file(GLOB FOILX_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/t_*.c)
 foreach(src ${FOILX_TESTS})
   get_filename_component(name ${src} NAME_WE)
@@ -9,6 +10,8 @@ foreach(src ${FOILX_TESTS})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endforeach()
+# t_threads starts pthreads of its own
+target_link_libraries(t_threads PRIVATE Threads::Threads)
 
 # Command-line tests: shell scripts run against the built foilx.
 file(GLOB FOILX_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_*.sh)
@@ -40,6 +43,14 @@ if(FOILX_SANITIZE)
   set_tests_properties(${_all_tests} PROPERTIES ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
   set(FOILX_CONSUMER_FLAGS "-fsanitize=address,undefined")
+endif()
+
+if(FOILX_TSAN)
+  # races inside uninstrumented third-party code only (tests/tsan.supp says why)
+  get_property(_all_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${_all_tests} PROPERTIES ENVIRONMENT
+    "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp:halt_on_error=1:exitcode=66")
+  set(FOILX_CONSUMER_FLAGS "-fsanitize=thread")
 endif()
 
 # The installed package is usable: install into a scratch prefix and build a
