@@ -75,14 +75,16 @@ int cmd_audit(int argc, char **argv)
         return st == 1 ? 0 : st;
     if (!cli_choice(&fmt, c, "format", "text", "text|json|markdown"))
         return FOILX_EXIT_USAGE;
-    const char *out = cli_str(c, "out", "-");
+    const char *out = cli_str(c, "out", "-"), *what = "--out";
     long n;
+    if (!cli_outputs(c, 1, &out, &what))
+        return FOILX_EXIT_USAGE;
     double seconds;
     audit_result *res = audit_run_all(&n, &seconds);
     st = write_results(out, fmt, res, n, seconds);
     audit_results_free(res, n);
     audit_rf_ctx_clear();
     if (st != 0)
-        fprintf(stderr, "foilx audit: %s: cannot be written\n", out);
+        return cli_write_error(c, out);
     return st;
 }

@@ -1,5 +1,6 @@
 /* foilx basins: basins of the sources on the plane of initial positions
    (Figs. 5, 6): image, CSV and binary label grids with event times. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -219,6 +220,12 @@ int cmd_basins(int argc, char **argv)
     if (!dyn_cli_figure(&fig, c, 0))
         goto out;
     const char *csv = dyn_cli_csv(csvbuf, sizeof csvbuf, c, fig);
+    {
+        const char *paths[3] = { fig, csv, grid };
+        const char *what[3] = { "--out", cli_has(c, "csv") ? "--csv" : "the CSV beside --out", "--grid" };
+        if (!cli_outputs(c, 3, paths, what))
+            goto out;
+    }
     model_d_t M;
     model_d_init(M, p);
     dyn_basins_t B;
@@ -231,11 +238,11 @@ int cmd_basins(int argc, char **argv)
     }
     char hdr[2048], title[512];
     if (bo->init == DYN_INIT_REST)
-        snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; p(0) = 0", p->a_text,
-                 p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text);
+        snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; p(0) = 0", cli_param_text(c, p, "a"),
+                 cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"));
     else
         snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; speed V=%g at the origin (2.5)",
-                 p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text, bo->V);
+                 cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"), bo->V);
     snprintf(hdr, sizeof hdr,
              "# foilx basins (heuristic integration: GSL %s, epsabs %g, epsrel %g, tmax %g, contact gap %g)\n"
              "# %s; grid %d x %d pixel centres over [%g, %g] x [%g, %g]; stride %d, halo %d\n"
@@ -246,15 +253,21 @@ int cmd_basins(int argc, char **argv)
              bo->xlo, bo->xhi, bo->ylo, bo->yhi, bo->stride, bo->halo);
     foilx_outfile_t oc, og;
     FILE *fc = NULL, *fg = NULL;
+    /* The figure, the CSV and the grid land together or not at all. */
+    foilx_outfile_group_begin();
     if (csv != NULL && (fc = foilx_outfile_open(oc, csv)) == NULL)
     {
-        cli_error(c, "%s: cannot be written", csv);
+        cli_error(c, "%s: cannot be written (%s)", cli_show(csv), strerror(errno));
+        foilx_outfile_group_end(0);
+        status = 2;
         goto done;
     }
     if (grid != NULL && (fg = foilx_outfile_open(og, grid)) == NULL)
     {
         if (fc) foilx_outfile_abort(oc);
-        cli_error(c, "%s: cannot be written", grid);
+        cli_error(c, "%s: cannot be written (%s)", cli_show(grid), strerror(errno));
+        foilx_outfile_group_end(0);
+        status = 2;
         goto done;
     }
     if (fc) write_csv(fc, B, bo, hdr);
@@ -263,12 +276,26 @@ int cmd_basins(int argc, char **argv)
     {
         if (fc) foilx_outfile_abort(oc);
         if (fg) foilx_outfile_abort(og);
+        foilx_outfile_group_end(0);
         cli_error(c, "%s", msg);
         goto done;
     }
-    if ((fc && foilx_outfile_commit(oc) != 0) || (fg && foilx_outfile_commit(og) != 0))
+    if (fc && foilx_outfile_commit(oc) != 0)
     {
-        cli_error(c, "an output file cannot be written");
+        if (fg) foilx_outfile_abort(og);
+        foilx_outfile_group_end(0);
+        cli_write_error(c, csv);
+        goto done;
+    }
+    if (fg && foilx_outfile_commit(og) != 0)
+    {
+        foilx_outfile_group_end(0);
+        cli_write_error(c, grid);
+        goto done;
+    }
+    if (foilx_outfile_group_end(1) != 0)
+    {
+        cli_write_error(c, fig ? fig : csv ? csv : grid);
         goto done;
     }
     FILE *so = (csv != NULL && !strcmp(csv, "-")) ? stderr : stdout;

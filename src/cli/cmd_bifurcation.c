@@ -1,5 +1,6 @@
 /* foilx bifurcation: the certified table of critical values of a and of the
    number of equilibria on each interval between them. */
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 #include "cli.h"
@@ -46,20 +47,22 @@ int cmd_bifurcation(int argc, char **argv)
         cli_error(c, "--a-range %s: a must be > 0 (LO >= 0 needed)", cli_str(c, "a-range", ""));
         goto out;
     }
+    const char *path = cli_str(c, "out", NULL), *what = "--out";
+    if (!cli_outputs(c, 1, &path, &what))
+        goto out;
     bif_table_t T;
     bif_table_init(T);
     bif_table_compute(T, p, o);
     foilx_outfile_t f;
-    const char *path = cli_str(c, "out", NULL);
     FILE *fp = foilx_outfile_open(f, path);
     if (fp == NULL)
     {
-        cli_error(c, "--out %s: cannot be written", path);
+        cli_error(c, "--out '%s': cannot be written (%s)", cli_show(path), strerror(errno));
         bif_table_clear(T);
         goto out;
     }
     bif_table_write(fp, T, p, fmt);
-    status = foilx_outfile_commit(f) ? 1 : (T->status == BIF_OK ? 0 : 1);
+    status = foilx_outfile_commit(f) ? cli_write_error(c, path) : (T->status == BIF_OK ? 0 : 1);
     bif_table_clear(T);
 out:
     foilx_params_clear(p);

@@ -1,4 +1,5 @@
 /* foilx continue: numerical continuation of the equilibria in one parameter. */
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 #include "cli.h"
@@ -92,7 +93,28 @@ int cmd_continue(int argc, char **argv)
         || !cli_long(&seeds, c, "seeds", 5, 1, 100))
         goto out;
 
-    char ptext[512];
+    const char *prefix = cli_str(c, "out", NULL);
+    char path[2][4096];
+    if (prefix != NULL)
+    {
+        const char *slash = strrchr(prefix, '/'), *what[2] = { "--out PREFIX: the file", "--out PREFIX: the file" };
+        const char *paths[2] = { path[0], path[1] };
+        if (*(slash ? slash + 1 : prefix) == '\0')
+        {
+            cli_error(c, "--out '%s': the prefix needs a file name (PREFIX.csv, PREFIX.json)", cli_show(prefix));
+            goto out;
+        }
+        if (strlen(prefix) + 6 > sizeof path[0])
+        {
+            cli_error(c, "--out '%s': too long", cli_show(prefix));
+            goto out;
+        }
+        snprintf(path[0], sizeof path[0], "%s.csv", prefix);
+        snprintf(path[1], sizeof path[1], "%s.json", prefix);
+        if (!cli_outputs(c, 2, paths, what))
+            goto out;
+    }
+    static char ptext[32768];
     cont_cli_params_text(ptext, sizeof ptext, p, param, c);
     model_d_t M;
     model_d_init(M, p);
@@ -109,35 +131,44 @@ int cmd_continue(int argc, char **argv)
     if (cli_has(c, "certify"))
         ncertified = cont_certify_points(r, p, param);
 
-    const char *prefix = cli_str(c, "out", NULL);
     if (prefix != NULL)
     {
-        char path[2][4096];
         foilx_outfile_t f[2];
         FILE *fp[2];
-        snprintf(path[0], sizeof path[0], "%s.csv", prefix);
-        snprintf(path[1], sizeof path[1], "%s.json", prefix);
         fp[0] = foilx_outfile_open(f[0], path[0]);
         fp[1] = fp[0] ? foilx_outfile_open(f[1], path[1]) : NULL;
         if (fp[0] == NULL || fp[1] == NULL)
         {
+            cli_error(c, "%s: cannot be written (%s)", cli_show(fp[0] ? path[1] : path[0]), strerror(errno));
             if (fp[0] != NULL)
                 foilx_outfile_abort(f[0]);
-            cli_error(c, "--out %s: cannot be written", prefix);
+            status = 2;
         }
         else
         {
+            /* both files land, or neither */
             cont_write_csv(fp[0], r, param);
             cont_write_json(fp[1], r, param, ptext);
-            int e0 = foilx_outfile_commit(f[0]), e1 = foilx_outfile_commit(f[1]);
-            status = (e0 || e1) ? 1 : 0;
+            foilx_outfile_group_begin();
+            if (foilx_outfile_commit(f[0]) != 0)
+            {
+                status = cli_write_error(c, path[0]);
+                foilx_outfile_abort(f[1]);
+            }
+            else if (foilx_outfile_commit(f[1]) != 0)
+                status = cli_write_error(c, path[1]);
+            else
+                status = 0;
+            if (foilx_outfile_group_end(status == 0) != 0)
+                status = cli_write_error(c, path[0]);
             if (status == 0)
             {
                 foilx_outfile_t so;
                 FILE *sf = foilx_outfile_open(so, NULL);
                 write_text(sf, r, param, ptext);
                 fprintf(sf, "wrote %s and %s\n", path[0], path[1]);
-                foilx_outfile_commit(so);
+                if (foilx_outfile_commit(so) != 0)
+                    status = cli_write_error(c, NULL);
             }
         }
     }
@@ -151,7 +182,7 @@ int cmd_continue(int argc, char **argv)
             cont_write_json(sf, r, param, ptext);
         else
             write_text(sf, r, param, ptext);
-        status = foilx_outfile_commit(so) ? 1 : 0;
+        status = foilx_outfile_commit(so) ? cli_write_error(c, NULL) : 0;
     }
     cont_result_clear(r);
 out:

@@ -50,9 +50,12 @@ int cmd_diagram(int argc, char **argv)
     }
     if (fig_device_for_path(path) == NULL)
     {
-        cli_error(c, "--out %s: unsupported figure format (use .png, .svg or .pdf)", path);
+        cli_error(c, "--out '%s': unsupported figure format (use .png, .svg or .pdf)", cli_show(path));
         goto out;
     }
+    const char *what = "--out";
+    if (!cli_outputs(c, 1, &path, &what))
+        goto out;
     model_d_t M;
     model_d_init(M, p);
     cont_opts_t o;
@@ -82,11 +85,11 @@ int cmd_diagram(int argc, char **argv)
         bif_table_clear(T);
     }
     char title[256], msg[512];
-    snprintf(title, sizeof title, "Equilibria: q#d1#u=%s, q#d2#u=%s, R=%s%s", p->q1_text, p->q2_text, p->R_text,
+    snprintf(title, sizeof title, "Equilibria: q#d1#u=%s, q#d2#u=%s, R=%s%s", cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"),
              cert_note ? " (certified values unavailable)" : "");
     if (cont_fig_diagram(path, r, param, marks, nmarks, title, msg, sizeof msg) != 0)
     {
-        cli_error(c, "--out %s", msg);
+        cli_error(c, "%s", msg);
         status = 1;
     }
     else

@@ -1,6 +1,7 @@
 /* foilx dipole: the dipole limit (Sec. 3), its certified circular orbits,
    and r(k) over a range. */
 #include <math.h>
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 #include <plplot/plplot.h>
@@ -133,7 +134,7 @@ static int single(cli_t c, const dipole_t D, const fmpq_t k, slong digits, const
             fprintf(fp, "%s: %s\n", st == DIPOLE_ORBIT_NONE ? "no fixed point (proven)" : "undecided", o->reason);
     }
     flint_free(ks);
-    int status = foilx_outfile_commit(out) ? 1 : (st == DIPOLE_ORBIT_UNDECIDED ? 1 : 0);
+    int status = foilx_outfile_commit(out) ? cli_write_error(c, NULL) : (st == DIPOLE_ORBIT_UNDECIDED ? 1 : 0);
     dipole_orbit_clear(o);
     arb_poly_clear(L);
     arb_poly_clear(S);
@@ -188,14 +189,14 @@ static int range(cli_t c, const dipole_t D, const fmpq_t lo, const fmpq_t hi, lo
         FILE *fp = foilx_outfile_open(out, path);
         if (fp == NULL)
         {
-            cli_error(c, "--out %s: cannot be written", path);
+            cli_error(c, "--out '%s': cannot be written (%s)", cli_show(path), strerror(errno));
             status = 2;
             goto done;
         }
         fprintf(fp, "# r(k) of the dipole's circular orbit; each r certified (ball midpoint, |error| < 2^-56 r)\nk,r\n");
         for (long i = 0; i < npts; i++)
             fprintf(fp, "%.17g,%.17g\n", kk[i], rr[i]);
-        status = foilx_outfile_commit(out) ? 1 : 0;
+        status = foilx_outfile_commit(out) ? cli_write_error(c, path) : 0;
     }
     else
     {
@@ -203,7 +204,7 @@ static int range(cli_t c, const dipole_t D, const fmpq_t lo, const fmpq_t hi, lo
         char msg[256];
         if (fig_open(f, path, FIG_COLUMN_WIDTH, FIG_COLUMN_HEIGHT, msg, sizeof msg) != 0)
         {
-            cli_error(c, "--out %s", msg);
+            cli_error(c, "%s", msg);
             status = 2;
             goto done;
         }
@@ -236,7 +237,7 @@ static int range(cli_t c, const dipole_t D, const fmpq_t lo, const fmpq_t hi, lo
         plcol0(1);
         plptex(x0, 0.6 * ymax, 1, 0, 0, "certified r(k), unstable (saddle)");
         flint_free(xk);
-        status = fig_close(f) ? 1 : 0;
+        status = fig_close(f) ? (cli_error(c, "%s", fig_error()), 1) : 0;
         if (status == 0)
             printf("wrote %s (%ld certified points%s)\n", path, npts - nundec, nundec ? ", some undecided" : "");
     }
@@ -303,9 +304,12 @@ int cmd_dipole(int argc, char **argv)
         const char *dot = strrchr(path, '.');
         if (dot == NULL || (strcmp(dot, ".csv") && fig_device_for_path(path) == NULL))
         {
-            cli_error(c, "--out %s: unsupported format (use .svg, .png, .pdf or .csv)", path);
+            cli_error(c, "--out '%s': unsupported format (use .svg, .png, .pdf or .csv)", cli_show(path));
             goto out;
         }
+        const char *what = "--out";
+        if (!cli_outputs(c, 1, &path, &what))
+            goto out;
     }
     dipole_t D;
     if (!dipole_init(D, M, R, rho, m))

@@ -1,5 +1,6 @@
 /* foilx equilibria: the certified table of equilibria, in text, JSON, CSV or
    LaTeX; also the "equilibria" part of foilx reproduce. */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,10 +33,13 @@ typedef enum { FMT_TEXT, FMT_JSON, FMT_CSV, FMT_LATEX } eq_format;
 
 static const char *param_names[6] = { "a", "q1", "q2", "R", "rho", "m" };
 
+/* The command's options while it writes: the parameters as given, uncut. */
+static const cli_struct *given;
+
 static const char *param_text(const foilx_params_t p, int i)
 {
     const char *t[6] = { p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text };
-    return t[i];
+    return given != NULL ? cli_param_text(given, p, param_names[i]) : t[i];
 }
 
 static const fmpq *param_value(const foilx_params_t p, int i)
@@ -306,17 +310,21 @@ int cmd_equilibria(int argc, char **argv)
     {
         eq_format fmt = !strcmp(fmts, "json") ? FMT_JSON : !strcmp(fmts, "csv") ? FMT_CSV
                       : !strcmp(fmts, "latex") ? FMT_LATEX : FMT_TEXT;
-        const char *out = cli_str(c, "out", NULL);
+        const char *out = cli_str(c, "out", NULL), *what = "--out";
         foilx_outfile_t o;
-        FILE *fp = foilx_outfile_open(o, out);
-        if (fp == NULL)
-            status = cli_error(c, "--out %s: cannot be written", out);
+        FILE *fp;
+        if (!cli_outputs(c, 1, &out, &what))
+            status = 2;
+        else if ((fp = foilx_outfile_open(o, out)) == NULL)
+            status = cli_error(c, "--out '%s': cannot be written (%s)", cli_show(out), strerror(errno));
         else
         {
             int solved;
+            given = c;
             solve_and_write(fp, p, fmt, digits, cli_has(c, "all"), &solved);
+            given = NULL;
             if (foilx_outfile_commit(o) != 0)
-                status = cli_error(c, "--out %s: write failed", out ? out : "-");
+                status = cli_write_error(c, out);
             else
                 status = solved == POLY_CERTIFIED ? 0 : 1;
         }

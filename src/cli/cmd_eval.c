@@ -121,7 +121,7 @@ int cmd_eval(int argc, char **argv)
         else
         {
             fprintf(fp, "# parameters (exact rationals): a=%s q1=%s q2=%s R=%s rho=%s m=%s; point (%s, %s)\n",
-                    p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text,
+                    cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"),
                     cli_str(c, "x", ""), cli_str(c, "y", ""));
             fprintf(fp, "# status: %s\n", ok ? "certified (each ball contains the true value)"
                                              : "undecided (requested accuracy not reached)");
@@ -132,7 +132,7 @@ int cmd_eval(int argc, char **argv)
                 flint_free(m); flint_free(r);
             }
         }
-        status = foilx_outfile_commit(o) == 0 ? (ok ? 0 : 1) : 1;
+        status = foilx_outfile_commit(o) == 0 ? (ok ? 0 : 1) : cli_write_error(c, NULL);
     }
     for (int i = 0; i < 6; i++) arb_clear(v + i);
     arb_clear(bx); arb_clear(by);

@@ -144,8 +144,8 @@ int cmd_hill(int argc, char **argv)
         goto out;
     }
     char title[512];
-    snprintf(title, sizeof title, "Hill regions U < E: a=%s q1=%s q2=%s R=%s rho=%s", p->a_text,
-             p->q1_text, p->q2_text, p->R_text, p->rho_text);
+    snprintf(title, sizeof title, "Hill regions U < E: a=%s q1=%s q2=%s R=%s rho=%s", cli_param_text(c, p, "a"),
+             cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"));
     fprintf(fc, "# foilx hill: %s\n", title);
     for (int k = 0; k < np; k++)
         fprintf(fc, "# critical point (%s): (%.15g, %.15g), U = %.15g, Morse index %d\n",

@@ -1,5 +1,6 @@
 /* foilx orbit: one trajectory of (1.5): outcome, event time, energy drift,
    the trajectory as CSV and optionally a figure over the contours of U. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -169,6 +170,8 @@ int cmd_orbit(int argc, char **argv)
     if (!dyn_cli_figure(&fig, c, 0))
         goto out;
     const char *csv = dyn_cli_csv(csvbuf, sizeof csvbuf, c, fig);
+    if (!dyn_cli_outputs(c, fig, csv, cli_has(c, "csv") ? "--csv" : "the CSV beside --out"))
+        goto out;
     model_d_t M;
     model_d_init(M, p);
     if (!model_d_in_domain(M, s0[0], s0[1]))
@@ -195,17 +198,21 @@ int cmd_orbit(int argc, char **argv)
         free(tr.v);
         goto out;
     }
-    char params[512];
-    snprintf(params, sizeof params, "a=%s q1=%s q2=%s R=%s rho=%s m=%s", p->a_text, p->q1_text,
-             p->q2_text, p->R_text, p->rho_text, p->m_text);
+    static char params[32768];
+    snprintf(params, sizeof params, "a=%s q1=%s q2=%s R=%s rho=%s m=%s", cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"),
+             cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"));
     foilx_outfile_t oc;
     FILE *fc = NULL;
+    /* The CSV and the figure land together or not at all. */
+    foilx_outfile_group_begin();
     if (csv != NULL)
     {
         fc = foilx_outfile_open(oc, csv);
         if (fc == NULL)
         {
-            cli_error(c, "%s: cannot be written", csv);
+            cli_error(c, "%s: cannot be written (%s)", cli_show(csv), strerror(errno));
+            foilx_outfile_group_end(0);
+            status = 2;
             free(tr.v);
             goto out;
         }
@@ -215,13 +222,21 @@ int cmd_orbit(int argc, char **argv)
     {
         if (fc != NULL)
             foilx_outfile_abort(oc);
+        foilx_outfile_group_end(0);
         cli_error(c, "%s", msg);
         free(tr.v);
         goto out;
     }
     if (fc != NULL && foilx_outfile_commit(oc) != 0)
     {
-        cli_error(c, "%s: cannot be written", csv);
+        foilx_outfile_group_end(0);
+        cli_write_error(c, csv);
+        free(tr.v);
+        goto out;
+    }
+    if (foilx_outfile_group_end(1) != 0)
+    {
+        cli_write_error(c, fig != NULL ? fig : csv);
         free(tr.v);
         goto out;
     }
@@ -245,7 +260,8 @@ int cmd_orbit(int argc, char **argv)
         fprintf(so, "trajectory: %s\n", csv);
     if (fig != NULL)
         fprintf(so, "figure: %s\n", fig);
-    status = res->outcome == DYN_FAILED ? 1 : 0;
+    /* undecided (still running at tmax) or failed: not done */
+    status = (res->outcome == DYN_FAILED || res->outcome == DYN_UNDECIDED) ? 1 : 0;
 out:
     foilx_params_clear(p);
     return status;

@@ -200,7 +200,7 @@ int cmd_portrait(int argc, char **argv)
         for (int k = 0; k < nfix; k++)
             Hs[k] = model_d_U(M, xs[k], 0);
         snprintf(title, sizeof title, "invariant line (2.4): a=%s q1=%s q2=%s R=%s rho=%s m=%s",
-                 p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text);
+                 cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"));
         fprintf(fc, "# foilx portrait --line: %s\n# H = p_x^2/(2 mu) + U(x, 0), mu = %.17g\n", title, M->mu);
         for (int k = 0; k < nfix; k++)
             fprintf(fc, "# fixed point (%s): x* = %.15g, H* = %.15g\n", dyn_crit_label(cert), xs[k], Hs[k]);
@@ -325,8 +325,8 @@ int cmd_portrait(int argc, char **argv)
             dyn_dipole_U(&Ulim, NULL, D, F->xg[i], 0);
             cross = fmax(cross, fabs(Ulim - U0[i]) / fabs(U0[i]));
         }
-        snprintf(title, sizeof title, "dipole (3.3): M=%s R=%s rho=%s m=%s", p->q1_text, p->R_text,
-                 p->rho_text, p->m_text);
+        snprintf(title, sizeof title, "dipole (3.3): M=%s R=%s rho=%s m=%s", cli_param_text(c, p, "q1"), cli_param_text(c, p, "R"),
+                 cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"));
         fprintf(fc, "# foilx portrait --dipole: %s; U_0 = the limit a -> 0 of (1.4) with q1 = -q2 = M/(2a), derived\n"
                     "# exactly (src/dipole.h); largest relative difference from (1.4) evaluated at a = 2^-40: %.2e\n"
                     "# H_k = p_r^2/(2 mu) + k^2/(2 mu r^2) + U_0(r), mu = %.17g\n", title, cross, D->mu);

@@ -1,4 +1,5 @@
 /* foilx scatter: scattering angle theta(b0) and deviation b1(b0) (Figs. 7, 8). */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -173,24 +174,23 @@ int cmd_scatter(int argc, char **argv)
         so->early = 0;
     {
         const char *s = cli_str(c, "E", "0.5,1,2,4");
-        char buf[128];
-        while (*s)
+        char *item;
+        while ((item = cli_list_item(&s)) != NULL)
         {
-            const char *comma = strchr(s, ',');
-            size_t l = comma ? (size_t) (comma - s) : strlen(s);
-            snprintf(buf, sizeof buf, "%.*s", (int) (l < sizeof buf ? l : sizeof buf - 1), s);
+            int ok = 0;
             if (nE == MAX_E)
-            {
                 cli_error(c, "--E: at most %d energies", MAX_E);
-                goto out;
-            }
-            if (!foilx_rational_parse(q, buf) || fmpq_sgn(q) <= 0)
+            else if (cli_value_rational(q, c, "E", item))
             {
-                cli_error(c, "--E '%s' is not a positive rational number", buf);
-                goto out;
+                if (fmpq_sgn(q) <= 0)
+                    cli_error(c, "--E '%s' is not a positive rational number", cli_show(item));
+                else
+                    ok = cli_q_double(E + nE, c, "E", item, q);
             }
-            E[nE++] = fmpq_get_d(q);
-            s = comma ? comma + 1 : s + l;
+            free(item);
+            if (!ok)
+                goto out;
+            nE++;
         }
         if (nE == 0)
         {
@@ -209,10 +209,17 @@ int cmd_scatter(int argc, char **argv)
     char csvbuf[4096];
     if ((fig && !fig_device_for_path(fig)) || (fig1 && !fig_device_for_path(fig1)))
     {
-        cli_error(c, "%s: unsupported figure format (use .png, .svg or .pdf)", fig && !fig_device_for_path(fig) ? fig : fig1);
+        cli_error(c, "'%s': unsupported figure format (use .png, .svg or .pdf)",
+                  cli_show(fig && !fig_device_for_path(fig) ? fig : fig1));
         goto out;
     }
     const char *csv = dyn_cli_csv(csvbuf, sizeof csvbuf, c, fig ? fig : fig1);
+    {
+        const char *paths[3] = { fig, fig1, csv };
+        const char *what[3] = { "--out", "--out-b1", cli_has(c, "csv") ? "--csv" : "the CSV beside the figure" };
+        if (!cli_outputs(c, 3, paths, what))
+            goto out;
+    }
     model_d_t M;
     model_d_init(M, p);
     for (long k = 0; k < so->n; k++)
@@ -241,13 +248,17 @@ int cmd_scatter(int argc, char **argv)
         steps += S[e].nsteps;
     }
     char title[512];
-    snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; y0=%g", p->a_text, p->q1_text,
-             p->q2_text, p->R_text, p->rho_text, p->m_text, so->y0);
+    snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; y0=%g", cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"),
+             cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"), so->y0);
     foilx_outfile_t oc;
     FILE *fc = NULL;
+    /* The figures and the CSV land together or not at all. */
+    foilx_outfile_group_begin();
     if (csv && (fc = foilx_outfile_open(oc, csv)) == NULL)
     {
-        cli_error(c, "%s: cannot be written", csv);
+        cli_error(c, "%s: cannot be written (%s)", cli_show(csv), strerror(errno));
+        foilx_outfile_group_end(0);
+        status = 2;
         goto out;
     }
     if (fc)
@@ -272,12 +283,19 @@ int cmd_scatter(int argc, char **argv)
         || (fig1 && draw(fig1, 1, nE, E, S, so, title, msg, sizeof msg) != 0))
     {
         if (fc) foilx_outfile_abort(oc);
+        foilx_outfile_group_end(0);
         cli_error(c, "%s", msg);
         goto out;
     }
     if (fc && foilx_outfile_commit(oc) != 0)
     {
-        cli_error(c, "%s: cannot be written", csv);
+        foilx_outfile_group_end(0);
+        cli_write_error(c, csv);
+        goto out;
+    }
+    if (foilx_outfile_group_end(1) != 0)
+    {
+        cli_write_error(c, fig ? fig : fig1 ? fig1 : csv);
         goto out;
     }
     FILE *out = (csv && !strcmp(csv, "-")) ? stderr : stdout;

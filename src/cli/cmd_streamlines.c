@@ -104,8 +104,8 @@ int cmd_streamlines(int argc, char **argv)
         cli_error(c, "%s: cannot be written", csvpath);
         goto out;
     }
-    snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s; foil at (%s, %s)", p->a_text, p->q1_text,
-             p->q2_text, p->R_text, cli_str(c, "xc", ""), cli_str(c, "yc", ""));
+    snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s; foil at (%s, %s)", cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"),
+             cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_str(c, "xc", ""), cli_str(c, "yc", ""));
     fprintf(fc, "# foilx streamlines: %s; |grad U| there = %.3e; max |u.n|/max|u| on the boundary = %.3e\n",
             title, hypot(g[0], g[1]), check);
     fprintf(fc, "line,x,y\n");

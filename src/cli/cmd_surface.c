@@ -142,7 +142,7 @@ int cmd_surface(int argc, char **argv)
     {
         foilx_params_init(ps);
         foilx_params_set(ps, p);
-        atext[0] = p->a_text;
+        atext[0] = cli_param_text(c, p, "a");
         na = 1;
     }
     status = 1;
@@ -157,12 +157,12 @@ int cmd_surface(int argc, char **argv)
         cli_error(c, "%s: cannot be written", csvpath);
         goto clear;
     }
-    snprintf(title, sizeof title, "%sq1=%s q2=%s R=%s rho=%s%s", multi ? "" : "U(x, y): ", p->q1_text,
-             p->q2_text, p->R_text, p->rho_text, multi ? "; sections x = 0 below" : "");
+    snprintf(title, sizeof title, "%sq1=%s q2=%s R=%s rho=%s%s", multi ? "" : "U(x, y): ", cli_param_text(c, p, "q1"),
+             cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), multi ? "; sections x = 0 below" : "");
     if (!multi)
     {
         char t2[600];
-        snprintf(t2, sizeof t2, "U(x, y): a=%s q1=%s q2=%s R=%s rho=%s", p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text);
+        snprintf(t2, sizeof t2, "U(x, y): a=%s q1=%s q2=%s R=%s rho=%s", cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"));
         strcpy(title, t2);
     }
     fprintf(fc, "# foilx surface: %s\n", title);
@@ -334,7 +334,7 @@ int cmd_surface(int argc, char **argv)
     {
         char ftitle[600];
         snprintf(ftitle, sizeof ftitle, "U of (1.4): q1=%s q2=%s R=%s rho=%s; each surface with its section x = 0 below",
-                 p->q1_text, p->q2_text, p->R_text, p->rho_text);
+                 cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"));
         plmtex("t", -1.2, 0.5, 0.5, ftitle);
     }
     else

@@ -67,12 +67,12 @@ int cmd_system(int argc, char **argv)
         if (!sym)
         {
             fprintf(fp, "  \"parameters\": {\"a\": ");
-            foilx_json_string(fp, p->a_text);
-            fprintf(fp, ", \"q1\": "); foilx_json_string(fp, p->q1_text);
-            fprintf(fp, ", \"q2\": "); foilx_json_string(fp, p->q2_text);
-            fprintf(fp, ", \"R\": "); foilx_json_string(fp, p->R_text);
-            fprintf(fp, ", \"rho\": "); foilx_json_string(fp, p->rho_text);
-            fprintf(fp, ", \"m\": "); foilx_json_string(fp, p->m_text);
+            foilx_json_string(fp, cli_param_text(c, p, "a"));
+            fprintf(fp, ", \"q1\": "); foilx_json_string(fp, cli_param_text(c, p, "q1"));
+            fprintf(fp, ", \"q2\": "); foilx_json_string(fp, cli_param_text(c, p, "q2"));
+            fprintf(fp, ", \"R\": "); foilx_json_string(fp, cli_param_text(c, p, "R"));
+            fprintf(fp, ", \"rho\": "); foilx_json_string(fp, cli_param_text(c, p, "rho"));
+            fprintf(fp, ", \"m\": "); foilx_json_string(fp, cli_param_text(c, p, "m"));
             fprintf(fp, "},\n");
         }
         fprintf(fp, "  \"variables\": [");
@@ -106,7 +106,7 @@ int cmd_system(int argc, char **argv)
             fprintf(fp, "# symbolic parameters: variables x, y, a, q1, q2, R (in this order)\n");
         else
             fprintf(fp, "# parameters (exact rationals): a=%s q1=%s q2=%s R=%s (rho=%s and m=%s do not enter)\n",
-                    p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text);
+                    cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"));
         fprintf(fp, "# derived from the logarithms of (1.4) in exact arithmetic:\n"
                     "#   grad U = rho/(4 pi) (px, py) / den,  py = y g,\n"
                     "#   dU/dx(x, 0) = rho/(4 pi) line / line_den (lowest terms)\n");
@@ -126,7 +126,7 @@ int cmd_system(int argc, char **argv)
         put_poly(fp, 0, "line_den", "its denominator", S->line_den, S, 0);
     }
     flint_free(cst);
-    status = foilx_outfile_commit(o) == 0 ? 0 : 1;
+    status = foilx_outfile_commit(o) == 0 ? 0 : cli_write_error(c, NULL);
     poly_system_clear(S);
 out:
     foilx_params_clear(p);

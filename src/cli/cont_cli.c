@@ -59,7 +59,9 @@ void cont_cli_params_text(char *buf, size_t n, const foilx_params_t p, cont_para
                           const cli_t c)
 {
     const char *names[6] = { "a", "q1", "q2", "R", "rho", "m" };
-    const char *vals[6] = { p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text };
+    const char *vals[6];
+    for (int i = 0; i < 6; i++)
+        vals[i] = cli_param_text(c, p, names[i]);
     size_t used = 0;
     buf[0] = '\0';
     for (int i = 0; i < 6; i++)

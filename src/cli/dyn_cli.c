@@ -10,10 +10,9 @@ int dyn_cli_number(double *res, const cli_t c, const char *name, const char *def
 {
     fmpq_t q;
     int ok;
+    const char *s = cli_str(c, name, def);
     fmpq_init(q);
-    ok = cli_rational(q, c, name, def);
-    if (ok)
-        *res = fmpq_get_d(q);
+    ok = cli_value_rational(q, c, name, s) && cli_q_double(res, c, name, s, q);
     fmpq_clear(q);
     return ok;
 }
@@ -23,16 +22,10 @@ int dyn_cli_window(double *w, const cli_t c, const char *xdef, const char *ydef)
     fmpq_t lo, hi;
     int ok;
     fmpq_init(lo); fmpq_init(hi);
-    ok = cli_range(lo, hi, c, "x", xdef);
-    if (ok)
-    {
-        w[0] = fmpq_get_d(lo); w[1] = fmpq_get_d(hi);
-        ok = cli_range(lo, hi, c, "y", ydef);
-    }
-    if (ok)
-    {
-        w[2] = fmpq_get_d(lo); w[3] = fmpq_get_d(hi);
-    }
+    const char *xs = cli_str(c, "x", xdef), *ys = cli_str(c, "y", ydef);
+    ok = cli_range(lo, hi, c, "x", xdef) && cli_q_double(w + 0, c, "x", xs, lo) && cli_q_double(w + 1, c, "x", xs, hi)
+         && cli_range(lo, hi, c, "y", ydef) && cli_q_double(w + 2, c, "y", ys, lo)
+         && cli_q_double(w + 3, c, "y", ys, hi);
     fmpq_clear(lo); fmpq_clear(hi);
     return ok;
 }
@@ -48,7 +41,7 @@ int dyn_cli_figure(const char **fig, const cli_t c, int required)
     }
     if (f != NULL && fig_device_for_path(f) == NULL)
     {
-        cli_error(c, "--out %s: unsupported figure format (use .png, .svg or .pdf)", f);
+        cli_error(c, "--out '%s': unsupported figure format (use .png, .svg or .pdf)", cli_show(f));
         return 0;
     }
     return 1;
@@ -67,18 +60,33 @@ const char *dyn_cli_csv(char *buf, size_t len, const cli_t c, const char *fig)
 
 int dyn_cli_commit_figure(fig_t f, foilx_outfile_t oc, const cli_t c, const char *fig, const char *csv)
 {
+    int ok = 1;
+    (void) fig;
+    /* Both complete and checked first; then both renamed into place. */
+    foilx_outfile_group_begin();
     if (fig_close(f) != 0)
     {
         foilx_outfile_abort(oc);
-        cli_error(c, "%s: cannot be written", fig);
-        return 0;
+        cli_error(c, "%s", fig_error());
+        ok = 0;
     }
-    if (foilx_outfile_commit(oc) != 0)
+    else if (foilx_outfile_commit(oc) != 0)
     {
-        cli_error(c, "%s: cannot be written", csv);
-        return 0;
+        cli_write_error(c, csv);
+        ok = 0;
     }
-    return 1;
+    if (foilx_outfile_group_end(ok) != 0 && ok)
+    {
+        cli_write_error(c, fig);
+        ok = 0;
+    }
+    return ok;
+}
+
+int dyn_cli_outputs(const cli_t c, const char *fig, const char *csv, const char *csv_what)
+{
+    const char *paths[2] = { fig, csv }, *what[2] = { "--out", csv_what };
+    return cli_outputs(c, 2, paths, what);
 }
 
 int dyn_cli_opts(dyn_opts_t o, const cli_t c, double tmax_def)

@@ -47,6 +47,11 @@ const char *dyn_cli_csv(char *buf, size_t len, const cli_t c, const char *fig);
    1 on success, else 0. */
 int dyn_cli_commit_figure(fig_t f, foilx_outfile_t oc, const cli_t c, const char *fig, const char *csv);
 
+/* Checks before any work that the figure fig and the data file csv (either
+   may be NULL; csv_what names it in messages, e.g. "--csv") can be created
+   and are not the same file; 1, else 0 after a one-line error (exit 2). */
+int dyn_cli_outputs(const cli_t c, const char *fig, const char *csv, const char *csv_what);
+
 /* Runs cmd(argc, argv) with its standard output going to the file
    logpath (written whole or not at all: temporary file + rename); for the
    reproduce jobs, which keep each command's printed values beside its

@@ -1,9 +1,11 @@
 #include <stdio.h>
+#include <errno.h>
 #include <string.h>
 #include <flint/flint.h>
 #include <gsl/gsl_errno.h>
 #include "commands.h"
 #include "output.h"
+#include "cli.h"
 
 typedef struct
 {
@@ -57,6 +59,20 @@ static void usage(FILE *fp)
     fprintf(fp, "\n'foilx COMMAND --help' describes a command; 'foilx --version' prints the version.\n");
 }
 
+/* Standard output is checked like any file: a command that could not write
+   it did not finish (exit 1), e.g. "foilx equilibria > /dev/full". */
+static int finish(const char *name, int status)
+{
+    if (status != 0 && status != 1)
+        return status;   /* bad input or a signal: nothing more to say */
+    if (foilx_stdout_check() != 0)
+    {
+        fprintf(stderr, "foilx %s: standard output: write failed (%s)\n", name, strerror(errno));
+        return status == 0 ? 1 : status;
+    }
+    return status;
+}
+
 int main(int argc, char **argv)
 {
     int status = 2;
@@ -64,27 +80,26 @@ int main(int argc, char **argv)
     foilx_signals_install();
     if (argc < 2)
     {
-        usage(stderr);
+        fprintf(stderr, "foilx: no command given; try 'foilx --help'\n");
         return 2;
     }
     if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help"))
     {
         usage(stdout);
-        return 0;
+        return finish("help", 0);
     }
     if (!strcmp(argv[1], "--version"))
     {
         printf("foilx %s (FLINT %s, Arb %s)\n", FOILX_VERSION, FLINT_VERSION, arb_version);
-        return 0;
+        return finish("version", 0);
     }
     for (const command *c = commands; c->name != NULL; c++)
         if (!strcmp(argv[1], c->name))
         {
             status = c->run(argc - 1, argv + 1);
             flint_cleanup();
-            return status;
+            return finish(c->name, status);
         }
-    fprintf(stderr, "foilx: unknown command '%s'\n", argv[1]);
-    usage(stderr);
+    fprintf(stderr, "foilx: unknown command '%s'; try 'foilx --help'\n", cli_show(argv[1]));
     return 2;
 }

@@ -169,7 +169,7 @@ int cont_fig_diagram(const char *path, const cont_result_t r, cont_param param, 
              NULL, NULL, NULL, NULL, lcol, lsty, lwid, scol, ssc, snum, sym);
     if (fig_close(f) != 0)
     {
-        snprintf(msg, msg_len, "%s: cannot be written", path);
+        snprintf(msg, msg_len, "%s", fig_error());
         return -1;
     }
     return 0;

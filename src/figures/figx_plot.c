@@ -253,9 +253,10 @@ static void legend_impl(int n, const char *const *text, const char *kind, const 
 
 int figx_close(fig_t f, const char *path, char *msg, size_t len)
 {
+    (void) path;
     if (fig_close(f) != 0)
     {
-        snprintf(msg, len, "%s: cannot be written", path);
+        snprintf(msg, len, "%s", fig_error());
         return -1;
     }
     return 0;

@@ -77,7 +77,7 @@ void figx_legend_below(int n, const char *const *text, const char *kind, const i
                        const int *lsty, int ncol);
 
 /* Closes the figure (fig_close: the file appears whole); returns 0, or -1
-   with "PATH: cannot be written" in msg. For the drawing functions of the
+   with fig_error() ("PATH: reason") in msg. For the drawing functions of the
    commands, which report through (msg, len). */
 int figx_close(fig_t f, const char *path, char *msg, size_t len);
 

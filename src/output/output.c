@@ -1,4 +1,6 @@
 #include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,7 +11,8 @@
 
 #define MAX_OPEN 64
 
-/* Temporary files currently open, for the signal handler. */
+/* Temporary files currently open or pending in a group, for the signal
+   handler. */
 static char *volatile open_tmp[MAX_OPEN];
 
 static void register_tmp(char *tmp)
@@ -29,23 +32,147 @@ static void unregister_tmp(const char *tmp)
             open_tmp[i] = NULL;
 }
 
-static void on_signal(int sig)
+void foilx_outfile_remove_all(void)
 {
-    (void) sig;
     for (int i = 0; i < MAX_OPEN; i++)
         if (open_tmp[i] != NULL)
             unlink(open_tmp[i]);
-    _exit(130);
+}
+
+static void on_signal(int sig)
+{
+    foilx_outfile_remove_all();
+    _exit(128 + sig);
 }
 
 void foilx_signals_install(void)
 {
+    static const int sigs[] = { SIGINT, SIGTERM, SIGHUP, SIGPIPE };
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+        sigaddset(&sa.sa_mask, sigs[i]);
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+        sigaction(sigs[i], &sa, NULL);
+}
+
+/* Files of an open group, complete and waiting for group_end. */
+static struct
+{
+    char *tmp, *path, *buf;
+    size_t len;
+}
+pending[MAX_OPEN];
+static int npending, group_open;
+
+static char *dup_str(const char *s)
+{
+    char *d = malloc(strlen(s) + 1);
+    if (d != NULL)
+        strcpy(d, s);
+    return d;
+}
+
+/* The directory part of path ("." if none), malloc'ed. */
+static char *dir_of(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    if (slash == NULL)
+        return dup_str(".");
+    if (slash == path)
+        return dup_str("/");
+    char *d = malloc((size_t) (slash - path) + 1);
+    if (d != NULL)
+    {
+        memcpy(d, path, (size_t) (slash - path));
+        d[slash - path] = '\0';
+    }
+    return d;
+}
+
+static void outfile_free(foilx_outfile_t o)
+{
+    if (o->tmp != NULL)
+        unregister_tmp(o->tmp);
+    free(o->tmp);
+    free(o->path);
+    free(o->buf);
+    o->tmp = o->path = o->buf = NULL;
+    o->fp = NULL;
+}
+
+/* Sets o->path (resolved), o->tmp (created, open as fd) or o->direct.
+   Returns the open file descriptor, or -1 with errno set. */
+static int outfile_prepare(foilx_outfile_t o, const char *path, int probe)
+{
+    struct stat st;
+    int exists = 0, fd;
+    if (*path == '\0')
+    {
+        errno = ENOENT;
+        return -1;
+    }
+    if (lstat(path, &st) == 0)
+    {
+        exists = 1;
+        if (S_ISLNK(st.st_mode))
+        {
+            /* Write the symlink's target, never replace the link. */
+            o->path = realpath(path, NULL);
+            if (o->path == NULL)
+                return -1;   /* dangling or looping: refused */
+            if (stat(o->path, &st) != 0)
+                exists = 0;
+        }
+    }
+    else if (errno != ENOENT)
+        return -1;
+    if (o->path == NULL && (o->path = dup_str(path)) == NULL)
+    {
+        errno = ENOMEM;
+        return -1;
+    }
+    if (exists && S_ISDIR(st.st_mode))
+    {
+        errno = EISDIR;
+        return -1;
+    }
+    if (exists && !S_ISREG(st.st_mode))
+    {
+        /* A device, FIFO or socket: write through, never replace it. */
+        o->direct = 1;
+        if (probe)
+            return access(o->path, W_OK) == 0 ? 0 : -1;
+        return open(o->path, O_WRONLY | O_TRUNC | O_CLOEXEC);
+    }
+    char *dir = dir_of(o->path);
+    if (dir == NULL || (o->tmp = malloc(strlen(dir) + 16)) == NULL)
+    {
+        free(dir);
+        errno = ENOMEM;
+        return -1;
+    }
+    strcpy(o->tmp, dir);
+    strcat(o->tmp, "/.foilx.XXXXXX");
+    free(dir);
+    register_tmp(o->tmp);   /* before it exists: a signal then unlinks nothing */
+    fd = mkstemp(o->tmp);
+    if (fd < 0)
+    {
+        int e = errno;
+        unregister_tmp(o->tmp);
+        free(o->tmp);
+        o->tmp = NULL;
+        errno = e;
+        return -1;
+    }
+    /* The permissions a new file would get (or the old file's). */
+    mode_t mask = umask(0);
+    umask(mask);
+    fchmod(fd, exists ? (st.st_mode & 07777) : (0666 & ~mask));
+    return fd;
 }
 
 FILE *foilx_outfile_open(foilx_outfile_t o, const char *path)
@@ -56,63 +183,140 @@ FILE *foilx_outfile_open(foilx_outfile_t o, const char *path)
         o->fp = open_memstream(&o->buf, &o->len);
         return o->fp;
     }
-    size_t n = strlen(path) + 32;
-    o->path = malloc(strlen(path) + 1);
-    o->tmp = malloc(n);
-    if (o->path == NULL || o->tmp == NULL)
-    {
-        free(o->path);
-        free(o->tmp);
-        o->path = o->tmp = NULL;
-        errno = ENOMEM;
-        return NULL;
-    }
-    strcpy(o->path, path);
-    snprintf(o->tmp, n, "%s.tmp.%ld", path, (long) getpid());
-    o->fp = fopen(o->tmp, "w");
+    int fd = outfile_prepare(o, path, 0);
+    if (fd >= 0)
+        o->fp = fdopen(fd, "w");
     if (o->fp == NULL)
     {
         int e = errno;
-        free(o->path);
-        free(o->tmp);
-        o->path = o->tmp = NULL;
+        if (fd >= 0)
+            close(fd);
+        if (o->tmp != NULL)
+            unlink(o->tmp);
+        outfile_free(o);
         errno = e;
         return NULL;
     }
-    register_tmp(o->tmp);
     return o->fp;
+}
+
+int foilx_outfile_probe(const char *path)
+{
+    foilx_outfile_t o;
+    memset(o, 0, sizeof *o);
+    if (path == NULL || !strcmp(path, "-"))
+        return 0;
+    int fd = outfile_prepare(o, path, 1), e = errno;
+    if (fd >= 0 && !o->direct)
+        close(fd);
+    if (o->tmp != NULL)
+        unlink(o->tmp);
+    outfile_free(o);
+    errno = e;
+    return fd >= 0 ? 0 : -1;
+}
+
+int foilx_outfile_open_named(foilx_outfile_t o, const char *path)
+{
+    memset(o, 0, sizeof *o);
+    if (path == NULL || !strcmp(path, "-"))
+    {
+        errno = EINVAL;
+        return -1;
+    }
+    int fd = outfile_prepare(o, path, 0);
+    if (fd < 0 || close(fd) != 0)
+    {
+        int e = errno;
+        if (o->tmp != NULL)
+            unlink(o->tmp);
+        outfile_free(o);
+        errno = e;
+        return -1;
+    }
+    return 0;
+}
+
+/* fflush + ferror + fclose, every one checked. */
+static int close_checked(FILE *fp)
+{
+    int bad = fflush(fp) != 0, e = errno;
+    if (ferror(fp))
+    {
+        bad = 1;
+        if (e == 0)
+            e = EIO;
+    }
+    if (fclose(fp) != 0 && !bad)
+    {
+        bad = 1;
+        e = errno;
+    }
+    if (bad)
+        errno = e ? e : EIO;
+    return bad ? -1 : 0;
+}
+
+int foilx_stdout_check(void)
+{
+    int bad = fflush(stdout) != 0, e = errno;
+    if (ferror(stdout))
+    {
+        bad = 1;
+        if (e == 0)
+            e = EIO;
+    }
+    if (bad)
+        errno = e ? e : EIO;
+    return bad ? -1 : 0;
+}
+
+static int print_buffer(const char *buf, size_t len)
+{
+    if (len > 0 && fwrite(buf, 1, len, stdout) != len)
+        return -1;
+    return foilx_stdout_check();
 }
 
 int foilx_outfile_commit(foilx_outfile_t o)
 {
-    int status = 0;
-    if (o->fp == NULL)
-        return -1;
-    if (o->path == NULL)
+    int status = 0, e = 0;
+    if (o->fp == NULL && o->tmp == NULL && o->path == NULL)
     {
-        if (fclose(o->fp) != 0)
-            status = -1;
-        o->fp = NULL;
-        if (status == 0 && o->len > 0 && fwrite(o->buf, 1, o->len, stdout) != o->len)
-            status = -1;
-        fflush(stdout);
-        free(o->buf);
-        o->buf = NULL;
-        return status;
+        errno = EINVAL;   /* nothing open */
+        return -1;
     }
-    if (ferror(o->fp))
+    if (o->fp != NULL && close_checked(o->fp) != 0)
+    {
         status = -1;
-    if (fclose(o->fp) != 0)
-        status = -1;
+        e = errno;
+    }
     o->fp = NULL;
-    if (status == 0 && rename(o->tmp, o->path) != 0)
-        status = -1;
-    if (status != 0)
+    if (status == 0 && group_open && npending < MAX_OPEN && (o->tmp != NULL || o->path == NULL))
+    {
+        /* complete and checked: land with the rest of the group */
+        pending[npending].tmp = o->tmp;
+        pending[npending].path = o->path;
+        pending[npending].buf = o->buf;
+        pending[npending].len = o->len;
+        npending++;
+        o->tmp = o->path = o->buf = NULL;
+        return 0;
+    }
+    if (status == 0)
+    {
+        if (o->path == NULL)
+            status = print_buffer(o->buf, o->len);
+        else if (o->tmp != NULL)
+            status = rename(o->tmp, o->path);
+        if (status != 0)
+            e = errno;
+    }
+    if (status != 0 && o->tmp != NULL)
         unlink(o->tmp);
-    unregister_tmp(o->tmp);
-    free(o->tmp);
-    free(o->path);
-    o->tmp = o->path = NULL;
+    outfile_free(o);
+    if (status != 0)
+        errno = e ? e : EIO;
     return status;
 }
 
@@ -122,14 +326,82 @@ void foilx_outfile_abort(foilx_outfile_t o)
         fclose(o->fp);
     o->fp = NULL;
     if (o->tmp != NULL)
-    {
         unlink(o->tmp);
-        unregister_tmp(o->tmp);
+    outfile_free(o);
+}
+
+void foilx_outfile_group_begin(void)
+{
+    group_open = 1;
+    npending = 0;
+}
+
+int foilx_outfile_group_end(int commit)
+{
+    int status = 0, e = 0;
+    group_open = 0;
+    for (int i = 0; i < npending; i++)
+    {
+        if (commit && status == 0)
+        {
+            if (pending[i].path == NULL)
+                status = print_buffer(pending[i].buf, pending[i].len);
+            else
+                status = rename(pending[i].tmp, pending[i].path);
+            if (status != 0)
+                e = errno;
+        }
+        if (pending[i].tmp != NULL)
+        {
+            if (!commit || status != 0)
+                unlink(pending[i].tmp);
+            unregister_tmp(pending[i].tmp);
+        }
+        free(pending[i].tmp);
+        free(pending[i].path);
+        free(pending[i].buf);
     }
-    free(o->tmp);
-    free(o->path);
-    free(o->buf);
-    o->tmp = o->path = o->buf = NULL;
+    npending = 0;
+    if (status != 0)
+        errno = e ? e : EIO;
+    return status;
+}
+
+/* The canonical name of path: realpath if it exists, else its directory's
+   realpath and its last component. malloc'ed, or NULL. */
+static char *canonical(const char *path)
+{
+    char *r = realpath(path, NULL);
+    if (r != NULL)
+        return r;
+    const char *slash = strrchr(path, '/');
+    const char *base = slash ? slash + 1 : path;
+    char *dir = dir_of(path), *rd = dir ? realpath(dir, NULL) : NULL;
+    free(dir);
+    if (rd == NULL)
+        return dup_str(path);
+    r = malloc(strlen(rd) + strlen(base) + 2);
+    if (r != NULL)
+        sprintf(r, "%s/%s", rd, base);
+    free(rd);
+    return r;
+}
+
+int foilx_path_same(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    int same;
+    if (a == NULL || b == NULL)
+        return 0;
+    if (!strcmp(a, "-") || !strcmp(b, "-"))
+        return !strcmp(a, b);
+    if (stat(a, &sa) == 0 && stat(b, &sb) == 0)
+        return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    char *ca = canonical(a), *cb = canonical(b);
+    same = ca != NULL && cb != NULL && !strcmp(ca, cb);
+    free(ca);
+    free(cb);
+    return same;
 }
 
 int foilx_mkdir_p(const char *path)
@@ -137,7 +409,10 @@ int foilx_mkdir_p(const char *path)
     char buf[4096];
     size_t n = strlen(path);
     if (n == 0 || n >= sizeof buf)
+    {
+        errno = n ? ENAMETOOLONG : ENOENT;
         return -1;
+    }
     strcpy(buf, path);
     for (size_t i = 1; i <= n; i++)
     {
@@ -151,7 +426,14 @@ int foilx_mkdir_p(const char *path)
         }
     }
     struct stat st;
-    return (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) ? 0 : -1;
+    if (stat(path, &st) != 0)
+        return -1;
+    if (!S_ISDIR(st.st_mode))
+    {
+        errno = ENOTDIR;
+        return -1;
+    }
+    return 0;
 }
 
 void foilx_json_string(FILE *fp, const char *s)

@@ -69,8 +69,9 @@ check "one line naming the value" [ "$(wc -l < "$tmp/err")" = 1 ]
 check "names the value" grep -q "2x" "$tmp/err"
 "$foilx" equilibria --bogus 2> "$tmp/err"
 check "unknown option exit 2" [ $? = 2 ]
-check "unknown option prints help" grep -q "Usage: foilx equilibria" "$tmp/err"
-check "no leftover temporary files" [ -z "$(ls "$tmp" | grep '\.tmp\.')" ]
+check "unknown option: one line" [ "$(wc -l < "$tmp/err")" = 1 ]
+check "unknown option: points at --help" grep -q "try 'foilx equilibria --help'" "$tmp/err"
+check "no leftover temporary files" [ -z "$(ls -A "$tmp" | grep -e '\.tmp\.' -e '^\.foilx\.')" ]
 
 if [ $fail = 0 ]; then echo "cli_equilibria: PASS"; else echo "cli_equilibria: FAIL"; fi
 exit $fail
