@@ -61,7 +61,7 @@ static int utf8_len(const unsigned char *s)
 
 /* Appends s escaped (C style: \n \t \r \\ and \xHH for other control and
    non-UTF-8 bytes) to buf of size len (always terminated). */
-static void escape_into(char *buf, size_t len, const char *s, size_t n)
+static void escape_into(char *buf, size_t len, const char *s, size_t n, int backslash)
 {
     size_t used = strlen(buf);
     const unsigned char *p = (const unsigned char *) s, *end = p + n;
@@ -75,7 +75,7 @@ static void escape_into(char *buf, size_t len, const char *s, size_t n)
             p += k;
             continue;
         }
-        if (k == 1 && *p >= 0x20 && *p != 0x7f && *p != '\\')
+        if (k == 1 && *p >= 0x20 && *p != 0x7f && (*p != '\\' || !backslash))
             buf[used++] = (char) *p;
         else if (*p == '\n')
             used += (size_t) sprintf(buf + used, "\\n");
@@ -104,13 +104,13 @@ const char *cli_show(const char *s)
         return buf;
     n = strlen(s);
     if (n <= SHOW_MAX)
-        escape_into(buf, sizeof ring[0], s, n);
+        escape_into(buf, sizeof ring[0], s, n, 1);
     else
     {
         size_t cut = SHOW_MAX;
         while (cut > 0 && ((unsigned char) s[cut] & 0xc0) == 0x80)
             cut--;   /* do not split a UTF-8 character */
-        escape_into(buf, sizeof ring[0], s, cut);
+        escape_into(buf, sizeof ring[0], s, cut, 1);
         snprintf(buf + strlen(buf), sizeof ring[0] - strlen(buf), "... (%zu characters)", n);
     }
     return buf;
@@ -134,7 +134,7 @@ int cli_error(const cli_t c, const char *fmt, ...)
     if (line != NULL && msg != NULL)
     {
         line[0] = '\0';
-        escape_into(line, 4 * n + 8, msg, n);
+        escape_into(line, 4 * n + 8, msg, n, 0);   /* values already shown by cli_show */
         fprintf(stderr, "foilx %s: %s\n", c->cmd, line);
     }
     else
@@ -242,8 +242,8 @@ int cli_value_rational(fmpq_t res, const cli_t c, const char *name, const char *
     size_t n = s ? strlen(s) : 0;
     if (n > RATIONAL_MAX_LEN)
     {
-        cli_error(c, "--%s '%s' is too long (%zu characters; a number has at most %d)", name,
-                  cli_show(s), n, RATIONAL_MAX_LEN);
+        cli_error(c, "--%s '%s' is too long (a number has at most %d characters)", name,
+                  cli_show(s), RATIONAL_MAX_LEN);
         return 0;
     }
     if (s == NULL || !foilx_rational_parse(res, s))
@@ -359,7 +359,8 @@ int cli_range(fmpq_t lo, fmpq_t hi, const cli_t c, const char *name, const char 
     left[n] = '\0';
     if (strlen(s) > RATIONAL_MAX_LEN)
     {
-        cli_error(c, "--%s '%s' is too long (%zu characters)", name, cli_show(s), strlen(s));
+        cli_error(c, "--%s '%s' is too long (a range has at most %d characters)", name, cli_show(s),
+                  RATIONAL_MAX_LEN);
         ok = 0;
     }
     else if (!foilx_rational_parse(lo, left) || !foilx_rational_parse(hi, colon + 1))
@@ -492,4 +493,17 @@ int cli_write_error(const cli_t c, const char *path)
     if (to_stdout)
         clearerr(stdout);   /* reported: main does not report it again */
     return 1;
+}
+
+int cli_range_d(double *lo, double *hi, const cli_t c, const char *name, const char *def)
+{
+    fmpq_t a, b;
+    const char *s = cli_str(c, name, def);
+    int ok;
+    fmpq_init(a);
+    fmpq_init(b);
+    ok = cli_range(a, b, c, name, def) && cli_q_double(lo, c, name, s, a) && cli_q_double(hi, c, name, s, b);
+    fmpq_clear(a);
+    fmpq_clear(b);
+    return ok;
 }

@@ -65,6 +65,8 @@ int cli_long(long *res, const cli_t c, const char *name, long def, long lo, long
 int cli_double(double *res, const cli_t c, const char *name, double def);
 /* "lo:hi" with lo < hi, exact rationals. */
 int cli_range(fmpq_t lo, fmpq_t hi, const cli_t c, const char *name, const char *def);
+/* The same, each end rounded to a double by the rule above. */
+int cli_range_d(double *lo, double *hi, const cli_t c, const char *name, const char *def);
 /* One of the '|'-separated words in choices, e.g. "text|json|csv|latex". */
 int cli_choice(const char **res, const cli_t c, const char *name, const char *def,
                const char *choices);

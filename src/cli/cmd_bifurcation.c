@@ -44,7 +44,7 @@ int cmd_bifurcation(int argc, char **argv)
         goto out;
     if (fmpq_sgn(o->lo) < 0)
     {
-        cli_error(c, "--a-range %s: a must be > 0 (LO >= 0 needed)", cli_str(c, "a-range", ""));
+        cli_error(c, "--a-range %s: a must be > 0 (LO >= 0 needed)", cli_show(cli_str(c, "a-range", "")));
         goto out;
     }
     const char *path = cli_str(c, "out", NULL), *what = "--out";

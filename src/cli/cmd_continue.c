@@ -121,8 +121,9 @@ int cmd_continue(int argc, char **argv)
     cont_opts_t o;
     cont_opts_init(o);
     o->param = param;
-    o->lo = fmpq_get_d(lo);
-    o->hi = fmpq_get_d(hi);
+    /* checked by cont_cli_params_range: rounded by the one rule */
+    cli_q_double(&o->lo, c, "range", "", lo);
+    cli_q_double(&o->hi, c, "range", "", hi);
     o->seed_samples = (int) seeds;
     cont_result_t r;
     cont_result_init(r);

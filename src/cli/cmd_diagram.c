@@ -1,5 +1,6 @@
 /* foilx diagram: the bifurcation diagram of the equilibria against a
    parameter, from the continuation, with the certified critical values. */
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 #include "cli.h"
@@ -61,8 +62,9 @@ int cmd_diagram(int argc, char **argv)
     cont_opts_t o;
     cont_opts_init(o);
     o->param = param;
-    o->lo = fmpq_get_d(lo);
-    o->hi = fmpq_get_d(hi);
+    /* checked by cont_cli_params_range: rounded by the one rule */
+    cli_q_double(&o->lo, c, "range", "", lo);
+    cli_q_double(&o->hi, c, "range", "", hi);
     cont_result_t r;
     cont_result_init(r);
     cont_seed_run(r, p, M, o);

@@ -268,7 +268,7 @@ int cmd_dipole(int argc, char **argv)
         goto out;
     if (fmpq_is_zero(M))
     {
-        cli_error(c, "--M %s: the dipole strength must be nonzero", cli_str(c, "M", ""));
+        cli_error(c, "--M %s: the dipole strength must be nonzero", cli_show(cli_str(c, "M", "")));
         goto out;
     }
     if (fmpq_sgn(R) <= 0 || fmpq_sgn(rho) <= 0 || fmpq_sgn(m) < 0)
@@ -284,7 +284,7 @@ int cmd_dipole(int argc, char **argv)
             goto out;
         if (fmpq_sgn(lo) <= 0 && fmpq_sgn(hi) >= 0)
         {
-            cli_error(c, "--k %s: the range contains k = 0, where there is no circular orbit (k != 0 needed)", ks);
+            cli_error(c, "--k %s: the range contains k = 0, where there is no circular orbit (k != 0 needed)", cli_show(ks));
             goto out;
         }
     }

@@ -1,4 +1,5 @@
 /* foilx hill: Hill regions U < E (Fig. 4). */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -62,23 +63,27 @@ int cmd_hill(int argc, char **argv)
     const char *fig;
     if (!dyn_cli_figure(&fig, c, 1))
         goto out;
+    {
+        char beside[4096];
+        figx_data_path(beside, sizeof beside, fig, "");
+        if (!dyn_cli_outputs(c, fig, beside, "the CSV beside --out"))
+            goto out;
+    }
     if (cli_has(c, "E"))
     {
         const char *s = cli_str(c, "E", "");
-        char buf[128];
-        while (*s)
+        char *item;
+        while ((item = cli_list_item(&s)) != NULL)
         {
-            const char *comma = strchr(s, ',');
-            size_t l = comma ? (size_t) (comma - s) : strlen(s);
-            snprintf(buf, sizeof buf, "%.*s", (int) (l < sizeof buf ? l : sizeof buf - 1), s);
-            if (nE == MAX_E || !foilx_rational_parse(q, buf))
-            {
-                cli_error(c, nE == MAX_E ? "--E: at most 9 energies" : "--E '%s' is not a rational number", buf);
+            int ok = 0;
+            if (nE == MAX_E)
+                cli_error(c, "--E: at most 9 energies");
+            else
+                ok = cli_value_rational(q, c, "E", item) && cli_q_double(E + nE, c, "E", item, q);
+            free(item);
+            if (!ok)
                 goto out;
-            }
-            why[nE] = "given";
-            E[nE++] = fmpq_get_d(q);
-            s = comma ? comma + 1 : s + l;
+            why[nE++] = "given";
         }
         if (nE == 0)
         {
@@ -140,7 +145,8 @@ int cmd_hill(int argc, char **argv)
     if (fc == NULL)
     {
         figx_field_clear(F);
-        cli_error(c, "%s: cannot be written", csvpath);
+        cli_error(c, "%s: cannot be written (%s)", cli_show(csvpath), strerror(errno));
+        status = 2;
         goto out;
     }
     char title[512];

@@ -177,7 +177,7 @@ int cmd_orbit(int argc, char **argv)
     if (!model_d_in_domain(M, s0[0], s0[1]))
     {
         cli_error(c, "initial position (%s, %s) is inside a contact disc (x -+ a)^2 + y^2 <= R^2",
-                  cli_str(c, "x0", ""), cli_str(c, "y0", ""));
+                  cli_show(cli_str(c, "x0", "")), cli_show(cli_str(c, "y0", "")));
         goto out;
     }
     dyn_integrator_t I;

@@ -1,6 +1,7 @@
 /* foilx portrait: phase portraits as level sets of H: the invariant line
    y = p_y = 0, system (2.4) (Fig. 3), and the reduced dipole system (3.3)
    (Fig. 13). */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -117,26 +118,25 @@ int cmd_portrait(int argc, char **argv)
     char msg[512], csvpath[4096], title[512];
     if (fig_device_for_path(fig) == NULL)
     {
-        cli_error(c, "--out %s: unsupported figure format (use .png, .svg or .pdf)", fig);
+        cli_error(c, "--out '%s': unsupported figure format (use .png, .svg or .pdf)", cli_show(fig));
         goto out;
     }
     figx_data_path(csvpath, sizeof csvpath, fig, "");
+    if (!dyn_cli_outputs(c, fig, csvpath, "the CSV beside --out"))
+        goto out;
     model_d_t M;
     model_d_init(M, p);
     double xlo, xhi, plo, phi;
     char def[64];
     snprintf(def, sizeof def, "%s", dipole ? "-3:3" : "-5:5");
-    if (!cli_range(lo, hi, c, "p", def))
+    if (!cli_range_d(&plo, &phi, c, "p", def))
         goto out;
-    plo = fmpq_get_d(lo); phi = fmpq_get_d(hi);
     if (dipole)
     {
         if (cli_has(c, "x"))
         {
-            if (!cli_range(lo, hi, c, "x", NULL))
+            if (!cli_range_d(&xlo, &xhi, c, "x", NULL))
                 goto out;
-            xlo = fmpq_get_d(lo);
-            xhi = fmpq_get_d(hi);
         }
         else
         {
@@ -153,15 +153,14 @@ int cmd_portrait(int argc, char **argv)
     }
     else
     {
-        if (!cli_range(lo, hi, c, "x", "-6:6"))
+        if (!cli_range_d(&xlo, &xhi, c, "x", "-6:6"))
             goto out;
-        xlo = fmpq_get_d(lo); xhi = fmpq_get_d(hi);
     }
     foilx_outfile_t oc;
     FILE *fc = foilx_outfile_open(oc, csvpath);
     if (fc == NULL)
     {
-        cli_error(c, "%s: cannot be written", csvpath);
+        cli_error(c, "%s: cannot be written (%s)", cli_show(csvpath), strerror(errno));
         goto out;
     }
     status = 1;
@@ -273,23 +272,26 @@ int cmd_portrait(int argc, char **argv)
         fmpq ksq[MAX_K];
         int nk = 0;
         const char *s = cli_str(c, "k", "0,1");
-        char buf[128];
-        while (*s)
+        char *item;
+        while ((item = cli_list_item(&s)) != NULL)
         {
-            const char *comma = strchr(s, ',');
-            size_t l = comma ? (size_t) (comma - s) : strlen(s);
-            snprintf(buf, sizeof buf, "%.*s", (int) (l < sizeof buf ? l : sizeof buf - 1), s);
-            if (nk == MAX_K || !foilx_rational_parse(q, buf))
+            int ok = 0;
+            if (nk == MAX_K)
+                cli_error(c, "--k: at most 4 values");
+            else
+                ok = cli_value_rational(q, c, "k", item) && cli_q_double(ks + nk, c, "k", item, q);
+            free(item);
+            if (!ok)
             {
                 foilx_outfile_abort(oc);
-                cli_error(c, nk == MAX_K ? "--k: at most 4 values" : "--k '%s' is not a rational number", buf);
+                for (int e = 0; e < nk; e++)
+                    fmpq_clear(ksq + e);
                 status = 2;
                 goto out;
             }
             fmpq_init(ksq + nk);
             fmpq_set(ksq + nk, q);
-            ks[nk++] = fmpq_get_d(q);
-            s = comma ? comma + 1 : s + l;
+            nk++;
         }
         /* U_0 from the exact derivation of src/dipole.h (the continuation
            module); dyn_dipole (the numerical limit a = 2^-40 of (1.4) in

@@ -165,8 +165,9 @@ int cmd_scatter(int argc, char **argv)
     if (!cli_params(p, c) || !dyn_cli_opts(o, c, 2000) || !cli_long(&n, c, "n", 1201, 0, 100000000)
         || !cli_range(lo, hi, c, "b0", "-6:6") || !dyn_cli_number(&so->y0, c, "y0", "-30"))
         goto out;
-    so->blo = fmpq_get_d(lo);
-    so->bhi = fmpq_get_d(hi);
+    if (!cli_q_double(&so->blo, c, "b0", cli_str(c, "b0", "-6:6"), lo)
+        || !cli_q_double(&so->bhi, c, "b0", cli_str(c, "b0", "-6:6"), hi))
+        goto out;
     so->n = n;
     if (cli_has(c, "no-progress"))
         so->progress = 0;

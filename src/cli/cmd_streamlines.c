@@ -1,6 +1,7 @@
 /* foilx streamlines: the flow around the foil held at a position (an
    equilibrium for Figs. 9, 12), from the complex potential of section 1
    with u = 0. */
+#include <errno.h>
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -81,12 +82,18 @@ int cmd_streamlines(int argc, char **argv)
     const char *fig;
     if (!dyn_cli_figure(&fig, c, 1))
         goto out;
+    {
+        char beside[4096];
+        figx_data_path(beside, sizeof beside, fig, "");
+        if (!dyn_cli_outputs(c, fig, beside, "the CSV beside --out"))
+            goto out;
+    }
     model_d_t M;
     model_d_init(M, p);
     if (!model_d_in_domain(M, xc, yc))
     {
         cli_error(c, "foil centre (%s, %s) is inside a contact disc: a source would be inside the foil",
-                  cli_str(c, "xc", ""), cli_str(c, "yc", ""));
+                  cli_show(cli_str(c, "xc", "")), cli_show(cli_str(c, "yc", "")));
         goto out;
     }
     status = 1;
@@ -101,7 +108,8 @@ int cmd_streamlines(int argc, char **argv)
     FILE *fc = foilx_outfile_open(oc, csvpath);
     if (fc == NULL)
     {
-        cli_error(c, "%s: cannot be written", csvpath);
+        cli_error(c, "%s: cannot be written (%s)", cli_show(csvpath), strerror(errno));
+        status = 2;
         goto out;
     }
     snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s; foil at (%s, %s)", cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"),

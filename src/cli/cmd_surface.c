@@ -1,6 +1,7 @@
 /* foilx surface: the potential U as a 3-D surface and a shaded map with
    contours (Fig. 2), or for several a side by side with the sections x = 0
    (Fig. 11). */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -100,37 +101,48 @@ int cmd_surface(int argc, char **argv)
     const char *fig;
     if (!dyn_cli_figure(&fig, c, 1))
         goto out;
+    {
+        char beside[4096];
+        figx_data_path(beside, sizeof beside, fig, "");
+        if (!dyn_cli_outputs(c, fig, beside, "the CSV beside --out"))
+            goto out;
+    }
     /* The parameter sets: one, or one per a. */
     foilx_params_struct ps[MAX_A];
     const char *atext[MAX_A];
     int na = 0, multi = cli_has(c, "a-list");
-    char abuf[MAX_A][64];
+    char *abuf[MAX_A] = { NULL };
     if (multi)
     {
         const char *s = cli_str(c, "a-list", "");
-        while (*s)
+        char *item;
+        while ((item = cli_list_item(&s)) != NULL)
         {
-            const char *comma = strchr(s, ',');
-            size_t l = comma ? (size_t) (comma - s) : strlen(s);
             if (na == MAX_A)
             {
                 cli_error(c, "--a-list: at most %d values", MAX_A);
-                for (int k = 0; k < na; k++) foilx_params_clear(ps + k);
+                free(item);
+                for (int k = 0; k < na; k++) { foilx_params_clear(ps + k); free(abuf[k]); }
                 goto out;
             }
-            snprintf(abuf[na], sizeof abuf[na], "%.*s", (int) (l < 63 ? l : 63), s);
+            abuf[na] = item;
             foilx_params_init(ps + na);
             foilx_params_set(ps + na, p);
             char m2[256];
-            if (!foilx_params_set_str(ps + na, "a", abuf[na]) || !foilx_params_validate(ps + na, m2, sizeof m2))
+            double d;
+            int ok = cli_value_rational(q, c, "a-list", item) && cli_q_double(&d, c, "a-list", item, q);
+            if (ok && (!foilx_params_set_str(ps + na, "a", item) || !foilx_params_validate(ps + na, m2, sizeof m2)))
             {
-                cli_error(c, "--a-list: '%s' is not a valid a (positive rational)", abuf[na]);
-                for (int k = 0; k <= na; k++) foilx_params_clear(ps + k);
+                cli_error(c, "--a-list: '%s' is not a valid a (positive rational)", cli_show(item));
+                ok = 0;
+            }
+            if (!ok)
+            {
+                for (int k = 0; k <= na; k++) { foilx_params_clear(ps + k); free(abuf[k]); }
                 goto out;
             }
             atext[na] = abuf[na];
             na++;
-            s = comma ? comma + 1 : s + l;
         }
         if (na == 0)
         {
@@ -154,7 +166,8 @@ int cmd_surface(int argc, char **argv)
     int opened = 0;
     if (fc == NULL)
     {
-        cli_error(c, "%s: cannot be written", csvpath);
+        cli_error(c, "%s: cannot be written (%s)", cli_show(csvpath), strerror(errno));
+        status = 2;
         goto clear;
     }
     snprintf(title, sizeof title, "%sq1=%s q2=%s R=%s rho=%s%s", multi ? "" : "U(x, y): ", cli_param_text(c, p, "q1"),
@@ -351,7 +364,10 @@ fail:
     foilx_outfile_abort(oc);
 clear:
     for (int k = 0; k < na; k++)
+    {
         foilx_params_clear(ps + k);
+        free(abuf[k]);
+    }
 out:
     foilx_params_clear(p);
     fmpq_clear(q);

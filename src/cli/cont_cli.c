@@ -1,3 +1,4 @@
+#include <errno.h>
 #include <string.h>
 #include "cont_cli.h"
 
@@ -17,7 +18,10 @@ int cont_cli_params_range(foilx_params_t p, fmpq_t lo, fmpq_t hi, cont_param *pa
     if (!cli_choice(&pname, c, "param", "a", "a|q1|q2"))
         return 0;
     *param = !strcmp(pname, "a") ? CONT_PARAM_A : !strcmp(pname, "q1") ? CONT_PARAM_Q1 : CONT_PARAM_Q2;
-    if (!cli_range(lo, hi, c, pname, def_range))
+    double d;
+    if (!cli_range(lo, hi, c, pname, def_range)
+        || !cli_q_double(&d, c, pname, cli_str(c, pname, def_range), lo)
+        || !cli_q_double(&d, c, pname, cli_str(c, pname, def_range), hi))
         return 0;
     int k = opt_index(c, pname);
     if (k < 0)
@@ -47,7 +51,7 @@ int cont_cli_params_range(foilx_params_t p, fmpq_t lo, fmpq_t hi, cont_param *pa
         const fmpq *other = *param == CONT_PARAM_Q1 ? p->q2 : p->q1;
         if (fmpq_is_zero(other) && fmpq_sgn(lo) <= 0 && fmpq_sgn(hi) >= 0)
         {
-            snprintf(msg, sizeof msg, "--%s %s: the range meets q1 = q2 = 0", pname, cli_str(c, pname, def_range));
+            snprintf(msg, sizeof msg, "--%s %s: the range meets q1 = q2 = 0", pname, cli_show(cli_str(c, pname, def_range)));
             cli_error(c, "%s", msg);
             return 0;
         }
