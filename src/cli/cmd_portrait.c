@@ -92,6 +92,12 @@ int cmd_portrait(int argc, char **argv)
     int st = cli_parse(c, "portrait", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
+    /* The report reaches standard output only when the command succeeds. */
+    char *sobuf = NULL;
+    size_t solen = 0;
+    FILE *so = open_memstream(&sobuf, &solen);
+    if (so == NULL)
+        return 1;
     foilx_params_init(p);
     fmpq_init(lo); fmpq_init(hi); fmpq_init(q);
     int dipole = cli_has(c, "dipole");
@@ -260,11 +266,11 @@ int cmd_portrait(int argc, char **argv)
         const int col[4] = { 3, 1, 5, 5 }, sty[4] = { 1, 1, 2, 1 };
         figx_legend_below(4, text, kind, col, sty, 2);
         figx_field_clear(F);
-        printf("# foilx portrait --line: %s\n", title);
+        fprintf(so, "# foilx portrait --line: %s\n", title);
         for (int k = 0; k < nfix; k++)
-            printf("fixed point (%s): x* = %.15g, H* = U(x*, 0) = %.15g\n", dyn_crit_label(cert), xs[k], Hs[k]);
+            fprintf(so, "fixed point (%s): x* = %.15g, H* = U(x*, 0) = %.15g\n", dyn_crit_label(cert), xs[k], Hs[k]);
         if (creason[0])
-            printf("%s\n", creason);
+            fprintf(so, "%s\n", creason);
     }
     else
     {
@@ -345,7 +351,7 @@ int cmd_portrait(int argc, char **argv)
         }
         pladv(0);
         plschr(0, 0.8);
-        printf("# foilx portrait --dipole: %s (exact rationals, rounded to double)\n", title);
+        fprintf(so, "# foilx portrait --dipole: %s (exact rationals, rounded to double)\n", title);
         for (int kk = 0; kk < nk; kk++)
         {
             double k = ks[kk];
@@ -376,7 +382,7 @@ int cmd_portrait(int argc, char **argv)
                 snprintf(cert, sizeof cert, "undecided: %s", orb->reason);
             dipole_orbit_clear(orb);
             fprintf(fc, "# k = %g: %s\n", k, cert);
-            printf("k = %g: %s\n", k, cert);
+            fprintf(so, "k = %g: %s\n", k, cert);
             double w = 0.88 / nk;
             figx_frame_at(xlo, xhi, plo, phi, 0.08 + kk * w + (kk ? 0.05 : 0), 0.08 + (kk + 1) * w - 0.01,
                           0.34, 0.90);
@@ -419,11 +425,15 @@ int cmd_portrait(int argc, char **argv)
     }
     if (!dyn_cli_commit_figure(f, oc, c, fig, csvpath))
         goto out;
-    printf("figure: %s\ncsv: %s\n", fig, csvpath);
+    fprintf(so, "figure: %s\ncsv: %s\n", fig, csvpath);
     status = 0;
 out:
     foilx_params_clear(p);
     fmpq_clear(lo); fmpq_clear(hi); fmpq_clear(q);
+    fclose(so);
+    if (status == 0 && solen > 0 && fwrite(sobuf, 1, solen, stdout) != solen)
+        status = cli_write_error(c, NULL);
+    free(sobuf);
     return status;
 }
 

@@ -1,5 +1,6 @@
 /* foilx reproduce: the main job. Runs every module's part, times it, and
    writes index.md listing what was written, last, once all parts are done. */
+#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -110,11 +111,16 @@ int cmd_reproduce(int argc, char **argv)
             for (const job *j = jobs; j->name != NULL; j++)
                 known |= (strlen(j->name) == len && !strncmp(j->name, p, len));
             if (!known)
-                return cli_error(c, "--only: unknown part '%.*s'", (int) len, p);
+            {
+                char *part = strndup(p, len);
+                cli_error(c, "--only: unknown part '%s'", cli_show(part ? part : ""));
+                free(part);
+                return FOILX_EXIT_USAGE;
+            }
             p = comma ? comma + 1 : p + len;
         }
     if (foilx_mkdir_p(outdir) != 0)
-        return cli_error(c, "--out %s: cannot create the directory", outdir);
+        return cli_error(c, "--out '%s': cannot create the directory (%s)", cli_show(outdir), strerror(errno));
 
     char *body = NULL;
     size_t body_len = 0;
@@ -152,7 +158,8 @@ int cmd_reproduce(int argc, char **argv)
     if (fp == NULL)
     {
         free(body);
-        return cli_error(c, "%s: cannot be written", path);
+        cli_error(c, "%s: cannot be written (%s)", cli_show(path), strerror(errno));
+        return 1;
     }
     fprintf(fp, "# foilx reproduce\n\n"
                 "foilx %s. Parameters are exact rationals; every number marked certified is a "
@@ -161,7 +168,7 @@ int cmd_reproduce(int argc, char **argv)
             FOILX_VERSION, timing, foilx_wall_seconds() - total, body ? body : "");
     free(body);
     if (foilx_outfile_commit(o) != 0)
-        return cli_error(c, "%s: cannot be written", path);
+        return cli_write_error(c, path);
     fprintf(stderr, "foilx reproduce: wrote %s (%d files)\n", path, r->nfiles);
     return failed ? 1 : 0;
 }

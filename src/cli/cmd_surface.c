@@ -84,6 +84,12 @@ int cmd_surface(int argc, char **argv)
     int st = cli_parse(c, "surface", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
+    /* The report reaches standard output only when the command succeeds. */
+    char *sobuf = NULL;
+    size_t solen = 0;
+    FILE *so = open_memstream(&sobuf, &solen);
+    if (so == NULL)
+        return 1;
     foilx_params_init(p);
     fmpq_init(q);
     if (!cli_params(p, c) || !cli_long(&n, c, "n", 90, 4, 2000))
@@ -196,7 +202,7 @@ int cmd_surface(int argc, char **argv)
     opened = 1;
     pladv(0);
     plschr(0, 0.65);
-    printf("# foilx surface: %s (exact rationals, rounded to double)\n", title);
+    fprintf(so, "# foilx surface: %s (exact rationals, rounded to double)\n", title);
     for (int e = 0; e < na; e++)
     {
         model_d_t M;
@@ -227,11 +233,11 @@ int cmd_surface(int argc, char **argv)
         for (int k = 0; k < np; k++)
             fprintf(fc, " (%.12g, %.12g) U=%.12g index %d;", pts[k].x, pts[k].y, pts[k].U, pts[k].index);
         fprintf(fc, "\n");
-        printf("a = %s: %d critical point(s) in the box (%s)%s%s", atext[e], np, dyn_crit_label(cert),
+        fprintf(so, "a = %s: %d critical point(s) in the box (%s)%s%s", atext[e], np, dyn_crit_label(cert),
                creason[0] ? "; " : "", creason);
         for (int k = 0; k < np; k++)
-            printf(" (%.9g, %.9g) U=%.9g index %d;", pts[k].x, pts[k].y, pts[k].U, pts[k].index);
-        printf("\n");
+            fprintf(so, " (%.9g, %.9g) U=%.9g index %d;", pts[k].x, pts[k].y, pts[k].U, pts[k].index);
+        fprintf(so, "\n");
         if (e == 0)
             fprintf(fc, "a,x,y,U\n");
         for (int i = 0; i < F->nx; i++)
@@ -355,7 +361,7 @@ int cmd_surface(int argc, char **argv)
     opened = 0;
     if (!dyn_cli_commit_figure(f, oc, c, fig, csvpath))
         goto clear;
-    printf("figure: %s\ncsv: %s\n", fig, csvpath);
+    fprintf(so, "figure: %s\ncsv: %s\n", fig, csvpath);
     status = 0;
     goto clear;
 fail:
@@ -371,6 +377,10 @@ clear:
 out:
     foilx_params_clear(p);
     fmpq_clear(q);
+    fclose(so);
+    if (status == 0 && solen > 0 && fwrite(sobuf, 1, solen, stdout) != solen)
+        status = cli_write_error(c, NULL);
+    free(sobuf);
     return status;
 }
 
