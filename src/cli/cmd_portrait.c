@@ -1,6 +1,7 @@
 /* foilx portrait: phase portraits as level sets of H: the invariant line
    y = p_y = 0, system (2.4) (Fig. 3), and the reduced dipole system (3.3)
    (Fig. 13). */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -91,6 +92,12 @@ int cmd_portrait(int argc, char **argv)
     int st = cli_parse(c, "portrait", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
+    /* The report reaches standard output only when the command succeeds. */
+    char *sobuf = NULL;
+    size_t solen = 0;
+    FILE *so = open_memstream(&sobuf, &solen);
+    if (so == NULL)
+        return 1;
     foilx_params_init(p);
     fmpq_init(lo); fmpq_init(hi); fmpq_init(q);
     int dipole = cli_has(c, "dipole");
@@ -117,26 +124,25 @@ int cmd_portrait(int argc, char **argv)
     char msg[512], csvpath[4096], title[512];
     if (fig_device_for_path(fig) == NULL)
     {
-        cli_error(c, "--out %s: unsupported figure format (use .png, .svg or .pdf)", fig);
+        cli_error(c, "--out '%s': unsupported figure format (use .png, .svg or .pdf)", cli_show(fig));
         goto out;
     }
     figx_data_path(csvpath, sizeof csvpath, fig, "");
+    if (!dyn_cli_outputs(c, fig, csvpath, "the CSV beside --out"))
+        goto out;
     model_d_t M;
     model_d_init(M, p);
     double xlo, xhi, plo, phi;
     char def[64];
     snprintf(def, sizeof def, "%s", dipole ? "-3:3" : "-5:5");
-    if (!cli_range(lo, hi, c, "p", def))
+    if (!cli_range_d(&plo, &phi, c, "p", def))
         goto out;
-    plo = fmpq_get_d(lo); phi = fmpq_get_d(hi);
     if (dipole)
     {
         if (cli_has(c, "x"))
         {
-            if (!cli_range(lo, hi, c, "x", NULL))
+            if (!cli_range_d(&xlo, &xhi, c, "x", NULL))
                 goto out;
-            xlo = fmpq_get_d(lo);
-            xhi = fmpq_get_d(hi);
         }
         else
         {
@@ -153,15 +159,14 @@ int cmd_portrait(int argc, char **argv)
     }
     else
     {
-        if (!cli_range(lo, hi, c, "x", "-6:6"))
+        if (!cli_range_d(&xlo, &xhi, c, "x", "-6:6"))
             goto out;
-        xlo = fmpq_get_d(lo); xhi = fmpq_get_d(hi);
     }
     foilx_outfile_t oc;
     FILE *fc = foilx_outfile_open(oc, csvpath);
     if (fc == NULL)
     {
-        cli_error(c, "%s: cannot be written", csvpath);
+        cli_error(c, "%s: cannot be written (%s)", cli_show(csvpath), strerror(errno));
         goto out;
     }
     status = 1;
@@ -200,7 +205,7 @@ int cmd_portrait(int argc, char **argv)
         for (int k = 0; k < nfix; k++)
             Hs[k] = model_d_U(M, xs[k], 0);
         snprintf(title, sizeof title, "invariant line (2.4): a=%s q1=%s q2=%s R=%s rho=%s m=%s",
-                 p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text);
+                 cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"));
         fprintf(fc, "# foilx portrait --line: %s\n# H = p_x^2/(2 mu) + U(x, 0), mu = %.17g\n", title, M->mu);
         for (int k = 0; k < nfix; k++)
             fprintf(fc, "# fixed point (%s): x* = %.15g, H* = %.15g\n", dyn_crit_label(cert), xs[k], Hs[k]);
@@ -261,11 +266,11 @@ int cmd_portrait(int argc, char **argv)
         const int col[4] = { 3, 1, 5, 5 }, sty[4] = { 1, 1, 2, 1 };
         figx_legend_below(4, text, kind, col, sty, 2);
         figx_field_clear(F);
-        printf("# foilx portrait --line: %s\n", title);
+        fprintf(so, "# foilx portrait --line: %s\n", title);
         for (int k = 0; k < nfix; k++)
-            printf("fixed point (%s): x* = %.15g, H* = U(x*, 0) = %.15g\n", dyn_crit_label(cert), xs[k], Hs[k]);
+            fprintf(so, "fixed point (%s): x* = %.15g, H* = U(x*, 0) = %.15g\n", dyn_crit_label(cert), xs[k], Hs[k]);
         if (creason[0])
-            printf("%s\n", creason);
+            fprintf(so, "%s\n", creason);
     }
     else
     {
@@ -273,23 +278,26 @@ int cmd_portrait(int argc, char **argv)
         fmpq ksq[MAX_K];
         int nk = 0;
         const char *s = cli_str(c, "k", "0,1");
-        char buf[128];
-        while (*s)
+        char *item;
+        while ((item = cli_list_item(&s)) != NULL)
         {
-            const char *comma = strchr(s, ',');
-            size_t l = comma ? (size_t) (comma - s) : strlen(s);
-            snprintf(buf, sizeof buf, "%.*s", (int) (l < sizeof buf ? l : sizeof buf - 1), s);
-            if (nk == MAX_K || !foilx_rational_parse(q, buf))
+            int ok = 0;
+            if (nk == MAX_K)
+                cli_error(c, "--k: at most 4 values");
+            else
+                ok = cli_value_rational(q, c, "k", item) && cli_q_double(ks + nk, c, "k", item, q);
+            free(item);
+            if (!ok)
             {
                 foilx_outfile_abort(oc);
-                cli_error(c, nk == MAX_K ? "--k: at most 4 values" : "--k '%s' is not a rational number", buf);
+                for (int e = 0; e < nk; e++)
+                    fmpq_clear(ksq + e);
                 status = 2;
                 goto out;
             }
             fmpq_init(ksq + nk);
             fmpq_set(ksq + nk, q);
-            ks[nk++] = fmpq_get_d(q);
-            s = comma ? comma + 1 : s + l;
+            nk++;
         }
         /* U_0 from the exact derivation of src/dipole.h (the continuation
            module); dyn_dipole (the numerical limit a = 2^-40 of (1.4) in
@@ -325,8 +333,8 @@ int cmd_portrait(int argc, char **argv)
             dyn_dipole_U(&Ulim, NULL, D, F->xg[i], 0);
             cross = fmax(cross, fabs(Ulim - U0[i]) / fabs(U0[i]));
         }
-        snprintf(title, sizeof title, "dipole (3.3): M=%s R=%s rho=%s m=%s", p->q1_text, p->R_text,
-                 p->rho_text, p->m_text);
+        snprintf(title, sizeof title, "dipole (3.3): M=%s R=%s rho=%s m=%s", cli_param_text(c, p, "q1"), cli_param_text(c, p, "R"),
+                 cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"));
         fprintf(fc, "# foilx portrait --dipole: %s; U_0 = the limit a -> 0 of (1.4) with q1 = -q2 = M/(2a), derived\n"
                     "# exactly (src/dipole.h); largest relative difference from (1.4) evaluated at a = 2^-40: %.2e\n"
                     "# H_k = p_r^2/(2 mu) + k^2/(2 mu r^2) + U_0(r), mu = %.17g\n", title, cross, D->mu);
@@ -343,7 +351,7 @@ int cmd_portrait(int argc, char **argv)
         }
         pladv(0);
         plschr(0, 0.8);
-        printf("# foilx portrait --dipole: %s (exact rationals, rounded to double)\n", title);
+        fprintf(so, "# foilx portrait --dipole: %s (exact rationals, rounded to double)\n", title);
         for (int kk = 0; kk < nk; kk++)
         {
             double k = ks[kk];
@@ -375,7 +383,7 @@ int cmd_portrait(int argc, char **argv)
                 snprintf(cert, sizeof cert, "undecided: %s", orb->reason);
             dipole_orbit_clear(orb);
             fprintf(fc, "# k = %g: %s\n", k, cert);
-            printf("k = %g: %s\n", k, cert);
+            fprintf(so, "k = %g: %s\n", k, cert);
             double w = 0.88 / nk;
             figx_frame_at(xlo, xhi, plo, phi, 0.08 + kk * w + (kk ? 0.05 : 0), 0.08 + (kk + 1) * w - 0.01,
                           0.34, 0.90);
@@ -418,11 +426,15 @@ int cmd_portrait(int argc, char **argv)
     }
     if (!dyn_cli_commit_figure(f, oc, c, fig, csvpath))
         goto out;
-    printf("figure: %s\ncsv: %s\n", fig, csvpath);
+    fprintf(so, "figure: %s\ncsv: %s\n", fig, csvpath);
     status = 0;
 out:
     foilx_params_clear(p);
     fmpq_clear(lo); fmpq_clear(hi); fmpq_clear(q);
+    fclose(so);
+    if (status == 0 && solen > 0 && fwrite(sobuf, 1, solen, stdout) != solen)
+        status = cli_write_error(c, NULL);
+    free(sobuf);
     return status;
 }
 

@@ -1,6 +1,7 @@
 /* foilx surface: the potential U as a 3-D surface and a shaded map with
    contours (Fig. 2), or for several a side by side with the sections x = 0
    (Fig. 11). */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -83,6 +84,12 @@ int cmd_surface(int argc, char **argv)
     int st = cli_parse(c, "surface", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
+    /* The report reaches standard output only when the command succeeds. */
+    char *sobuf = NULL;
+    size_t solen = 0;
+    FILE *so = open_memstream(&sobuf, &solen);
+    if (so == NULL)
+        return 1;
     foilx_params_init(p);
     fmpq_init(q);
     if (!cli_params(p, c) || !cli_long(&n, c, "n", 90, 4, 2000))
@@ -100,37 +107,48 @@ int cmd_surface(int argc, char **argv)
     const char *fig;
     if (!dyn_cli_figure(&fig, c, 1))
         goto out;
+    {
+        char beside[4096];
+        figx_data_path(beside, sizeof beside, fig, "");
+        if (!dyn_cli_outputs(c, fig, beside, "the CSV beside --out"))
+            goto out;
+    }
     /* The parameter sets: one, or one per a. */
     foilx_params_struct ps[MAX_A];
     const char *atext[MAX_A];
     int na = 0, multi = cli_has(c, "a-list");
-    char abuf[MAX_A][64];
+    char *abuf[MAX_A] = { NULL };
     if (multi)
     {
         const char *s = cli_str(c, "a-list", "");
-        while (*s)
+        char *item;
+        while ((item = cli_list_item(&s)) != NULL)
         {
-            const char *comma = strchr(s, ',');
-            size_t l = comma ? (size_t) (comma - s) : strlen(s);
             if (na == MAX_A)
             {
                 cli_error(c, "--a-list: at most %d values", MAX_A);
-                for (int k = 0; k < na; k++) foilx_params_clear(ps + k);
+                free(item);
+                for (int k = 0; k < na; k++) { foilx_params_clear(ps + k); free(abuf[k]); }
                 goto out;
             }
-            snprintf(abuf[na], sizeof abuf[na], "%.*s", (int) (l < 63 ? l : 63), s);
+            abuf[na] = item;
             foilx_params_init(ps + na);
             foilx_params_set(ps + na, p);
             char m2[256];
-            if (!foilx_params_set_str(ps + na, "a", abuf[na]) || !foilx_params_validate(ps + na, m2, sizeof m2))
+            double d;
+            int ok = cli_value_rational(q, c, "a-list", item) && cli_q_double(&d, c, "a-list", item, q);
+            if (ok && (!foilx_params_set_str(ps + na, "a", item) || !foilx_params_validate(ps + na, m2, sizeof m2)))
             {
-                cli_error(c, "--a-list: '%s' is not a valid a (positive rational)", abuf[na]);
-                for (int k = 0; k <= na; k++) foilx_params_clear(ps + k);
+                cli_error(c, "--a-list: '%s' is not a valid a (positive rational)", cli_show(item));
+                ok = 0;
+            }
+            if (!ok)
+            {
+                for (int k = 0; k <= na; k++) { foilx_params_clear(ps + k); free(abuf[k]); }
                 goto out;
             }
             atext[na] = abuf[na];
             na++;
-            s = comma ? comma + 1 : s + l;
         }
         if (na == 0)
         {
@@ -142,7 +160,7 @@ int cmd_surface(int argc, char **argv)
     {
         foilx_params_init(ps);
         foilx_params_set(ps, p);
-        atext[0] = p->a_text;
+        atext[0] = cli_param_text(c, p, "a");
         na = 1;
     }
     status = 1;
@@ -154,15 +172,16 @@ int cmd_surface(int argc, char **argv)
     int opened = 0;
     if (fc == NULL)
     {
-        cli_error(c, "%s: cannot be written", csvpath);
+        cli_error(c, "%s: cannot be written (%s)", cli_show(csvpath), strerror(errno));
+        status = 2;
         goto clear;
     }
-    snprintf(title, sizeof title, "%sq1=%s q2=%s R=%s rho=%s%s", multi ? "" : "U(x, y): ", p->q1_text,
-             p->q2_text, p->R_text, p->rho_text, multi ? "; sections x = 0 below" : "");
+    snprintf(title, sizeof title, "%sq1=%s q2=%s R=%s rho=%s%s", multi ? "" : "U(x, y): ", cli_param_text(c, p, "q1"),
+             cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), multi ? "; sections x = 0 below" : "");
     if (!multi)
     {
         char t2[600];
-        snprintf(t2, sizeof t2, "U(x, y): a=%s q1=%s q2=%s R=%s rho=%s", p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text);
+        snprintf(t2, sizeof t2, "U(x, y): a=%s q1=%s q2=%s R=%s rho=%s", cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"));
         strcpy(title, t2);
     }
     fprintf(fc, "# foilx surface: %s\n", title);
@@ -183,7 +202,7 @@ int cmd_surface(int argc, char **argv)
     opened = 1;
     pladv(0);
     plschr(0, 0.65);
-    printf("# foilx surface: %s (exact rationals, rounded to double)\n", title);
+    fprintf(so, "# foilx surface: %s (exact rationals, rounded to double)\n", title);
     for (int e = 0; e < na; e++)
     {
         model_d_t M;
@@ -214,11 +233,11 @@ int cmd_surface(int argc, char **argv)
         for (int k = 0; k < np; k++)
             fprintf(fc, " (%.12g, %.12g) U=%.12g index %d;", pts[k].x, pts[k].y, pts[k].U, pts[k].index);
         fprintf(fc, "\n");
-        printf("a = %s: %d critical point(s) in the box (%s)%s%s", atext[e], np, dyn_crit_label(cert),
+        fprintf(so, "a = %s: %d critical point(s) in the box (%s)%s%s", atext[e], np, dyn_crit_label(cert),
                creason[0] ? "; " : "", creason);
         for (int k = 0; k < np; k++)
-            printf(" (%.9g, %.9g) U=%.9g index %d;", pts[k].x, pts[k].y, pts[k].U, pts[k].index);
-        printf("\n");
+            fprintf(so, " (%.9g, %.9g) U=%.9g index %d;", pts[k].x, pts[k].y, pts[k].U, pts[k].index);
+        fprintf(so, "\n");
         if (e == 0)
             fprintf(fc, "a,x,y,U\n");
         for (int i = 0; i < F->nx; i++)
@@ -334,7 +353,7 @@ int cmd_surface(int argc, char **argv)
     {
         char ftitle[600];
         snprintf(ftitle, sizeof ftitle, "U of (1.4): q1=%s q2=%s R=%s rho=%s; each surface with its section x = 0 below",
-                 p->q1_text, p->q2_text, p->R_text, p->rho_text);
+                 cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"));
         plmtex("t", -1.2, 0.5, 0.5, ftitle);
     }
     else
@@ -342,7 +361,7 @@ int cmd_surface(int argc, char **argv)
     opened = 0;
     if (!dyn_cli_commit_figure(f, oc, c, fig, csvpath))
         goto clear;
-    printf("figure: %s\ncsv: %s\n", fig, csvpath);
+    fprintf(so, "figure: %s\ncsv: %s\n", fig, csvpath);
     status = 0;
     goto clear;
 fail:
@@ -351,10 +370,17 @@ fail:
     foilx_outfile_abort(oc);
 clear:
     for (int k = 0; k < na; k++)
+    {
         foilx_params_clear(ps + k);
+        free(abuf[k]);
+    }
 out:
     foilx_params_clear(p);
     fmpq_clear(q);
+    fclose(so);
+    if (status == 0 && solen > 0 && fwrite(sobuf, 1, solen, stdout) != solen)
+        status = cli_write_error(c, NULL);
+    free(sobuf);
     return status;
 }
 
