@@ -205,8 +205,12 @@ int cmd_basins(int argc, char **argv)
     bo->init = !strcmp(init, "aimed") ? DYN_INIT_AIMED : DYN_INIT_REST;
     if (cli_has(c, "no-symmetry"))
         bo->symmetry = 0;
+    dyn_cli_progress_struct prog;
+    dyn_cli_progress_init(&prog);
+    bo->progress = dyn_cli_progress;
+    bo->progress_data = &prog;
     if (cli_has(c, "no-progress"))
-        bo->progress = 0;
+        bo->progress = NULL;
     if (cli_has(c, "no-early"))
         bo->early = 0;
     char msg[512];
@@ -231,7 +235,9 @@ int cmd_basins(int argc, char **argv)
     dyn_basins_t B;
     dyn_basins_init(B);
     status = 1;
-    if (dyn_basins_compute(B, M, o, bo) != 0)
+    int computed = dyn_basins_compute(B, M, o, bo);
+    dyn_cli_progress_end(&prog);
+    if (computed != 0)
     {
         cli_error(c, "the computation failed (out of memory?)");
         goto out;

@@ -153,6 +153,7 @@ int cmd_scatter(int argc, char **argv)
     double E[MAX_E];
     int nE = 0;
     dyn_scatter_struct S[MAX_E];
+    dyn_cli_progress_struct prog;
     int st = cli_parse(c, "scatter", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
@@ -169,8 +170,11 @@ int cmd_scatter(int argc, char **argv)
         || !cli_q_double(&so->bhi, c, "b0", cli_str(c, "b0", "-6:6"), hi))
         goto out;
     so->n = n;
+    dyn_cli_progress_init(&prog);
+    so->progress = dyn_cli_progress;
+    so->progress_data = &prog;
     if (cli_has(c, "no-progress"))
-        so->progress = 0;
+        so->progress = NULL;
     if (cli_has(c, "no-early"))
         so->early = 0;
     {
@@ -240,7 +244,9 @@ int cmd_scatter(int argc, char **argv)
     {
         so->E = E[e];
         dyn_scatter_init(S + e);
-        if (dyn_scatter_compute(S + e, M, o, so) != 0)
+        int computed = dyn_scatter_compute(S + e, M, o, so);
+        dyn_cli_progress_end(&prog);
+        if (computed != 0)
         {
             cli_error(c, "the computation failed for E = %g", E[e]);
             goto out;

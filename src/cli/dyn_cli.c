@@ -138,3 +138,47 @@ int dyn_cli_run_logged(int (*cmd)(int, char **), int argc, char **argv, const ch
     fseek(fp, 0, SEEK_END);
     return foilx_outfile_commit(o) == 0 ? 0 : 1;
 }
+
+void dyn_cli_progress_init(dyn_cli_progress_struct *P)
+{
+    P->t0 = P->last = foilx_wall_seconds();
+    P->tty = isatty(2);
+    P->open = 0;
+}
+
+void dyn_cli_progress(void *data, const char *stage, long done, long total)
+{
+    dyn_cli_progress_struct *P = data;
+    double now = foilx_wall_seconds(), el = now - P->t0;
+    double frac = total > 0 ? (double) done / total : 1.0;
+    if (P->tty)
+    {
+        if (now - P->last < 0.1 && done < total)
+            return;
+        int w = 30, k = (int) (w * frac);
+        fprintf(stderr, "\r  %-18.18s [", stage);
+        for (int i = 0; i < w; i++)
+            fputc(i < k ? '#' : ' ', stderr);
+        fprintf(stderr, "] %5.1f%% %6.1f s", 100.0 * frac, el);
+        P->open = 1;
+    }
+    else
+    {
+        if (el < 10 || now - P->last < 10 || done >= total)
+            return;
+        if (frac > 0.001)
+            fprintf(stderr, "foilx: %s: %.1f%% after %.0f s, about %.0f s left\n", stage, 100.0 * frac, el,
+                    el * (1 - frac) / frac);
+        else
+            fprintf(stderr, "foilx: %s: %.1f%% after %.0f s\n", stage, 100.0 * frac, el);
+    }
+    fflush(stderr);
+    P->last = now;
+}
+
+void dyn_cli_progress_end(dyn_cli_progress_struct *P)
+{
+    if (P->open)
+        fputc('\n', stderr);
+    P->open = 0;
+}

@@ -23,6 +23,14 @@
    after a one-line error (exit status 2). */
 int dyn_cli_opts(dyn_opts_t o, const cli_t c, double tmax_def);
 
+/* The progress reports of the long computations (basins, scatter) on stderr:
+   a bar on a terminal; otherwise one line every 10 s once a run has lasted
+   10 s, so that no run stays silent for a minute. */
+typedef struct { double t0, last; int tty, open; } dyn_cli_progress_struct;
+void dyn_cli_progress_init(dyn_cli_progress_struct *P);
+void dyn_cli_progress(void *data, const char *stage, long done, long total);
+void dyn_cli_progress_end(dyn_cli_progress_struct *P);
+
 /* Reads an initial-condition number (an exact rational, rounded to the
    nearest double); 1 on success. */
 int dyn_cli_number(double *res, const cli_t c, const char *name, const char *def);

@@ -19,7 +19,8 @@ void dyn_basins_opts_init(dyn_basins_opts_t bo)
     bo->halo = 1;
     bo->symmetry = 1;
     bo->early = 1;
-    bo->progress = isatty(2);
+    bo->progress = NULL;
+    bo->progress_data = NULL;
 }
 
 int dyn_basins_opts_validate(const dyn_basins_opts_t bo, char *msg, size_t len)
@@ -108,15 +109,11 @@ static int nodelist_push(nodelist *L, int i, int j)
     return 0;
 }
 
-static void progress(long done, long total, int level, double t0)
+static void progress(const dyn_basins_opts_struct *bo, long done, long total, int level)
 {
-    int w = 40, k = total > 0 ? (int) (w * (double) done / total) : w;
-    fprintf(stderr, "\r  basins stride %-4d [", level);
-    for (int c = 0; c < w; c++)
-        fputc(c < k ? '#' : ' ', stderr);
-    fprintf(stderr, "] %5.1f%% %6.1f s", total > 0 ? 100.0 * done / total : 100.0,
-            foilx_wall_seconds() - t0);
-    fflush(stderr);
+    char stage[40];
+    snprintf(stage, sizeof stage, "basins, stride %d", level);
+    bo->progress(bo->progress_data, stage, done, total);
 }
 
 int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
@@ -287,14 +284,12 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
 #pragma omp atomic capture
                 d = ++done;
                 if (tid == 0 && (d & 63) == 0)
-                    progress(q, n, s, t0);
+                    progress(bo, q, n, s);
             }
         }
         if (bo->progress)
-            progress(n, n, s, t0);
+            progress(bo, n, n, s);
     }
-    if (bo->progress)
-        fputc('\n', stderr);
     for (int t = 0; t < nthreads; t++)
         dyn_integrator_clear(I + t);
     free(I);

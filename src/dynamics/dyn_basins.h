@@ -48,7 +48,8 @@ typedef struct
     int halo;             /* 0 or 1 (default 1), see above */
     int symmetry;         /* use y -> -y when the grid is symmetric (default 1) */
     int early;            /* early classification by capture annuli (default 1) */
-    int progress;         /* progress bar on stderr (default: if stderr is a terminal) */
+    dyn_progress_fn progress;   /* progress report (default NULL: none) */
+    void *progress_data;
 }
 dyn_basins_opts_struct;
 

@@ -37,6 +37,10 @@
 extern "C" {
 #endif
 
+/* Progress report: called now and then (from one thread) with the work done
+   of the current stage; NULL (the default): silent. The library never prints. */
+typedef void (*dyn_progress_fn)(void *data, const char *stage, long done, long total);
+
 typedef enum
 {
     DYN_FALLS_LEFT = 0, DYN_FALLS_RIGHT = 1, DYN_ESCAPES = 2, DYN_UNDECIDED = 3, DYN_FAILED = 4

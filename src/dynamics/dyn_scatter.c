@@ -16,7 +16,8 @@ void dyn_scatter_opts_init(dyn_scatter_opts_t so)
     so->blo = -6;
     so->bhi = 6;
     so->n = 1201;
-    so->progress = isatty(2);
+    so->progress = NULL;
+    so->progress_data = NULL;
     so->early = 1;
 }
 
@@ -146,17 +147,14 @@ int dyn_scatter_compute(dyn_scatter_t S, const model_d_t M, const dyn_opts_t o,
 #pragma omp atomic capture
                 d = ++done;
                 if (tid == 0 && (d & 255) == 0)
-                {
-                    fprintf(stderr, "\r  scatter E=%g: %5.1f%%", so->E, 100.0 * d / n);
-                    fflush(stderr);
-                }
+                    so->progress(so->progress_data, "scatter", d, n);
             }
         }
         if (I->drv != NULL)
             dyn_integrator_clear(I);
     }
     if (so->progress)
-        fprintf(stderr, "\r  scatter E=%g: 100.0%%\n", so->E);
+        so->progress(so->progress_data, "scatter", n, n);
     if (bad)
     {
         dyn_scatter_clear(S);

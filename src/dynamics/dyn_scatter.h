@@ -25,7 +25,8 @@ typedef struct
     double y0;         /* start line (default -30) */
     double blo, bhi;   /* impact parameters b0_k = blo + k (bhi - blo)/(n - 1) */
     long n;
-    int progress;
+    dyn_progress_fn progress;   /* progress report (default NULL: none) */
+    void *progress_data;
     int early;         /* decide falls early by proven capture annuli (default 1) */
 }
 dyn_scatter_opts_struct;
