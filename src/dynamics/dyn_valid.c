@@ -23,8 +23,8 @@ void dyn_valid_opts_init(dyn_valid_opts_t o)
     o->tmax = 200;
     o->max_rad = 1e-4;
     o->max_steps = 100000;
-    o->contact_gap = 1e-3;
-    o->t_tol = 1e-9;
+    o->contact_gap = 0.1;
+    o->t_tol = 1e-6;
     o->refine_steps = 400;
     o->remainder_scale = 1.0;
 }
@@ -737,7 +737,7 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
         arf_clear(u);
     }
     for (int k = 0; k < 2; k++)
-        for (double g = o->contact_gap, j = 0; j < 3 && !lemma[k]; j++, g *= 1e-2)
+        for (double g = o->contact_gap; g >= 1e-8 * o->contact_gap && !lemma[k]; g *= 0.25)
             if (dyn_valid_capture_lemma(M, k, g, Emax, prec))
             {
                 lemma[k] = 1;
