@@ -777,17 +777,17 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
         for (int i = 0; i < 4; i++)
             arb_set(X + i, X1 + i);
         res->max_rad = fmax(res->max_rad, state_rad(X));
+        if (obs != NULL && obs(arg, t0b, t1b, B, X))
+        {
+            res->reason = "stopped";
+            break;
+        }
         /* the energy is conserved: disjoint balls would be a bug */
         model_arb_hamiltonian(H, M, X, prec);
         if (!arb_overlaps(H, res->H0))
         {
             res->status = DYN_VALID_FAILED;
             res->reason = "energy check failed (internal error)";
-            break;
-        }
-        if (obs != NULL && obs(arg, t0b, t1b, B, X))
-        {
-            res->reason = "stopped";
             break;
         }
         if (contact < 0)
