@@ -497,6 +497,9 @@ int main(void)
             dyn_integrator_run(dr, I, d, NULL, NULL);
             if (c <= DYN_VALID_ESCAPES)
                 cert++;
+            else
+                printf("  undecided (%.6g, %.6g): %s at t = %s, float %s t = %g\n", d[0], d[1], res->reason,
+                       arb_get_str(res->t, 10, 0), dyn_outcome_name(dr->outcome), dr->t);
             if (c <= DYN_VALID_ESCAPES && (int) dr->outcome <= DYN_ESCAPES)
             {
                 both++;
