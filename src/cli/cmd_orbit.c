@@ -11,6 +11,7 @@
 #include "figx_plot.h"
 #include "output.h"
 #include "dyn_reproduce.h"
+#include "dyn_valid.h"
 
 static const char usage_text[] =
     "Usage: foilx orbit --x0 X --y0 Y [--px0 P --py0 P] [--tmax T] [--csv FILE] [--out FIG]\n"
@@ -20,7 +21,10 @@ static const char usage_text[] =
     "the left or right source, escapes to infinity, or the time limit (undecided).\n"
     "Prints the outcome, the event time and the relative energy drift; --csv writes\n"
     "the trajectory (t, x, y, px, py, H); --out draws it (.png/.svg/.pdf) over the\n"
-    "contours of U with the contact circles, and writes its CSV beside the image.";
+    "contours of U with the contact circles, and writes its CSV beside the image.\n"
+    "--certify: instead, the validated integrator (dyn_valid.h, CERTIFIED): the proven\n"
+    "outcome, the contact-time ball and the state enclosure (text, or JSON with --json);\n"
+    "exit status 1 when undecided.";
 
 static const cli_opt opts[] = {
     CLI_PARAM_OPTS,
@@ -31,6 +35,8 @@ static const cli_opt opts[] = {
     DYN_CLI_OPTS,
     { "csv", "FILE", "write the trajectory as CSV (- for standard output)" },
     { "out", "FIG", "draw the orbit into FIG (.png, .svg or .pdf); CSV beside it" },
+    { "certify", NULL, "certified outcome by validated integration (notes/validated.md)" },
+    { "json", NULL, "with --certify: print JSON" },
     { NULL, NULL, NULL }
 };
 
@@ -142,6 +148,120 @@ static int draw(const char *path, const model_d_t M, const track_struct *tr, con
     return figx_close(f, path, msg, len);
 }
 
+static void print_ball(FILE *fp, const char *name, const arb_t x, int json)
+{
+    char *m = foilx_arb_mid_str(x, 17), *r = foilx_arb_rad_str(x);
+    if (json)
+        fprintf(fp, "\"%s\": \"%s\", \"%s_radius\": \"%s\"", name, m, name, r);
+    else
+        fprintf(fp, "%s = %s +/- %s", name, m, r);
+    flint_free(m);
+    flint_free(r);
+}
+
+/* foilx orbit --certify: returns the exit status (0 decided, 1 undecided/failed, 2 usage). */
+static int certify_run(cli_t c, const foilx_params_t p, double tmax)
+{
+    static const char *names[4] = { "x0", "y0", "px0", "py0" };
+    static const char *sn[4] = { "x", "y", "px", "py" };
+    arb_struct s[4];
+    fmpq_t q;
+    dyn_valid_opts_t o;
+    dyn_valid_result_t res;
+    int json = cli_has(c, "json"), status = 2;
+    fmpq_init(q);
+    for (int i = 0; i < 4; i++)
+        arb_init(s + i);
+    for (int i = 0; i < 4; i++)
+    {
+        if (!foilx_rational_parse(q, cli_str(c, names[i], "0")))
+        {
+            cli_error(c, "--%s %s: not a number", names[i], cli_str(c, names[i], "0"));
+            goto out;
+        }
+        arb_set_fmpq(s + i, q, 128);
+    }
+    dyn_valid_opts_init(o);
+    o->tmax = tmax;
+    dyn_valid_result_init(res);
+    double t0 = foilx_wall_seconds();
+    int st = dyn_valid_outcome(res, p, s, o);
+    double secs = foilx_wall_seconds() - t0;
+    int decided = st <= DYN_VALID_ESCAPES;
+    FILE *fp = stdout;
+    if (json)
+    {
+        fprintf(fp, "{\"command\": \"orbit --certify\", \"certified\": %s, \"outcome\": \"%s\", \"reason\": ",
+                decided ? "true" : "false", dyn_valid_status_name(st));
+        if (res->reason)
+            foilx_json_string(fp, res->reason);
+        else
+            fprintf(fp, "null");
+        fprintf(fp, ",\n  \"parameters\": {\"a\": \"%s\", \"q1\": \"%s\", \"q2\": \"%s\", \"R\": \"%s\", "
+                    "\"rho\": \"%s\", \"m\": \"%s\"},\n  ", p->a_text, p->q1_text, p->q2_text, p->R_text,
+                p->rho_text, p->m_text);
+        print_ball(fp, st == DYN_VALID_FALLS_LEFT || st == DYN_VALID_FALLS_RIGHT ? "contact_time" : "time",
+                   res->t, 1);
+        fprintf(fp, ",\n  ");
+        print_ball(fp, "H", res->H0, 1);
+        fprintf(fp, ",\n  \"state_time\": ");
+        {
+            char *m = foilx_arb_mid_str(res->t_state, 30);
+            fprintf(fp, "\"%s\", \"state\": {", m);
+            flint_free(m);
+        }
+        for (int i = 0; i < 4; i++)
+        {
+            print_ball(fp, sn[i], res->s + i, 1);
+            fprintf(fp, i < 3 ? ", " : "},\n  ");
+        }
+        fprintf(fp, "\"annulus_gap\": %.17g, \"escape_radius\": %.17g, \"steps\": %ld, \"order\": %ld, "
+                    "\"prec\": %ld, \"seconds\": %.6f}\n", res->gap, res->r_esc, res->nsteps, (long) o->order,
+                (long) o->prec, secs);
+    }
+    else
+    {
+        fprintf(fp, "# foilx orbit --certify: validated Taylor integration in Arb balls (order %ld, %ld bits), "
+                    "CERTIFIED unless undecided\n", (long) o->order, (long) o->prec);
+        fprintf(fp, "# parameters (exact rationals) a=%s q1=%s q2=%s R=%s rho=%s m=%s; initial state exact decimals\n",
+                p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text);
+        fprintf(fp, "energy: ");
+        print_ball(fp, "H", res->H0, 0);
+        fprintf(fp, "\noutcome: %s%s%s%s\n", dyn_valid_status_name(st), decided ? " (certified)" : "",
+                res->reason ? " - " : "", res->reason ? res->reason : "");
+        if (st == DYN_VALID_FALLS_LEFT || st == DYN_VALID_FALLS_RIGHT)
+        {
+            fprintf(fp, "contact time (the foil touches the circle): ");
+            print_ball(fp, "t", res->t, 0);
+            fprintf(fp, "\n  the momentum is unbounded at the contact; state enclosure at the last validated time,\n"
+                        "  inside the annulus d <= R (1 + %g) moving inwards:\n", res->gap);
+        }
+        else if (st == DYN_VALID_ESCAPES)
+            fprintf(fp, "escape proven: |z| >= %g with z.p > 0 and H > 0 (never returns); state there:\n", res->r_esc);
+        else
+            fprintf(fp, "last validated state:\n");
+        {
+            char *m = foilx_arb_mid_str(res->t_state, 30);
+            fprintf(fp, "  t = %s\n", m);
+            flint_free(m);
+        }
+        for (int i = 0; i < 4; i++)
+        {
+            fprintf(fp, "  ");
+            print_ball(fp, sn[i], res->s + i, 0);
+            fprintf(fp, "\n");
+        }
+        fprintf(fp, "steps: %ld validated, %.3f s\n", res->nsteps, secs);
+    }
+    status = decided ? 0 : 1;
+    dyn_valid_result_clear(res);
+out:
+    fmpq_clear(q);
+    for (int i = 0; i < 4; i++)
+        arb_clear(s + i);
+    return status;
+}
+
 int cmd_orbit(int argc, char **argv)
 {
     cli_t c;
@@ -175,6 +295,11 @@ int cmd_orbit(int argc, char **argv)
     {
         cli_error(c, "initial position (%s, %s) is inside a contact disc (x -+ a)^2 + y^2 <= R^2",
                   cli_str(c, "x0", ""), cli_str(c, "y0", ""));
+        goto out;
+    }
+    if (cli_has(c, "certify"))
+    {
+        status = certify_run(c, p, o->tmax);
         goto out;
     }
     dyn_integrator_t I;
