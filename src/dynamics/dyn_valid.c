@@ -670,6 +670,15 @@ static double state_scale(arb_srcptr X)
     return 1 + s;
 }
 
+/* largest radius relative to 1 + |x_i| */
+static double state_relrad(arb_srcptr X)
+{
+    double r = 0;
+    for (int i = 0; i < 4; i++)
+        r = fmax(r, mag_get_d(arb_radref(X + i)) / (1 + ub_abs(X + i)));
+    return r;
+}
+
 static double state_rad(arb_srcptr X)
 {
     double r = 0;
@@ -697,6 +706,7 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
     double gapk[2] = { 0, 0 };
     int contact = -1;
     long refine = 0;
+    double hlast = 0;
 
     model_arb_init(M, p, prec);
     stepper_init(&S, M, K, prec);
@@ -762,7 +772,9 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
         }
         /* proposed step, capped at tmax - t */
         arf_sub(hu, tmax, t, 53, ARF_RND_DOWN);
-        propose_h(h, &S, tol, arf_get_d(hu, ARF_RND_DOWN));
+        /* the Taylor estimate, but at most 1.5 times the last accepted step
+           (the Picard test, not the remainder, usually limits the step) */
+        propose_h(h, &S, tol, fmin(arf_get_d(hu, ARF_RND_DOWN), hlast > 0 ? 1.5 * hlast : 1e300));
         if (arf_cmp(h, hu) > 0)
             arf_set(h, hu);
         if (arf_is_zero(h) || !valid_step(&S, X1, B, h, X, tol, o->remainder_scale, 1))
@@ -771,6 +783,7 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
             break;
         }
         arb_set_arf(t0b, t);
+        hlast = arf_get_d(h, ARF_RND_DOWN);
         arf_add(t, t, h, ARF_PREC_EXACT, ARF_RND_DOWN);
         arb_set_arf(t1b, t);
         res->nsteps++;
@@ -796,7 +809,7 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
             for (int i = 0; i < 4; i++)
                 arb_set(res->s + i, X + i);
         }
-        if (state_rad(X) > o->max_rad)
+        if (state_relrad(X) > o->max_rad)
         {
             res->reason = "enclosure radius exceeds max_rad";
             break;
@@ -857,8 +870,13 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
                 break;
             }
             arf_sub(hu, hi_c, lo_c, 53, ARF_RND_UP);
-            if (arf_get_d(hu, ARF_RND_UP) < 2 * o->t_tol || ++refine > o->refine_steps)
+            if (arf_get_d(hu, ARF_RND_UP) < 2 * o->t_tol)
                 break;
+            if (++refine > o->refine_steps)
+            {
+                res->reason = "refine_steps reached";
+                break;
+            }
             continue;
         }
         /* escape */
@@ -882,7 +900,7 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
     {
         /* whatever stopped the refinement, the interval found is proven */
         res->status = contact == 0 ? DYN_VALID_FALLS_LEFT : DYN_VALID_FALLS_RIGHT;
-        res->reason = NULL;
+        /* reason: why the refinement of the contact-time ball stopped (NULL: t_tol reached) */
         arb_set_interval_arf(res->t, lo_c, hi_c, prec);
     }
     else if (res->status == DYN_VALID_UNDECIDED)

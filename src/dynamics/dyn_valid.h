@@ -67,7 +67,8 @@ typedef struct
     double step_tol;     /* target radius of the remainder per step, relative to
                             1 + |state| (default 1e-15) */
     double tmax;         /* time limit (default 200) */
-    double max_rad;      /* undecided when a state ball is wider (radius, default 1e-4) */
+    double max_rad;      /* undecided when a state ball is wider: radius > max_rad (1 + |x_i|)
+                            for a component x_i (default 1e-4) */
     long max_steps;      /* step budget (default 100000) */
     double contact_gap;  /* annulus width g: A_k = {R < d_k <= R (1 + g)}; if its
                             lemma is not proven, g/100 and g/10^4 are tried
@@ -99,7 +100,8 @@ typedef struct
     double r_esc;        /* escape radius (0 when H > 0 was not proven) */
     long nsteps;         /* validated steps (including the refinement at a contact) */
     double max_rad;      /* largest state radius seen */
-    const char *reason;  /* undecided/failed: why (static string); else NULL */
+    const char *reason;  /* undecided/failed: why (static string); falls: why the refinement
+                            of the contact-time ball stopped before t_tol, or NULL */
 }
 dyn_valid_result_struct;
 
