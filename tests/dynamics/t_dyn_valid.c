@@ -498,8 +498,8 @@ int main(void)
             if (c <= DYN_VALID_ESCAPES)
                 cert++;
             else
-                printf("  undecided (%.6g, %.6g): %s at t = %s, float %s t = %g\n", d[0], d[1], res->reason,
-                       arb_get_str(res->t, 10, 0), dyn_outcome_name(dr->outcome), dr->t);
+                printf("  undecided (%.6g, %.6g): %s at t = %.10g, float %s t = %g\n", d[0], d[1], res->reason,
+                       arf_get_d(arb_midref(res->t), ARF_RND_NEAR), dyn_outcome_name(dr->outcome), dr->t);
             if (c <= DYN_VALID_ESCAPES && (int) dr->outcome <= DYN_ESCAPES)
             {
                 both++;
