@@ -206,8 +206,18 @@ static int certify_run(cli_t c, const foilx_params_t p, double tmax)
         print_ball(fp, "H", res->H0, 1);
         fprintf(fp, ",\n  \"state_time\": ");
         {
+            /* t_state is an exact dyadic number: its decimal (rounded) and its exact value */
             char *m = foilx_arb_mid_str(res->t_state, 30);
-            fprintf(fp, "\"%s\", \"state\": {", m);
+            fmpz_t man, ex;
+            fmpz_init(man);
+            fmpz_init(ex);
+            arf_get_fmpz_2exp(man, ex, arb_midref(res->t_state));
+            char *ms = fmpz_get_str(NULL, 10, man), *es = fmpz_get_str(NULL, 10, ex);
+            fprintf(fp, "\"%s\", \"state_time_exact\": \"%s*2^%s\", \"state\": {", m, ms, es);
+            flint_free(ms);
+            flint_free(es);
+            fmpz_clear(man);
+            fmpz_clear(ex);
             flint_free(m);
         }
         for (int i = 0; i < 4; i++)
@@ -242,7 +252,7 @@ static int certify_run(cli_t c, const foilx_params_t p, double tmax)
             fprintf(fp, "last validated state:\n");
         {
             char *m = foilx_arb_mid_str(res->t_state, 30);
-            fprintf(fp, "  t = %s\n", m);
+            fprintf(fp, "  t = %s (an exact dyadic number, shown to 30 digits)\n", m);
             flint_free(m);
         }
         for (int i = 0; i < 4; i++)
