@@ -239,7 +239,7 @@ int dyn_valid_taylor(arb_ptr coef, const model_arb_t M, arb_srcptr s, slong K, s
 #define LEMMA_SECTORS 128
 
 static int lemma_sector(const model_arb_t M, int k, const arb_t d, const arb_t th,
-                        const arb_t cterm, const arb_t E_max, slong prec)
+                        const arb_t cterm, const arb_t E_max, arf_t vmin, slong prec)
 {
     arb_t cs, sn, wx, wy, x, y, D1, D2, E1, E2, W, t, u, V, P1, P2, zw, g;
     int ok;
@@ -298,6 +298,16 @@ static int lemma_sector(const model_arb_t M, int k, const arb_t d, const arb_t t
         arb_log(g, D2, prec);
         arb_sub(t, t, g, prec);
         arb_addmul(V, t, q1q2, prec);
+        /* vmin: lower bound of c V over all boxes so far */
+        {
+            arf_t lb;
+            arf_init(lb);
+            arb_mul(t, V, M->c, prec);
+            arb_get_lbound_arf(lb, t, prec);
+            if (arf_cmp(lb, vmin) < 0)
+                arf_set(vmin, lb);
+            arf_clear(lb);
+        }
         /* P_m = w.(z - s_m); z - s_1 = (x + a, y), z - s_2 = (x - a, y) */
         arb_add(t, x, M->a, prec);
         arb_mul(P1, wx, t, prec);
@@ -345,13 +355,15 @@ static int lemma_sector(const model_arb_t M, int k, const arb_t d, const arb_t t
     return ok;
 }
 
-int dyn_valid_capture_lemma(const model_arb_t M, int k, double gap, const arb_t E_max, slong prec)
+/* The lemma; vmin receives a lower bound of V (times c) over the annulus. */
+static int capture_lemma(const model_arb_t M, int k, double gap, const arb_t E_max, arf_t vmin, slong prec)
 {
     arb_t g, u0, cterm, t, d, th, pi;
     arf_t lo, hi;
     int ok = 1;
     if (!(gap > 0) || !arb_is_finite(E_max))
         return 0;
+    arf_pos_inf(vmin);
     arb_init(g); arb_init(u0); arb_init(cterm); arb_init(t); arb_init(d); arb_init(th);
     arb_init(pi); arf_init(lo); arf_init(hi);
     /* u0 = 1/((1 + g)^2 - 1) = 1/(g (2 + g)); cterm = c q_k^2 (u0 - ln(1 + u0)) */
@@ -381,11 +393,82 @@ int dyn_valid_capture_lemma(const model_arb_t M, int k, double gap, const arb_t 
         arb_div_ui(t, pi, LEMMA_SECTORS, prec);
         arb_get_ubound_arf(hi, t, prec);
         arb_add_error_arf(th, hi);
-        ok = lemma_sector(M, k, d, th, cterm, E_max, prec);
+        ok = lemma_sector(M, k, d, th, cterm, E_max, vmin, prec);
     }
     arb_clear(g); arb_clear(u0); arb_clear(cterm); arb_clear(t); arb_clear(d); arb_clear(th);
     arb_clear(pi); arf_clear(lo); arf_clear(hi);
     return ok;
+}
+
+int dyn_valid_capture_lemma(const model_arb_t M, int k, double gap, const arb_t E_max, slong prec)
+{
+    arf_t v;
+    int ok;
+    arf_init(v);
+    ok = capture_lemma(M, k, gap, E_max, v, prec);
+    arf_clear(v);
+    return ok;
+}
+
+/* Lower bound of the time from distance d1 = R + eps (eps >= eps_lo > 0) to the
+   contact, for a motion in the annulus with d' < 0, energy <= E_max and
+   V >= vmin there: mu d'^2/2 <= E - U <= E_max - vmin - c q_k^2 ln(1 - R^2/d^2)
+   =: mu w(d)^2/2, so the time is at least int_R^{d1} dd / w(d) >= the lower sum
+   over the pieces [R + eps 2^-(j+1), R + eps 2^-j] (1/w increases with d).
+   Returns the bound as an arf (rounded down), 0 if nothing could be proven. */
+static void fall_time_lower(arf_t res, const model_arb_t M, int k, const arf_t eps_lo,
+                            const arb_t E_max, const arf_t vmin, slong prec)
+{
+    arb_t d, t, u, sum, e, base, ck;
+    arf_zero(res);
+    if (arf_sgn(eps_lo) <= 0 || !arf_is_finite(vmin))
+        return;
+    arb_init(d); arb_init(t); arb_init(u); arb_init(sum); arb_init(e); arb_init(base); arb_init(ck);
+    arb_srcptr qk = k == 0 ? M->q1 : M->q2;
+    arb_mul(ck, qk, qk, prec);
+    arb_mul(ck, ck, M->c, prec);
+    arb_set_arf(base, vmin);
+    arb_sub(base, E_max, base, prec);       /* E_max - vmin */
+    arb_set_arf(e, eps_lo);
+    arb_zero(sum);
+    for (int j = 0; j < 48; j++)
+    {
+        /* piece [R + e/2, R + e]: length e/2, 1/w at its left end R + e/2 */
+        arb_mul_2exp_si(e, e, -1);
+        arb_add(d, M->R, e, prec);
+        arb_mul(t, d, d, prec);
+        arb_mul(u, M->R, M->R, prec);
+        arb_div(u, u, t, prec);
+        arb_sub_ui(u, u, 1, prec);
+        arb_neg(u, u);
+        arb_log(u, u, prec);                 /* ln(1 - R^2/d^2) < 0 */
+        arb_mul(u, u, ck, prec);
+        arb_sub(u, base, u, prec);           /* mu w^2 / 2 */
+        if (!arb_is_positive(u))
+            break;
+        arb_mul_2exp_si(u, u, 1);
+        arb_div(u, u, M->mu, prec);
+        arb_rsqrt(u, u, prec);               /* 1/w */
+        arb_mul(u, u, e, prec);
+        arb_add(sum, sum, u, prec);
+        /* the omitted pieces only add: stop once the terms are negligible */
+        if (j >= 3 && arf_cmpabs_2exp_si(arb_midref(u), -12) < 0 && arb_is_positive(sum)
+            && mag_cmp(arb_radref(u), arb_radref(sum)) <= 0)
+        {
+            arb_t r;
+            arb_init(r);
+            arb_mul_2exp_si(r, sum, -12);
+            int small = arb_lt(u, r);
+            arb_clear(r);
+            if (small)
+                break;
+        }
+    }
+    if (arb_is_finite(sum))
+        arb_get_lbound_arf(res, sum, prec);
+    if (arf_sgn(res) < 0)
+        arf_zero(res);
+    arb_clear(d); arb_clear(t); arb_clear(u); arb_clear(sum); arb_clear(e); arb_clear(base); arb_clear(ck);
 }
 
 /* ---------------------------------------------------------------------------
@@ -703,6 +786,7 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
     arb_t H, Emax, Elo, t0b, t1b, D, vr, hi, tmp, R2g;
     arf_t t, h, tmax, lo_c, hi_c, hu;
     int lemma[2] = { 0, 0 };
+    arf_struct vmin[2];
     double gapk[2] = { 0, 0 };
     int contact = -1;
     long refine = 0;
@@ -718,6 +802,7 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
     arb_init(H); arb_init(Emax); arb_init(Elo); arb_init(t0b); arb_init(t1b); arb_init(D);
     arb_init(vr); arb_init(hi); arb_init(tmp); arb_init(R2g);
     arf_init(t); arf_init(h); arf_init(tmax); arf_init(lo_c); arf_init(hi_c); arf_init(hu);
+    arf_init(vmin + 0); arf_init(vmin + 1);
 
     res->status = DYN_VALID_UNDECIDED;
     res->reason = NULL;
@@ -748,7 +833,7 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
     }
     for (int k = 0; k < 2; k++)
         for (double g = o->contact_gap; g >= 1e-8 * o->contact_gap && !lemma[k]; g *= 0.25)
-            if (dyn_valid_capture_lemma(M, k, g, Emax, prec))
+            if (capture_lemma(M, k, g, Emax, vmin + k, prec))
             {
                 lemma[k] = 1;
                 gapk[k] = g;
@@ -853,6 +938,20 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
                 continue;
             if (contact < 0 || arf_cmp(hu, hi_c) < 0)
                 arf_set(hi_c, hu);
+            /* T* >= t + (lower bound of the fall time from d, energy argument) */
+            {
+                arf_t eps, L;
+                arf_init(eps);
+                arf_init(L);
+                arb_sub(tmp, tmp, M->R, prec);
+                arb_get_lbound_arf(eps, tmp, prec);
+                fall_time_lower(L, M, k, eps, Emax, vmin + k, prec);
+                arf_add(L, L, t, prec, ARF_RND_DOWN);
+                if (contact < 0 || arf_cmp(L, lo_c) > 0)
+                    arf_set(lo_c, L);
+                arf_clear(eps);
+                arf_clear(L);
+            }
             if (contact < 0)
                 res->gap = gapk[k];
             contact = k;
@@ -862,7 +961,8 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
         }
         if (contact >= 0)
         {
-            arf_set(lo_c, t);  /* the solution exists with d > R up to t */
+            if (arf_cmp(lo_c, t) < 0)
+                arf_set(lo_c, t);  /* the solution exists with d > R up to t */
             if (arf_cmp(lo_c, hi_c) > 0)
             {
                 res->status = DYN_VALID_FAILED;
@@ -917,5 +1017,6 @@ done:
     arb_clear(H); arb_clear(Emax); arb_clear(Elo); arb_clear(t0b); arb_clear(t1b); arb_clear(D);
     arb_clear(vr); arb_clear(hi); arb_clear(tmp); arb_clear(R2g);
     arf_clear(t); arf_clear(h); arf_clear(tmax); arf_clear(lo_c); arf_clear(hi_c); arf_clear(hu);
+    arf_clear(vmin + 0); arf_clear(vmin + 1);
     return res->status;
 }
