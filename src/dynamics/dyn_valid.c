@@ -27,6 +27,7 @@ void dyn_valid_opts_init(dyn_valid_opts_t o)
     o->t_tol = 1e-6;
     o->refine_steps = 400;
     o->remainder_scale = 1.0;
+    o->energy_tighten = 1;
 }
 
 void dyn_valid_result_init(dyn_valid_result_t r)
@@ -770,6 +771,45 @@ static double state_rad(arb_srcptr X)
     return r;
 }
 
+/* Energy tightening (never replacing): every exact state in X has H = H0 for
+   some H0 in the ball, so p_i^2 = 2 mu (H0 - U(x, y)) - p_j^2 with U over the
+   position box; for the momentum component i of larger magnitude with a
+   proven sign, p_i is intersected with sign * sqrt(that). */
+static void energy_tighten(arb_ptr X, const model_arb_t M, const arb_t H0, slong prec)
+{
+    int i = ub_abs(X + 2) >= ub_abs(X + 3) ? 2 : 3, j = 5 - i;
+    int sg = arb_is_positive(X + i) ? 1 : (arb_is_negative(X + i) ? -1 : 0);
+    arb_t U, v;
+    if (sg == 0)
+        return;
+    arb_init(U);
+    arb_init(v);
+    model_arb_eval(U, NULL, NULL, M, X + 0, X + 1, prec);
+    arb_sub(v, H0, U, prec);
+    arb_mul(v, v, M->mu, prec);
+    arb_mul_2exp_si(v, v, 1);
+    arb_submul(v, X + j, X + j, prec);
+    if (arb_is_positive(v))
+    {
+        arb_sqrt(v, v, prec);
+        if (sg < 0)
+            arb_neg(v, v);
+        /* intersect only if it narrows (an empty intersection cannot happen for
+           correct enclosures; then X is left unchanged and the energy check of
+           the next step reports it) */
+        if (mag_cmp(arb_radref(v), arb_radref(X + i)) < 0)
+        {
+            arb_t w;
+            arb_init(w);
+            if (arb_intersection(w, X + i, v, prec))
+                arb_swap(w, X + i);
+            arb_clear(w);
+        }
+    }
+    arb_clear(U);
+    arb_clear(v);
+}
+
 int dyn_valid_outcome(dyn_valid_result_t res, const foilx_params_t p, arb_srcptr state0,
                       const dyn_valid_opts_t o)
 {
@@ -875,14 +915,18 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
         for (int i = 0; i < 4; i++)
             arb_set(X + i, X1 + i);
         res->max_rad = fmax(res->max_rad, state_rad(X));
+        /* the energy is conserved: disjoint balls would be a bug (the observer
+           still sees the step, so that a test can compare it) */
+        model_arb_hamiltonian(H, M, X, prec);
+        int energy_ok = arb_overlaps(H, res->H0);
+        if (energy_ok && o->energy_tighten)
+            energy_tighten(X, M, res->H0, prec);
         if (obs != NULL && obs(arg, t0b, t1b, B, X))
         {
             res->reason = "stopped";
             break;
         }
-        /* the energy is conserved: disjoint balls would be a bug */
-        model_arb_hamiltonian(H, M, X, prec);
-        if (!arb_overlaps(H, res->H0))
+        if (!energy_ok)
         {
             res->status = DYN_VALID_FAILED;
             res->reason = "energy check failed (internal error)";

@@ -16,7 +16,8 @@
         the solution is F_{K+1} there, and that point lies in B).
    Wrapping: plain interval (direct) method, no Lohner QR (notes/validated.md
    says why and what it costs). The energy H(X(t)) is checked against H(X0)
-   (disjoint balls = failure, a bug); it is not used to tighten.
+   (disjoint balls = failure, a bug); with opts->energy_tighten the larger
+   momentum component is intersected with its value from the energy integral.
 
    Outcomes (dyn_valid_outcome), each a theorem about the exact solution of
    (1.5) from every point of the initial box:
@@ -77,6 +78,8 @@ typedef struct
                             annulus until the contact-time ball is narrower (radius)
                             than t_tol or a step fails (default 1e-9) */
     long refine_steps;   /* at most this many such steps (default 400) */
+    int energy_tighten;  /* intersect the larger momentum component with its value from the
+                            energy integral (default 1; never replaces the enclosure) */
     double remainder_scale; /* TEST HOOK (mutation test only): the remainder is
                             multiplied by it. Anything but 1 voids every guarantee.
                             Default 1. */
