@@ -7,6 +7,7 @@
       [x_c, x_c + delta] next to the circle is bounded by delta times an upper
       bound of the integrand there);
    b. the state enclosures at every step end contain a non-rigorous reference
+      (and are within 1e-10 of GSL rk8pd at 1e-13, an independent field)
       (fixed-order-30 Taylor steps at 256 bits on midpoints, steps with a
       truncation estimate below 1e-45), random starts, two configurations:
       the default (64 bits, K = 20) and a remainder-dominated one (128 bits,
@@ -19,6 +20,7 @@
 #include <math.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
 #include <acb_calc.h>
 #include "harness.h"
 #include "dyn_valid.h"
@@ -257,9 +259,21 @@ static void ref_advance(arb_ptr s, const model_arb_t M, const arf_t dt)
     arf_clear(left); arf_clear(h); arb_clear(hb); arb_clear(v);
 }
 
+static int gsl_rhs(double t, const double *y, double *dy, void *param)
+{
+    (void) t;
+    if (!model_d_in_domain(param, y[0], y[1]))
+        return GSL_EBADFUNC;
+    model_d_rhs(dy, param, y);
+    return GSL_SUCCESS;
+}
+
 typedef struct
 {
     model_arb_struct *M;
+    gsl_odeiv2_driver *drv;  /* independent floating-point reference (rk8pd) */
+    double yf[4], tf, fworst;
+    long fchecked, fmissed;
     arb_struct ref[4];
     arf_t tref;
     long checked, missed, steps;
@@ -282,16 +296,46 @@ static int ref_observe(void *arg, const arb_t t0, const arb_t t1, arb_srcptr B, 
         if (!arb_contains_arf(s1 + i, arb_midref(R->ref + i)))
             R->missed++;
     }
+    /* GSL rk8pd at 1e-13 (its own gradient, model_d): within 1e-10 (1 + |x|) of the ball */
+    if (R->drv != NULL)
+    {
+        double t1d = arf_get_d(arb_midref(t1), ARF_RND_NEAR);
+        if (gsl_odeiv2_driver_apply(R->drv, &R->tf, t1d, R->yf) == GSL_SUCCESS)
+            for (int i = 0; i < 4; i++)
+            {
+                double m = arf_get_d(arb_midref(s1 + i), ARF_RND_NEAR);
+                double r = mag_get_d(arb_radref(s1 + i));
+                double ex = fabs(R->yf[i] - m) - r;
+                R->fchecked++;
+                R->fworst = fmax(R->fworst, ex / (1 + fabs(m)));
+                if (ex > 1e-10 * (1 + fabs(m)))
+                    R->fmissed++;
+            }
+        else
+            R->drv = NULL;  /* stop comparing this start */
+    }
     arf_clear(dt);
     return ++R->steps >= 60;  /* enough times per start */
 }
 
 /* Runs start s0 under options o against the reference; returns misses. */
+static long gsl_checked = 0, gsl_missed = 0;
+static double gsl_worst = 0;
+
 static long ref_run(long *checked, long *failed, const foilx_params_t p, const double *s0,
                     const dyn_valid_opts_t o)
 {
     ref_obs R;
     model_arb_t M;
+    model_d_t Md;
+    model_d_init(Md, p);
+    gsl_odeiv2_system sys = { gsl_rhs, NULL, 4, Md };
+    gsl_odeiv2_driver *drv = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-3, 1e-13, 1e-13);
+    R.drv = drv;
+    R.tf = 0;
+    R.fworst = 0;
+    R.fchecked = R.fmissed = 0;
+    memcpy(R.yf, s0, sizeof(R.yf));
     arb_struct st[4];
     dyn_valid_result_t res;
     model_arb_init(M, p, REF_PREC);
@@ -309,6 +353,13 @@ static long ref_run(long *checked, long *failed, const foilx_params_t p, const d
     if (dyn_valid_outcome_obs(res, p, st, o, ref_observe, &R) == DYN_VALID_FAILED)
         (*failed)++;
     *checked += R.checked;
+    if (o->remainder_scale == 1.0)
+    {
+        gsl_checked += R.fchecked;
+        gsl_missed += R.fmissed;
+        gsl_worst = fmax(gsl_worst, R.fworst);
+    }
+    gsl_odeiv2_driver_free(drv);
     dyn_valid_result_clear(res);
     for (int i = 0; i < 4; i++)
     {
@@ -474,6 +525,9 @@ int main(void)
                "missed (and %ld runs stopped by the energy check)\n",
                checked[0], checked[1], missed[0], missed[1], missed[2], checked[2], failed[2]);
         TEST_CHECK(failed[0] == 0 && failed[1] == 0, "runs failed: %ld, %ld", failed[0], failed[1]);
+        printf("GSL rk8pd (1e-13): %ld components compared, %ld farther than 1e-10 (1 + |x|) from the ball "
+               "(largest excess %.2g)\n", gsl_checked, gsl_missed, gsl_worst);
+        TEST_CHECK(gsl_checked > 100 && gsl_missed == 0, "GSL comparison: %ld of %ld", gsl_missed, gsl_checked);
         TEST_CHECK(checked[0] > 100 && checked[1] > 100, "too few checks");
         TEST_CHECK(missed[2] > 0, "the mutation (remainder x 1e-6) was not caught");
     }
