@@ -27,7 +27,9 @@
      t_lo lies in the annulus A_k = {R < d_k <= R (1 + gap)} and moves towards
      source k (d_k' < 0), and in A_k, for every state of energy <= E_max,
      d_k'' < 0 (the capture lemma of notes/validated.md, proven in Arb over
-     sectors covering A_k). Then T* <= t_lo + (d_k - R)/|d_k'|. The momentum
+     sectors covering A_k). Then T* <= t_lo + (d_k - R)/|d_k'|, and T* is at
+     least t_lo plus a lower sum of int dd / w(d), w the bound of |d_k'| from
+     the energy (notes/validated.md). The momentum
      is unbounded at T* (U -> -inf logarithmically at d_k = R), so the state
      enclosure is the one at t_lo (res->s, res->t_state).
    - escapes: H > 0 is proven, and at t = res->t_state the state box has
@@ -35,8 +37,9 @@
      2 H - 2 sup |U| - sup |z.grad U| > 0 for |z| >= r_esc (explicit bounds,
      notes/validated.md): |z| then grows for ever, no contact occurs.
    - undecided (res->reason says why): time limit, step budget, enclosure
-     radius above max_rad, step size underflow, a contact whose capture
-     lemma cannot be proven (e.g. q_k = 0).
+     radius above max_rad (1 + |x_i|), step size underflow, a contact whose
+     capture lemma cannot be proven (e.g. q_k = 0): long runs (t ~ 30 near
+     Fig. 5's separating curve) outgrow max_rad with the direct method.
    - failed: the initial box is not proven to lie in the physical domain, or
      the energy check failed (never expected). */
 #ifndef FOILX_DYN_VALID_H
@@ -71,12 +74,12 @@ typedef struct
     double max_rad;      /* undecided when a state ball is wider: radius > max_rad (1 + |x_i|)
                             for a component x_i (default 1e-4) */
     long max_steps;      /* step budget (default 100000) */
-    double contact_gap;  /* annulus width g: A_k = {R < d_k <= R (1 + g)}; if its
-                            lemma is not proven, g/100 and g/10^4 are tried
-                            (default 1e-3) */
+    double contact_gap;  /* largest annulus width g: A_k = {R < d_k <= R (1 + g)}; if its
+                            lemma is not proven, g/4, g/16, ... down to 1e-8 g are tried
+                            (default 0.1) */
     double t_tol;        /* after the contact is certified, steps continue inside the
                             annulus until the contact-time ball is narrower (radius)
-                            than t_tol or a step fails (default 1e-9) */
+                            than t_tol or a step fails (default 1e-6) */
     long refine_steps;   /* at most this many such steps (default 400) */
     int energy_tighten;  /* intersect the larger momentum component with its value from the
                             energy integral (default 1; never replaces the enclosure) */
