@@ -151,7 +151,7 @@ static int draw(const char *path, const model_d_t M, const track_struct *tr, con
 
 static void print_ball(FILE *fp, const char *name, const arb_t x, int json)
 {
-    char *m = foilx_arb_mid_str(x, 17), *r = foilx_arb_rad_str(x);
+    char *m = foilx_arb_mid_str(x, 17), *r = foilx_arb_rad_str(x, 17);
     if (json)
         fprintf(fp, "\"%s\": \"%s\", \"%s_radius\": \"%s\"", name, m, name, r);
     else
