@@ -35,6 +35,7 @@ static const command commands[] = {
     { "streamlines", cmd_streamlines, "streamlines around the foil at rest (Figs. 9, 12)" },
     { "basins", cmd_basins, "basins of the sources on the plane of initial positions (Figs. 5, 6)" },
     { "scatter", cmd_scatter, "scattering angle and deviation against b0 (Figs. 7, 8)" },
+    { "sweep", cmd_sweep, "outcome fractions across a parameter (MPI, resume, shards)" }, { "merge", cmd_merge, "the files of a sweep from its shards" },
 
     /* paper audit */
     { "audit", cmd_audit, "check the paper's formulas and claims against (1.4)" },
