@@ -480,7 +480,7 @@ int sweep_core(int argc, char **argv, char *const *parts, int nparts, int rank, 
               : !strcmp(param, "V") ? DYN_SWEEP_PARAM_V : DYN_SWEEP_PARAM_A;
     if (sp->starts == DYN_SWEEP_SCATTER)
         o->r_far = 300;
-    if (!cli_params(p, c) || !dyn_cli_opts(o, c, 200)
+    if (!cli_params(p, c) || !dyn_cli_opts(o, c, sp->starts == DYN_SWEEP_SCATTER ? 2000 : 200)
         || !cli_range(lo, hi, c, "range", "0:1")
         || !cli_long(&nvalues, c, "values", 11, 1, 100000) || !cli_long(&bisect, c, "bisect", 6, 0, 60)
         || !cli_long(&n, c, "n", sp->starts == DYN_SWEEP_SCATTER ? 200 : 40, 1, 100000000)
