@@ -812,15 +812,27 @@ int sweep_core(int argc, char **argv, char *const *parts, int nparts, int rank, 
             snprintf(method, sizeof method, "grid of %d x %d pixel centres, stride %d (counts over the grid, no interval)",
                      sp->nx, sp->ny, sp->stride);
         char *los = fmpq_get_str(NULL, 10, lo), *his = fmpq_get_str(NULL, 10, hi);
-        snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; %s swept",
-                 p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text,
-                 dyn_sweep_param_name(sp->param));
+        {
+            char at[80] = "", q2t[80] = "", vt[80] = "";
+            if (sp->param != DYN_SWEEP_PARAM_A)
+                snprintf(at, sizeof at, "a=%s ", p->a_text);
+            if (sp->param != DYN_SWEEP_PARAM_Q2)
+                snprintf(q2t, sizeof q2t, "q2=%s ", p->q2_text);
+            if (sp->starts == DYN_SWEEP_AIMED && sp->param != DYN_SWEEP_PARAM_V)
+                snprintf(vt, sizeof vt, "; V=%s", cli_str(c, "V", "1.5"));
+            else if (sp->starts == DYN_SWEEP_SCATTER && sp->param != DYN_SWEEP_PARAM_E)
+                snprintf(vt, sizeof vt, "; E=%s", cli_str(c, "E", "1"));
+            snprintf(title, sizeof title, "%sq1=%s %sR=%s rho=%s m=%s%s; %s starts, %s swept", at, p->q1_text,
+                     q2t, p->R_text, p->rho_text, p->m_text, vt, dyn_sweep_starts_name(sp->starts),
+                     dyn_sweep_param_name(sp->param));
+        }
         snprintf(hdr, sizeof hdr,
-                 "# foilx sweep (heuristic integration: GSL %s, epsabs %g, epsrel %g, tmax %g, contact gap %g, r_far %g)\n"
+                 "# foilx sweep (heuristic integration: GSL %s, epsabs %g, epsrel %g, tmax %g, contact gap %g, r_far %g%s)\n"
                  "# %s; parameter %s over [%s, %s], %ld grid values, %ld bisection steps per transition (heuristic)\n"
                  "# starts: %s; %s; %d units per value\n"
                  "# fractions over the physical starts (in_disc excluded); undecided includes failed runs\n",
-                 o->stepper, o->epsabs, o->epsrel, o->tmax, o->contact_gap, o->r_far, title,
+                 o->stepper, o->epsabs, o->epsrel, o->tmax, o->contact_gap, o->r_far,
+                 o->r_far > 0 ? "" : " = automatic, 10 (a + R)", title,
                  dyn_sweep_param_name(sp->param), los, his, nvalues, bisect, starts, method, sp->blocks);
         flint_free(los);
         flint_free(his);
