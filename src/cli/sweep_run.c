@@ -590,7 +590,17 @@ int sweep_run_worker(sweep_run_t r)
     for (;;)
     {
         MPI_Status ms;
-        MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &ms);
+        /* Poll with short sleeps: a blocking probe spins a core in Open MPI,
+           which rank 0 and the other ranks of the node need while this one
+           waits (at the end of a phase). */
+        for (int flag = 0;;)
+        {
+            MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &ms);
+            if (flag)
+                break;
+            struct timespec ts = { 0, 200000 };
+            nanosleep(&ts, NULL);
+        }
         if (ms.MPI_TAG == TAG_STOP)
         {
             MPI_Recv(NULL, 0, MPI_CHAR, 0, TAG_STOP, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
