@@ -37,6 +37,12 @@ void sweep_mpi_start(int *argc, char ***argv, int *rank, int *size)
 #ifdef FOILX_MPI
     int flag = 0, provided;
     MPI_Initialized(&flag);
+    /* Started by a launcher (mpirun, mpiexec, srun with PMI/PMIx)? A plain
+       foilx does not initialise MPI: Open MPI's singleton start costs about
+       0.5 s and the run is the local one anyway. */
+    if (!flag && getenv("OMPI_COMM_WORLD_SIZE") == NULL && getenv("PMIX_RANK") == NULL
+        && getenv("PMI_RANK") == NULL && getenv("PMI_SIZE") == NULL)
+        return;
     if (!flag)
     {
         MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
