@@ -61,7 +61,7 @@ static const cli_opt opts[] = {
     { "blocks", "B", "units per parameter value (default 4)" },
     { "stride", "S", "grid: coarse lattice stride of the refinement (default 1 = every pixel)" },
     { "no-symmetry", NULL, "do not use the mirror symmetries" },
-    { "no-early", NULL, "no early classification by the proven capture annuli" },
+    { "early", NULL, "early classification by proven capture annuli (certified per unit: pays for large units)" },
     DYN_CLI_OPTS,
     { "csv", "FILE", "CSV, one row per parameter value (- for standard output)" },
     { "json", "FILE", "JSON: points and transitions" },
@@ -76,7 +76,7 @@ static const cli_opt opts[] = {
 /* The options that determine the results (the spec of unit files). */
 static const char *const spec_opts[] = {
     "a", "q1", "q2", "R", "rho", "m", "param", "range", "values", "bisect", "init", "n", "nx", "ny",
-    "x", "y", "V", "E", "b0", "y0", "samples", "seed", "blocks", "stride", "no-symmetry", "no-early",
+    "x", "y", "V", "E", "b0", "y0", "samples", "seed", "blocks", "stride", "no-symmetry", "early",
     "stepper", "epsabs", "epsrel", "tmax", "contact-gap", "r-far", NULL
 };
 
@@ -527,7 +527,7 @@ int sweep_core(int argc, char **argv, char *const *parts, int nparts, int rank, 
     sp->blocks = (int) blocks;
     sp->stride = (int) stride;
     sp->symmetry = !cli_has(c, "no-symmetry");
-    sp->early = !cli_has(c, "no-early");
+    sp->early = cli_has(c, "early");
     if (!dyn_sweep_spec_validate(sp, msg, sizeof msg))
     {
         cli_error(c, "%s", msg);
