@@ -11,9 +11,9 @@ foilx=$(cd "$build" && pwd)/foilx
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp"
-# Fig. 6 starts (speed 3/2 aimed at the origin) on a 60 x 60 grid, 6 values of a,
-# 8 units per value, no bisection: 48 units, about 10 800 trajectories.
-A="--param a --range 1:3 --values 6 --init aimed --x -6:6 --y -6:6 --n 60 --blocks 8 --bisect 0 --no-progress"
+# Fig. 6 starts (speed 3/2 aimed at the origin) on an 80 x 80 grid, 6 values of a,
+# 8 units per value, no bisection: 48 units, about 18 000 trajectories.
+A="--param a --range 1:3 --values 6 --init aimed --x -6:6 --y -6:6 --n 80 --blocks 8 --bisect 0 --no-progress"
 mpi="mpirun --allow-run-as-root --oversubscribe"
 echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'), load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "workload: foilx sweep $A"

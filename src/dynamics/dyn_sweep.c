@@ -336,10 +336,19 @@ static int unit_starts(dyn_sweep_count *res, const dyn_sweep_spec_t sp, const fo
 #ifdef _OPENMP
     nthreads = omp_get_max_threads();
 #endif
-    dyn_integrator_struct *I = calloc(nthreads, sizeof(dyn_integrator_struct));
-    int bad = I == NULL;
+    /* One integrator per thread, each on its own cache lines: the right-hand
+       side counts its calls in the integrator (nrhs) and reads the model at
+       the start of the struct, so integrators packed side by side share a
+       line between threads (false sharing: measured 2.8x the CPU time on 2
+       threads, 2026-12-16). */
+    size_t stride = (sizeof(dyn_integrator_struct) + 127) / 128 * 128 + 128;
+    char *Ibuf = aligned_alloc(128, stride * nthreads);
+#define INTEG(t) ((dyn_integrator_struct *) (Ibuf + (size_t) (t) * stride))
+    int bad = Ibuf == NULL;
+    if (!bad)
+        memset(Ibuf, 0, stride * nthreads);
     for (int t = 0; t < nthreads && !bad; t++)
-        if (dyn_integrator_init(I + t, M, &ow) != 0)
+        if (dyn_integrator_init(INTEG(t), M, &ow) != 0)
             bad = 1;
     long ntraj = 0, nsteps = 0, nearly = 0;
     double max_drift = 0;
@@ -359,7 +368,7 @@ static int unit_starts(dyn_sweep_count *res, const dyn_sweep_spec_t sp, const fo
                 continue;
             }
             dyn_result_t r;
-            dyn_integrator_run(r, I + tid, s, NULL, NULL);
+            dyn_integrator_run(r, INTEG(tid), s, NULL, NULL);
             lab[q] = (unsigned char) r->outcome;
             ntraj++;
             nsteps += r->nsteps;
@@ -374,10 +383,11 @@ static int unit_starts(dyn_sweep_count *res, const dyn_sweep_spec_t sp, const fo
         res->nearly = nearly;
         res->max_drift = max_drift;
     }
-    if (I != NULL)
+    if (Ibuf != NULL)
         for (int t = 0; t < nthreads; t++)
-            dyn_integrator_clear(I + t);
-    free(I);
+            dyn_integrator_clear(INTEG(t));
+    free(Ibuf);
+#undef INTEG
     free(lab);
     return bad ? -1 : 0;
 }
