@@ -29,6 +29,11 @@ check "fractions sum to 1" [ $? = 0 ]
 OMP_NUM_THREADS=2 "$foilx" sweep $A --csv t2.csv --json t2.json > /dev/null
 same "2 OpenMP threads = 1 thread" t2.csv t2.json
 
+# The stacked-fractions figure; no progress line on a short run whose stderr is no terminal.
+"$foilx" sweep --param a --range 1:3 --values 3 --init aimed --x -6:6 --y -6:6 --n 8 --bisect 0 --out fig.png > /dev/null 2> fig.err
+check "figure written" [ -s fig.png ]
+check "short run: nothing on stderr" [ ! -s fig.err ]
+
 # MPI: 2 ranks against 1 process.
 if command -v mpirun > /dev/null 2>&1; then
     mpirun --allow-run-as-root --oversubscribe -np 2 "$foilx" sweep $A --csv m2.csv --json m2.json > m2.txt 2> m2.err
@@ -44,7 +49,12 @@ fi
 
 # Killed and resumed: a longer run (more units), kill -9 after some units.
 B="--param a --range 1:3 --values 9 --init aimed --x -6:6 --y -6:6 --n 20 --blocks 6 --bisect 2 --no-progress"
-OMP_NUM_THREADS=1 "$foilx" sweep $B --csv ref.csv --json ref.json > /dev/null
+OMP_NUM_THREADS=1 "$foilx" sweep ${B%--no-progress} --csv ref.csv --json ref.json > /dev/null 2> prog.err
+# Progress lines appear only after 2 s (stderr is a file here): if any, they have the format.
+if [ -s prog.err ]; then
+    check "progress lines: units, rate, time left" grep -q '^foilx sweep: .* units, [0-9]* trajectories/s, about [0-9]* s left$' prog.err
+    check "progress lines and nothing else" [ "$(grep -vc '^foilx sweep: ' prog.err)" = 0 ]
+fi
 OMP_NUM_THREADS=1 "$foilx" sweep $B --csv k.csv --json k.json --resume ck.units > /dev/null 2>&1 &
 pid=$!
 i=0
