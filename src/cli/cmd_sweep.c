@@ -791,7 +791,7 @@ int sweep_core(int argc, char **argv, char *const *parts, int nparts, int rank, 
     /* Outputs. */
     {
         const char *csv = cli_str(c, "csv", NULL), *json = cli_str(c, "json", NULL);
-        char hdr[4096], title[512], starts[1024];
+        char hdr[8192], title[1024], starts[1024];
         int mc = sp->samples > 0;
         if (sp->starts == DYN_SWEEP_SCATTER)
             snprintf(starts, sizeof starts, "scattering runs from (b0, %g) upwards (Fig. 7)%s%s, b0 in [%g, %g]",

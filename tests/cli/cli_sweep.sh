@@ -30,12 +30,17 @@ OMP_NUM_THREADS=2 "$foilx" sweep $A --csv t2.csv --json t2.json > /dev/null
 same "2 OpenMP threads = 1 thread" t2.csv t2.json
 
 # The stacked-fractions figure; no progress line on a short run whose stderr is no terminal.
-"$foilx" sweep --param a --range 1:3 --values 3 --init aimed --x -6:6 --y -6:6 --n 8 --bisect 0 --out fig.png > /dev/null 2> fig.err
+# (under the sanitizers, LeakSanitizer's summary of suppressions is not foilx's output)
+LSAN_OPTIONS="${LSAN_OPTIONS:-}:print_suppressions=0" \
+    "$foilx" sweep --param a --range 1:3 --values 3 --init aimed --x -6:6 --y -6:6 --n 8 --bisect 0 --out fig.png > /dev/null 2> fig.err
 check "figure written" [ -s fig.png ]
 check "short run: nothing on stderr" [ ! -s fig.err ]
 
-# MPI: 2 ranks against 1 process.
+# MPI: 2 ranks against 1 process. (Open MPI's own allocations are not freed at
+# MPI_Finalize: LeakSanitizer is off for the MPI runs of a sanitizer build.)
 if command -v mpirun > /dev/null 2>&1; then
+    ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"
+    export ASAN_OPTIONS
     mpirun --allow-run-as-root --oversubscribe -np 2 "$foilx" sweep $A --csv m2.csv --json m2.json > m2.txt 2> m2.err
     check "mpirun -np 2 exit 0" [ $? = 0 ]
     same "mpirun -np 2 = one process" m2.csv m2.json
@@ -43,6 +48,7 @@ if command -v mpirun > /dev/null 2>&1; then
         echo "note: foilx is built without MPI (FOILX_MPI OFF): mpirun ran two independent processes"; fi
     OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np 3 "$foilx" sweep $A --csv m3.csv --json m3.json > /dev/null 2>&1
     same "mpirun -np 3 = one process" m3.csv m3.json
+    ASAN_OPTIONS=${ASAN_OPTIONS%:detect_leaks=0}
 else
     echo "skip: mpirun is absent (apt-get install openmpi-bin libopenmpi-dev): no MPI comparison"
 fi
