@@ -786,6 +786,7 @@ int sweep_core(int argc, char **argv, char *const *parts, int nparts, int rank, 
         fmpq_clear(mid);
     }
     double seconds = foilx_wall_seconds() - t0;
+    sweep_run_stop(r);  /* the other ranks are done (and their last requests counted) */
     qsort(L.p, L.n, sizeof(point), point_cmp);
 
     /* Outputs. */

@@ -564,6 +564,9 @@ int sweep_run_units(sweep_run_t r, long n, char **values, const int *blocks,
 
 void sweep_run_stop(sweep_run_t r)
 {
+    if (r->stopped)
+        return;
+    r->stopped = 1;
     progress_line(r, "done", 1);
 #ifdef FOILX_MPI
     if (r->size <= 1)

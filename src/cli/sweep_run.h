@@ -39,6 +39,7 @@ typedef struct
     double bytes;               /* payload bytes sent and received by rank 0 */
     long messages;
     long remote_traj;           /* trajectories computed by other ranks */
+    int stopped;                /* the other ranks were told to stop */
 }
 sweep_run_struct;
 
@@ -84,7 +85,7 @@ void sweep_run_write_units(FILE *fp, const char *spec, long shard_i, long shard_
    failure (message in msg). */
 int sweep_run_units(sweep_run_t r, long n, char **values, const int *blocks,
                     dyn_sweep_count *out, const char *phase, char *msg, size_t len);
-/* Rank 0: tells every other rank to stop. */
+/* Rank 0: tells every other rank to stop (once; later calls do nothing). */
 void sweep_run_stop(sweep_run_t r);
 /* Ranks other than 0: compute what rank 0 sends until told to stop. */
 int sweep_run_worker(sweep_run_t r);
