@@ -22,6 +22,8 @@ module_of() {
 
 cd "$root" || exit 1
 bad=0
+# every header of foilx, once (the search per include was the slow part)
+headers=$(ls src/*/*.h poly/*.h continuation/*.h src/*.h tests/*.h tests/*/*.h 2>/dev/null)
 for f in src/foilx.h src/*/*.[ch] poly/*.[ch] continuation/*.[ch] bench/*.c tests/*/*.c; do
     [ -f "$f" ] || continue
     case $f in tests/installed/*) continue ;; esac   # a consumer: installed headers only
@@ -31,7 +33,7 @@ for f in src/foilx.h src/*/*.[ch] poly/*.[ch] continuation/*.[ch] bench/*.c test
         echo "$f: module '$m' is not in the rules"; bad=1; continue
     fi
     for h in $(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$f"); do
-        hit=$(ls src/*/"$h" poly/"$h" continuation/"$h" src/"$h" tests/"$h" tests/*/"$h" 2>/dev/null | head -n 1)
+        hit=$(printf '%s\n' "$headers" | grep -m 1 -e "/$h\$" -e "^$h\$")
         if [ -z "$hit" ]; then echo "$f: includes \"$h\", which is no header of foilx"; bad=1; continue; fi
         hm=$(module_of "$hit")
         [ "$hm" = "$m" ] && continue
