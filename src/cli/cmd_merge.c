@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "cli.h"
 #include "commands.h"
 #include "sweep_cmd.h"
 #include "sweep_run.h"
@@ -17,13 +18,15 @@ static const char usage_text[] =
     "grid value; under mpirun across the ranks) and writes the files of foilx sweep,\n"
     "identical to those of the run without shards.\n";
 
-static int merr(const char *fmt, const char *a)
+static int merr_line(const char *fmt, const char *a, int usage)
 {
     fprintf(stderr, "foilx merge: ");
-    fprintf(stderr, fmt, a);
-    fputc('\n', stderr);
+    fprintf(stderr, fmt, cli_show(a));
+    fputs(usage ? "; try 'foilx merge --help'\n" : "\n", stderr);
     return 2;
 }
+#define merr(fmt, a) merr_line(fmt, a, 0)
+#define merr_usage(fmt, a) merr_line(fmt, a, 1)
 
 int cmd_merge(int argc, char **argv)
 {
@@ -49,7 +52,7 @@ int cmd_merge(int argc, char **argv)
         {
             if (i + 1 >= argc)
             {
-                status = merr("%s needs a value", names[k]);
+                status = merr_usage("%s needs a value", names[k]);
                 goto done;
             }
             outs[k] = argv[++i];
@@ -58,7 +61,7 @@ int cmd_merge(int argc, char **argv)
             noprog = 1;
         else if (!strncmp(argv[i], "--", 2))
         {
-            status = merr("unknown option '%s'", argv[i]);
+            status = merr_usage("unknown option '%s'", argv[i]);
             goto done;
         }
         else
@@ -66,7 +69,7 @@ int cmd_merge(int argc, char **argv)
     }
     if (nparts == 0)
     {
-        status = merr("%s", "no partial files given (foilx merge PART...)");
+        status = merr_usage("no partial files given (%s PART...)", "foilx merge");
         goto done;
     }
     /* The spec of the first part: the sweep's options, tab-separated. */
