@@ -61,14 +61,8 @@ int cmd_hill(int argc, char **argv)
         goto out;
     double xlo = w[0], xhi = w[1], ylo = w[2], yhi = w[3];
     const char *fig;
-    if (!dyn_cli_figure(&fig, c, 1))
+    if (!dyn_cli_figure_with_csv(&fig, c))
         goto out;
-    {
-        char beside[4096];
-        figx_data_path(beside, sizeof beside, fig, "");
-        if (!dyn_cli_outputs(c, fig, beside, "the CSV beside --out"))
-            goto out;
-    }
     if (cli_has(c, "E"))
     {
         const char *s = cli_str(c, "E", "");

@@ -80,14 +80,8 @@ int cmd_streamlines(int argc, char **argv)
         goto out;
     double xlo = w[0], xhi = w[1], ylo = w[2], yhi = w[3];
     const char *fig;
-    if (!dyn_cli_figure(&fig, c, 1))
+    if (!dyn_cli_figure_with_csv(&fig, c))
         goto out;
-    {
-        char beside[4096];
-        figx_data_path(beside, sizeof beside, fig, "");
-        if (!dyn_cli_outputs(c, fig, beside, "the CSV beside --out"))
-            goto out;
-    }
     model_d_t M;
     model_d_init(M, p);
     if (!model_d_in_domain(M, xc, yc))

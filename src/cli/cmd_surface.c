@@ -105,14 +105,8 @@ int cmd_surface(int argc, char **argv)
         goto out;
     }
     const char *fig;
-    if (!dyn_cli_figure(&fig, c, 1))
+    if (!dyn_cli_figure_with_csv(&fig, c))
         goto out;
-    {
-        char beside[4096];
-        figx_data_path(beside, sizeof beside, fig, "");
-        if (!dyn_cli_outputs(c, fig, beside, "the CSV beside --out"))
-            goto out;
-    }
     /* The parameter sets: one, or one per a. */
     foilx_params_struct ps[MAX_A];
     const char *atext[MAX_A];

@@ -182,3 +182,12 @@ void dyn_cli_progress_end(dyn_cli_progress_struct *P)
         fputc('\n', stderr);
     P->open = 0;
 }
+
+int dyn_cli_figure_with_csv(const char **fig, const cli_t c)
+{
+    char beside[4096];
+    if (!dyn_cli_figure(fig, c, 1))
+        return 0;
+    figx_data_path(beside, sizeof beside, *fig, "");
+    return dyn_cli_outputs(c, *fig, beside, "the CSV beside --out");
+}

@@ -44,6 +44,9 @@ int dyn_cli_window(double *w, const cli_t c, const char *xdef, const char *ydef)
    (.png, .svg, .pdf). With required set, a missing --out is an error;
    otherwise *fig may be NULL. 1 on success, else 0 after a one-line error. */
 int dyn_cli_figure(const char **fig, const cli_t c, int required);
+/* The required --out figure and the CSV beside it, both checked writable and
+   distinct before any work (dyn_cli_outputs). Returns 1, or 0 after the message. */
+int dyn_cli_figure_with_csv(const char **fig, const cli_t c);
 
 /* The data file: --csv if given, else (with a figure) the CSV beside fig
    (figx_data_path, written into buf), else NULL. */
