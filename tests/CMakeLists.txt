@@ -41,7 +41,7 @@ endforeach()
 if(FOILX_SANITIZE)
   get_property(_all_tests DIRECTORY PROPERTY TESTS)
   set_tests_properties(${_all_tests} PROPERTIES ENVIRONMENT
-    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0;ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
   set(FOILX_CONSUMER_FLAGS "-fsanitize=address,undefined")
 endif()
 

@@ -64,7 +64,8 @@ fi
 OMP_NUM_THREADS=1 "$foilx" sweep $B --csv k.csv --json k.json --resume ck.units > /dev/null 2>&1 &
 pid=$!
 i=0
-while [ "$(grep -c '^u ' ck.units 2> /dev/null || echo 0)" -lt 4 ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+units_done() { n=$(grep -c '^u ' ck.units 2> /dev/null); echo "${n:-0}"; }   # grep -c prints 0 and fails on no match
+while [ "$(units_done)" -lt 4 ] && [ $i -lt 4000 ]; do sleep 0.05; i=$((i + 1)); done
 kill -9 $pid 2> /dev/null
 wait $pid 2> /dev/null
 check "killed before the end (no output file yet)" [ ! -e k.csv -a ! -e k.json ]
@@ -76,7 +77,6 @@ check "resumed run took units from the checkpoint" grep -q '[1-9][0-9]* taken fr
 same "killed and resumed = uninterrupted" k.csv k.json
 "$foilx" sweep $B --csv k2.csv --json k2.json --resume ck.units > k2.txt
 check "a complete checkpoint computes nothing" grep -q '(0 units computed now' k2.txt
-cp ref.csv /dev/null
 
 # Shards merged against the single run (ref of B).
 for s in 0 1 2; do "$foilx" sweep $B --shard $s/3 --part part$s.units > /dev/null || fail=1; done
