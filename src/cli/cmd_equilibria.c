@@ -1,6 +1,7 @@
 /* foilx equilibria: the certified table of equilibria, in text, JSON, CSV or
    LaTeX; also the "equilibria" part of foilx reproduce. */
 #include <errno.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,16 +10,25 @@
 #include "cmd_reproduce.h"
 #include "output.h"
 #include "poly_equilibria.h"
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 static const char usage_text[] =
     "Usage: foilx equilibria [--a A --q1 Q --q2 Q --R R --rho RHO --m M] [--digits N]\n"
-    "                        [--format text|json|csv|latex] [--all] [--out FILE]\n\n"
+    "                        [--format text|json|csv|latex] [--all] [--out FILE]\n"
+    "       foilx equilibria --batch FILE|- [--R R --rho RHO --m M] [--digits N] [--all] [--out FILE]\n\n"
     "Finds every equilibrium of the foil (critical point of U) strictly outside both contact\n"
     "discs, proves the list complete, encloses each point in a certified box and classifies\n"
     "it: the critical point of U (maximum, minimum, saddle) and the equilibrium of the 4-D\n"
     "Hamiltonian flow (saddle-saddle, saddle-center, center-center), with the eigenvalues\n"
     "+-sqrt(-h/mu) (h: eigenvalues of Hess U). Status 'undecided' (exit 1) says what could\n"
-    "not be decided within the precision budget. Defaults: the paper's (2.1).";
+    "not be decided within the precision budget. Defaults: the paper's (2.1).\n\n"
+    "--batch reads one parameter set per line, CSV 'a,q1,q2[,R[,rho[,m]]]' or a JSON object\n"
+    "{\"a\": \"2\", \"q1\": 5, ...}, and writes one JSON line per set in input order (the object of\n"
+    "--format json plus \"line\": its input line), solving the sets in parallel (OpenMP). Missing\n"
+    "values take the parameter options or the defaults. Every line is checked before any is\n"
+    "solved: a bad line is exit 2 and no output; any undecided set is exit 1.";
 
 static const cli_opt opts[] = {
     CLI_PARAM_OPTS,
@@ -26,6 +36,7 @@ static const cli_opt opts[] = {
     { "format", "FMT", "text, json, csv or latex (default text)" },
     { "all", NULL, "also list the excluded roots of the cleared system and why" },
     { "out", "FILE", "write to FILE instead of standard output" },
+    { "batch", "FILE", "solve every parameter set of FILE (- for standard input), one per line; JSON lines out" },
     { NULL, NULL, NULL }
 };
 
@@ -116,7 +127,9 @@ static void write_text(FILE *fp, const foilx_params_t p, const poly_equilibria_t
     }
 }
 
-static void write_json(FILE *fp, const foilx_params_t p, const poly_equilibria_t res, slong digits, int all)
+/* texts: the six parameters as given (NULL: param_text). */
+static void write_json(FILE *fp, const foilx_params_t p, const char *const *texts, const poly_equilibria_t res,
+                       slong digits, int all)
 {
     fprintf(fp, "{\n  \"status\": \"%s\",\n  \"reason\": ", res->status == POLY_CERTIFIED ? "certified" : "undecided");
     foilx_json_string(fp, res->status == POLY_CERTIFIED ? "" : res->reason);
@@ -125,7 +138,7 @@ static void write_json(FILE *fp, const foilx_params_t p, const poly_equilibria_t
     for (int i = 0; i < 6; i++)
     {
         fprintf(fp, "%s\"%s\": ", i ? ", " : "", param_names[i]);
-        foilx_json_string(fp, param_text(p, i));
+        foilx_json_string(fp, texts != NULL ? texts[i] : param_text(p, i));
     }
     fprintf(fp, "},\n  \"parameters_exact\": {");
     for (int i = 0; i < 6; i++)
@@ -286,13 +299,621 @@ static int solve_and_write(FILE *fp, const foilx_params_t p, eq_format fmt, slon
     switch (fmt)
     {
         case FMT_TEXT: write_text(fp, p, res, digits, all); break;
-        case FMT_JSON: write_json(fp, p, res, digits, all); break;
+        case FMT_JSON: write_json(fp, p, NULL, res, digits, all); break;
         case FMT_CSV: write_csv(fp, res, digits, all); break;
         case FMT_LATEX: write_latex(fp, p, res, digits); break;
     }
     slong n = res->n;
     poly_equilibria_clear(res);
     return (int) n;
+}
+
+/* --batch: one parameter set per line in, one JSON line per set out. */
+
+#define BATCH_MAX_SETS 1000000L
+#define BATCH_MAX_LINE 65536           /* bytes of one line, its newline not counted */
+#define BATCH_MAX_INPUT (256L << 20)   /* bytes of the whole input */
+#define BATCH_CHUNK 4096               /* sets solved (and held in memory) between writes */
+#define BATCH_MAX_VALUE 4000           /* foilx_rational_parse's limit (params.c) */
+
+typedef struct
+{
+    long line;              /* its line number in the input, from 1 */
+    char *buf;              /* the values given on the line (text points into it), malloc'ed */
+    const char *text[6];    /* a, q1, q2, R, rho, m as given, or the defaults */
+}
+batch_set;
+
+/* A value on a line: where it starts and its length; start NULL when absent. */
+typedef struct
+{
+    const char *start;
+    size_t len;
+}
+batch_span;
+
+static const char batch_csv_form[] = "a,q1,q2[,R[,rho[,m]]]";
+
+static int param_index(const char *s, size_t n)
+{
+    for (int i = 0; i < 6; i++)
+        if (strlen(param_names[i]) == n && !strncmp(s, param_names[i], n))
+            return i;
+    return -1;
+}
+
+/* s[0..n) as a string for a message (a static buffer of cli_show's). */
+static const char *show_span(const char *s, size_t n)
+{
+    static char tmp[128];
+    char *t;
+    const char *r;
+    if (n < sizeof tmp)
+    {
+        memcpy(tmp, s, n);
+        tmp[n] = '\0';
+        return cli_show(tmp);
+    }
+    if ((t = malloc(n + 1)) == NULL)
+        return "(a long value)";
+    memcpy(t, s, n);
+    t[n] = '\0';
+    r = cli_show(t);
+    free(t);
+    return r;
+}
+
+static int is_blank(char ch)
+{
+    return ch == ' ' || ch == '\t';
+}
+
+/* A CSV line: 1 and the values in v, 2 for a header line, 0 after an error. */
+static int batch_csv(batch_span *v, const char *s, const cli_t c, long line)
+{
+    batch_span f[6];
+    int n = 0;
+    for (const char *p = s;;)
+    {
+        const char *end = strchr(p, ','), *b = p, *e;
+        if (end == NULL)
+            end = p + strlen(p);
+        if (n == 6)
+        {
+            cli_error(c, "line %ld: more than 6 fields; a CSV line is %s", line, batch_csv_form);
+            return 0;
+        }
+        e = end;
+        while (b < e && is_blank(*b))
+            b++;
+        while (e > b && is_blank(e[-1]))
+            e--;
+        f[n].start = b;
+        f[n++].len = (size_t) (e - b);
+        if (*end == '\0')
+            break;
+        p = end + 1;
+    }
+    if (f[0].len == 1 && f[0].start[0] == 'a')
+    {
+        for (int i = 0; i < n; i++)
+            if (param_index(f[i].start, f[i].len) != i)
+            {
+                cli_error(c, "line %ld: a header is %s in this order; field %d is '%s', not %s", line,
+                          batch_csv_form, i + 1, show_span(f[i].start, f[i].len), param_names[i]);
+                return 0;
+            }
+        if (n < 3)
+        {
+            cli_error(c, "line %ld: a header is %s", line, batch_csv_form);
+            return 0;
+        }
+        return 2;
+    }
+    if (n < 3)
+    {
+        cli_error(c, "line %ld: %d field%s; a CSV line is %s", line, n, n == 1 ? "" : "s", batch_csv_form);
+        return 0;
+    }
+    for (int i = 0; i < n; i++)
+    {
+        if (f[i].len == 0)
+        {
+            cli_error(c, "line %ld: field %d (%s) is empty", line, i + 1, param_names[i]);
+            return 0;
+        }
+        v[i] = f[i];
+    }
+    return 1;
+}
+
+static const char *skip_ws(const char *p)
+{
+    while (is_blank(*p))
+        p++;
+    return p;
+}
+
+/* A JSON string at p (after its opening quote) without escapes: its end
+   (the closing quote), or NULL with *why set. */
+static const char *json_plain_string(const char *p, const char **why)
+{
+    for (; *p != '"'; p++)
+    {
+        if (*p == '\0')
+        {
+            *why = "a closing quote";
+            return NULL;
+        }
+        if (*p == '\\')
+        {
+            *why = "no backslash escape (keys and values are plain text)";
+            return NULL;
+        }
+        if ((unsigned char) *p < 0x20)
+        {
+            *why = "no control character in a string";
+            return NULL;
+        }
+    }
+    return p;
+}
+
+/* The end of the JSON number at p, or NULL if there is none. */
+static const char *json_number(const char *p)
+{
+    if (*p == '-')
+        p++;
+    if (*p == '0')
+        p++;
+    else if (*p >= '1' && *p <= '9')
+        while (*p >= '0' && *p <= '9')
+            p++;
+    else
+        return NULL;
+    if (*p == '.')
+    {
+        if (!(p[1] >= '0' && p[1] <= '9'))
+            return NULL;
+        for (p++; *p >= '0' && *p <= '9'; p++)
+            ;
+    }
+    if (*p == 'e' || *p == 'E')
+    {
+        p++;
+        if (*p == '+' || *p == '-')
+            p++;
+        if (!(*p >= '0' && *p <= '9'))
+            return NULL;
+        while (*p >= '0' && *p <= '9')
+            p++;
+    }
+    return p;
+}
+
+/* A JSON line: a flat object of the keys a, q1, q2, R, rho, m, each a
+   string or a number. 1 and the values in v, or 0 after an error. */
+static int batch_json(batch_span *v, const char *s, const cli_t c, long line)
+{
+    const char *p = skip_ws(s) + 1, *why = NULL;   /* after the '{' */
+    p = skip_ws(p);
+    if (*p == '}')
+        p++;
+    else
+        for (;;)
+        {
+            const char *key, *end;
+            int k;
+            if (*p != '"')
+            {
+                why = "a key in quotes";
+                break;
+            }
+            key = p + 1;
+            if ((end = json_plain_string(key, &why)) == NULL)
+                break;
+            if ((k = param_index(key, (size_t) (end - key))) < 0)
+            {
+                cli_error(c, "line %ld: unknown key '%s' (the keys are a, q1, q2, R, rho, m)", line,
+                          show_span(key, (size_t) (end - key)));
+                return 0;
+            }
+            if (v[k].start != NULL)
+            {
+                cli_error(c, "line %ld: key %s given twice", line, param_names[k]);
+                return 0;
+            }
+            p = skip_ws(end + 1);
+            if (*p != ':')
+            {
+                why = "':' after the key";
+                break;
+            }
+            p = skip_ws(p + 1);
+            if (*p == '"')
+            {
+                if ((end = json_plain_string(p + 1, &why)) == NULL)
+                    break;
+                v[k].start = p + 1;
+                v[k].len = (size_t) (end - p - 1);
+                p = end + 1;
+            }
+            else if ((end = json_number(p)) != NULL)
+            {
+                v[k].start = p;
+                v[k].len = (size_t) (end - p);
+                p = end;
+            }
+            else
+            {
+                const char *e = p;
+                while (*e != '\0' && *e != ',' && *e != '}')
+                    e++;
+                cli_error(c, "line %ld: the value of %s is not a string or a JSON number: '%s'", line,
+                          param_names[k], show_span(p, (size_t) (e - p)));
+                return 0;
+            }
+            p = skip_ws(p);
+            if (*p == ',')
+            {
+                p = skip_ws(p + 1);
+                continue;
+            }
+            if (*p == '}')
+            {
+                p++;
+                break;
+            }
+            why = "',' or '}' after a value";
+            break;
+        }
+    if (why == NULL && *skip_ws(p) != '\0')
+    {
+        p = skip_ws(p);
+        why = "nothing after the closing '}'";
+    }
+    if (why != NULL)
+    {
+        cli_error(c, "line %ld: not a flat JSON object of parameters: expected %s at column %ld", line, why,
+                  (long) (p - s) + 1);
+        return 0;
+    }
+    return 1;
+}
+
+/* Reads one line of at most BATCH_MAX_LINE bytes into buf (terminated, the
+   newline and a trailing '\r' removed). 1 for a line, 0 at the end of the
+   input, -1 too long, -2 a NUL byte, -3 a read error. */
+static int batch_read_line(char *buf, size_t *len, FILE *fp, long *total)
+{
+    size_t n = 0;
+    int ch, got = 0, nul = 0;
+    while ((ch = getc(fp)) != EOF)
+    {
+        got = 1;
+        (*total)++;
+        if (ch == '\n')
+            break;
+        if (ch == '\0')
+            nul = 1;
+        if (n == BATCH_MAX_LINE)
+        {
+            /* too long: read to the end of the line for nothing */
+            return -1;
+        }
+        buf[n++] = (char) ch;
+    }
+    if (ferror(fp))
+        return -3;
+    if (!got)
+        return 0;
+    if (n > 0 && buf[n - 1] == '\r')
+        n--;
+    buf[n] = '\0';
+    *len = n;
+    return nul ? -2 : 1;
+}
+
+static void batch_free(batch_set *sets, long n)
+{
+    for (long i = 0; i < n; i++)
+        free(sets[i].buf);
+    free(sets);
+}
+
+/* Reads and checks every line. Returns the sets (*n of them; NULL and *n = 0
+   for none), or NULL with *n = -1 after a one-line error. */
+static batch_set *batch_read(long *n, const cli_t c, const char *path, const char *const *defaults)
+{
+    int stdin_in = !strcmp(path, "-");
+    FILE *fp = stdin_in ? stdin : fopen(path, "r");
+    char *buf = malloc(BATCH_MAX_LINE + 1);
+    batch_set *sets = NULL;
+    long nsets = 0, cap = 0, line = 0, total = 0;
+    int ok = 0;
+    *n = -1;
+    if (fp == NULL || buf == NULL)
+    {
+        if (fp == NULL)
+            cli_error(c, "--batch '%s': cannot be read (%s)", cli_show(path), strerror(errno));
+        else
+            cli_error(c, "out of memory");
+        free(buf);
+        return NULL;
+    }
+    for (;;)
+    {
+        size_t len = 0;
+        int r = batch_read_line(buf, &len, fp, &total), kind;
+        batch_span v[6];
+        const char *s;
+        if (r == 0)
+        {
+            ok = 1;
+            break;
+        }
+        line++;
+        if (r == -3)
+        {
+            cli_error(c, "--batch '%s': read failed at line %ld (%s)", cli_show(path), line, strerror(errno));
+            break;
+        }
+        if (r == -1)
+        {
+            cli_error(c, "line %ld is too long (a line has at most %d bytes)", line, BATCH_MAX_LINE);
+            break;
+        }
+        if (r == -2)
+        {
+            cli_error(c, "line %ld holds a NUL byte", line);
+            break;
+        }
+        if (total > BATCH_MAX_INPUT)
+        {
+            cli_error(c, "the input is larger than %ld MiB (at line %ld): split it", BATCH_MAX_INPUT >> 20, line);
+            break;
+        }
+        s = skip_ws(buf);
+        if (*s == '\0' || *s == '#')
+            continue;
+        for (int i = 0; i < 6; i++)
+            v[i].start = NULL, v[i].len = 0;
+        kind = *s == '{' ? batch_json(v, buf, c, line) : batch_csv(v, buf, c, line);
+        if (kind == 0)
+            break;
+        if (kind == 2)
+            continue;
+        if (nsets == BATCH_MAX_SETS)
+        {
+            cli_error(c, "more than %ld parameter sets (line %ld): split the input", BATCH_MAX_SETS, line);
+            break;
+        }
+        if (nsets == cap)
+        {
+            long ncap = cap ? 2 * cap : 256;
+            batch_set *t = realloc(sets, (size_t) ncap * sizeof *sets);
+            if (t == NULL)
+            {
+                cli_error(c, "out of memory at line %ld", line);
+                break;
+            }
+            sets = t;
+            cap = ncap;
+        }
+        /* the values given, each terminated, in one block */
+        size_t need = 0, off = 0;
+        for (int i = 0; i < 6; i++)
+            if (v[i].start != NULL)
+                need += v[i].len + 1;
+        batch_set *b = sets + nsets;
+        b->line = line;
+        b->buf = malloc(need + 1);
+        if (b->buf == NULL)
+        {
+            cli_error(c, "out of memory at line %ld", line);
+            break;
+        }
+        nsets++;
+        for (int i = 0; i < 6; i++)
+        {
+            if (v[i].start == NULL)
+            {
+                b->text[i] = defaults[i];
+                continue;
+            }
+            memcpy(b->buf + off, v[i].start, v[i].len);
+            b->buf[off + v[i].len] = '\0';
+            b->text[i] = b->buf + off;
+            off += v[i].len + 1;
+        }
+        /* each value an exact rational, the set in the domain */
+        foilx_params_t p;
+        char msg[320];
+        int good = 1;
+        foilx_params_init(p);
+        for (int i = 0; i < 6 && good; i++)
+        {
+            const char *t = b->text[i];
+            if (strlen(t) > BATCH_MAX_VALUE)
+            {
+                cli_error(c, "line %ld: %s '%s' is too long (a number has at most %d characters)", line,
+                          param_names[i], cli_show(t), BATCH_MAX_VALUE);
+                good = 0;
+            }
+            else if (!foilx_params_set_str(p, param_names[i], t))
+            {
+                cli_error(c, "line %ld: %s '%s' is not a rational number (examples: 2, -1.5, 2.5e-3, 143/100)",
+                          line, param_names[i], cli_show(t));
+                good = 0;
+            }
+        }
+        if (good && foilx_params_check(msg, sizeof msg, p) != FOILX_PARAMS_OK)
+        {
+            /* "NAME = VALUE: why" or "NAME is too large: ...": show the value as given */
+            int k = -1;
+            for (int i = 0; i < 6; i++)
+            {
+                size_t l = strlen(param_names[i]);
+                if (!strncmp(msg, param_names[i], l) && msg[l] == ' ')
+                    k = i;
+            }
+            if (k >= 0)
+                cli_error(c, "line %ld: %s '%s': %s", line, param_names[k], cli_show(b->text[k]), msg);
+            else
+                cli_error(c, "line %ld: q1 '%s', q2 '%s': %s", line, cli_show(b->text[1]), cli_show(b->text[2]),
+                          msg);
+            good = 0;
+        }
+        foilx_params_clear(p);
+        if (!good)
+            break;
+    }
+    if (!stdin_in)
+        fclose(fp);
+    free(buf);
+    if (!ok)
+    {
+        batch_free(sets, nsets);
+        return NULL;
+    }
+    *n = nsets;
+    return sets;
+}
+
+/* The multi-line JSON of write_json as one line, "line": N first: each
+   newline and the indentation after it is dropped after '{' or '[' and
+   before '}' or ']', and is one space elsewhere. Returns a malloc'ed line
+   ending in '\n', or NULL. */
+static char *batch_one_line(const char *json, long line)
+{
+    size_t n = strlen(json), k = 0;
+    char *out = malloc(n + 40);
+    const char *p = json;
+    if (out == NULL)
+        return NULL;
+    while (*p == ' ' || *p == '\n')
+        p++;
+    if (*p != '{')
+    {
+        free(out);
+        return NULL;
+    }
+    k = (size_t) sprintf(out, "{\"line\": %ld, ", line);
+    for (p++; *p == ' ' || *p == '\n'; p++)
+        ;
+    for (; *p; p++)
+    {
+        if (*p != '\n')
+        {
+            out[k++] = *p;
+            continue;
+        }
+        const char *q = p + 1;
+        while (*q == ' ')
+            q++;
+        char prev = k ? out[k - 1] : '\0';
+        if (!(prev == '{' || prev == '[' || *q == '}' || *q == ']' || *q == '\0' || *q == '\n'))
+            out[k++] = ' ';
+        p = q - 1;
+    }
+    out[k++] = '\n';
+    out[k] = '\0';
+    return out;
+}
+
+/* One set solved and written as its JSON line (malloc'ed), or NULL (out of
+   memory). *status: poly_equilibria_solve's. */
+static char *batch_solve(poly_equilibria_t res, const batch_set *b, slong digits, int all, int *status)
+{
+    foilx_params_t p;
+    poly_equilibria_opts_t o;
+    char *json = NULL, *line = NULL;
+    size_t len = 0;
+    FILE *mem;
+    foilx_params_init(p);
+    for (int i = 0; i < 6; i++)
+        foilx_params_set_str(p, param_names[i], b->text[i]);
+    poly_equilibria_opts_init(o);
+    o->digits = digits;
+    *status = poly_equilibria_solve(res, p, o);
+    if ((mem = open_memstream(&json, &len)) != NULL)
+    {
+        write_json(mem, p, b->text, res, digits, all);
+        if (fclose(mem) == 0 && json != NULL)
+            line = batch_one_line(json, b->line);
+    }
+    free(json);
+    foilx_params_clear(p);
+    return line;
+}
+
+static int run_batch(const cli_t c, const foilx_params_t defaults_p, slong digits, int all)
+{
+    const char *in = cli_str(c, "batch", NULL), *out = cli_str(c, "out", NULL), *what = "--out";
+    const char *defaults[6];
+    batch_set *sets;
+    long n;
+    foilx_outfile_t o;
+    FILE *fp;
+    int undecided = 0, failed = 0;
+    for (int i = 0; i < 6; i++)
+        defaults[i] = cli_param_text(c, defaults_p, param_names[i]);
+    if (!cli_outputs(c, 1, &out, &what))
+        return 2;
+    if ((sets = batch_read(&n, c, in, defaults)) == NULL && n < 0)
+        return 2;
+    if ((fp = foilx_outfile_open(o, out)) == NULL)
+    {
+        batch_free(sets, n);
+        return cli_error(c, "--out '%s': cannot be written (%s)", cli_show(out), strerror(errno));
+    }
+    char **lines = calloc(BATCH_CHUNK, sizeof *lines);
+    if (lines == NULL && n > 0)
+        failed = 1;
+    for (long start = 0; start < n && !failed; start += BATCH_CHUNK)
+    {
+        long m = FLINT_MIN((long) BATCH_CHUNK, n - start);
+#pragma omp parallel reduction(|:undecided, failed)
+        {
+            poly_equilibria_t res;
+            poly_equilibria_init(res);
+#pragma omp for schedule(dynamic)
+            for (long i = 0; i < m; i++)
+            {
+                int st;
+                lines[i] = batch_solve(res, sets + start + i, digits, all, &st);
+                if (lines[i] == NULL)
+                    failed = 1;
+                if (st != POLY_CERTIFIED)
+                    undecided = 1;
+            }
+            poly_equilibria_clear(res);
+        }
+        for (long i = 0; i < m; i++)
+        {
+            if (lines[i] != NULL && !failed)
+                fputs(lines[i], fp);
+            free(lines[i]);
+            lines[i] = NULL;
+        }
+    }
+    free(lines);
+    batch_free(sets, n);
+#ifdef _OPENMP
+    /* the worker threads' FLINT caches (the main thread's go in main) */
+#pragma omp parallel
+    if (omp_get_thread_num() != 0)
+        flint_cleanup();
+#endif
+    if (failed)
+    {
+        foilx_outfile_abort(o);
+        cli_error(c, "out of memory while writing the results");
+        return 1;
+    }
+    if (foilx_outfile_commit(o) != 0)
+        return cli_write_error(c, out);
+    return undecided ? 1 : 0;
 }
 
 int cmd_equilibria(int argc, char **argv)
@@ -308,6 +929,16 @@ int cmd_equilibria(int argc, char **argv)
     if (cli_params(p, c) && cli_long(&digits, c, "digits", 15, 1, 300)
         && cli_choice(&fmts, c, "format", "text", "text|json|csv|latex"))
     {
+        if (cli_has(c, "batch"))
+        {
+            if (cli_has(c, "format") && strcmp(fmts, "json"))
+                status = cli_error(c, "--batch writes JSON lines: --format %s cannot be used with it",
+                                   cli_show(fmts));
+            else
+                status = run_batch(c, p, digits, cli_has(c, "all"));
+            foilx_params_clear(p);
+            return status;
+        }
         eq_format fmt = !strcmp(fmts, "json") ? FMT_JSON : !strcmp(fmts, "csv") ? FMT_CSV
                       : !strcmp(fmts, "latex") ? FMT_LATEX : FMT_TEXT;
         const char *out = cli_str(c, "out", NULL), *what = "--out";
