@@ -1,7 +1,6 @@
 /* foilx equilibria: the certified table of equilibria, in text, JSON, CSV or
    LaTeX; also the "equilibria" part of foilx reproduce. */
 #include <errno.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
