@@ -39,7 +39,10 @@ if(FOILX_TSAN)
   if(FOILX_SANITIZE)
     message(FATAL_ERROR "FOILX_TSAN and FOILX_SANITIZE cannot be combined")
   endif()
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  # GCC 12 with -fsanitize=thread misreads the inlined mag_add/fmpq_div_fmpz of
+  # Arb/FLINT as 16-byte accesses to 8-byte objects (false positives; clean in
+  # Release and under ASan)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -Wno-stringop-overflow -Wno-stringop-overread)
   add_link_options(-fsanitize=thread)
 endif()
 
