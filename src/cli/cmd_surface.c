@@ -84,10 +84,10 @@ int cmd_surface(int argc, char **argv)
     int st = cli_parse(c, "surface", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
-    /* The report reaches standard output only when the command succeeds. */
-    char *sobuf = NULL;
-    size_t solen = 0;
-    FILE *so = open_memstream(&sobuf, &solen);
+    /* The report reaches standard output only when the command succeeds
+       (standard output through foilx_outfile is held until commit). */
+    foilx_outfile_t report;
+    FILE *so = foilx_outfile_open(report, NULL);
     if (so == NULL)
         return 1;
     foilx_params_init(p);
@@ -371,10 +371,10 @@ clear:
 out:
     foilx_params_clear(p);
     fmpq_clear(q);
-    fclose(so);
-    if (status == 0 && solen > 0 && fwrite(sobuf, 1, solen, stdout) != solen)
+    if (status != 0)
+        foilx_outfile_abort(report);
+    else if (foilx_outfile_commit(report) != 0)
         status = cli_write_error(c, NULL);
-    free(sobuf);
     return status;
 }
 
