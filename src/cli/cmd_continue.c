@@ -119,11 +119,7 @@ int cmd_continue(int argc, char **argv)
     model_d_t M;
     model_d_init(M, p);
     cont_opts_t o;
-    cont_opts_init(o);
-    o->param = param;
-    /* checked by cont_cli_params_range: rounded by the one rule */
-    cli_q_double(&o->lo, c, "range", "", lo);
-    cli_q_double(&o->hi, c, "range", "", hi);
+    cont_cli_opts(o, c, param, lo, hi);
     o->seed_samples = (int) seeds;
     cont_result_t r;
     cont_result_init(r);

@@ -78,3 +78,11 @@ void cont_cli_params_text(char *buf, size_t n, const foilx_params_t p, cont_para
     if (used < n)
         snprintf(buf + used, n - used, " (exact rationals)");
 }
+
+void cont_cli_opts(cont_opts_t o, const cli_t c, cont_param param, const fmpq_t lo, const fmpq_t hi)
+{
+    cont_opts_init(o);
+    o->param = param;
+    cli_q_double(&o->lo, c, "range", "", lo);
+    cli_q_double(&o->hi, c, "range", "", hi);
+}

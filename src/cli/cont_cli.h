@@ -20,6 +20,10 @@ int cont_cli_params_range(foilx_params_t p, fmpq_t lo, fmpq_t hi, cont_param *pa
                           const char *def_range);
 
 /* "a=1.01:3 q1=1 q2=1 R=1 rho=1 m=1 (exact rationals)" into buf. */
+/* Default continuation options for param over [lo, hi] (checked by
+   cont_cli_params_range; the ends rounded to double by the one rule). */
+void cont_cli_opts(cont_opts_t o, const cli_t c, cont_param param, const fmpq_t lo, const fmpq_t hi);
+
 void cont_cli_params_text(char *buf, size_t n, const foilx_params_t p, cont_param param,
                           const cli_t c);
 
