@@ -49,37 +49,117 @@ endif()
 # The pipeline's modules, in order; each may include only the modules before it
 # (notes/architecture.md; tests/check_includes.sh enforces it). Each directory is
 # globbed so that adding a file needs no edit here.
+#
+# Targets (notes/api.md, "Build"):
+#   foilx_core     static: every module but figures and cli (all names, for the command line)
+#   foilx_figures_core  static: src/figures (the PLplot layer), without PLplot itself
+#   foilx          static, internal: both, with PLplot (tests, benchmarks, other internal programs)
+#   foilx_public   libfoilx.so: the same objects, exporting only the FOILX_API names
+#   foilx_figures_public  libfoilx-figures.so: the public figures (PLplot)
+#   foilx_cli      the command line: foilx_core + foilx_figures_core, PLplot loaded on first use
 set(FOILX_MODULE_DIRS
-  src/model src/output poly continuation src/dipole src/dynamics src/audit src/figures)
+  src/model src/output poly continuation src/dipole src/dynamics src/audit src/api)
+set(FOILX_ALL_DIRS ${FOILX_MODULE_DIRS} src/figures)
 set(FOILX_LIB_SOURCES "")
-set(FOILX_PUBLIC_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/src/foilx.h")
-set(FOILX_BUILD_INCLUDES "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>")
-foreach(dir ${FOILX_MODULE_DIRS})
-  file(GLOB _c CONFIGURE_DEPENDS ${dir}/*.c)
-  file(GLOB _h CONFIGURE_DEPENDS ${dir}/*.h)
-  list(APPEND FOILX_LIB_SOURCES ${_c})
-  list(APPEND FOILX_PUBLIC_HEADERS ${_h})
+set(FOILX_BUILD_INCLUDES "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/api>")
+foreach(dir ${FOILX_ALL_DIRS})
   list(APPEND FOILX_BUILD_INCLUDES "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${dir}>")
 endforeach()
-list(FILTER FOILX_PUBLIC_HEADERS EXCLUDE REGEX "_internal\\.h$")
+foreach(dir ${FOILX_MODULE_DIRS})
+  file(GLOB _c CONFIGURE_DEPENDS ${dir}/*.c)
+  list(APPEND FOILX_LIB_SOURCES ${_c})
+endforeach()
+file(GLOB FOILX_FIG_SOURCES CONFIGURE_DEPENDS src/figures/*.c)
+# the public figures (foilx_figures.h) are their own library's, not the command line's
+set(FOILX_FIG_PUBLIC_SOURCES ${FOILX_FIG_SOURCES})
+list(FILTER FOILX_FIG_PUBLIC_SOURCES INCLUDE REGEX "/fig_public[^/]*\\.c$")
+list(FILTER FOILX_FIG_SOURCES EXCLUDE REGEX "/fig_public[^/]*\\.c$")
+# installed: the public headers only (include/foilx/*.h)
+file(GLOB FOILX_PUBLIC_HEADERS CONFIGURE_DEPENDS src/api/foilx/*.h)
+set(FOILX_FIG_PUBLIC_HEADER "${CMAKE_CURRENT_SOURCE_DIR}/src/api/foilx/foilx_figures.h")
+set(FOILX_CORE_PUBLIC_HEADERS ${FOILX_PUBLIC_HEADERS})
+list(REMOVE_ITEM FOILX_CORE_PUBLIC_HEADERS "${FOILX_FIG_PUBLIC_HEADER}")
 
-add_library(foilx ${FOILX_LIB_SOURCES})
-set_target_properties(foilx PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
-  OUTPUT_NAME foilx)
-target_include_directories(foilx PUBLIC ${FOILX_BUILD_INCLUDES}
-  "$<INSTALL_INTERFACE:include/foilx>")
-target_link_libraries(foilx PUBLIC Calcium::Calcium Arb::Arb FLINT::FLINT GSL::gsl GSL::gslcblas
-  PLplot::PLplot m)
+set(FOILX_CORE_LIBS Calcium::Calcium Arb::Arb FLINT::FLINT GSL::gsl GSL::gslcblas m)
 if(OpenMP_C_FOUND)
-  target_link_libraries(foilx PUBLIC OpenMP::OpenMP_C)
+  list(APPEND FOILX_CORE_LIBS OpenMP::OpenMP_C)
 endif()
 
-# The command line: a client of the library, never part of it.
+# One compilation of the modules, position independent, every name hidden
+# but the FOILX_API ones; the static and the shared libraries share it.
+add_library(foilx_objs OBJECT ${FOILX_LIB_SOURCES})
+set_target_properties(foilx_objs PROPERTIES POSITION_INDEPENDENT_CODE ON
+  C_VISIBILITY_PRESET hidden)
+target_include_directories(foilx_objs PUBLIC ${FOILX_BUILD_INCLUDES})
+target_link_libraries(foilx_objs PUBLIC ${FOILX_CORE_LIBS})
+
+add_library(foilx_core STATIC $<TARGET_OBJECTS:foilx_objs>)
+target_include_directories(foilx_core PUBLIC ${FOILX_BUILD_INCLUDES})
+target_link_libraries(foilx_core PUBLIC ${FOILX_CORE_LIBS})
+
+add_library(foilx_fig_objs OBJECT ${FOILX_FIG_SOURCES})
+set_target_properties(foilx_fig_objs PROPERTIES POSITION_INDEPENDENT_CODE ON
+  C_VISIBILITY_PRESET hidden)
+target_link_libraries(foilx_fig_objs PUBLIC foilx_core)
+target_include_directories(foilx_fig_objs PUBLIC "${PLPLOT_INCLUDE_DIR}")
+add_library(foilx_figures_core STATIC $<TARGET_OBJECTS:foilx_fig_objs>)
+target_link_libraries(foilx_figures_core PUBLIC foilx_core)
+target_include_directories(foilx_figures_core PUBLIC "${PLPLOT_INCLUDE_DIR}")
+
+# The internal library of the tests and benchmarks: everything, PLplot linked.
+add_library(foilx INTERFACE)
+target_link_libraries(foilx INTERFACE foilx_figures_core foilx_core PLplot::PLplot)
+
+# libfoilx.so: the public interface only (tests/api/check_exports.sh).
+add_library(foilx_public $<TARGET_OBJECTS:foilx_objs>)
+set_target_properties(foilx_public PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
+  OUTPUT_NAME foilx)
+target_include_directories(foilx_public PUBLIC ${FOILX_BUILD_INCLUDES}
+  "$<INSTALL_INTERFACE:include>")
+target_link_libraries(foilx_public PUBLIC ${FOILX_CORE_LIBS})
+
+# libfoilx-figures.so: the public figures; its own copy of the internals it
+# needs (hidden: --exclude-libs), PLplot linked. The core library never is.
+if(NOT FOILX_FIG_PUBLIC_SOURCES)
+  message(FATAL_ERROR "no src/figures/fig_public*.c: the public figures library has no source")
+endif()
+add_library(foilx_figures_public ${FOILX_FIG_PUBLIC_SOURCES})
+set_target_properties(foilx_figures_public PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
+  OUTPUT_NAME foilx-figures C_VISIBILITY_PRESET hidden)
+target_include_directories(foilx_figures_public PUBLIC ${FOILX_BUILD_INCLUDES}
+  "$<INSTALL_INTERFACE:include>")
+target_link_libraries(foilx_figures_public PRIVATE foilx_figures_core foilx_core PLplot::PLplot)
+target_link_libraries(foilx_figures_public PUBLIC foilx_public)
+target_link_options(foilx_figures_public PRIVATE "LINKER:--exclude-libs,ALL")
+
+# The command line: a client of the library, never part of it. It links the
+# static core and the figure layer, and PLplot only through the stubs of
+# cmake/lazy_plplot.sh: every exported function of libplplot gets a stub that
+# dlopen()s PLplot on the first call, so commands that draw nothing never load
+# it (notes/api.md, "Start-up"). x86-64 only; elsewhere PLplot is linked.
 file(GLOB FOILX_CMD_SOURCES CONFIGURE_DEPENDS src/cli/*.c)
 add_executable(foilx_cli ${FOILX_CMD_SOURCES})
 set_target_properties(foilx_cli PROPERTIES OUTPUT_NAME foilx)
 target_include_directories(foilx_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
-target_link_libraries(foilx_cli PRIVATE foilx)
+target_link_libraries(foilx_cli PRIVATE foilx_figures_core foilx_core)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  option(FOILX_LAZY_PLPLOT "The command line loads PLplot on the first figure only" ON)
+else()
+  option(FOILX_LAZY_PLPLOT "The command line loads PLplot on the first figure only" OFF)
+endif()
+if(FOILX_LAZY_PLPLOT)
+  enable_language(ASM)
+  set(_stubs ${CMAKE_CURRENT_BINARY_DIR}/lazy_plplot_stubs.S)
+  add_custom_command(OUTPUT ${_stubs}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cmake/lazy_plplot.sh "${PLPLOT_LIBRARY}" ${_stubs}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/lazy_plplot.sh "${PLPLOT_LIBRARY}"
+    COMMENT "Stubs that load PLplot on first use")
+  target_sources(foilx_cli PRIVATE ${_stubs})
+  target_compile_definitions(foilx_cli PRIVATE FOILX_LAZY_PLPLOT)
+  target_link_libraries(foilx_cli PRIVATE ${CMAKE_DL_LIBS})
+else()
+  target_link_libraries(foilx_cli PRIVATE PLplot::PLplot)
+endif()
 
 # MPI (foilx sweep under mpirun): only the command line links it, never libfoilx.
 find_package(MPI COMPONENTS C QUIET)
@@ -110,13 +190,15 @@ endforeach()
 
 include(GNUInstallDirs)
 set_target_properties(foilx_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-install(TARGETS foilx foilx_cli
+install(TARGETS foilx_public foilx_figures_public foilx_cli
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${FOILX_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/foilx)
 configure_file(cmake/foilx.pc.in ${CMAKE_CURRENT_BINARY_DIR}/foilx.pc @ONLY)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/foilx.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+configure_file(cmake/foilx-figures.pc.in ${CMAKE_CURRENT_BINARY_DIR}/foilx-figures.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/foilx.pc ${CMAKE_CURRENT_BINARY_DIR}/foilx-figures.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 include(CTest)
 if(BUILD_TESTING)

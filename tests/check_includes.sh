@@ -9,7 +9,7 @@ rules=$(sed -n '/^```rules$/,/^```$/p' "$root/notes/architecture.md" | sed '1d;$
 
 module_of() {
     case $1 in
-        src/foilx.h) echo umbrella ;;
+        src/api/foilx/*) echo public ;;
         src/*/*) echo "$1" | cut -d/ -f2 ;;
         poly/*) echo poly ;;
         continuation/*) echo continuation ;;
@@ -23,8 +23,8 @@ module_of() {
 cd "$root" || exit 1
 bad=0
 # every header of foilx, once (the search per include was the slow part)
-headers=$(ls src/*/*.h poly/*.h continuation/*.h src/*.h tests/*.h tests/*/*.h 2>/dev/null)
-for f in src/foilx.h src/*/*.[ch] poly/*.[ch] continuation/*.[ch] bench/*.c tests/*/*.c; do
+headers=$(ls src/api/foilx/*.h src/*/*.h poly/*.h continuation/*.h tests/*.h tests/*/*.h 2>/dev/null)
+for f in src/api/foilx/*.h src/*/*.[ch] poly/*.[ch] continuation/*.[ch] bench/*.c tests/*/*.c; do
     [ -f "$f" ] || continue
     case $f in tests/installed/*) continue ;; esac   # a consumer: installed headers only
     m=$(module_of "$f")

@@ -36,8 +36,9 @@ enum
 };
 
 /* The six parameters of (1.4)-(1.6): sources at (-a,0) (intensity q1) and
-   (a,0) (intensity q2), foil radius R, fluid density rho, foil mass m. */
-typedef struct
+   (a,0) (intensity q2), foil radius R, fluid density rho, foil mass m.
+   The tag is the opaque foilx_params of the public interface. */
+typedef struct foilx_params_struct
 {
     fmpq_t a, q1, q2, R, rho, m;
     /* The text each value was given as (for reports), e.g. "1.43". */

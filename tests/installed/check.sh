@@ -14,8 +14,11 @@ test -x "$prefix/bin/foilx"
 "$prefix/bin/foilx" --version
 # every installed header compiles on its own
 for h in "$prefix"/include/foilx/*.h; do
-    printf '#include <%s>\nint foilx_header_check;\n' "$(basename "$h")" > "$prefix/hc.c"
-    cc -std=c17 -Wall -Wextra $extra -fsyntax-only $(pkg-config --cflags foilx) "$prefix/hc.c" \
-        || { echo "installed header $(basename "$h") does not compile on its own"; exit 1; }
+    printf '#include <foilx/%s>\nint foilx_header_check;\n' "$(basename "$h")" > "$prefix/hc.c"
+    cc -std=c11 -pedantic -Wall -Wextra $extra -fsyntax-only $(pkg-config --cflags foilx) "$prefix/hc.c" \
+        || { echo "installed header $(basename "$h") does not compile on its own as C11"; exit 1; }
+    cp "$prefix/hc.c" "$prefix/hc.cc"
+    c++ -std=c++11 -Wall -Wextra $extra -fsyntax-only $(pkg-config --cflags foilx) "$prefix/hc.cc" \
+        || { echo "installed header $(basename "$h") does not compile on its own as C++"; exit 1; }
 done
 echo "installed_pkgconfig: PASS"

@@ -1,23 +1,22 @@
 /* Built against the installed foilx through pkg-config only. */
 #include <stdio.h>
-#include <math.h>
-#include <foilx.h>
+#include <foilx/foilx.h>
 
 int main(void)
 {
-    foilx_params_t p;
-    model_d_t M;
-    double U;
-    foilx_params_init(p);
-    model_d_init(M, p);
-    U = model_d_U(M, 0.0, 3.0);
-    foilx_params_clear(p);
-    flint_cleanup();
-    if (!(U < 0) || !isfinite(U))
+    foilx_params *p = foilx_params_new();
+    foilx_equilibria_t r;
+    foilx_status st;
+    foilx_equilibria_init(r);
+    st = foilx_equilibria_solve(r, p, NULL);
+    if (st != FOILX_OK || r->n != 3)
     {
-        printf("consumer: unexpected U = %g\n", U);
+        printf("consumer: (2.1) gave status %d (%s), %ld equilibria\n", (int) st, foilx_strerror(st), (long) r->n);
         return 1;
     }
-    printf("consumer: U(0, 3) = %.15g for (2.1)\n", U);
+    printf("consumer: (2.1) has %ld equilibria, certified (foilx %s)\n", (long) r->n, foilx_version());
+    foilx_equilibria_clear(r);
+    foilx_params_free(p);
+    flint_cleanup();
     return 0;
 }

@@ -1,0 +1,41 @@
+/* foilx: certified equilibria and dynamics of a circular foil between two
+   point sources in an ideal fluid. The public interface of libfoilx
+   (pkg-config foilx); the reference is notes/api.md.
+
+   Every name is prefixed foilx_ / FOILX_. Exact inputs are FLINT fmpq_t
+   rationals, certified outputs Arb balls (arb_t, acb_t): link FLINT and Arb
+   as pkg-config says. The headers compile as C11 and as C++.
+
+   Threads. Any thread may call any function concurrently on its own
+   objects (parameters, solvers, results, options); an object is not shared
+   between threads without the caller's locking (reading one object from
+   several threads at once is fine). The one process-wide datum is the
+   symbolic polynomial system of the equilibria: the first solver made (or
+   the second solve of the process) builds it once, under a lock, and it is
+   then only read; it is freed at exit. Any thread may call flint_cleanup()
+   before it exits. The library never prints, never exits, installs no
+   signal handler and never sets GSL's error handler (foilx_dynamics.h says
+   how GSL errors come back). */
+#ifndef FOILX_FOILX_H
+#define FOILX_FOILX_H
+
+#include "foilx_export.h"
+#include "foilx_status.h"
+#include "foilx_params.h"
+#include "foilx_equilibria.h"
+
+/* The version of the headers; foilx_version() is the library's. */
+#define FOILX_VERSION_STRING "0.1.0"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* "0.1.0" (a string constant). */
+FOILX_API const char *foilx_version(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
