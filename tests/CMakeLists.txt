@@ -12,6 +12,7 @@ foreach(src ${FOILX_TESTS})
 endforeach()
 # t_threads starts pthreads of its own
 target_link_libraries(t_threads PRIVATE Threads::Threads)
+target_link_libraries(t_api_equilibria PRIVATE Threads::Threads)
 
 # Command-line tests: shell scripts run against the built foilx.
 file(GLOB FOILX_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_*.sh)

@@ -23,6 +23,7 @@
 #include "foilx_status.h"
 #include "foilx_params.h"
 #include "foilx_equilibria.h"
+#include "foilx_dynamics.h"
 
 /* The version of the headers; foilx_version() is the library's. */
 #define FOILX_VERSION_STRING "0.1.0"

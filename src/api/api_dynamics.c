@@ -1,0 +1,364 @@
+/* The public trajectories, basins and scattering runs over dyn_integrate,
+   dyn_basins and dyn_scatter (HEURISTIC floating point; see
+   foilx_dynamics.h). Options are checked here first, so that every refusal
+   has its own status and GSL never sees a bad argument. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <foilx/foilx_dynamics.h>
+#include "params.h"
+#include "model.h"
+#include "dyn_integrate.h"
+#include "dyn_basins.h"
+#include "dyn_scatter.h"
+#include "api_internal.h"
+
+_Static_assert((int) FOILX_OUTCOME_FALLS_LEFT == (int) DYN_FALLS_LEFT
+               && (int) FOILX_OUTCOME_FALLS_RIGHT == (int) DYN_FALLS_RIGHT
+               && (int) FOILX_OUTCOME_ESCAPES == (int) DYN_ESCAPES
+               && (int) FOILX_OUTCOME_UNDECIDED == (int) DYN_UNDECIDED
+               && (int) FOILX_OUTCOME_FAILED == (int) DYN_FAILED
+               && (int) FOILX_OUTCOME_FORBIDDEN == (int) DYN_LABEL_FORBIDDEN, "outcomes");
+
+#define ORBIT_MAX_RECORD 10000000L
+
+static foilx_status say(char *msg, size_t len, foilx_status st, const char *what)
+{
+    if (msg != NULL && len > 0)
+        snprintf(msg, len, "%s", what);
+    return st;
+}
+
+const char *foilx_outcome_name(foilx_outcome o)
+{
+    if (o == FOILX_OUTCOME_FORBIDDEN)
+        return "forbidden";
+    if ((unsigned) o > (unsigned) FOILX_OUTCOME_FAILED)
+        return "unknown";
+    return dyn_outcome_name((dyn_outcome) o);
+}
+
+int foilx_dyn_method_count(void)
+{
+    int n = 0;
+    while (dyn_methods[n].name != NULL)
+        n++;
+    return n;
+}
+
+const char *foilx_dyn_method_name(int i)
+{
+    return i >= 0 && i < foilx_dyn_method_count() ? dyn_methods[i].name : NULL;
+}
+
+const char *foilx_dyn_method_description(int i)
+{
+    return i >= 0 && i < foilx_dyn_method_count() ? dyn_methods[i].description : NULL;
+}
+
+void foilx_dyn_opts_init(foilx_dyn_opts_t o)
+{
+    dyn_opts_t d;
+    dyn_opts_init(d);
+    o->method = d->stepper;
+    o->epsabs = d->epsabs;
+    o->epsrel = d->epsrel;
+    o->h0 = d->h0;
+    o->tmax = d->tmax;
+    o->contact_gap = d->contact_gap;
+    o->r_far = d->r_far;
+    o->max_steps = d->max_steps;
+}
+
+/* The internal options from o (NULL: defaults), checked. */
+static foilx_status dyn_opts_from(dyn_opts_t d, const foilx_dyn_opts_struct *o, char *msg, size_t len)
+{
+    char buf[256];
+    dyn_opts_init(d);
+    if (o != NULL)
+    {
+        if (o->method == NULL || dyn_method_find(o->method) == NULL)
+            return say(msg, len, FOILX_EBADNAME, "unknown integration method (see foilx_dyn_method_name)");
+        d->stepper = o->method;
+        d->epsabs = o->epsabs;
+        d->epsrel = o->epsrel;
+        d->h0 = o->h0;
+        d->tmax = o->tmax;
+        d->contact_gap = o->contact_gap;
+        d->r_far = o->r_far;
+        d->max_steps = o->max_steps;
+    }
+    if (!dyn_opts_validate(d, buf, sizeof buf))
+        return say(msg, len, FOILX_EOPTION, buf);
+    return say(msg, len, FOILX_OK, "");
+}
+
+static foilx_status params_ok(const foilx_params *p, char *msg, size_t len)
+{
+    char buf[320];
+    int code = foilx_params_check(buf, sizeof buf, p);
+    if (code != FOILX_PARAMS_OK)
+        return say(msg, len, api_params_status(code), buf);
+    return FOILX_OK;
+}
+
+void foilx_orbit_init(foilx_orbit_t orb)
+{
+    memset(orb, 0, sizeof *orb);
+    orb->reason = "";
+}
+
+void foilx_orbit_clear(foilx_orbit_t orb)
+{
+    free(orb->times);
+    free(orb->states);
+    foilx_orbit_init(orb);
+}
+
+typedef struct
+{
+    foilx_orbit_struct *orb;
+    int failed;
+}
+recorder;
+
+static int record_state(void *arg, double t, const double *s)
+{
+    recorder *r = (recorder *) arg;
+    foilx_orbit_struct *o = r->orb;
+    if (o->n == o->alloc)
+    {
+        long na = o->alloc ? 2 * o->alloc : 1024;
+        double *tt = realloc(o->times, (size_t) na * sizeof *tt);
+        if (tt != NULL)
+            o->times = tt;
+        double *ss = tt != NULL ? realloc(o->states, (size_t) na * 4 * sizeof *ss) : NULL;
+        if (ss == NULL)
+        {
+            r->failed = 1;
+            return 1;   /* stops the run */
+        }
+        o->states = ss;
+        o->alloc = na;
+    }
+    o->times[o->n] = t;
+    memcpy(o->states + 4 * o->n, s, 4 * sizeof *s);
+    o->n++;
+    return 0;
+}
+
+foilx_status foilx_orbit_compute(foilx_orbit_t orb, const foilx_params *p, const double s0[4],
+                                 const foilx_dyn_opts_t o, int record, char *msg, size_t msg_len)
+{
+    dyn_opts_t d;
+    model_d_t M;
+    dyn_integrator_t I;
+    dyn_result_t r;
+    recorder rec = { orb, 0 };
+    foilx_status st;
+    orb->n = 0;
+    orb->outcome = FOILX_OUTCOME_FAILED;
+    orb->reason = "not run";
+    if ((st = params_ok(p, msg, msg_len)) != FOILX_OK || (st = dyn_opts_from(d, o, msg, msg_len)) != FOILX_OK)
+        return st;
+    if (record && d->max_steps > ORBIT_MAX_RECORD)
+        return say(msg, msg_len, FOILX_ELIMIT, "recording allows at most 10^7 steps (max_steps)");
+    for (int k = 0; k < 4; k++)
+        if (!isfinite(s0[k]))
+            return say(msg, msg_len, FOILX_EDOMAIN, "the initial state is not finite");
+    model_d_init(M, p);
+    if (!model_d_in_domain(M, s0[0], s0[1]))
+        return say(msg, msg_len, FOILX_EDOMAIN, "the initial position lies inside a contact disc");
+    if (dyn_integrator_init(I, M, d) != 0)
+        return say(msg, msg_len, FOILX_ENUMERIC, "GSL could not set up the integrator");
+    dyn_integrator_run(r, I, s0, record ? record_state : NULL, record ? &rec : NULL);
+    dyn_integrator_clear(I);
+    if (rec.failed)
+    {
+        orb->n = 0;
+        return say(msg, msg_len, FOILX_ENOMEM, "out of memory while recording the states");
+    }
+    orb->outcome = (foilx_outcome) r->outcome;
+    orb->t = r->t;
+    orb->t_contact = r->t_contact;
+    memcpy(orb->s, r->s, sizeof orb->s);
+    orb->H0 = r->H0;
+    orb->drift = r->drift;
+    orb->nsteps = r->nsteps;
+    orb->nrhs = r->nrhs;
+    orb->reason = r->reason != NULL ? r->reason : "";
+    return say(msg, msg_len, FOILX_OK, "");
+}
+
+double foilx_hamiltonian_d(const foilx_params *p, const double s[4])
+{
+    model_d_t M;
+    model_d_init(M, p);
+    if (!model_d_in_domain(M, s[0], s[1]))
+        return NAN;
+    return model_d_hamiltonian(M, s);
+}
+
+void foilx_basins_opts_init(foilx_basins_opts_t bo)
+{
+    dyn_basins_opts_t d;
+    dyn_basins_opts_init(d);
+    bo->nx = d->nx; bo->ny = d->ny;
+    bo->xlo = d->xlo; bo->xhi = d->xhi; bo->ylo = d->ylo; bo->yhi = d->yhi;
+    bo->start = d->init == DYN_INIT_AIMED ? FOILX_START_AIMED : FOILX_START_AT_REST;
+    bo->V = d->V;
+    bo->stride = d->stride;
+    bo->halo = d->halo;
+    bo->symmetry = d->symmetry;
+    bo->early = d->early;
+}
+
+void foilx_basins_init(foilx_basins_t B)
+{
+    memset(B, 0, sizeof *B);
+}
+
+void foilx_basins_clear(foilx_basins_t B)
+{
+    free(B->label);
+    free(B->time);
+    free(B->how);
+    memset(B, 0, sizeof *B);
+}
+
+foilx_status foilx_basins_compute(foilx_basins_t B, const foilx_params *p, const foilx_dyn_opts_t o,
+                                  const foilx_basins_opts_t bo, char *msg, size_t msg_len)
+{
+    dyn_opts_t d;
+    dyn_basins_opts_t b;
+    dyn_basins_t R;
+    model_d_t M;
+    char buf[256];
+    foilx_status st;
+    foilx_basins_clear(B);
+    if ((st = params_ok(p, msg, msg_len)) != FOILX_OK || (st = dyn_opts_from(d, o, msg, msg_len)) != FOILX_OK)
+        return st;
+    dyn_basins_opts_init(b);
+    if (bo != NULL)
+    {
+        if (bo->start != FOILX_START_AT_REST && bo->start != FOILX_START_AIMED)
+            return say(msg, msg_len, FOILX_EOPTION, "start must be FOILX_START_AT_REST or FOILX_START_AIMED");
+        if (bo->halo != 0 && bo->halo != 1)
+            return say(msg, msg_len, FOILX_EOPTION, "halo must be 0 or 1");
+        b->nx = bo->nx; b->ny = bo->ny;
+        b->xlo = bo->xlo; b->xhi = bo->xhi; b->ylo = bo->ylo; b->yhi = bo->yhi;
+        b->init = bo->start == FOILX_START_AIMED ? DYN_INIT_AIMED : DYN_INIT_REST;
+        b->V = bo->V;
+        b->stride = bo->stride;
+        b->halo = bo->halo;
+        b->symmetry = bo->symmetry != 0;
+        b->early = bo->early != 0;
+    }
+    if (!(isfinite(b->xlo) && isfinite(b->xhi) && isfinite(b->ylo) && isfinite(b->yhi)))
+        return say(msg, msg_len, FOILX_EOPTION, "the window must be finite");
+    if (b->nx >= 1 && b->ny >= 1 && (double) b->nx * b->ny > 1e8)
+        return say(msg, msg_len, FOILX_ELIMIT, "at most 10^8 pixels");
+    if (!dyn_basins_opts_validate(b, buf, sizeof buf))
+        return say(msg, msg_len, FOILX_EOPTION, buf);
+    model_d_init(M, p);
+    dyn_basins_init(R);
+    if (dyn_basins_compute(R, M, d, b) != 0)
+    {
+        dyn_basins_clear(R);
+        return say(msg, msg_len, FOILX_ENOMEM, "out of memory");
+    }
+    B->nx = R->nx;
+    B->ny = R->ny;
+    B->label = R->label; R->label = NULL;
+    B->time = R->time; R->time = NULL;
+    B->how = R->integrated; R->integrated = NULL;
+    for (int k = 0; k < 6; k++)
+        B->count[k] = R->count[k];
+    B->ntraj = R->ntraj;
+    B->nsteps = R->nsteps;
+    B->max_drift = R->max_drift;
+    B->seconds = R->seconds;
+    dyn_basins_clear(R);
+    return say(msg, msg_len, FOILX_OK, "");
+}
+
+void foilx_scatter_opts_init(foilx_scatter_opts_t so)
+{
+    dyn_scatter_opts_t d;
+    dyn_scatter_opts_init(d);
+    so->E = d->E;
+    so->y0 = d->y0;
+    so->blo = d->blo;
+    so->bhi = d->bhi;
+    so->n = d->n;
+    so->early = d->early;
+}
+
+void foilx_scatter_init(foilx_scatter_t S)
+{
+    memset(S, 0, sizeof *S);
+}
+
+void foilx_scatter_clear(foilx_scatter_t S)
+{
+    free(S->b0); free(S->theta); free(S->b1); free(S->t); free(S->drift); free(S->outcome);
+    memset(S, 0, sizeof *S);
+}
+
+foilx_status foilx_scatter_compute(foilx_scatter_t S, const foilx_params *p, const foilx_dyn_opts_t o,
+                                   const foilx_scatter_opts_t so, char *msg, size_t msg_len)
+{
+    dyn_opts_t d;
+    dyn_scatter_opts_t c;
+    dyn_scatter_t R;
+    model_d_t M;
+    char buf[256];
+    foilx_status st;
+    foilx_scatter_clear(S);
+    if ((st = params_ok(p, msg, msg_len)) != FOILX_OK || (st = dyn_opts_from(d, o, msg, msg_len)) != FOILX_OK)
+        return st;
+    dyn_scatter_opts_init(c);
+    if (so != NULL)
+    {
+        c->E = so->E;
+        c->y0 = so->y0;
+        c->blo = so->blo;
+        c->bhi = so->bhi;
+        c->n = so->n;
+        c->early = so->early != 0;
+    }
+    if (c->n > 100000000)
+        return say(msg, msg_len, FOILX_ELIMIT, "at most 10^8 runs");
+    if (!dyn_scatter_opts_validate(c, buf, sizeof buf))
+        return say(msg, msg_len, FOILX_EOPTION, buf);
+    model_d_init(M, p);
+    for (long k = 0; k < c->n; k++)
+    {
+        double s[4], b0 = c->n == 1 ? c->blo : c->blo + (c->bhi - c->blo) * k / (c->n - 1);
+        if (dyn_scatter_initial(s, M, c->E, b0, c->y0) != 0)
+        {
+            snprintf(buf, sizeof buf, "the start (%g, %g) of run %ld lies in a contact disc or has U >= E", b0,
+                     c->y0, k);
+            return say(msg, msg_len, FOILX_EDOMAIN, buf);
+        }
+    }
+    dyn_scatter_init(R);
+    if (dyn_scatter_compute(R, M, d, c) != 0)
+    {
+        dyn_scatter_clear(R);
+        return say(msg, msg_len, FOILX_ENOMEM, "out of memory");
+    }
+    S->n = R->n;
+    S->b0 = R->b0; R->b0 = NULL;
+    S->theta = R->theta; R->theta = NULL;
+    S->b1 = R->b1; R->b1 = NULL;
+    S->t = R->t; R->t = NULL;
+    S->drift = R->drift; R->drift = NULL;
+    S->outcome = R->outcome; R->outcome = NULL;
+    S->nsteps = R->nsteps;
+    S->max_drift = R->max_drift;
+    S->seconds = R->seconds;
+    dyn_scatter_clear(R);
+    return say(msg, msg_len, FOILX_OK, "");
+}
