@@ -60,5 +60,14 @@ add_test(NAME installed_pkgconfig
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/installed/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/installed "${FOILX_CONSUMER_FLAGS}")
 set_tests_properties(installed_pkgconfig PROPERTIES TIMEOUT 600)
 
+# libfoilx exports the public names only; PLplot is needed by the figures library only.
+if(FOILX_LAZY_PLPLOT)
+  set(_lazy 1)
+else()
+  set(_lazy 0)
+endif()
+add_test(NAME api_exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/api/check_exports.sh
+  $<TARGET_FILE:foilx_public> $<TARGET_FILE:foilx_figures_public> ${CMAKE_SOURCE_DIR} $<TARGET_FILE:foilx_cli> ${_lazy})
+
 # The include rule of notes/architecture.md.
 add_test(NAME include_rule COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_includes_test.sh ${CMAKE_SOURCE_DIR})
