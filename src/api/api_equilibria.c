@@ -9,6 +9,7 @@
 #include "poly_opts_check.h"
 #include "poly_system.h"
 #include "api_internal.h"
+#include "api_bridge.h"
 
 /* the public enums are the internal ones, renamed */
 _Static_assert((int) FOILX_POTENTIAL_MAXIMUM == (int) POTENTIAL_MAXIMUM
@@ -174,8 +175,7 @@ static foilx_status result_refuse(foilx_equilibria_t res, foilx_status st, const
     return res->status;
 }
 
-/* moves the internal result r into res */
-static foilx_status result_take(foilx_equilibria_t res, poly_equilibria_t r)
+foilx_status api_equilibria_take(foilx_equilibria_t res, poly_equilibria_t r)
 {
     if (result_reserve(res, r->n, r->nexcluded) != 0)
         return result_refuse(res, FOILX_ENOMEM, "out of memory");
@@ -280,7 +280,7 @@ foilx_status foilx_solver_solve(foilx_equilibria_t res, foilx_solver_t s, const 
     if ((code = foilx_params_check(msg, sizeof msg, p)) != FOILX_PARAMS_OK)
         return result_refuse(res, api_params_status(code), msg);
     poly_equilibria_solve(w->work, p, w->o);
-    return result_take(res, w->work);
+    return api_equilibria_take(res, w->work);
 }
 
 foilx_status foilx_equilibria_solve(foilx_equilibria_t res, const foilx_params *p, const foilx_solver_opts_t o)

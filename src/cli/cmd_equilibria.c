@@ -8,7 +8,9 @@
 #include "commands.h"
 #include "cmd_reproduce.h"
 #include "output.h"
+#include <foilx/foilx.h>
 #include "poly_equilibria.h"
+#include "api_bridge.h"
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -79,10 +81,10 @@ static void write_params_line(FILE *fp, const foilx_params_t p, const char *pref
     fputc('\n', fp);
 }
 
-static void write_text(FILE *fp, const foilx_params_t p, const poly_equilibria_t res, slong digits, int all)
+static void write_text(FILE *fp, const foilx_params_t p, const foilx_equilibria_t res, slong digits, int all)
 {
     write_params_line(fp, p, "# ");
-    if (res->status == POLY_CERTIFIED)
+    if (res->status == FOILX_OK)
         fprintf(fp, "# status: certified (the list is provably complete; each box contains exactly one equilibrium)\n");
     else if (res->count_certified)
         fprintf(fp, "# status: undecided (%s); the list and its boxes ARE proven complete, a type is not\n", res->reason);
@@ -91,14 +93,14 @@ static void write_text(FILE *fp, const foilx_params_t p, const poly_equilibria_t
     fprintf(fp, "# count: %ld\n", (long) res->n);
     for (slong i = 0; i < res->n; i++)
     {
-        const poly_equilibrium_struct *e = res->eq + i;
+        const foilx_equilibrium_struct *e = res->eq + i;
         char *x = foilx_arb_mid_str(e->x, digits), *y = foilx_arb_mid_str(e->y, digits);
         char *xr = foilx_arb_rad_str(e->x, digits), *yr = foilx_arb_rad_str(e->y, digits);
         char *U = foilx_arb_mid_str(e->U, digits);
         fprintf(fp, "\nequilibrium %ld%s\n", (long) i + 1, e->on_axis ? " (on the axis y = 0)" : "");
         fprintf(fp, "  x = %s +/- %s\n  y = %s +/- %s\n  U = %s\n", x, xr, y, yr, U);
-        fprintf(fp, "  potential: %s; flow: %s\n", poly_potential_type_name(e->potential_type),
-                poly_phase_type_name(e->phase_type));
+        fprintf(fp, "  potential: %s; flow: %s\n", foilx_potential_type_name(e->potential_type),
+                foilx_phase_type_name(e->phase_type));
         for (int k = 0; k < 2; k++)
         {
             char *h = foilx_arb_mid_str(e->h[k], digits), *re, *im;
@@ -120,20 +122,20 @@ static void write_text(FILE *fp, const foilx_params_t p, const poly_equilibria_t
         {
             char *x = foilx_arb_mid_str(res->excluded[i].x, digits);
             char *y = foilx_arb_mid_str(res->excluded[i].y, digits);
-            fprintf(fp, "  (%s, %s): %s\n", x, y, res->excluded[i].reason);
+            fprintf(fp, "  (%s, %s): %s\n", x, y, foilx_excluded_reason_text(res->excluded[i].reason));
             flint_free(x); flint_free(y);
         }
     }
 }
 
 /* texts: the six parameters as given (NULL: param_text). */
-static void write_json(FILE *fp, const foilx_params_t p, const char *const *texts, const poly_equilibria_t res,
+static void write_json(FILE *fp, const foilx_params_t p, const char *const *texts, const foilx_equilibria_t res,
                        slong digits, int all)
 {
-    fprintf(fp, "{\n  \"status\": \"%s\",\n  \"reason\": ", res->status == POLY_CERTIFIED ? "certified" : "undecided");
-    foilx_json_string(fp, res->status == POLY_CERTIFIED ? "" : res->reason);
+    fprintf(fp, "{\n  \"status\": \"%s\",\n  \"reason\": ", res->status == FOILX_OK ? "certified" : "undecided");
+    foilx_json_string(fp, res->status == FOILX_OK ? "" : res->reason);
     fprintf(fp, ",\n  \"count\": %ld,\n  \"count_certified\": %s,\n  \"digits\": %ld,\n  \"parameters\": {",
-            (long) res->n, (res->status == POLY_CERTIFIED || res->count_certified) ? "true" : "false", (long) digits);
+            (long) res->n, (res->status == FOILX_OK || res->count_certified) ? "true" : "false", (long) digits);
     for (int i = 0; i < 6; i++)
     {
         fprintf(fp, "%s\"%s\": ", i ? ", " : "", param_names[i]);
@@ -149,7 +151,7 @@ static void write_json(FILE *fp, const foilx_params_t p, const char *const *text
     fprintf(fp, "},\n  \"equilibria\": [");
     for (slong i = 0; i < res->n; i++)
     {
-        const poly_equilibrium_struct *e = res->eq + i;
+        const foilx_equilibrium_struct *e = res->eq + i;
         char *x = foilx_arb_mid_str(e->x, digits), *y = foilx_arb_mid_str(e->y, digits);
         char *xr = foilx_arb_rad_str(e->x, digits), *yr = foilx_arb_rad_str(e->y, digits);
         char *U = foilx_arb_mid_str(e->U, digits), *Ur = foilx_arb_rad_str(e->U, digits);
@@ -157,7 +159,7 @@ static void write_json(FILE *fp, const foilx_params_t p, const char *const *text
                     "\"U\": \"%s\", \"U_radius\": \"%s\", \"on_axis\": %s,\n     \"potential_type\": \"%s\", "
                     "\"phase_type\": \"%s\",\n     \"hessian_eigenvalues\": [",
                 i ? "," : "", x, y, xr, yr, U, Ur, e->on_axis ? "true" : "false",
-                poly_potential_type_name(e->potential_type), poly_phase_type_name(e->phase_type));
+                foilx_potential_type_name(e->potential_type), foilx_phase_type_name(e->phase_type));
         for (int k = 0; k < 2; k++)
         {
             char *h = foilx_arb_mid_str(e->h[k], digits);
@@ -190,7 +192,7 @@ static void write_json(FILE *fp, const foilx_params_t p, const char *const *text
             char *x = foilx_arb_mid_str(res->excluded[i].x, digits);
             char *y = foilx_arb_mid_str(res->excluded[i].y, digits);
             fprintf(fp, "%s\n    {\"x\": \"%s\", \"y\": \"%s\", \"reason\": ", i ? "," : "", x, y);
-            foilx_json_string(fp, res->excluded[i].reason);
+            foilx_json_string(fp, foilx_excluded_reason_text(res->excluded[i].reason));
             fputc('}', fp);
             flint_free(x); flint_free(y);
         }
@@ -199,14 +201,14 @@ static void write_json(FILE *fp, const foilx_params_t p, const char *const *text
     fprintf(fp, "\n}\n");
 }
 
-static void write_csv(FILE *fp, const poly_equilibria_t res, slong digits, int all)
+static void write_csv(FILE *fp, const foilx_equilibria_t res, slong digits, int all)
 {
     fprintf(fp, "kind,x,y,x_radius,y_radius,U,potential_type,phase_type,h1,h2,"
                 "lambda1_re,lambda1_im,lambda2_re,lambda2_im,status,reason\n");
-    const char *status = res->status == POLY_CERTIFIED ? "certified" : "undecided";
+    const char *status = res->status == FOILX_OK ? "certified" : "undecided";
     for (slong i = 0; i < res->n; i++)
     {
-        const poly_equilibrium_struct *e = res->eq + i;
+        const foilx_equilibrium_struct *e = res->eq + i;
         char *v[13];
         v[0] = foilx_arb_mid_str(e->x, digits); v[1] = foilx_arb_mid_str(e->y, digits);
         v[2] = foilx_arb_rad_str(e->x, digits); v[3] = foilx_arb_rad_str(e->y, digits);
@@ -215,7 +217,7 @@ static void write_csv(FILE *fp, const poly_equilibria_t res, slong digits, int a
         lambda_strings(&v[7], &v[8], e->lambda[0], digits);
         lambda_strings(&v[9], &v[10], e->lambda[1], digits);
         fprintf(fp, "equilibrium,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,\n", v[0], v[1], v[2], v[3], v[4],
-                poly_potential_type_name(e->potential_type), poly_phase_type_name(e->phase_type),
+                foilx_potential_type_name(e->potential_type), foilx_phase_type_name(e->phase_type),
                 v[5], v[6], v[7], v[8], v[9], v[10], status);
         for (int k = 0; k < 11; k++)
             flint_free(v[k]);
@@ -225,7 +227,7 @@ static void write_csv(FILE *fp, const poly_equilibria_t res, slong digits, int a
         {
             char *x = foilx_arb_mid_str(res->excluded[i].x, digits);
             char *y = foilx_arb_mid_str(res->excluded[i].y, digits);
-            fprintf(fp, "excluded,%s,%s,,,,,,,,,,,,%s,\"%s\"\n", x, y, status, res->excluded[i].reason);
+            fprintf(fp, "excluded,%s,%s,,,,,,,,,,,,%s,\"%s\"\n", x, y, status, foilx_excluded_reason_text(res->excluded[i].reason));
             flint_free(x); flint_free(y);
         }
 }
@@ -262,22 +264,22 @@ static void latex_lambda(FILE *fp, const acb_t l, slong digits)
     }
 }
 
-static void write_latex(FILE *fp, const foilx_params_t p, const poly_equilibria_t res, slong digits)
+static void write_latex(FILE *fp, const foilx_params_t p, const foilx_equilibria_t res, slong digits)
 {
     fprintf(fp, "%% foilx equilibria, ");
     write_params_line(fp, p, "");
-    fprintf(fp, "%% status: %s%s%s\n", res->status == POLY_CERTIFIED ? "certified" : "undecided: ",
-            res->status == POLY_CERTIFIED ? "" : res->reason, "");
+    fprintf(fp, "%% status: %s%s%s\n", res->status == FOILX_OK ? "certified" : "undecided: ",
+            res->status == FOILX_OK ? "" : res->reason, "");
     fprintf(fp, "\\begin{tabular}{rrrll}\n\\hline\n"
                 "$x_c$ & $y_c$ & $U$ & type of $U$ & flow, $\\pm\\lambda_1, \\pm\\lambda_2$ \\\\\n\\hline\n");
     for (slong i = 0; i < res->n; i++)
     {
-        const poly_equilibrium_struct *e = res->eq + i;
+        const foilx_equilibrium_struct *e = res->eq + i;
         fputc('$', fp); latex_num(fp, e->x, digits); fputs("$ & $", fp);
         latex_num(fp, e->y, digits); fputs("$ & $", fp);
         latex_num(fp, e->U, digits);
-        fprintf(fp, "$ & %s & %s, $\\pm ", poly_potential_type_name(e->potential_type),
-                poly_phase_type_name(e->phase_type));
+        fprintf(fp, "$ & %s & %s, $\\pm ", foilx_potential_type_name(e->potential_type),
+                foilx_phase_type_name(e->phase_type));
         latex_lambda(fp, e->lambda[0], digits);
         fputs("$, $\\pm ", fp);
         latex_lambda(fp, e->lambda[1], digits);
@@ -289,12 +291,13 @@ static void write_latex(FILE *fp, const foilx_params_t p, const poly_equilibria_
 static int solve_and_write(FILE *fp, const foilx_params_t p, eq_format fmt, slong digits, int all,
                            int *status)
 {
-    poly_equilibria_t res;
-    poly_equilibria_opts_t o;
-    poly_equilibria_opts_init(o);
+    /* the public interface: the command line is its client */
+    foilx_equilibria_t res;
+    foilx_solver_opts_t o;
+    foilx_solver_opts_init(o);
     o->digits = digits;
-    poly_equilibria_init(res);
-    *status = poly_equilibria_solve(res, p, o);
+    foilx_equilibria_init(res);
+    *status = foilx_equilibria_solve(res, p, o);
     switch (fmt)
     {
         case FMT_TEXT: write_text(fp, p, res, digits, all); break;
@@ -303,7 +306,7 @@ static int solve_and_write(FILE *fp, const foilx_params_t p, eq_format fmt, slon
         case FMT_LATEX: write_latex(fp, p, res, digits); break;
     }
     slong n = res->n;
-    poly_equilibria_clear(res);
+    foilx_equilibria_clear(res);
     return (int) n;
 }
 
@@ -835,13 +838,17 @@ static char *batch_solve(poly_equilibria_t res, const batch_set *b, slong digits
     poly_equilibria_opts_init(o);
     o->digits = digits;
     *status = poly_equilibria_solve(res, p, o);
+    foilx_equilibria_t pub;
+    foilx_equilibria_init(pub);
+    api_equilibria_take(pub, res);
     if ((mem = open_memstream(&json, &len)) != NULL)
     {
-        write_json(mem, p, b->text, res, digits, all);
+        write_json(mem, p, b->text, pub, digits, all);
         if (fclose(mem) == 0 && json != NULL)
             line = batch_one_line(json, b->line);
     }
     free(json);
+    foilx_equilibria_clear(pub);
     foilx_params_clear(p);
     return line;
 }
@@ -956,7 +963,7 @@ int cmd_equilibria(int argc, char **argv)
             if (foilx_outfile_commit(o) != 0)
                 status = cli_write_error(c, out);
             else
-                status = solved == POLY_CERTIFIED ? 0 : 1;
+                status = solved == FOILX_OK ? 0 : 1;
         }
     }
     foilx_params_clear(p);
@@ -1005,9 +1012,9 @@ int reproduce_equilibria(reproduce_t r)
                 continue;
             }
             snprintf(desc, sizeof desc, "%d equilibria, %s", n,
-                     solved == POLY_CERTIFIED ? "certified complete" : "UNDECIDED");
+                     solved == FOILX_OK ? "certified complete" : "UNDECIDED");
             reproduce_add_file(r, name, desc);
-            if (solved != POLY_CERTIFIED)
+            if (solved != FOILX_OK)
                 failed = 1;
         }
         foilx_params_clear(p);

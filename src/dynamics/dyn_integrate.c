@@ -1,4 +1,5 @@
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
@@ -24,17 +25,24 @@ const dyn_method *dyn_method_find(const char *name)
     return NULL;
 }
 
+static char method_names[256];
+
+static void method_names_fill(void)
+{
+    for (const dyn_method *m = dyn_methods; m->name != NULL; m++)
+    {
+        if (m != dyn_methods)
+            strcat(method_names, "|");
+        strcat(method_names, m->name);
+    }
+}
+
+/* filled once (pthread_once): it used to be filled lazily without a lock */
 const char *dyn_method_names(void)
 {
-    static char buf[256];
-    if (buf[0] == '\0')
-        for (const dyn_method *m = dyn_methods; m->name != NULL; m++)
-        {
-            if (m != dyn_methods)
-                strcat(buf, "|");
-            strcat(buf, m->name);
-        }
-    return buf;
+    static pthread_once_t once = PTHREAD_ONCE_INIT;
+    pthread_once(&once, method_names_fill);
+    return method_names;
 }
 
 const char *dyn_outcome_name(dyn_outcome o)

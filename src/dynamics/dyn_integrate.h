@@ -7,7 +7,7 @@
    - falls onto the left/right source: the distance d from the centre to the
      source reaches R (1 + contact_gap). U -> -inf at d = R (a logarithmic
      singularity) and 1 - R^2/d^2 loses digits in double as d -> R, so the
-     event is declared at the small relative gap contact_gap (default 1e-6);
+     event is declared at the small relative gap contact_gap (default 1e-4);
      the foil is then moving into the source, and reaches d = R after a
      further time of about contact_gap R / |d'| (res->t_contact; an upper
      bound when the radial acceleration points into the source, as it does
@@ -24,8 +24,12 @@
      source while moving towards it decides the fall at once.
    The relative energy drift of a run is max over accepted steps of
    |H(t) - H(0)| / (T(0) + |U(0)|) with T the kinetic energy.
-   GSL reports errors through return codes here only if the program has called
-   gsl_set_error_handler_off() (foilx main does; so do the tests). */
+   GSL: the options are validated before GSL sees them and the right-hand
+   side reports states outside the domain by return codes, so the steppers
+   come back with return codes and GSL's error handler is not reached
+   (tests/api/t_api_dynamics.c counts its calls over every method: none);
+   the library never sets the handler (the command line switches it off
+   anyway, as a second line of defence). */
 #ifndef FOILX_DYN_INTEGRATE_H
 #define FOILX_DYN_INTEGRATE_H
 
@@ -63,7 +67,7 @@ dyn_method;
 /* NULL-terminated table; the first entry (rk8pd) is the default. */
 extern const dyn_method dyn_methods[];
 const dyn_method *dyn_method_find(const char *name);
-/* Names joined by '|' (static buffer), for help texts and cli_choice. */
+/* Names joined by '|' (a constant built once, thread-safe), for help texts and cli_choice. */
 const char *dyn_method_names(void);
 
 typedef struct
