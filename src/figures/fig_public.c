@@ -104,15 +104,18 @@ foilx_status foilx_figure_map(const char *path, const int *value, int nx, int ny
         if (value[k] > vmax)
             vmax = value[k];
     }
+    /* plimage draws a cell between consecutive nodes with the colour of the
+       first: nx + 1 by ny + 1 nodes (the last column and row repeated)
+       give nx by ny cells, each over its own rectangle */
     PLFLT **img;
-    plAlloc2dGrid(&img, nx, ny);
-    for (int i = 0; i < nx; i++)
-        for (int j = 0; j < ny; j++)
-            img[i][j] = value[(long) j * nx + i];
+    plAlloc2dGrid(&img, nx + 1, ny + 1);
+    for (int i = 0; i <= nx; i++)
+        for (int j = 0; j <= ny; j++)
+            img[i][j] = value[(long) (j < ny ? j : ny - 1) * nx + (i < nx ? i : nx - 1)];
     fig_t f;
     if (fig_open(f, path, FIG_COLUMN_WIDTH, FIG_COLUMN_HEIGHT, buf, sizeof buf) != 0)
     {
-        plFree2dGrid(img, nx, ny);
+        plFree2dGrid(img, nx + 1, ny + 1);
         return say(msg, msg_len, FOILX_ENUMERIC, buf);
     }
     fig_palette_print();
@@ -120,11 +123,11 @@ foilx_status foilx_figure_map(const char *path, const int *value, int nx, int ny
     plvpor(0.12, 0.82, 0.14, 0.9);
     plwind(xlo, xhi, ylo, yhi);
     figx_cmap1_grey(0.97, 0.05);
-    plimage((PLFLT_MATRIX) img, nx, ny, xlo, xhi, ylo, yhi, 0, vmax > 0 ? vmax : 1, xlo, xhi, ylo, yhi);
+    plimage((PLFLT_MATRIX) img, nx + 1, ny + 1, xlo, xhi, ylo, yhi, 0, vmax > 0 ? vmax : 1, xlo, xhi, ylo, yhi);
     plcol0(1);
     plbox("bcnst", 0, 0, "bcnstv", 0, 0);
     pllab(xlabel != NULL ? xlabel : "", ylabel != NULL ? ylabel : "", title != NULL ? title : "");
     figx_colorbar(0, vmax > 0 ? vmax : 1, "");
-    plFree2dGrid(img, nx, ny);
+    plFree2dGrid(img, nx + 1, ny + 1);
     return finish(f, path, msg, msg_len);
 }
