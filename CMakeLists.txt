@@ -80,10 +80,16 @@ set(FOILX_FIG_PUBLIC_HEADER "${CMAKE_CURRENT_SOURCE_DIR}/src/api/foilx/foilx_fig
 set(FOILX_CORE_PUBLIC_HEADERS ${FOILX_PUBLIC_HEADERS})
 list(REMOVE_ITEM FOILX_CORE_PUBLIC_HEADERS "${FOILX_FIG_PUBLIC_HEADER}")
 
-set(FOILX_CORE_LIBS Calcium::Calcium Arb::Arb FLINT::FLINT GSL::gsl GSL::gslcblas m)
+# What the modules link. Calcium, GSL and OpenMP are named apart: the command
+# line links GSL statically and loads Calcium and OpenMP lazily (see below).
+set(FOILX_BASE_LIBS Arb::Arb FLINT::FLINT m)
+set(FOILX_CALCIUM_LIBS Calcium::Calcium)
+set(FOILX_GSL_LIBS GSL::gsl GSL::gslcblas)
+set(FOILX_OMP_LIBS "")
 if(OpenMP_C_FOUND)
-  list(APPEND FOILX_CORE_LIBS OpenMP::OpenMP_C)
+  set(FOILX_OMP_LIBS OpenMP::OpenMP_C)
 endif()
+set(FOILX_PRIVATE_LIBS ${FOILX_CALCIUM_LIBS} ${FOILX_GSL_LIBS} ${FOILX_OMP_LIBS})
 
 # One compilation of the modules, position independent, every name hidden
 # but the FOILX_API ones; the static and the shared libraries share it.
@@ -91,16 +97,19 @@ add_library(foilx_objs OBJECT ${FOILX_LIB_SOURCES})
 set_target_properties(foilx_objs PROPERTIES POSITION_INDEPENDENT_CODE ON
   C_VISIBILITY_PRESET hidden)
 target_include_directories(foilx_objs PUBLIC ${FOILX_BUILD_INCLUDES})
-target_link_libraries(foilx_objs PUBLIC ${FOILX_CORE_LIBS})
+target_link_libraries(foilx_objs PUBLIC ${FOILX_BASE_LIBS} PRIVATE ${FOILX_PRIVATE_LIBS})
 
+# the static core without Calcium, GSL and OpenMP in its interface (the
+# command line chooses how to link them; foilx below has them)
 add_library(foilx_core STATIC $<TARGET_OBJECTS:foilx_objs>)
 target_include_directories(foilx_core PUBLIC ${FOILX_BUILD_INCLUDES})
-target_link_libraries(foilx_core PUBLIC ${FOILX_CORE_LIBS})
+target_link_libraries(foilx_core PUBLIC ${FOILX_BASE_LIBS})
+target_include_directories(foilx_core PUBLIC ${GSL_INCLUDE_DIRS} ${CALCIUM_INCLUDE_DIR})
 
 add_library(foilx_fig_objs OBJECT ${FOILX_FIG_SOURCES})
 set_target_properties(foilx_fig_objs PROPERTIES POSITION_INDEPENDENT_CODE ON
   C_VISIBILITY_PRESET hidden)
-target_link_libraries(foilx_fig_objs PUBLIC foilx_core)
+target_link_libraries(foilx_fig_objs PUBLIC foilx_core PRIVATE ${FOILX_OMP_LIBS})
 target_include_directories(foilx_fig_objs PUBLIC "${PLPLOT_INCLUDE_DIR}")
 add_library(foilx_figures_core STATIC $<TARGET_OBJECTS:foilx_fig_objs>)
 target_link_libraries(foilx_figures_core PUBLIC foilx_core)
@@ -108,7 +117,7 @@ target_include_directories(foilx_figures_core PUBLIC "${PLPLOT_INCLUDE_DIR}")
 
 # The internal library of the tests and benchmarks: everything, PLplot linked.
 add_library(foilx INTERFACE)
-target_link_libraries(foilx INTERFACE foilx_figures_core foilx_core PLplot::PLplot)
+target_link_libraries(foilx INTERFACE foilx_figures_core foilx_core ${FOILX_PRIVATE_LIBS} PLplot::PLplot)
 
 # libfoilx.so: the public interface only (tests/api/check_exports.sh).
 add_library(foilx_public $<TARGET_OBJECTS:foilx_objs>)
@@ -116,7 +125,7 @@ set_target_properties(foilx_public PROPERTIES VERSION ${PROJECT_VERSION} SOVERSI
   OUTPUT_NAME foilx)
 target_include_directories(foilx_public PUBLIC ${FOILX_BUILD_INCLUDES}
   "$<INSTALL_INTERFACE:include>")
-target_link_libraries(foilx_public PUBLIC ${FOILX_CORE_LIBS})
+target_link_libraries(foilx_public PUBLIC ${FOILX_BASE_LIBS} PRIVATE ${FOILX_PRIVATE_LIBS})
 
 # libfoilx-figures.so: the public figures; its own copy of the internals it
 # needs (hidden: --exclude-libs), PLplot linked. The core library never is.
@@ -128,37 +137,67 @@ set_target_properties(foilx_figures_public PROPERTIES VERSION ${PROJECT_VERSION}
   OUTPUT_NAME foilx-figures C_VISIBILITY_PRESET hidden)
 target_include_directories(foilx_figures_public PUBLIC ${FOILX_BUILD_INCLUDES}
   "$<INSTALL_INTERFACE:include>")
-target_link_libraries(foilx_figures_public PRIVATE foilx_figures_core foilx_core PLplot::PLplot)
+target_link_libraries(foilx_figures_public PRIVATE foilx_figures_core foilx_core ${FOILX_PRIVATE_LIBS}
+  PLplot::PLplot)
 target_link_libraries(foilx_figures_public PUBLIC foilx_public)
 target_link_options(foilx_figures_public PRIVATE "LINKER:--exclude-libs,ALL")
 
 # The command line: a client of the library, never part of it. It links the
-# static core and the figure layer, and PLplot only through the stubs of
-# cmake/lazy_plplot.sh: every exported function of libplplot gets a stub that
-# dlopen()s PLplot on the first call, so commands that draw nothing never load
-# it (notes/api.md, "Start-up"). x86-64 only; elsewhere PLplot is linked.
+# static core and the figure layer. Start-up (issue 13, notes/api.md): the
+# libraries that only some commands use are loaded on their first call
+# (cmake/lazy_stubs.sh: a stub per exported function, dlopen on first use):
+# PLplot (figures), MPI (mpirun), Calcium (closed forms of bifurcation
+# values) and the OpenMP runtime (parallel loops); GSL, used by every
+# integration, is linked statically (Debian ships libgsl.a), which saves the
+# loader its 3000 relocations. FOILX_LAZY: x86-64 Linux only; elsewhere, or
+# OFF, everything is linked as usual.
 file(GLOB FOILX_CMD_SOURCES CONFIGURE_DEPENDS src/cli/*.c)
 add_executable(foilx_cli ${FOILX_CMD_SOURCES})
 set_target_properties(foilx_cli PROPERTIES OUTPUT_NAME foilx)
 target_include_directories(foilx_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
 target_link_libraries(foilx_cli PRIVATE foilx_figures_core foilx_core)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
-  option(FOILX_LAZY_PLPLOT "The command line loads PLplot on the first figure only" ON)
+  option(FOILX_LAZY "The command line loads PLplot, MPI, Calcium and OpenMP on first use" ON)
 else()
-  option(FOILX_LAZY_PLPLOT "The command line loads PLplot on the first figure only" OFF)
+  option(FOILX_LAZY "The command line loads PLplot, MPI, Calcium and OpenMP on first use" OFF)
 endif()
-if(FOILX_LAZY_PLPLOT)
+set(FOILX_LAZY_PLPLOT ${FOILX_LAZY})
+
+# foilx_lazy(TAG LIBRARY): the command line calls LIBRARY through stubs
+function(foilx_lazy tag lib)
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/lazy_${tag})
+  add_custom_command(OUTPUT ${_out}.S ${_out}.c
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cmake/lazy_stubs.sh "${lib}" ${tag} ${_out}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/lazy_stubs.sh "${lib}"
+    COMMENT "Stubs that load ${lib} on first use")
+  target_sources(foilx_cli PRIVATE ${_out}.S ${_out}.c)
+endfunction()
+
+if(FOILX_LAZY)
   enable_language(ASM)
-  set(_stubs ${CMAKE_CURRENT_BINARY_DIR}/lazy_plplot_stubs.S)
-  add_custom_command(OUTPUT ${_stubs}
-    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cmake/lazy_plplot.sh "${PLPLOT_LIBRARY}" ${_stubs}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/lazy_plplot.sh "${PLPLOT_LIBRARY}"
-    COMMENT "Stubs that load PLplot on first use")
-  target_sources(foilx_cli PRIVATE ${_stubs})
-  target_compile_definitions(foilx_cli PRIVATE FOILX_LAZY_PLPLOT)
+  target_compile_definitions(foilx_cli PRIVATE FOILX_LAZY FOILX_LAZY_PLPLOT)
   target_link_libraries(foilx_cli PRIVATE ${CMAKE_DL_LIBS})
+  foilx_lazy(plplot "${PLPLOT_LIBRARY}")
+  foilx_lazy(calcium "${CALCIUM_LIBRARY}")
+  # the OpenMP runtime: compiled with -fopenmp, libgomp reached through stubs
+  if(OpenMP_C_FOUND)
+    target_compile_options(foilx_cli PRIVATE $<$<COMPILE_LANGUAGE:C>:${OpenMP_C_FLAGS}>)
+    foreach(_l ${OpenMP_C_LIB_NAMES})
+      if(_l STREQUAL "gomp")
+        foilx_lazy(gomp "${OpenMP_gomp_LIBRARY}")
+      endif()
+    endforeach()
+  endif()
+  find_library(FOILX_GSL_STATIC NAMES libgsl.a)
+  find_library(FOILX_GSLCBLAS_STATIC NAMES libgslcblas.a)
+  if(FOILX_GSL_STATIC AND FOILX_GSLCBLAS_STATIC AND NOT FOILX_SANITIZE AND NOT FOILX_TSAN)
+    target_link_libraries(foilx_cli PRIVATE ${FOILX_GSL_STATIC} ${FOILX_GSLCBLAS_STATIC})
+  else()
+    target_link_libraries(foilx_cli PRIVATE ${FOILX_GSL_LIBS})
+  endif()
+  # (a figure needs libplplot, which the loader finds by its SONAME)
 else()
-  target_link_libraries(foilx_cli PRIVATE PLplot::PLplot)
+  target_link_libraries(foilx_cli PRIVATE PLplot::PLplot ${FOILX_PRIVATE_LIBS})
 endif()
 
 # MPI (foilx sweep under mpirun): only the command line links it, never libfoilx.
@@ -173,9 +212,30 @@ if(FOILX_MPI)
   if(NOT MPI_C_FOUND)
     message(FATAL_ERROR "FOILX_MPI=ON but no MPI for C was found (Debian: libopenmpi-dev)")
   endif()
-  target_link_libraries(foilx_cli PRIVATE MPI::MPI_C)
   target_compile_definitions(foilx_cli PRIVATE FOILX_MPI)
-  message(STATUS "FOILX_MPI: foilx sweep with MPI ${MPI_C_VERSION}")
+  # Open MPI, lazily: the functions through stubs, the predefined handles
+  # (data) through cmake/lazy_mpi.h; any other MPI is linked
+  set(_libmpi "")
+  foreach(_l ${MPI_C_LIBRARIES})
+    if(_l MATCHES "/libmpi\\.so$")
+      set(_libmpi ${_l})
+    endif()
+  endforeach()
+  set(_ompi "")
+  if(EXISTS "${MPI_C_HEADER_DIR}/mpi.h")
+    file(STRINGS "${MPI_C_HEADER_DIR}/mpi.h" _ompi REGEX "define OMPI_PREDEFINED_GLOBAL")
+  endif()
+  if(FOILX_LAZY AND _libmpi AND _ompi)
+    target_include_directories(foilx_cli PRIVATE ${MPI_C_INCLUDE_DIRS})
+    target_compile_definitions(foilx_cli PRIVATE FOILX_LAZY_MPI ${MPI_C_COMPILE_DEFINITIONS})
+    target_compile_options(foilx_cli PRIVATE
+      "$<$<COMPILE_LANGUAGE:C>:SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/cmake/lazy_mpi.h>")
+    foilx_lazy(mpi "${_libmpi}")
+    message(STATUS "FOILX_MPI: foilx sweep with MPI ${MPI_C_VERSION}, loaded on first use")
+  else()
+    target_link_libraries(foilx_cli PRIVATE MPI::MPI_C)
+    message(STATUS "FOILX_MPI: foilx sweep with MPI ${MPI_C_VERSION}")
+  endif()
 endif()
 find_package(Threads REQUIRED)
 target_link_libraries(foilx_cli PRIVATE Threads::Threads)

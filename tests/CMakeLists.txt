@@ -61,7 +61,7 @@ add_test(NAME installed_pkgconfig
 set_tests_properties(installed_pkgconfig PROPERTIES TIMEOUT 600)
 
 # libfoilx exports the public names only; PLplot is needed by the figures library only.
-if(FOILX_LAZY_PLPLOT)
+if(FOILX_LAZY)
   set(_lazy 1)
 else()
   set(_lazy 0)
