@@ -24,6 +24,7 @@
 #include "foilx_params.h"
 #include "foilx_equilibria.h"
 #include "foilx_dynamics.h"
+#include "foilx_bifurcation.h"
 
 /* The version of the headers; foilx_version() is the library's. */
 #define FOILX_VERSION_STRING "0.1.0"

@@ -1,0 +1,93 @@
+/* Certified bifurcation values in the parameter a, for exact q1, q2, R
+   (rho and m do not move equilibria), and the certified number of
+   equilibria on every open interval between them.
+
+   With status FOILX_OK: crit[0..ncrit-1] (ascending) are all the values of
+   a in (lo, hi) where the number of equilibria can change, each the only
+   root of its irreducible integer polynomial in its isolating interval
+   [lo, hi] (exact rationals) and in the ball value; between consecutive
+   values (and the ends of the range) the count is constant and cell[k]
+   gives it at a rational witness, certified twice (two independent
+   enumerations that agree). FOILX_UNDECIDED: reason says what was not
+   decided (some cells may still be certified: see cell[k].status). */
+#ifndef FOILX_BIFURCATION_PUBLIC_H
+#define FOILX_BIFURCATION_PUBLIC_H
+
+#include <flint/fmpq.h>
+#include <flint/fmpz_poly.h>
+#include <arb.h>
+#include "foilx_export.h"
+#include "foilx_status.h"
+#include "foilx_params.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct
+{
+    fmpz_poly_t poly;      /* irreducible defining polynomial in a */
+    arb_t value;           /* certified ball */
+    fmpq_t lo, hi;         /* isolating interval with rational ends */
+    char *closed_form;     /* e.g. "Div(Sqrt(2), 4)" (Calcium's notation), or "" */
+    char *origin;          /* which critical polynomials vanish there, in words */
+}
+foilx_critical_value_struct;
+
+typedef struct
+{
+    fmpq_t witness;        /* a rational a inside the cell */
+    foilx_status status;   /* FOILX_OK: the count below is certified */
+    slong n;               /* equilibria at the witness (and on the whole cell) */
+    slong n_axis, n_off;   /* on y = 0, off it (counting y and -y) */
+    slong n_max, n_min, n_saddle, n_type_undecided;   /* critical points of U by type */
+}
+foilx_cell_struct;
+
+typedef struct
+{
+    foilx_status status;
+    char *reason;          /* "" when FOILX_OK */
+    slong ncrit;
+    foilx_critical_value_struct *crit;
+    slong ncell;           /* ncrit + 1 (0 when refused) */
+    foilx_cell_struct *cell;
+    fmpq_t lo, hi;         /* the range of a used */
+    int claim_checked;     /* q1 = q2 only: the paper's claim that every equilibrium */
+    int claim_proven;      /* lies on an axis, for every a > 0, was checked / proven */
+    char *claim_text;      /* the certificate in words, or "" */
+    double seconds;
+}
+foilx_bifurcation_struct;
+
+typedef foilx_bifurcation_struct foilx_bifurcation_t[1];
+
+FOILX_API void foilx_bifurcation_init(foilx_bifurcation_t T);
+FOILX_API void foilx_bifurcation_clear(foilx_bifurcation_t T);
+
+typedef struct
+{
+    fmpq_t lo, hi;         /* the range of a (default 0 to 5); 0 <= lo < hi, at most 40 digits */
+    slong prec;            /* isolation precision in bits (default 128; 32 .. 8192) */
+}
+foilx_bifurcation_opts_struct;
+
+typedef foilx_bifurcation_opts_struct foilx_bifurcation_opts_t[1];
+
+FOILX_API void foilx_bifurcation_opts_init(foilx_bifurcation_opts_t o);
+FOILX_API void foilx_bifurcation_opts_clear(foilx_bifurcation_opts_t o);
+
+/* The table for q1, q2, R of p (a is not used); o NULL: the defaults.
+   Returns T->status: FOILX_OK, FOILX_UNDECIDED, FOILX_EDOMAIN or
+   FOILX_ELIMIT (q1, q2, R or the range refused: numbers of at most 40
+   digits here; T->reason says why), FOILX_EOPTION (the precision) or
+   FOILX_ENOMEM. T is overwritten. Seconds for the paper's cases; the
+   eliminations grow fast with the size of the numbers. */
+FOILX_API foilx_status foilx_bifurcation_compute(foilx_bifurcation_t T, const foilx_params *p,
+                                                 const foilx_bifurcation_opts_t o);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,98 @@
+/* The public bifurcation tables (foilx_bifurcation.h) for q1 = q2 = 1, R = 1:
+   each critical value is a root of its polynomial inside its ball and its
+   rational interval, the values ascend, sqrt(2)/4 and 1/2 are among them
+   with their closed forms, every certified cell count equals a separate
+   certified enumeration at its witness, the paper's axis claim is checked;
+   refused input gets its status. */
+#include <string.h>
+#include <foilx/foilx.h>
+#include <arb_poly.h>
+#include "harness.h"
+
+int main(void)
+{
+    foilx_params *p = foilx_params_new();
+    foilx_bifurcation_t T;
+    foilx_bifurcation_opts_t o;
+    foilx_equilibria_t r;
+    foilx_status st;
+    foilx_bifurcation_init(T);
+    foilx_bifurcation_opts_init(o);
+    foilx_equilibria_init(r);
+    foilx_params_set_si(p, "q1", 1, 1);
+    foilx_params_set_si(p, "q2", 1, 1);
+    st = foilx_bifurcation_compute(T, p, NULL);
+    TEST_CHECK(st == FOILX_OK && T->status == FOILX_OK && T->reason[0] == '\0' && T->ncrit >= 3
+               && T->ncell == T->ncrit + 1, "status %d (%s), %ld values", (int) st, T->reason, (long) T->ncrit);
+    int have_s2 = 0, have_half = 0;
+    arb_t s2, y, half;
+    arb_poly_t P;
+    arb_init(s2); arb_init(y); arb_init(half); arb_poly_init(P);
+    arb_set_ui(s2, 2);
+    arb_sqrt(s2, s2, 128);
+    arb_mul_2exp_si(s2, s2, -2);
+    arb_set_d(half, 0.5);
+    for (slong i = 0; i < T->ncrit; i++)
+    {
+        const foilx_critical_value_struct *c = T->crit + i;
+        arb_poly_set_fmpz_poly(P, c->poly, 128);
+        arb_poly_evaluate(y, P, c->value, 128);
+        TEST_CHECK(arb_contains_zero(y), "value %ld is a root of its polynomial", (long) i);
+        TEST_CHECK(fmpq_cmp(c->lo, c->hi) <= 0 && fmpq_cmp(c->lo, T->lo) >= 0 && fmpq_cmp(c->hi, T->hi) <= 0,
+                   "interval %ld", (long) i);
+        if (i > 0)
+            TEST_CHECK(fmpq_cmp(T->crit[i - 1].hi, c->lo) <= 0, "ascending at %ld", (long) i);
+        TEST_CHECK(c->origin[0] != '\0', "origin %ld", (long) i);
+        if (arb_overlaps(c->value, s2))
+            have_s2 += !strcmp(c->closed_form, "Div(Sqrt(2), 4)");
+        if (arb_equal(c->value, half))
+            have_half += !strcmp(c->closed_form, "Div(1, 2)");
+    }
+    TEST_CHECK(have_s2 == 1 && have_half == 1, "sqrt(2)/4 %d, 1/2 %d", have_s2, have_half);
+    for (slong k = 0; k < T->ncell; k++)
+    {
+        const foilx_cell_struct *c = T->cell + k;
+        TEST_CHECK(c->n == c->n_axis + c->n_off && c->n_max + c->n_min + c->n_saddle + c->n_type_undecided == c->n,
+                   "cell %ld counts", (long) k);
+        if (k > 0)
+            TEST_CHECK(fmpq_cmp(T->crit[k - 1].hi, c->witness) < 0, "witness %ld after its value", (long) k);
+        if (k < T->ncrit)
+            TEST_CHECK(fmpq_cmp(c->witness, T->crit[k].lo) < 0, "witness %ld before the next value", (long) k);
+        if (c->status != FOILX_OK || fmpq_sgn(c->witness) <= 0)
+            continue;
+        fmpq_t w;
+        fmpq_init(w);
+        fmpq_set(w, T->cell[k].witness);
+        foilx_params_set_fmpq(p, "a", w);
+        fmpq_clear(w);
+        st = foilx_equilibria_solve(r, p, NULL);
+        TEST_CHECK(st == FOILX_OK && r->n == c->n, "cell %ld: table %ld, enumeration %ld", (long) k, (long) c->n,
+                   (long) r->n);
+    }
+    TEST_CHECK(T->claim_checked && T->claim_text[0] != '\0', "the axis claim checked for q1 = q2");
+    arb_clear(s2); arb_clear(y); arb_clear(half); arb_poly_clear(P);
+
+    /* refused input */
+    o->prec = 16;
+    TEST_CHECK(foilx_bifurcation_compute(T, p, o) == FOILX_EOPTION && T->ncrit == 0 && T->reason[0], "prec 16");
+    o->prec = 128;
+    fmpq_set_si(o->lo, 3, 1);
+    fmpq_set_si(o->hi, 2, 1);
+    TEST_CHECK(foilx_bifurcation_compute(T, p, o) == FOILX_EDOMAIN, "empty range: %s", T->reason);
+    {
+        char big[60];
+        memset(big, '9', 50);
+        big[50] = '\0';
+        foilx_params_set_string(p, "R", big);
+        TEST_CHECK(foilx_bifurcation_compute(T, p, NULL) == FOILX_ELIMIT && T->reason[0] == 'R', "R: %s", T->reason);
+        foilx_params_set_si(p, "R", 1, 1);
+        foilx_params_set_si(p, "q1", 0, 1);
+        foilx_params_set_si(p, "q2", 0, 1);
+        TEST_CHECK(foilx_bifurcation_compute(T, p, NULL) == FOILX_EDOMAIN, "q = 0: %s", T->reason);
+    }
+    foilx_bifurcation_clear(T);
+    foilx_bifurcation_opts_clear(o);
+    foilx_equilibria_clear(r);
+    foilx_params_free(p);
+    return foilx_test_finish("t_api_bifurcation");
+}
