@@ -59,6 +59,11 @@ endif()
 add_test(NAME installed_pkgconfig
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/installed/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/installed "${FOILX_CONSUMER_FLAGS}")
 set_tests_properties(installed_pkgconfig PROPERTIES TIMEOUT 600)
+if(FOILX_SANITIZE)
+  # the figures program draws through PLplot/cairo: their caches as for t_fig
+  set_tests_properties(installed_pkgconfig PROPERTIES ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+endif()
 
 # libfoilx exports the public names only; PLplot is needed by the figures library only.
 if(FOILX_LAZY)
