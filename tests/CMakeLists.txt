@@ -64,6 +64,10 @@ if(FOILX_SANITIZE)
   set_tests_properties(installed_pkgconfig PROPERTIES ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endif()
+if(FOILX_TSAN)
+  set_tests_properties(installed_pkgconfig PROPERTIES ENVIRONMENT
+    "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp:halt_on_error=1:exitcode=66")
+endif()
 
 # libfoilx exports the public names only; PLplot is needed by the figures library only.
 if(FOILX_LAZY)
