@@ -122,3 +122,8 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# Man pages and bash completion from the --help texts (man/); the Python
+# bindings (python/, FOILX_PYTHON).
+add_subdirectory(man)
+add_subdirectory(python)
