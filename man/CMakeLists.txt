@@ -15,3 +15,7 @@ if(BUILD_TESTING)
   add_test(NAME man_pages COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check.sh
     $<TARGET_FILE:foilx_cli> ${CMAKE_CURRENT_BINARY_DIR})
 endif()
+if(BUILD_TESTING)
+  add_test(NAME installed_man COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/installed_check.sh
+    ${CMAKE_BINARY_DIR} $<TARGET_FILE:foilx_cli>)
+endif()

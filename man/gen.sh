@@ -99,14 +99,22 @@ for c in $commands; do
         /^Usage: / { u = 1 }
         u && /^$/ { u = 0 }
         u { n = split($0, t, /[][ ]+/)
-            for (i = 1; i < n; i++) if (t[i] ~ /^--/ && t[i + 1] ~ /\|/ && t[i + 1] !~ /^--/) {
-                ch = t[i + 1]; gsub(/\|+$/, "", ch); gsub(/\|/, " ", ch); choice[t[i]] = ch } }
+            for (i = 1; i <= n; i++) if (t[i] ~ /^--[A-Za-z0-9-]+$/) {
+                # options of the synopsis, for a command whose help has no option table
+                if (!(t[i] in uopt)) { uopt[t[i]] = i < n && t[i + 1] ~ /^[A-Z]/ && t[i + 1] !~ /\.\.\.$/ ? t[i + 1] : ""; uorder = uorder " " t[i] }
+                if (i < n && t[i + 1] ~ /\|/ && t[i + 1] !~ /^--/) {
+                    ch = t[i + 1]; gsub(/\|+$/, "", ch); gsub(/\|/, " ", ch); choice[t[i]] = ch } } }
         /^Options:$/ { o = 1; next }
         o && /^$/ { o = 0 }
         o && /^  --/ { parse_opt($0)
             all = all " " OPT
             if (META != "") { val = val " " OPT; meta[OPT] = META } }
-        END { printf "%s|%s|%s|", cmd, all, val
+        END { if (all == "") {
+                  m = split(uorder, w, " ")
+                  for (i = 1; i <= m; i++) {
+                      all = all " " w[i]
+                      if (uopt[w[i]] != "") { val = val " " w[i]; meta[w[i]] = uopt[w[i]] } } }
+              printf "%s|%s|%s|", cmd, all, val
               for (k in meta) {
                   # "--batch FILE|-" is a metavariable with alternatives, not a choice
                   if (k in choice && (" " choice[k] " ") ~ (" " meta[k] " ")) delete choice[k]
