@@ -398,8 +398,11 @@ def scatter(E, *, b0=(-6, 6), n: int = 1201, y0=-30, early: bool = True,
             epsabs=None, epsrel=None, contact_gap=None, r_far=None, max_steps=None) -> Scatter:
     """Scattering runs from (b0_k, y0) upwards at energy E for n impact
     parameters b0_k evenly over the range b0 (as `foilx scatter`): the angle
-    theta and the final impact parameter b1 of each escaping run. HEURISTIC."""
+    theta and the final impact parameter b1 of each escaping run. HEURISTIC.
+    r_far defaults to 300, as in the command."""
     blo, bhi = _range("b0", b0)
+    if r_far is None:
+        r_far = 300.0   # the command's escape radius for scattering (y0 = -30 is far out)
     so = (_float("E", E), _float("y0", y0), blo, bhi, _int("n", n), 1 if early else 0)
     o = _dyn_opts(2000.0, tmax, stepper, epsabs, epsrel, contact_gap, r_far, max_steps)
     r = _foilx.scatter(_params_arg(a, q1, q2, R, rho, m), o, so)
