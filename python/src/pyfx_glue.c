@@ -7,9 +7,14 @@
 #include <flint/flint.h>
 #include <flint/fmpz_poly.h>
 #include <gsl/gsl_errno.h>
-#include "foilx.h"
+#include "params.h"
+#include "poly_equilibria.h"
+#include "cont_bif.h"
+#include "model.h"
+#include "dyn_integrate.h"
 #include "dyn_basins.h"
 #include "dyn_scatter.h"
+#include "output.h"
 #include "pyfx_glue.h"
 
 struct pyfx_params { foilx_params_t p; };

@@ -1,9 +1,9 @@
 /* The one file between the Python extension (_foilx.c) and libfoilx: plain C
    types in and out (decimal strings, doubles, byte arrays), so that the
    extension never sees an Arb, FLINT or foilx type. Today it is written
-   against the library's internal headers (src/foilx.h and the dynamics
-   headers); moving to the public API (<foilx/foilx.h>) means rewriting
-   pyfx_glue.c only.
+   against the library's internal module headers (params.h,
+   poly_equilibria.h, cont_bif.h, dyn_*.h, output.h); moving to the public
+   API (<foilx/foilx.h>) means rewriting pyfx_glue.c only.
 
    Every function validates its inputs and returns 0 on success, or
    PYFX_BAD_INPUT with a one-line message naming the bad value in msg (the

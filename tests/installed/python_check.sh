@@ -21,13 +21,16 @@ awk '/<!-- example -->/ {f = 1} f && /^```text/ {c = 1; next} c && /^```/ {exit}
 cat > "$prefix/where.py" <<'PYEOF'
 import sys, foilx
 prefix = sys.argv[1]
-libs = [l.split()[-1] for l in open("/proc/self/maps") if "libfoilx" in l]
+build = sys.argv[2]
+libs = [l.split()[-1] for l in open("/proc/self/maps") if "libfoilx" in l or "_foilx" in l]
 assert foilx.__file__.startswith(prefix), "foilx imported from " + foilx.__file__
-assert libs and all(l.startswith(prefix) for l in libs), "libfoilx loaded from %s" % set(libs)
+# the extension, and libfoilx unless the extension holds the core itself (static)
+assert any("_foilx" in l for l in libs), "no extension mapped"
+assert all(l.startswith(prefix) and not l.startswith(build) for l in libs), "loaded: %s" % set(libs)
 print("installed_python: foilx", foilx.__version__, "from", foilx.__file__[len(prefix):])
 PYEOF
 cd "$prefix"
-env -u LD_LIBRARY_PATH PYTHONPATH="$site" PYTHONDONTWRITEBYTECODE=1 "$py" where.py "$prefix"
+env -u LD_LIBRARY_PATH PYTHONPATH="$site" PYTHONDONTWRITEBYTECODE=1 "$py" where.py "$prefix" "$(cd "$build" && pwd)"
 env -u LD_LIBRARY_PATH PYTHONPATH="$site" PYTHONDONTWRITEBYTECODE=1 "$py" example.py > got.txt
 if ! diff -u expected.txt got.txt; then
     echo "installed_python: the example's output differs from notes/python.md"
