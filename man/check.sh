@@ -58,6 +58,7 @@ if command -v bash >/dev/null 2>&1 && [ -s "$comp" ]; then
         complete_words foilx equilibria --format "" > "$tmp/format.got"
         complete_words foilx equilibria --a "" > "$tmp/value.got"
         complete_words foilx equilibria --di > "$tmp/prefix.got"
+        complete_words foilx equilibria --format = j > "$tmp/eq.got"
     ' sh "$comp" "$tmp" $commands
     cmp -s "$tmp/commands.want" "$tmp/commands.got" || err "completion of the command: $(cat "$tmp/commands.got" | tr '\n' ' ')"
     for c in $commands; do
@@ -68,6 +69,7 @@ if command -v bash >/dev/null 2>&1 && [ -s "$comp" ]; then
         || err "completion of equilibria --format: $(tr '\n' ' ' < "$tmp/format.got")"
     [ ! -s "$tmp/value.got" ] || err "completion after --a (a number) offers $(cat "$tmp/value.got")"
     [ "$(cat "$tmp/prefix.got")" = "--digits" ] || err "completion of --di: $(cat "$tmp/prefix.got")"
+    [ "$(cat "$tmp/eq.got")" = "json" ] || err "completion of --format=j: $(cat "$tmp/eq.got")"
 fi
 [ $fail = 0 ] && echo "man_pages: PASS ($(echo $commands | wc -w) commands)"
 exit $fail

@@ -132,6 +132,12 @@ _foilx()
     local cur prev cmd opts values
     cur=${COMP_WORDS[COMP_CWORD]}
     prev=${COMP_WORDS[COMP_CWORD-1]}
+    # --name=value: bash splits the word at '='
+    if [ "$prev" = "=" ] && [ "$COMP_CWORD" -ge 2 ]; then
+        prev=${COMP_WORDS[COMP_CWORD-2]}
+    elif [ "$cur" = "=" ]; then
+        prev=${COMP_WORDS[COMP_CWORD-1]}; cur=""
+    fi
     COMPREPLY=()
     if [ "$COMP_CWORD" -eq 1 ]; then
 EOF
