@@ -21,6 +21,7 @@ else()
   endif()
   message(STATUS "Python bindings off: no Python 3 headers or numpy (Debian: python3-dev python3-numpy)")
 endif()
+set(FOILX_PYTHON "${FOILX_PYTHON}" CACHE BOOL "Build the Python bindings (import foilx)")   # the type of a -D without one
 if(NOT FOILX_PYTHON)
   return()
 endif()
