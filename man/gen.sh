@@ -79,9 +79,10 @@ for c in $commands; do
         BEGIN { printf ".TH FOILX\\-%s 1 \"\" \"foilx %s\" \"foilx manual\"\n", toupper(cmd), ver
                 printf ".SH NAME\nfoilx\\-%s \\- %s\n", cmd, esc(summary)
                 state = "usage" }
-        state == "usage" && /^Usage: / { sub(/^Usage: /, "       "); print ".SH SYNOPSIS\n.nf"; print esc($0); next }
+        # the synopsis without "Usage: ", its continuation lines shifted as much
+        state == "usage" && /^Usage: / { sub(/^Usage: /, ""); print ".SH SYNOPSIS\n.nf"; print esc($0); next }
         state == "usage" && /^$/ { print ".fi\n.SH DESCRIPTION"; state = "desc"; next }
-        state == "usage" { print esc($0); next }
+        state == "usage" { sub(/^       /, ""); print esc($0); next }
         state == "desc" && /^Options:$/ { print ".SH OPTIONS"; state = "opts"; next }
         state == "desc" && /^$/ { para = 1; next }
         state == "desc" { if (para) { print ".PP"; para = 0 } print esc($0); next }
