@@ -33,14 +33,12 @@ message(STATUS "FOILX_PYTHON: foilx for ${Python3_EXECUTABLE} ${Python3_VERSION}
 # The package in the build tree: build/python/foilx (PYTHONPATH=build/python).
 set(FOILX_PY_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR})
 Python3_add_library(foilx_python MODULE WITH_SOABI src/_foilx.c src/pyfx_glue.c)
-# The glue uses internal names: with a static core of every name (foilx_core,
-# once libfoilx.so exports the public API only) the extension carries its own
-# copy of it (no PLplot); otherwise it links the library target foilx.
-if(TARGET foilx_core)
-  target_link_libraries(foilx_python PRIVATE foilx_core)
-else()
-  target_link_libraries(foilx_python PRIVATE foilx)
-endif()
+# The glue uses internal names: the target foilx has them all (the shared
+# library today; a static core once libfoilx.so exports the public API only,
+# and the extension then carries its own copy). --as-needed: no NEEDED entry
+# for what the extension does not call (PLplot).
+target_link_libraries(foilx_python PRIVATE foilx)
+target_link_options(foilx_python PRIVATE "LINKER:--as-needed")
 target_include_directories(foilx_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_target_properties(foilx_python PROPERTIES OUTPUT_NAME _foilx
   LIBRARY_OUTPUT_DIRECTORY ${FOILX_PY_BUILD_DIR}/foilx C_VISIBILITY_PRESET hidden)
