@@ -24,7 +24,7 @@ static const char usage_text[] =
     "escapes of the trajectory from the initial position) as points found by bisection on the\n"
     "outcome (HEURISTIC floating-point integration, see foilx orbit). Each point is a bracket\n"
     "[lo, hi] whose ends carry the two labels; the ends are re-integrated with three check\n"
-    "integrators (the stepper at tolerances 1e-10 and 1e-13, and rkck at 1e-11) and, if they\n"
+    "integrators (the stepper at tolerances 1e-10 and 1e-13, and rkck at 1e-12) and, if they\n"
     "disagree, the bisection steps back to the smallest bracket whose ends all agree\n"
     "(status backed-off; the achieved width is reported). --tol 0 bisects to double\n"
     "resolution first: the width reported then measures how close to the boundary the labels\n"

@@ -96,7 +96,7 @@ dyn_boundary_check dyn_boundary_check_get(const char *primary, int i)
     if (i >= 2)
     {
         c.stepper = strcmp(primary, "rkck") ? "rkck" : "rk8pd";
-        c.eps = 1e-11;
+        c.eps = 1e-12;
     }
     return c;
 }

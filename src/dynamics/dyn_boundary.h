@@ -9,7 +9,7 @@
    outcome is decided by long trajectories, and a label is only as good as
    the integration. Every final bracket end is re-integrated with the check
    integrators dyn_boundary_checks (the primary method at tolerances 1e-10
-   and 1e-13, and another method, rkck, at 1e-11); a bracket is "trusted"
+   and 1e-13, and another method, rkck, at 1e-12); a bracket is "trusted"
    when every check gives the label the primary integrator gave. If an end
    is not confirmed, the bisection steps back through its history to the
    smallest bracket whose two ends are confirmed, and reports that width
@@ -87,7 +87,7 @@ int dyn_boundary_label(dyn_result_t r, dyn_integrator_t integ, dyn_init_kind ini
 #define NDYN_BOUNDARY_CHECKS 3
 typedef struct { const char *stepper; double eps; } dyn_boundary_check;
 /* The i-th check for the primary stepper: (primary, 1e-10), (primary, 1e-13),
-   and rkck at 1e-11 (rk8pd at 1e-11 when the primary is rkck). */
+   and rkck at 1e-12 (rk8pd at 1e-12 when the primary is rkck). */
 dyn_boundary_check dyn_boundary_check_get(const char *primary, int i);
 
 /* Why a point's bisection stopped. */
