@@ -37,6 +37,7 @@ static const command commands[] = {
     { "streamlines", cmd_streamlines, "streamlines around the foil at rest (Figs. 9, 12)" },
     { "basins", cmd_basins, "basins of the sources on the plane of initial positions (Figs. 5, 6)" },
     { "boundary", cmd_boundary, "basin boundaries as curves: bisection and continuation (heuristic)" },
+    { "dimension", cmd_dimension, "box-counting dimension and uncertainty exponent of Figs. 5-7 boundaries" },
     { "scatter", cmd_scatter, "scattering angle and deviation against b0 (Figs. 7, 8)" },
     { "sweep", cmd_sweep, "outcome fractions across a parameter (MPI, resume, shards)" }, { "merge", cmd_merge, "the files of a sweep from its shards" },
 

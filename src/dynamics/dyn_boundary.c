@@ -256,6 +256,29 @@ void dyn_boundary_bisect(dyn_boundary_point *pt, dyn_integrator_struct *integ,
         pt->t_hi = (label_at(&T, &t, integ, bo, b), t);
 }
 
+int dyn_boundary_early(dyn_early_t e, const model_d_t M, const dyn_opts_t o, const dyn_boundary_opts_t bo)
+{
+    double Emax = -HUGE_VAL, s[4];
+    memset(e, 0, sizeof *e);
+    for (int j = 0; j <= 200; j++)
+        for (int i = 0; i <= 200; i++)
+        {
+            double x = bo->xlo + i * (bo->xhi - bo->xlo) / 200, y = bo->ylo + j * (bo->yhi - bo->ylo) / 200;
+            if (!model_d_in_domain(M, x, y))
+                continue;
+            dyn_boundary_initial(s, M, bo->init, bo->V, x, y);
+            Emax = fmax(Emax, model_d_hamiltonian(M, s));
+        }
+    if (!isfinite(Emax))
+        return 0;
+    foilx_params_t pp;
+    Emax += 1e-3 * fabs(Emax);
+    dyn_early_params(pp, M);
+    int n = dyn_early_certify(e, pp, Emax, o->contact_gap, 64);
+    foilx_params_clear(pp);
+    return n;
+}
+
 /* ---- the shared set-up: capture annuli, integrators per thread ---- */
 
 typedef struct
@@ -271,32 +294,8 @@ static int ctx_init(ctx_struct *C, const model_d_t M, const dyn_opts_t o, const 
     memset(C, 0, sizeof *C);
     dyn_opts_struct ow = *o;
     ow.early = NULL;
-    if (bo->early)
-    {
-        /* Capture annuli for (a little above) the largest initial energy seen
-           on a 201 x 201 sample of the window; a start of higher energy just
-           is not decided early (dyn_early_decided checks E <= E_max). */
-        double Emax = -HUGE_VAL, s[4];
-        for (int j = 0; j <= 200; j++)
-            for (int i = 0; i <= 200; i++)
-            {
-                double x = bo->xlo + i * (bo->xhi - bo->xlo) / 200, y = bo->ylo + j * (bo->yhi - bo->ylo) / 200;
-                if (!model_d_in_domain(M, x, y))
-                    continue;
-                dyn_boundary_initial(s, M, bo->init, bo->V, x, y);
-                Emax = fmax(Emax, model_d_hamiltonian(M, s));
-            }
-        if (isfinite(Emax))
-        {
-            foilx_params_t pp;
-            Emax += 1e-3 * fabs(Emax);
-            dyn_early_params(pp, M);
-            dyn_early_certify(&C->early, pp, Emax, o->contact_gap, 64);
-            foilx_params_clear(pp);
-            if (C->early.ok[0] || C->early.ok[1])
-                ow.early = &C->early;
-        }
-    }
+    if (bo->early && dyn_boundary_early(&C->early, M, o, bo) > 0)
+        ow.early = &C->early;
     C->nthreads = 1;
 #ifdef _OPENMP
     C->nthreads = omp_get_max_threads();

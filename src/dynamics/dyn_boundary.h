@@ -82,6 +82,12 @@ void dyn_boundary_initial(double *s, const model_d_t M, dyn_init_kind init, doub
 int dyn_boundary_label(dyn_result_t r, dyn_integrator_t integ, dyn_init_kind init, double V,
                        double x, double y);
 
+/* Capture annuli (dyn_early.h) for (a little above) the largest initial
+   energy on a 201 x 201 sample of the window of bo; returns the number of
+   sources with a proven annulus. A start of higher energy is simply not
+   decided early (dyn_early_decided checks E <= E_max). */
+int dyn_boundary_early(dyn_early_t e, const model_d_t M, const dyn_opts_t o, const dyn_boundary_opts_t bo);
+
 /* The check integrators: NDYN_BOUNDARY_CHECKS variants of the primary
    options (stepper, epsabs = epsrel). */
 #define NDYN_BOUNDARY_CHECKS 3
