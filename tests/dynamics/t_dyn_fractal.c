@@ -108,7 +108,7 @@ int main(void)
     /* Cantor set. */
     dyn_fractal_opts_init(fo);
     fo->nlines = 16;
-    fo->kmax = 26;
+    fo->kmax = 26;   /* a shallower range (levels to 20) biases alpha up: 0.385 [0.371, 0.397] */
     TEST_CHECK(dyn_fractal_compute(F, cantor_label, &L, fo) == 0, "cantor");
     report("cantor", F);
     TEST_CHECK(F->dbox.lo <= dC && dC <= F->dbox.hi && F->dbox.hi - F->dbox.lo < 0.1,
