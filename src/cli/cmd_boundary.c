@@ -51,6 +51,7 @@ static const cli_opt opts[] = {
     { "max-turn", "RAD", "largest turn of the curve per step (default 0.3)" },
     { "max-points", "N", "points per branch (default 4000)" },
     { "no-early", NULL, "no early classification by the proven capture annuli" },
+    { "no-progress", NULL, "no progress reports (a bar on a terminal, else a line every 10 s)" },
     DYN_CLI_OPTS,
     { "format", "FMT", "text (default), json or csv on standard output" },
     { "csv", "FILE", "CSV of the points (- for standard output)" },
@@ -332,8 +333,8 @@ int cmd_boundary(int argc, char **argv)
     int line = 0;
     if (!cli_params(p, c) || !dyn_cli_opts(o, c, 2000)
         || !cli_long(&n, c, "n", 200, 2, 4000)
-        || !cli_long(&nscan, c, "nscan", 400, 2, 1000000)
-        || !cli_long(&maxp, c, "max-points", 4000, 1, 1000000)
+        || !cli_long(&nscan, c, "nscan", 400, 2, 100000)
+        || !cli_long(&maxp, c, "max-points", 4000, 1, 100000)
         || !cli_choice(&init, c, "init", "rest", "rest|aimed")
         || !cli_choice(&format, c, "format", "text", "text|json|csv")
         || !dyn_cli_number(&bo->V, c, "V", "1.5")
@@ -427,7 +428,15 @@ int cmd_boundary(int argc, char **argv)
     dyn_basins_t G;
     dyn_basins_init(G);
     status = 1;
+    dyn_cli_progress_struct prog;
+    dyn_cli_progress_init(&prog);
+    if (!cli_has(c, "no-progress"))
+    {
+        bo->progress = dyn_cli_progress;
+        bo->progress_data = &prog;
+    }
     int r = line ? dyn_boundary_line(B, M, o, bo, Y) : dyn_boundary_trace(B, M, o, bo);
+    dyn_cli_progress_end(&prog);
     if (r != 0)
     {
         cli_error(c, "the computation failed (out of memory?)");

@@ -44,6 +44,7 @@ static const cli_opt opts[] = {
     { "E", "E", "Fig. 7: energy (default 1)" },
     { "y0", "Y0", "Fig. 7: start line (default -30)" },
     { "no-early", NULL, "no early classification by the proven capture annuli" },
+    { "no-progress", NULL, "no progress reports (a bar on a terminal, else a line every 10 s)" },
     DYN_CLI_OPTS,
     { "format", "FMT", "text (default) or json" },
     { NULL, NULL, NULL }
@@ -95,9 +96,9 @@ int cmd_dimension(int argc, char **argv)
     if (fig == 6 && !cli_has(c, "a"))
         foilx_params_set_str(p, "a", "3/2");
     if (!cli_params(p, c) || !dyn_cli_opts(o, c, 2000)
-        || !cli_long(&lines, c, "lines", 16, 2, 4096) || !cli_long(&kmax, c, "kmax", 30, 4, 50)
+        || !cli_long(&lines, c, "lines", 16, 2, 256) || !cli_long(&kmax, c, "kmax", 30, 4, 48)
         || !cli_long(&k0, c, "k0", 6, 1, 20) || !cli_long(&seed, c, "seed", 1, 0, 1000000000)
-        || !cli_long(&nboot, c, "nboot", 2000, 10, 1000000) || !cli_long(&maxb, c, "max-boxes", 4000, 16, 100000000)
+        || !cli_long(&nboot, c, "nboot", 2000, 10, 1000000) || !cli_long(&maxb, c, "max-boxes", 4000, 16, 100000)
         || !cli_choice(&format, c, "format", "text", "text|json")
         || !dyn_cli_number(&fg.V, c, "V", "3/2") || !dyn_cli_number(&fg.E, c, "E", "1")
         || !dyn_cli_number(&fg.y0, c, "y0", "-30"))
@@ -161,7 +162,16 @@ int cmd_dimension(int argc, char **argv)
     status = 1;
     dyn_fractal_t F;
     dyn_fractal_init(F);
-    if (dyn_fractal_fig_compute(F, &fg, M, o, fo) != 0)
+    dyn_cli_progress_struct prog;
+    dyn_cli_progress_init(&prog);
+    if (!cli_has(c, "no-progress"))
+    {
+        fo->progress = dyn_cli_progress;
+        fo->progress_data = &prog;
+    }
+    int fr = dyn_fractal_fig_compute(F, &fg, M, o, fo);
+    dyn_cli_progress_end(&prog);
+    if (fr != 0)
     {
         cli_error(c, "the computation failed (out of memory?)");
         goto out;

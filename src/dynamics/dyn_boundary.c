@@ -21,6 +21,18 @@ void dyn_boundary_opts_init(dyn_boundary_opts_t bo)
     bo->nscan = 400;
     bo->nseed = 0;
     bo->early = 1;
+    bo->progress = NULL;
+    bo->progress_data = NULL;
+}
+
+static void report(const dyn_boundary_opts_struct *bo, const char *stage, long done, long total)
+{
+    int tid = 0;
+#ifdef _OPENMP
+    tid = omp_get_thread_num();
+#endif
+    if (bo->progress && tid == 0)
+        bo->progress(bo->progress_data, stage, done, total);
 }
 
 int dyn_boundary_opts_validate(const dyn_boundary_opts_t bo, char *msg, size_t len)
@@ -32,10 +44,10 @@ int dyn_boundary_opts_validate(const dyn_boundary_opts_t bo, char *msg, size_t l
         snprintf(msg, len, "tolerance %g must be finite and >= 0", bo->tol);
     else if (bo->init == DYN_INIT_AIMED && !(bo->V >= 0 && isfinite(bo->V)))
         snprintf(msg, len, "speed V %g must be finite and >= 0", bo->V);
-    else if (bo->nscan < 2 || bo->nscan > 1000000)
-        snprintf(msg, len, "line samples %d must lie in [2, 10^6]", bo->nscan);
-    else if (bo->max_points < 1 || bo->max_points > 1000000)
-        snprintf(msg, len, "points per branch %ld must lie in [1, 10^6]", bo->max_points);
+    else if (bo->nscan < 2 || bo->nscan > 100000)
+        snprintf(msg, len, "line samples %d must lie in [2, 10^5]", bo->nscan);
+    else if (bo->max_points < 1 || bo->max_points > 100000)
+        snprintf(msg, len, "points per branch %ld must lie in [1, 10^5]", bo->max_points);
     else if (!(bo->max_turn > 0 && bo->max_turn < 1.5))
         snprintf(msg, len, "largest turn %g must lie in (0, 1.5) radians", bo->max_turn);
     else if (!(bo->h0 >= 0 && bo->hmin >= 0 && bo->hmax >= 0) || !isfinite(bo->h0 + bo->hmin + bo->hmax))
@@ -385,6 +397,8 @@ static long scan_line(long **ks, int **lab, double **xs, ctx_struct *C, tally *T
             P[0] = bo->xhi;
         (*xs)[k] = P[0];
         (*lab)[k] = label_at(&t, NULL, ctx_integ(C), bo, P);
+        if ((k & 15) == 0)
+            report(bo, "boundary: line samples", k, n);
         nev += t.nevals;
         drift = fmax(drift, t.max_drift);
     }
@@ -438,6 +452,7 @@ int dyn_boundary_line(dyn_boundary_t B, const model_d_t M, const dyn_opts_t o,
             long k = ks[c];
             double a[2] = { xs[k], Y }, b[2] = { xs[k + 1], Y };
             bisect(B->pt + c, &t, ctx_integ(&C), bo, a, lab[k], b, lab[k + 1], bo->tol, bo->check);
+            report(bo, "boundary: crossings", c, nc);
             nev += t.nevals;
             drift = fmax(drift, t.max_drift);
             tm = fmax(tm, t.max_time);
@@ -522,6 +537,7 @@ static void trace_branch(branch_pts *out, tally *T, dyn_integrator_struct *integ
     int last = 0;
     while (out->n < bo->max_points && !out->oom)
     {
+        report(bo, "boundary: tracing", out->n, bo->max_points);
         double hs = to_edge(bo, P, Tg, h);
         if (hs < h)
         {
@@ -760,6 +776,7 @@ int dyn_boundary_trace(dyn_boundary_t B, const model_d_t M, const dyn_opts_t o,
             dyn_boundary_point R, *p = B->pt + k;
             double a[2] = { p->lo[0], p->lo[1] }, b[2] = { p->hi[0], p->hi[1] };
             bisect(&R, &t, ctx_integ(&C), bo, a, p->label_lo, b, p->label_hi, bo->tol, bo->check);
+            report(bo, "boundary: refining", k, B->n);
             R.branch = p->branch;
             R.nevals += p->nevals;
             if (isnan(R.t_lo)) R.t_lo = p->t_lo;

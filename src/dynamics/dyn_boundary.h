@@ -65,6 +65,8 @@ typedef struct
                                   lines at 1/2, 1/4, 3/4, 1/8, 7/8 of the window's height, in this order */
     double seed_y[DYN_BOUNDARY_MAX_SEEDS];
     int early;                 /* proven capture annuli (default 1) */
+    dyn_progress_fn progress;  /* progress report from thread 0 (default NULL: none) */
+    void *progress_data;
 }
 dyn_boundary_opts_struct;
 

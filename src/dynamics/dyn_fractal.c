@@ -24,6 +24,8 @@ void dyn_fractal_opts_init(dyn_fractal_opts_t fo)
     fo->unc_every = 2;
     fo->nboot = 2000;
     fo->seed = 1;
+    fo->progress = NULL;
+    fo->progress_data = NULL;
 }
 
 static int fit_from(const dyn_fractal_opts_struct *fo)
@@ -444,6 +446,8 @@ int dyn_fractal_compute(dyn_fractal_t F, dyn_fractal_label_fn label, void *arg,
                           hout + (long) i * (nunc + 1), ns + (long) i * (nunc + 1));
         nev += L.nevals;
         oom |= L.oom;
+        if (fo->progress && L.tid == 0)
+            fo->progress(fo->progress_data, "dimension: lines", i + 1, M);
     }
     int status = oom ? -1 : 0;
     int ltop = fo->kmax;

@@ -67,6 +67,8 @@ typedef struct
     int unc_every;       /* f(eps) at every unc_every-th level from fit_from (default 2) */
     int nboot;           /* bootstrap resamples (default 2000) */
     unsigned long seed;  /* samples and bootstrap (default 1) */
+    void (*progress)(void *data, const char *stage, long done, long total);  /* from thread 0, or NULL */
+    void *progress_data;
 }
 dyn_fractal_opts_struct;
 
