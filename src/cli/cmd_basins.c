@@ -13,6 +13,8 @@
 #include "fig.h"
 #include "figx_plot.h"
 #include "output.h"
+#include "par_run.h"
+#include "par_runs.h"
 
 static const char usage_text[] =
     "Usage: foilx basins [--n N | --nx NX --ny NY] [--x LO:HI] [--y LO:HI]\n"
@@ -173,7 +175,7 @@ static int draw(const char *path, const model_d_t M, const foilx_params_t p, con
     return figx_close(f, path, msg, len);
 }
 
-int cmd_basins(int argc, char **argv)
+static int basins_main(int argc, char **argv)
 {
     cli_t c;
     foilx_params_t p;
@@ -234,6 +236,18 @@ int cmd_basins(int argc, char **argv)
     model_d_init(M, p);
     dyn_basins_t B;
     dyn_basins_init(B);
+    /* mpirun: the trajectories of each level across the ranks (par_runs.h). */
+    par_runs_struct pr = { bo->progress, bo->progress_data, "basins", 0 };
+    if (par_size() > 1 && par_rank() != 0)
+    {
+        status = par_runs_serve() == 0 ? 0 : 1;
+        goto done;
+    }
+    if (par_size() > 1)
+    {
+        bo->runs = par_runs;
+        bo->runs_data = &pr;
+    }
     status = 1;
     int computed = dyn_basins_compute(B, M, o, bo);
     dyn_cli_progress_end(&prog);
@@ -322,6 +336,7 @@ int cmd_basins(int argc, char **argv)
                 fprintf(so, "%s source none; ", k ? "right" : "left");
         fprintf(so, "%ld trajectories decided early\n", B->nearly);
     }
+    par_traffic_line(so, B->ntraj, "trajectory");
     if (fig) fprintf(so, "figure: %s\n", fig);
     if (csv && strcmp(csv, "-")) fprintf(so, "csv: %s\n", csv);
     if (grid) fprintf(so, "grid: %s\n", grid);
@@ -331,6 +346,16 @@ done:
 out:
     foilx_params_clear(p);
     return status;
+}
+
+/* Under mpirun (FOILX_MPI) every rank parses the same arguments; rank 0
+   computes and writes, the others integrate the trajectories it sends. */
+int cmd_basins(int argc, char **argv)
+{
+    par_mpi_start(&argc, &argv);
+    int st = basins_main(argc, argv);
+    par_mpi_end();
+    return st;
 }
 
 #include "dyn_reproduce.h"

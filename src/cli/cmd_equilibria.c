@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "cmd_reproduce.h"
 #include "output.h"
+#include "par_run.h"
 #include "poly_equilibria.h"
 #ifdef _OPENMP
 #include <omp.h>
@@ -846,7 +847,115 @@ static char *batch_solve(poly_equilibria_t res, const batch_set *b, slong digits
     return line;
 }
 
+/* mpirun (par_run.h): a set travels as "LINE DIGITS ALL" and its six
+   texts, each ended by a newline (a value never holds one); its result is
+   the status (one byte) and the JSON line. */
+typedef struct
+{
+    const batch_set *sets;
+    long digits, all, start;
+    char **lines;
+    int undecided;
+}
+batch_job;
+
+static int batch_payload(void *ctx, long k, void **buf, size_t *len)
+{
+    const batch_job *J = ctx;
+    const batch_set *b = J->sets + J->start + k;
+    size_t n = 64;
+    for (int i = 0; i < 6; i++)
+        n += strlen(b->text[i]) + 1;
+    char *p = malloc(n);
+    if (p == NULL)
+        return -1;
+    size_t m = (size_t) snprintf(p, n, "%ld %ld %ld\n", b->line, J->digits, J->all);
+    for (int i = 0; i < 6; i++)
+        m += (size_t) snprintf(p + m, n - m, "%s\n", b->text[i]);
+    *buf = p;
+    *len = m;
+    return 0;
+}
+
+static int batch_compute(void *ctx, const void *in, size_t inlen, void **out, size_t *outlen)
+{
+    (void) ctx;
+    char *p = malloc(inlen + 1), *q, *t;
+    batch_set b;
+    long digits, all;
+    if (p == NULL)
+        return -1;
+    memcpy(p, in, inlen);
+    p[inlen] = '\0';
+    int ok = sscanf(p, "%ld %ld %ld", &b.line, &digits, &all) == 3 && (q = strchr(p, '\n')) != NULL;
+    for (int i = 0; i < 6 && ok; i++)
+    {
+        b.text[i] = ++q;
+        ok = (t = strchr(q, '\n')) != NULL;
+        if (ok)
+            *t = '\0';
+        q = t;
+    }
+    char *line = NULL;
+    int st = 0;
+    if (ok)
+    {
+        poly_equilibria_t res;
+        poly_equilibria_init(res);
+        line = batch_solve(res, &b, digits, (int) all, &st);
+        poly_equilibria_clear(res);
+    }
+    free(p);
+    if (line == NULL)
+        return -1;
+    size_t n = strlen(line);
+    char *r = malloc(n + 1);
+    if (r == NULL)
+    {
+        free(line);
+        return -1;
+    }
+    r[0] = st == POLY_CERTIFIED ? 'c' : 'u';
+    memcpy(r + 1, line, n);
+    free(line);
+    *out = r;
+    *outlen = n + 1;
+    return 0;
+}
+
+static int batch_store(void *ctx, long k, const void *res, size_t len, int remote, char *msg, size_t mlen)
+{
+    batch_job *S = ctx;
+    (void) remote;
+    if (len < 2 || (S->lines[k] = malloc(len)) == NULL)
+    {
+        snprintf(msg, mlen, "out of memory");
+        return -1;
+    }
+    memcpy(S->lines[k], (const char *) res + 1, len - 1);
+    S->lines[k][len - 1] = '\0';
+    if (((const char *) res)[0] != 'c')
+        S->undecided = 1;
+    return 0;
+}
+
+static int run_batch_here(const cli_t c, const foilx_params_t defaults_p, slong digits, int all);
+
+/* Under mpirun (FOILX_MPI) the sets are shared among the ranks, rank 0
+   reading and writing; the output is the same bytes. */
 static int run_batch(const cli_t c, const foilx_params_t defaults_p, slong digits, int all)
+{
+    par_mpi_start(NULL, NULL);
+    int st;
+    if (par_size() > 1 && par_rank() != 0)
+        st = par_serve(batch_compute, NULL) == 0 ? 0 : 1;
+    else
+        st = run_batch_here(c, defaults_p, digits, all);
+    par_mpi_end();
+    return st;
+}
+
+static int run_batch_here(const cli_t c, const foilx_params_t defaults_p, slong digits, int all)
 {
     const char *in = cli_str(c, "batch", NULL), *out = cli_str(c, "out", NULL), *what = "--out";
     const char *defaults[6];
@@ -872,6 +981,17 @@ static int run_batch(const cli_t c, const foilx_params_t defaults_p, slong digit
     for (long start = 0; start < n && !failed; start += BATCH_CHUNK)
     {
         long m = FLINT_MIN((long) BATCH_CHUNK, n - start);
+        if (par_size() > 1)
+        {
+            batch_job S = { sets, (long) digits, all, start, lines, 0 };
+            par_job job = { batch_payload, batch_compute, batch_store, &S };
+            char msg[256];
+            if (par_map(m, &job, msg, sizeof msg) != 0)
+                failed = 1;
+            undecided |= S.undecided;
+        }
+        else
+        {
 #pragma omp parallel reduction(|:undecided, failed)
         {
             poly_equilibria_t res;
@@ -887,6 +1007,7 @@ static int run_batch(const cli_t c, const foilx_params_t defaults_p, slong digit
                     undecided = 1;
             }
             poly_equilibria_clear(res);
+        }
         }
         for (long i = 0; i < m; i++)
         {

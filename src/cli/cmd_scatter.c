@@ -11,6 +11,8 @@
 #include "fig.h"
 #include "figx_plot.h"
 #include "output.h"
+#include "par_run.h"
+#include "par_runs.h"
 
 #define MAX_E 8
 
@@ -142,7 +144,7 @@ static int draw(const char *path, int which, int nE, const double *E, dyn_scatte
     return figx_close(f, path, msg, len);
 }
 
-int cmd_scatter(int argc, char **argv)
+static int scatter_main(int argc, char **argv)
 {
     cli_t c;
     foilx_params_t p;
@@ -236,6 +238,18 @@ int cmd_scatter(int argc, char **argv)
                 cli_error(c, "start (b0, y0) = (%g, %g) is inside a contact disc or has U >= E = %g", b, so->y0, E[e]);
                 goto out;
             }
+    }
+    /* mpirun: the runs across the ranks (par_runs.h). */
+    par_runs_struct pr = { so->progress, so->progress_data, "scatter", 0 };
+    if (par_size() > 1 && par_rank() != 0)
+    {
+        status = par_runs_serve() == 0 ? 0 : 1;
+        goto out;
+    }
+    if (par_size() > 1)
+    {
+        so->runs = par_runs;
+        so->runs_data = &pr;
     }
     status = 1;
     double total = 0;
@@ -335,6 +349,7 @@ int cmd_scatter(int argc, char **argv)
     }
     fprintf(out, "%ld trajectories in %.2f s (%.0f trajectories/s), %ld steps\n", (long) nE * so->n, total,
             nE * so->n / fmax(total, 1e-9), steps);
+    par_traffic_line(out, (long) nE * so->n, "trajectory");
     if (fig) fprintf(out, "figure: %s\n", fig);
     if (fig1) fprintf(out, "figure: %s\n", fig1);
     if (csv && strcmp(csv, "-")) fprintf(out, "csv: %s\n", csv);
@@ -345,6 +360,16 @@ out:
     foilx_params_clear(p);
     fmpq_clear(lo); fmpq_clear(hi); fmpq_clear(q);
     return status;
+}
+
+/* Under mpirun (FOILX_MPI) every rank parses the same arguments; rank 0
+   computes and writes, the others integrate the runs it sends. */
+int cmd_scatter(int argc, char **argv)
+{
+    par_mpi_start(&argc, &argv);
+    int st = scatter_main(argc, argv);
+    par_mpi_end();
+    return st;
 }
 
 #include "dyn_reproduce.h"

@@ -6,71 +6,29 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
-#include <pthread.h>
-#ifdef FOILX_MPI
-#include <mpi.h>
-#endif
 #include "output.h"
+#include "par_run.h"
 #include "sweep_run.h"
 
 #define UNITS_MAGIC "FOILX-SWEEP-UNITS 1"
 
-/* ---- MPI start and end ---- */
-
-#ifdef FOILX_MPI
-static int mpi_started_here = 0;
-#endif
+/* ---- MPI start and end (par_run.h) ---- */
 
 int sweep_mpi_built(void)
 {
-#ifdef FOILX_MPI
-    return 1;
-#else
-    return 0;
-#endif
+    return par_mpi_built();
 }
 
 void sweep_mpi_start(int *argc, char ***argv, int *rank, int *size)
 {
-    *rank = 0;
-    *size = 1;
-#ifdef FOILX_MPI
-    int flag = 0, provided;
-    MPI_Initialized(&flag);
-    /* Started by a launcher (mpirun, mpiexec, srun with PMI/PMIx)? A plain
-       foilx does not initialise MPI: Open MPI's singleton start costs about
-       0.5 s and the run is the local one anyway. */
-    if (!flag && getenv("OMPI_COMM_WORLD_SIZE") == NULL && getenv("PMIX_RANK") == NULL
-        && getenv("PMI_RANK") == NULL && getenv("PMI_SIZE") == NULL)
-        return;
-    if (!flag)
-    {
-        MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
-        mpi_started_here = 1;
-    }
-    MPI_Comm_rank(MPI_COMM_WORLD, rank);
-    MPI_Comm_size(MPI_COMM_WORLD, size);
-    if (*rank != 0)
-    {
-        /* Only rank 0 reports and writes. */
-        if (freopen("/dev/null", "w", stdout) == NULL || freopen("/dev/null", "w", stderr) == NULL)
-            return;
-    }
-#else
-    (void) argc;
-    (void) argv;
-#endif
+    par_mpi_start(argc, argv);
+    *rank = par_rank();
+    *size = par_size();
 }
 
 void sweep_mpi_end(void)
 {
-#ifdef FOILX_MPI
-    int flag = 0;
-    MPI_Finalized(&flag);
-    if (mpi_started_here && !flag)
-        MPI_Finalize();
-    mpi_started_here = 0;
-#endif
+    par_mpi_end();
 }
 
 /* ---- the run ---- */
@@ -92,7 +50,6 @@ void sweep_run_clear(sweep_run_t r)
     for (long k = 0; k < r->nknown; k++)
         free(r->known[k].value);
     free(r->known);
-    free(r->waiting);
     if (r->ck != NULL)
         fclose(r->ck);
     memset(r, 0, sizeof *r);
@@ -356,12 +313,12 @@ static int record(sweep_run_t r, long i, const dyn_sweep_count *c, char **values
     return 0;
 }
 
-#ifdef FOILX_MPI
-enum { TAG_RESULT = 1, TAG_WORK = 2, TAG_STOP = 3 };
-
+/* The queue's items (par_run.h): the payload of a unit is "BLOCK VALUE"
+   as text, its result a fixed record of int64 counts and the drift as a
+   double (exact). */
 typedef struct
 {
-    int64_t id, status;
+    int64_t status;
     int64_t count[6], ntraj, nsteps, nearly;
     double drift;
 }
@@ -370,157 +327,82 @@ wire_result;
 typedef struct
 {
     sweep_run_struct *r;
-    long i;
-    const char *value;
-    int block;
-    dyn_sweep_count c;
-    int status;
-    int done;
-    pthread_mutex_t lock;
+    char **values;
+    const int *blocks;
+    const long *pend;
+    dyn_sweep_count *out;
+    const char *phase;
 }
-local_job;
+units_job;
 
-static void *local_main(void *arg)
+static int unit_payload(void *ctx, long k, void **buf, size_t *len)
 {
-    local_job *j = arg;
-    dyn_sweep_count c;
-    int st = compute_unit(&c, j->r, j->value, j->block);
-    pthread_mutex_lock(&j->lock);
-    j->c = c;
-    j->status = st;
-    j->done = 1;
-    pthread_mutex_unlock(&j->lock);
-    return NULL;
-}
-
-static void send_work(sweep_run_t r, int dest, long id, const char *value, int block)
-{
-    size_t n = strlen(value) + 64;
-    char *buf = malloc(n);
-    if (buf == NULL)
-        abort();
-    int m = snprintf(buf, n, "%ld %d %s", id, block, value);
-    MPI_Send(buf, m + 1, MPI_CHAR, dest, TAG_WORK, MPI_COMM_WORLD);
-    r->bytes += m + 1;
-    r->messages++;
-    free(buf);
-}
-
-static int mpi_units(sweep_run_t r, long n, char **values, const int *blocks, dyn_sweep_count *out,
-                     const long *pend, long npend, const char *phase, char *msg, size_t len)
-{
-    long next = 0, got = 0;
-    int status = 0;
-    if (r->waiting == NULL && (r->waiting = malloc(r->size * sizeof(int))) == NULL)
+    units_job *J = ctx;
+    long i = J->pend[k];
+    size_t n = strlen(J->values[i]) + 32;
+    char *b = malloc(n);
+    if (b == NULL)
         return -1;
-    /* Ranks already waiting get work first. */
-    while (r->nwaiting > 0 && next < npend)
-    {
-        int dest = r->waiting[--r->nwaiting];
-        send_work(r, dest, pend[next], values[pend[next]], blocks[pend[next]]);
-        next++;
-    }
-    local_job job;
-    pthread_t th;
-    int local_busy = 0;
-    pthread_mutex_init(&job.lock, NULL);
-    job.r = r;
-    while (got < npend)
-    {
-        int acted = 0;
-        if (!local_busy && next < npend && status == 0)
-        {
-            long i = pend[next++];
-            job.i = i;
-            job.value = values[i];
-            job.block = blocks[i];
-            job.done = 0;
-            job.status = -1;
-            if (pthread_create(&th, NULL, local_main, &job) != 0)
-            {
-                snprintf(msg, len, "cannot start the local compute thread");
-                status = -1;
-                got++;
-            }
-            else
-                local_busy = 1;
-            acted = 1;
-        }
-        if (local_busy)
-        {
-            int d;
-            pthread_mutex_lock(&job.lock);
-            d = job.done;
-            pthread_mutex_unlock(&job.lock);
-            if (d)
-            {
-                pthread_join(th, NULL);
-                local_busy = 0;
-                if (job.status != 0)
-                {
-                    snprintf(msg, len, "a unit failed (out of memory?)");
-                    status = -1;
-                }
-                else if (record(r, job.i, &job.c, values, blocks, out, phase, msg, len) != 0)
-                    status = -1;
-                got++;
-                acted = 1;
-            }
-        }
-        int flag = 0;
-        MPI_Status ms;
-        MPI_Iprobe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &flag, &ms);
-        if (flag)
-        {
-            wire_result w;
-            MPI_Recv(&w, (int) sizeof w, MPI_BYTE, ms.MPI_SOURCE, TAG_RESULT, MPI_COMM_WORLD,
-                     MPI_STATUS_IGNORE);
-            r->bytes += sizeof w;
-            r->messages++;
-            if (w.id >= 0)
-            {
-                dyn_sweep_count c;
-                for (int k = 0; k < 6; k++)
-                    c.count[k] = w.count[k];
-                c.ntraj = w.ntraj;
-                c.nsteps = w.nsteps;
-                c.nearly = w.nearly;
-                c.max_drift = w.drift;
-                r->remote_traj += c.ntraj;
-                if (w.status != 0 || w.id >= n)
-                {
-                    snprintf(msg, len, "a unit failed on rank %d", ms.MPI_SOURCE);
-                    status = -1;
-                }
-                else if (record(r, w.id, &c, values, blocks, out, phase, msg, len) != 0)
-                    status = -1;
-                got++;
-            }
-            if (next < npend && status == 0)
-            {
-                send_work(r, ms.MPI_SOURCE, pend[next], values[pend[next]], blocks[pend[next]]);
-                next++;
-            }
-            else
-                r->waiting[r->nwaiting++] = ms.MPI_SOURCE;
-            acted = 1;
-        }
-        if (status != 0 && next < npend)
-        {
-            /* Do not hand out more: count the undistributed units as got. */
-            got += npend - next;
-            next = npend;
-        }
-        if (!acted)
-        {
-            struct timespec ts = { 0, 200000 };
-            nanosleep(&ts, NULL);
-        }
-    }
-    pthread_mutex_destroy(&job.lock);
-    return status;
+    *len = (size_t) snprintf(b, n, "%d %s", J->blocks[i], J->values[i]);
+    *buf = b;
+    return 0;
 }
-#endif
+
+static int unit_compute(void *ctx, const void *in, size_t inlen, void **out, size_t *outlen)
+{
+    sweep_run_struct *r = ((units_job *) ctx)->r;
+    char *text = malloc(inlen + 1);
+    wire_result *w = calloc(1, sizeof *w);
+    int block, off = 0, st = -1;
+    if (text == NULL || w == NULL)
+    {
+        free(text);
+        free(w);
+        return -1;
+    }
+    memcpy(text, in, inlen);
+    text[inlen] = '\0';
+    dyn_sweep_count c;
+    if (sscanf(text, "%d %n", &block, &off) == 1 && off > 0)
+        st = compute_unit(&c, r, text + off, block);
+    free(text);
+    if (st != 0)
+    {
+        free(w);
+        return -1;
+    }
+    for (int k = 0; k < 6; k++)
+        w->count[k] = c.count[k];
+    w->ntraj = c.ntraj;
+    w->nsteps = c.nsteps;
+    w->nearly = c.nearly;
+    w->drift = c.max_drift;
+    *out = w;
+    *outlen = sizeof *w;
+    return 0;
+}
+
+static int unit_store(void *ctx, long k, const void *res, size_t len, int remote, char *msg, size_t mlen)
+{
+    units_job *J = ctx;
+    wire_result w;
+    if (len != sizeof w)
+    {
+        snprintf(msg, mlen, "a unit result of the wrong size");
+        return -1;
+    }
+    memcpy(&w, res, sizeof w);
+    dyn_sweep_count c;
+    for (int j = 0; j < 6; j++)
+        c.count[j] = w.count[j];
+    c.ntraj = w.ntraj;
+    c.nsteps = w.nsteps;
+    c.nearly = w.nearly;
+    c.max_drift = w.drift;
+    if (remote)
+        J->r->remote_traj += c.ntraj;
+    return record(J->r, J->pend[k], &c, J->values, J->blocks, J->out, J->phase, msg, mlen);
+}
 
 int sweep_run_units(sweep_run_t r, long n, char **values, const int *blocks,
                     dyn_sweep_count *out, const char *phase, char *msg, size_t len)
@@ -540,24 +422,9 @@ int sweep_run_units(sweep_run_t r, long n, char **values, const int *blocks,
             pend[npend++] = i;
     }
     r->units_total += npend;
-    int status = 0;
-#ifdef FOILX_MPI
-    if (r->size > 1)
-        status = mpi_units(r, n, values, blocks, out, pend, npend, phase, msg, len);
-    else
-#endif
-        for (long k = 0; k < npend && status == 0; k++)
-        {
-            dyn_sweep_count c;
-            long i = pend[k];
-            if (compute_unit(&c, r, values[i], blocks[i]) != 0)
-            {
-                snprintf(msg, len, "a unit failed (out of memory?)");
-                status = -1;
-            }
-            else
-                status = record(r, i, &c, values, blocks, out, phase, msg, len);
-        }
+    units_job J = { r, values, blocks, pend, out, phase };
+    par_job job = { unit_payload, unit_compute, unit_store, &J };
+    int status = par_map(npend, &job, msg, len);
     free(pend);
     return status;
 }
@@ -568,85 +435,12 @@ void sweep_run_stop(sweep_run_t r)
         return;
     r->stopped = 1;
     progress_line(r, "done", 1);
-#ifdef FOILX_MPI
-    if (r->size <= 1)
-        return;
-    if (r->waiting == NULL && (r->waiting = malloc(r->size * sizeof(int))) == NULL)
-        abort();
-    /* Collect every rank's pending request, then stop them all. */
-    while (r->nwaiting < r->size - 1)
-    {
-        wire_result w;
-        MPI_Status ms;
-        MPI_Recv(&w, (int) sizeof w, MPI_BYTE, MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &ms);
-        r->bytes += sizeof w;
-        r->messages++;
-        r->waiting[r->nwaiting++] = ms.MPI_SOURCE;
-    }
-    for (int k = 0; k < r->nwaiting; k++)
-        MPI_Send(NULL, 0, MPI_CHAR, r->waiting[k], TAG_STOP, MPI_COMM_WORLD);
-    r->nwaiting = 0;
-#endif
+    par_stop();
+    par_traffic(&r->messages, &r->bytes, &r->remote_units);
 }
 
 int sweep_run_worker(sweep_run_t r)
 {
-#ifdef FOILX_MPI
-    wire_result w;
-    memset(&w, 0, sizeof w);
-    w.id = -1;
-    MPI_Send(&w, (int) sizeof w, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);
-    for (;;)
-    {
-        MPI_Status ms;
-        /* Poll with short sleeps: a blocking probe spins a core in Open MPI,
-           which rank 0 and the other ranks of the node need while this one
-           waits (at the end of a phase). */
-        for (int flag = 0;;)
-        {
-            MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &ms);
-            if (flag)
-                break;
-            struct timespec ts = { 0, 200000 };
-            nanosleep(&ts, NULL);
-        }
-        if (ms.MPI_TAG == TAG_STOP)
-        {
-            MPI_Recv(NULL, 0, MPI_CHAR, 0, TAG_STOP, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-            return 0;
-        }
-        int cnt;
-        MPI_Get_count(&ms, MPI_CHAR, &cnt);
-        char *buf = malloc(cnt + 1);
-        if (buf == NULL)
-            abort();
-        MPI_Recv(buf, cnt, MPI_CHAR, 0, TAG_WORK, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        buf[cnt] = '\0';
-        long id;
-        int block, off = 0;
-        dyn_sweep_count c;
-        memset(&w, 0, sizeof w);
-        if (sscanf(buf, "%ld %d %n", &id, &block, &off) < 2)
-        {
-            w.id = -1;
-            w.status = -1;
-        }
-        else
-        {
-            w.id = id;
-            w.status = compute_unit(&c, r, buf + off, block);
-            for (int k = 0; k < 6; k++)
-                w.count[k] = c.count[k];
-            w.ntraj = c.ntraj;
-            w.nsteps = c.nsteps;
-            w.nearly = c.nearly;
-            w.drift = c.max_drift;
-        }
-        free(buf);
-        MPI_Send(&w, (int) sizeof w, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);
-    }
-#else
-    (void) r;
-    return 0;
-#endif
+    units_job J = { r, NULL, NULL, NULL, NULL, NULL };
+    return par_serve(unit_compute, &J);
 }

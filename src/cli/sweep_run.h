@@ -32,12 +32,10 @@ typedef struct
     FILE *ck;                   /* checkpoint appended to, or NULL */
     int progress;               /* 1: progress line allowed */
     int rank, size;             /* MPI (0, 1 without MPI) */
-    int *waiting;               /* ranks waiting for work (rank 0) */
-    int nwaiting;
     double t0, last_progress;
     long units_done, units_total, traj_done;
-    double bytes;               /* payload bytes sent and received by rank 0 */
-    long messages;
+    double bytes;               /* bytes sent and received by rank 0 (par_traffic) */
+    long messages, remote_units;
     long remote_traj;           /* trajectories computed by other ranks */
     int stopped;                /* the other ranks were told to stop */
 }

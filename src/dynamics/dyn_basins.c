@@ -21,6 +21,8 @@ void dyn_basins_opts_init(dyn_basins_opts_t bo)
     bo->early = 1;
     bo->progress = NULL;
     bo->progress_data = NULL;
+    bo->runs = NULL;
+    bo->runs_data = NULL;
 }
 
 int dyn_basins_opts_validate(const dyn_basins_opts_t bo, char *msg, size_t len)
@@ -114,6 +116,40 @@ static void progress(const dyn_basins_opts_struct *bo, long done, long total, in
     char stage[40];
     snprintf(stage, sizeof stage, "basins, stride %d", level);
     bo->progress(bo->progress_data, stage, done, total);
+}
+
+/* The nodes of one level through bo->runs: the same labels, times and sums
+   as the loop of dyn_basins_compute (each from dyn_integrator_run alone). */
+static int runs_level(dyn_basins_t B, const nodelist *L, const model_d_t M, const dyn_opts_struct *ow,
+                      const dyn_basins_opts_struct *bo, long *ntraj, long *nsteps, long *nearly,
+                      double *max_drift)
+{
+    long n = L->n;
+    if (n == 0)
+        return 0;
+    double *s = malloc(4 * n * sizeof(double));
+    dyn_result_struct *res = calloc(n, sizeof *res);
+    int st = s == NULL || res == NULL ? -1 : 0;
+    for (long q = 0; q < n && st == 0; q++)
+        dyn_basins_initial(s + 4 * q, M, bo, L->i[q], L->j[q]);
+    if (st == 0)
+        st = bo->runs(bo->runs_data, res, M, ow, s, n);
+    for (long q = 0; q < n && st == 0; q++)
+    {
+        long k = (long) L->j[q] * bo->nx + L->i[q];
+        const dyn_result_struct *r = res + q;
+        B->label[k] = (unsigned char) r->outcome;
+        B->time[k] = (float) dyn_result_time(r);
+        B->integrated[k] = r->early ? 2 : 1;
+        *nearly += r->early;
+        (*ntraj)++;
+        *nsteps += r->nsteps;
+        if (r->drift > *max_drift)
+            *max_drift = r->drift;
+    }
+    free(s);
+    free(res);
+    return st;
 }
 
 int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
@@ -257,6 +293,12 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
         if (status != 0)
             break;
         long n = L.n;
+        if (bo->runs != NULL)
+        {
+            if (runs_level(B, &L, M, &ow, bo, &ntraj, &nsteps, &nearly, &max_drift) != 0)
+                status = -1;
+            continue;
+        }
 #pragma omp parallel for schedule(dynamic, 8) reduction(+:ntraj, nsteps, nearly) reduction(max:max_drift)
         for (long q = 0; q < n; q++)
         {

@@ -28,6 +28,7 @@
 #define FOILX_DYN_BASINS_H
 
 #include "dyn_integrate.h"
+#include "dyn_runs.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -50,6 +51,9 @@ typedef struct
     int early;            /* early classification by capture annuli (default 1) */
     dyn_progress_fn progress;   /* progress report (default NULL: none) */
     void *progress_data;
+    dyn_runs_fn runs;     /* where each level's trajectories run (default NULL: here, OpenMP;
+                             the labels are the same, dyn_runs.h; progress is then runs' job) */
+    void *runs_data;
 }
 dyn_basins_opts_struct;
 

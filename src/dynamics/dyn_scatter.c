@@ -19,6 +19,8 @@ void dyn_scatter_opts_init(dyn_scatter_opts_t so)
     so->progress = NULL;
     so->progress_data = NULL;
     so->early = 1;
+    so->runs = NULL;
+    so->runs_data = NULL;
 }
 
 int dyn_scatter_opts_validate(const dyn_scatter_opts_t so, char *msg, size_t len)
@@ -61,6 +63,51 @@ int dyn_scatter_initial(double *s, const model_d_t M, double E, double b0, doubl
     s[2] = 0;
     s[3] = M->mu * sqrt(2 * (E - U) / M->mu);
     return 0;
+}
+
+/* One run's outputs from its result (the loop of dyn_scatter_compute). */
+static void store_run(dyn_scatter_t S, long k, const dyn_result_struct *r)
+{
+    S->outcome[k] = (unsigned char) r->outcome;
+    S->t[k] = dyn_result_time(r);
+    S->drift[k] = r->drift;
+    if (r->outcome == DYN_ESCAPES)
+    {
+        double vx = r->s[2], vy = r->s[3], v = hypot(vx, vy);
+        S->theta[k] = atan2(-vx, vy);
+        S->b1[k] = (r->s[0] * vy - r->s[1] * vx) / v;
+    }
+    else
+        S->theta[k] = S->b1[k] = NAN;
+}
+
+/* The runs through so->runs: the same outputs and sums. */
+static int runs_elsewhere(dyn_scatter_t S, const model_d_t M, const dyn_opts_struct *ow,
+                          const dyn_scatter_opts_struct *so)
+{
+    long n = S->n, nsteps = 0, nearly = 0;
+    double max_drift = 0;
+    double *s = malloc(4 * n * sizeof(double));
+    dyn_result_struct *res = calloc(n, sizeof *res);
+    int st = s == NULL || res == NULL ? -1 : 0;
+    for (long k = 0; k < n && st == 0; k++)
+        dyn_scatter_initial(s + 4 * k, M, so->E, S->b0[k], so->y0);
+    if (st == 0)
+        st = so->runs(so->runs_data, res, M, ow, s, n);
+    for (long k = 0; k < n && st == 0; k++)
+    {
+        store_run(S, k, res + k);
+        nearly += res[k].early;
+        nsteps += res[k].nsteps;
+        if (res[k].drift > max_drift)
+            max_drift = res[k].drift;
+    }
+    S->nsteps = nsteps;
+    S->nearly = nearly;
+    S->max_drift = max_drift;
+    free(s);
+    free(res);
+    return st;
 }
 
 int dyn_scatter_compute(dyn_scatter_t S, const model_d_t M, const dyn_opts_t o,
@@ -108,6 +155,16 @@ int dyn_scatter_compute(dyn_scatter_t S, const model_d_t M, const dyn_opts_t o,
     long nsteps = 0, done = 0, nearly = 0;
     double max_drift = 0;
     int bad = 0;
+    if (so->runs != NULL)
+    {
+        if (runs_elsewhere(S, M, &ow, so) != 0)
+        {
+            dyn_scatter_clear(S);
+            return -1;
+        }
+        S->seconds = foilx_wall_seconds() - t0;
+        return 0;
+    }
 #pragma omp parallel reduction(+:nsteps, nearly) reduction(max:max_drift) reduction(|:bad)
     {
         dyn_integrator_t I;

@@ -14,6 +14,7 @@
 #define FOILX_DYN_SCATTER_H
 
 #include "dyn_integrate.h"
+#include "dyn_runs.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -28,6 +29,9 @@ typedef struct
     dyn_progress_fn progress;   /* progress report (default NULL: none) */
     void *progress_data;
     int early;         /* decide falls early by proven capture annuli (default 1) */
+    dyn_runs_fn runs;  /* where the runs are computed (default NULL: here, OpenMP; the
+                          results are the same, dyn_runs.h; progress is then runs' job) */
+    void *runs_data;
 }
 dyn_scatter_opts_struct;
 
