@@ -42,6 +42,7 @@ void sweep_run_init(sweep_run_t r, const dyn_sweep_spec_t sp, const foilx_params
     r->o = o;
     r->rank = rank;
     r->size = size;
+    r->param2 = -1;
     r->t0 = r->last_progress = foilx_wall_seconds();
 }
 
@@ -113,10 +114,12 @@ static int unit_line_parse(const char *line, char *value, size_t vlen, int *bloc
     c->max_drift = strtod(drift, &e);
     if (*e != '\0' || errno != 0)
         return 0;
-    fmpq_t q;
-    fmpq_init(q);
-    int ok = fmpq_set_str(q, v, 10) == 0;
-    fmpq_clear(q);
+    fmpq_t q1, q2;
+    fmpq_init(q1);
+    fmpq_init(q2);
+    int ok = sweep_key_parse(q1, q2, v) >= 1;
+    fmpq_clear(q1);
+    fmpq_clear(q2);
     if (!ok || *block < 0)
         return 0;
     strcpy(value, v);
@@ -285,12 +288,56 @@ static void progress_line(sweep_run_t r, const char *phase, int last)
 
 /* ---- computing a unit ---- */
 
+int sweep_key_parse(fmpq_t v1, fmpq_t v2, const char *key)
+{
+    const char *comma = strchr(key, ',');
+    size_t n = comma ? (size_t) (comma - key) : strlen(key);
+    char *a = malloc(n + 1);
+    if (a == NULL)
+        return 0;
+    memcpy(a, key, n);
+    a[n] = '\0';
+    int k = 0;
+    if (n > 0 && fmpq_set_str(v1, a, 10) == 0)
+        k = 1;
+    free(a);
+    if (k && comma != NULL)
+        k = comma[1] != '\0' && strchr(comma + 1, ',') == NULL && fmpq_set_str(v2, comma + 1, 10) == 0 ? 2 : 0;
+    return k;
+}
+
+void sweep_apply2(dyn_sweep_spec_t sp2, foilx_params_t p2, const dyn_sweep_spec_t sp,
+                  const foilx_params_t p, int param2, const fmpq_t v2)
+{
+    *sp2 = *sp;
+    foilx_params_set(p2, p);
+    if (param2 < 0)
+        return;
+    dyn_sweep_spec_t s;
+    *s = *sp;
+    s->param = (dyn_sweep_param) param2;
+    dyn_sweep_apply(p2, &sp2->V, &sp2->E, s, v2);
+}
+
 static int compute_unit(dyn_sweep_count *c, sweep_run_t r, const char *value, int block)
 {
-    fmpq_t q;
+    fmpq_t q, q2;
     fmpq_init(q);
-    int st = fmpq_set_str(q, value, 10) == 0 ? dyn_sweep_unit(c, r->sp, r->p, r->o, q, block) : -1;
+    fmpq_init(q2);
+    int k = sweep_key_parse(q, q2, value), st = -1;
+    if (k == 1 && r->param2 < 0)
+        st = dyn_sweep_unit(c, r->sp, r->p, r->o, q, block);
+    else if (k == 2 && r->param2 >= 0)
+    {
+        dyn_sweep_spec_t sp2;
+        foilx_params_t p2;
+        foilx_params_init(p2);
+        sweep_apply2(sp2, p2, r->sp, r->p, r->param2, q2);
+        st = dyn_sweep_unit(c, sp2, p2, r->o, q, block);
+        foilx_params_clear(p2);
+    }
     fmpq_clear(q);
+    fmpq_clear(q2);
     return st;
 }
 

@@ -32,6 +32,7 @@ typedef struct
     FILE *ck;                   /* checkpoint appended to, or NULL */
     int progress;               /* 1: progress line allowed */
     int rank, size;             /* MPI (0, 1 without MPI) */
+    int param2;                 /* the second parameter swept (dyn_sweep_param), or -1 */
     double t0, last_progress;
     long units_done, units_total, traj_done;
     double bytes;               /* bytes sent and received by rank 0 (par_traffic) */
@@ -50,6 +51,15 @@ void sweep_mpi_start(int *argc, char ***argv, int *rank, int *size);
 void sweep_mpi_end(void);
 /* 1 if the build has MPI. */
 int sweep_mpi_built(void);
+
+/* A unit's value key: "V1" (one parameter) or "V1,V2" (two), exact
+   rationals. Returns the number of values read (1, 2), or 0 if malformed. */
+int sweep_key_parse(fmpq_t v1, fmpq_t v2, const char *key);
+/* The spec and parameters at the value v2 of the second parameter param2
+   (a dyn_sweep_param; -1: copies): sp2->V / sp2->E or p2's a / q2 set from
+   v2. p2 must be initialised. */
+void sweep_apply2(dyn_sweep_spec_t sp2, foilx_params_t p2, const dyn_sweep_spec_t sp,
+                  const foilx_params_t p, int param2, const fmpq_t v2);
 
 void sweep_run_init(sweep_run_t r, const dyn_sweep_spec_t sp, const foilx_params_t p,
                     const dyn_opts_t o, int rank, int size);
