@@ -42,6 +42,7 @@ static const cli_opt opts[] = {
     { "halo", "H", "0 or 1: also check the neighbouring coarse cells (default 1)" },
     { "no-symmetry", NULL, "do not use the mirror symmetry y -> -y" },
     { "no-early", NULL, "no early classification by the proven capture annuli" },
+    { "resume", "FILE", "checkpoint: append completed chunks of trajectories, reuse those already there" },
     { "no-progress", NULL, "no progress bar (shown only when stderr is a terminal)" },
     DYN_CLI_OPTS,
     { "out", "FIG", "image (.png, .svg, .pdf); the CSV is written beside it" },
@@ -237,13 +238,21 @@ static int basins_main(int argc, char **argv)
     dyn_basins_t B;
     dyn_basins_init(B);
     /* mpirun: the trajectories of each level across the ranks (par_runs.h). */
-    par_runs_struct pr = { bo->progress, bo->progress_data, "basins", 0 };
+    par_runs_struct pr;
+    par_runs_init(&pr, bo->progress, bo->progress_data, "basins");
+    const char *resume = cli_str(c, "resume", NULL);
     if (par_size() > 1 && par_rank() != 0)
     {
         status = par_runs_serve() == 0 ? 0 : 1;
         goto done;
     }
-    if (par_size() > 1)
+    if (resume != NULL && !par_runs_resume(&pr, resume, msg, sizeof msg))
+    {
+        cli_error(c, "%s", msg);
+        status = 2;
+        goto done;
+    }
+    if (par_size() > 1 || resume != NULL)
     {
         bo->runs = par_runs;
         bo->runs_data = &pr;
@@ -337,11 +346,13 @@ static int basins_main(int argc, char **argv)
         fprintf(so, "%ld trajectories decided early\n", B->nearly);
     }
     par_traffic_line(so, B->ntraj, "trajectory");
+    par_runs_report(so, &pr, resume);
     if (fig) fprintf(so, "figure: %s\n", fig);
     if (csv && strcmp(csv, "-")) fprintf(so, "csv: %s\n", csv);
     if (grid) fprintf(so, "grid: %s\n", grid);
     status = 0;
 done:
+    par_runs_clear(&pr);
     dyn_basins_clear(B);
 out:
     foilx_params_clear(p);

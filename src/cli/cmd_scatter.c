@@ -33,6 +33,7 @@ static const cli_opt opts[] = {
     { "b0", "LO:HI", "range of impact parameters (default -6:6)" },
     { "n", "N", "impact parameters per energy (default 1201)" },
     { "y0", "Y0", "start line y = y0 (default -30)" },
+    { "resume", "FILE", "checkpoint: append completed chunks of trajectories, reuse those already there" },
     { "no-progress", NULL, "no progress report" },
     { "no-early", NULL, "no early classification of falls by the proven capture annuli" },
     DYN_CLI_OPTS,
@@ -156,9 +157,11 @@ static int scatter_main(int argc, char **argv)
     int nE = 0;
     dyn_scatter_struct S[MAX_E];
     dyn_cli_progress_struct prog;
+    par_runs_struct pr;
     int st = cli_parse(c, "scatter", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
+    par_runs_init(&pr, NULL, NULL, "scatter");
     memset(S, 0, sizeof S);
     foilx_params_init(p);
     fmpq_init(lo); fmpq_init(hi); fmpq_init(q);
@@ -240,13 +243,21 @@ static int scatter_main(int argc, char **argv)
             }
     }
     /* mpirun: the runs across the ranks (par_runs.h). */
-    par_runs_struct pr = { so->progress, so->progress_data, "scatter", 0 };
+    pr.progress = so->progress;
+    pr.progress_data = so->progress_data;
+    const char *resume = cli_str(c, "resume", NULL);
     if (par_size() > 1 && par_rank() != 0)
     {
         status = par_runs_serve() == 0 ? 0 : 1;
         goto out;
     }
-    if (par_size() > 1)
+    if (resume != NULL && !par_runs_resume(&pr, resume, msg, sizeof msg))
+    {
+        cli_error(c, "%s", msg);
+        status = 2;
+        goto out;
+    }
+    if (par_size() > 1 || resume != NULL)
     {
         so->runs = par_runs;
         so->runs_data = &pr;
@@ -350,11 +361,13 @@ static int scatter_main(int argc, char **argv)
     fprintf(out, "%ld trajectories in %.2f s (%.0f trajectories/s), %ld steps\n", (long) nE * so->n, total,
             nE * so->n / fmax(total, 1e-9), steps);
     par_traffic_line(out, (long) nE * so->n, "trajectory");
+    par_runs_report(out, &pr, resume);
     if (fig) fprintf(out, "figure: %s\n", fig);
     if (fig1) fprintf(out, "figure: %s\n", fig1);
     if (csv && strcmp(csv, "-")) fprintf(out, "csv: %s\n", csv);
     status = 0;
 out:
+    par_runs_clear(&pr);
     for (int e = 0; e < nE; e++)
         dyn_scatter_clear(S + e);
     foilx_params_clear(p);

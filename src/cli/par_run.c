@@ -13,14 +13,20 @@ static struct
 {
     int rank, size;
     int started_here;
-    int *waiting;        /* ranks waiting for work (rank 0) */
+    int *waiting;        /* ranks waiting for work, none outstanding (rank 0) */
     int nwaiting;
+    int *outstanding;    /* items sent to each rank and not yet returned */
     int stopped;
     long messages;
     double bytes;
     long remote;
 }
-Q = { 0, 1, 0, NULL, 0, 0, 0, 0, 0 };
+Q = { 0, 1, 0, NULL, 0, NULL, 0, 0, 0, 0 };
+
+/* Items a rank holds at once: the next one is already queued when it
+   returns a result, so that it does not wait for rank 0's answer (on a
+   loaded node a round trip costs a scheduler time slice). */
+#define PAR_AHEAD 2
 
 int par_mpi_built(void)
 {
@@ -96,7 +102,9 @@ void par_mpi_end(void)
     Q.started_here = 0;
 #endif
     free(Q.waiting);
+    free(Q.outstanding);
     Q.waiting = NULL;
+    Q.outstanding = NULL;
     Q.nwaiting = 0;
     Q.rank = 0;
     Q.size = 1;
@@ -187,18 +195,30 @@ static int mpi_map(long n, const par_job *job, char *msg, size_t len)
     int status = 0;
     if (Q.waiting == NULL && (Q.waiting = malloc(Q.size * sizeof(int))) == NULL)
         return -1;
+    if (Q.outstanding == NULL && (Q.outstanding = calloc(Q.size, sizeof(int))) == NULL)
+        return -1;
     /* Ranks already waiting get work first. */
     while (Q.nwaiting > 0 && next < n && status == 0)
     {
         int dest = Q.waiting[--Q.nwaiting];
-        if (send_work(dest, next, job) != 0)
+        for (int a = 0; a < PAR_AHEAD && next < n && status == 0; a++)
+        {
+            if (send_work(dest, next, job) != 0)
+            {
+                snprintf(msg, len, "out of memory");
+                status = -1;
+            }
+            else
+            {
+                next++;
+                Q.outstanding[dest]++;
+            }
+        }
+        if (Q.outstanding[dest] == 0)
         {
             Q.waiting[Q.nwaiting++] = dest;
-            snprintf(msg, len, "out of memory");
-            status = -1;
             break;
         }
-        next++;
     }
     local_item it;
     pthread_t th;
@@ -269,8 +289,10 @@ static int mpi_map(long n, const par_job *job, char *msg, size_t len)
                 memcpy(&id, buf, 8);
                 memcpy(&st, buf + 8, 8);
             }
+            int src = ms.MPI_SOURCE;
             if (id >= 0)
             {
+                Q.outstanding[src]--;
                 Q.remote++;
                 if (st != 0 || id >= n)
                 {
@@ -283,19 +305,21 @@ static int mpi_map(long n, const par_job *job, char *msg, size_t len)
                 got++;
             }
             free(buf);
-            if (next < n && status == 0)
+            while (Q.outstanding[src] < PAR_AHEAD && next < n && status == 0)
             {
-                if (send_work(ms.MPI_SOURCE, next, job) != 0)
+                if (send_work(src, next, job) != 0)
                 {
                     snprintf(msg, len, "out of memory");
                     status = -1;
-                    Q.waiting[Q.nwaiting++] = ms.MPI_SOURCE;
                 }
                 else
+                {
                     next++;
+                    Q.outstanding[src]++;
+                }
             }
-            else
-                Q.waiting[Q.nwaiting++] = ms.MPI_SOURCE;
+            if (Q.outstanding[src] == 0)
+                Q.waiting[Q.nwaiting++] = src;
             acted = 1;
         }
         if (!acted)
