@@ -19,7 +19,7 @@
 static const char usage_text[] =
     "Usage: foilx basins [--n N | --nx NX --ny NY] [--x LO:HI] [--y LO:HI]\n"
     "                    [--init rest|aimed] [--V V] [--out FIG] [--csv FILE] [--grid FILE]\n"
-    "                    [parameters] [integrator options]\n\n"
+    "                    [--resume FILE] [parameters] [integrator options]\n\n"
     "Labels every pixel centre of a grid of initial positions by the outcome of its\n"
     "trajectory (HEURISTIC floating-point integration, see foilx orbit): falls-left,\n"
     "falls-right, escapes, undecided, or in-disc (not a physical position).\n"
@@ -27,7 +27,9 @@ static const char usage_text[] =
     "Mirror symmetry y -> -y is used when the y range is symmetric; the grid is\n"
     "refined only near basin boundaries from a coarse lattice (--stride, 1 = brute force).\n"
     "--out draws the image (.png/.svg/.pdf) and writes its CSV (i, j, x, y, label,\n"
-    "t, integrated) beside it; --grid writes the binary grid (format in notes/dynamics.md).";
+    "t, integrated) beside it; --grid writes the binary grid (format in notes/dynamics.md).\n"
+    "Under mpirun (build with FOILX_MPI) the trajectories are shared among the ranks, with the\n"
+    "same files; --resume FILE keeps completed chunks of trajectories and reuses them.";
 
 static const cli_opt opts[] = {
     CLI_PARAM_OPTS,
@@ -345,7 +347,7 @@ static int basins_main(int argc, char **argv)
                 fprintf(so, "%s source none; ", k ? "right" : "left");
         fprintf(so, "%ld trajectories decided early\n", B->nearly);
     }
-    par_traffic_line(so, B->ntraj, "trajectory");
+    par_traffic_line(so, pr.remote_runs, "trajectory computed by the others");
     par_runs_report(so, &pr, resume);
     if (fig) fprintf(so, "figure: %s\n", fig);
     if (csv && strcmp(csv, "-")) fprintf(so, "csv: %s\n", csv);

@@ -26,7 +26,8 @@ static const char usage_text[] =
     "not be decided within the precision budget. Defaults: the paper's (2.1).\n\n"
     "--batch reads one parameter set per line, CSV 'a,q1,q2[,R[,rho[,m]]]' or a JSON object\n"
     "{\"a\": \"2\", \"q1\": 5, ...}, and writes one JSON line per set in input order (the object of\n"
-    "--format json plus \"line\": its input line), solving the sets in parallel (OpenMP). Missing\n"
+    "--format json plus \"line\": its input line), solving the sets in parallel (OpenMP; across\n"
+    "the ranks under mpirun, with the same output). Missing\n"
     "values take the parameter options or the defaults. Every line is checked before any is\n"
     "solved: a bad line is exit 2 and no output; any undecided set is exit 1.";
 

@@ -18,14 +18,16 @@
 
 static const char usage_text[] =
     "Usage: foilx scatter [--E E1,E2,...] [--b0 LO:HI] [--n N] [--y0 Y0] [--out FIG] [--out-b1 FIG]\n"
-    "                     [parameters] [integrator options]\n\n"
+    "                     [--resume FILE] [parameters] [integrator options]\n\n"
     "Scattering runs of Appendix A: start at (b0, y0) with velocity (0, v), v from the\n"
     "energy E; HEURISTIC integration until the foil escapes or falls onto a source.\n"
     "theta = atan2(-xdot, ydot) at the escape (= -arctan(xdot/ydot) of the paper when\n"
     "ydot > 0); b1 = signed distance from the origin to the final line of motion (b1 = b0\n"
     "for the incoming line). Ranges of b0 that fall onto a singularity are listed and\n"
     "bounded by dotted lines. --out draws theta(b0) (Fig. 7), --out-b1 b1(b0) (Fig. 8);\n"
-    "the CSV (E, b0, outcome, theta, b1, t, drift) is written beside the first figure.";
+    "the CSV (E, b0, outcome, theta, b1, t, drift) is written beside the first figure.\n"
+    "Under mpirun (build with FOILX_MPI) the runs are shared among the ranks, with the same\n"
+    "files; --resume FILE keeps completed chunks of runs and reuses them.";
 
 static const cli_opt opts[] = {
     CLI_PARAM_OPTS,
@@ -360,7 +362,7 @@ static int scatter_main(int argc, char **argv)
     }
     fprintf(out, "%ld trajectories in %.2f s (%.0f trajectories/s), %ld steps\n", (long) nE * so->n, total,
             nE * so->n / fmax(total, 1e-9), steps);
-    par_traffic_line(out, (long) nE * so->n, "trajectory");
+    par_traffic_line(out, pr.remote_runs, "trajectory computed by the others");
     par_runs_report(out, &pr, resume);
     if (fig) fprintf(out, "figure: %s\n", fig);
     if (fig1) fprintf(out, "figure: %s\n", fig1);

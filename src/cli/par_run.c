@@ -189,9 +189,19 @@ static int send_work(int dest, long k, const par_job *job)
     return 0;
 }
 
+/* Idle polling: sleeps from 50 us doubling to 2 ms while nothing happens
+   (polling costs CPU time that the node's computing threads need; with
+   PAR_AHEAD items queued a rank rarely waits for an answer anyway). */
+static void idle_sleep(long *ns)
+{
+    struct timespec ts = { 0, *ns };
+    nanosleep(&ts, NULL);
+    *ns = *ns * 2 > 2000000 ? 2000000 : *ns * 2;
+}
+
 static int mpi_map(long n, const par_job *job, char *msg, size_t len)
 {
-    long next = 0, got = 0;
+    long next = 0, got = 0, nap = 50000;
     int status = 0;
     if (Q.waiting == NULL && (Q.waiting = malloc(Q.size * sizeof(int))) == NULL)
         return -1;
@@ -323,10 +333,9 @@ static int mpi_map(long n, const par_job *job, char *msg, size_t len)
             acted = 1;
         }
         if (!acted)
-        {
-            struct timespec ts = { 0, 200000 };
-            nanosleep(&ts, NULL);
-        }
+            idle_sleep(&nap);
+        else
+            nap = 50000;
     }
     pthread_mutex_destroy(&it.lock);
     return status;
@@ -389,13 +398,13 @@ int par_serve(par_compute_fn compute, void *ctx)
         /* Poll with short sleeps: a blocking probe spins a core in Open MPI,
            which rank 0 and the other ranks of the node need while this one
            waits (at the end of a phase). */
+        long nap = 50000;
         for (int flag = 0;;)
         {
             MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &ms);
             if (flag)
                 break;
-            struct timespec ts = { 0, 200000 };
-            nanosleep(&ts, NULL);
+            idle_sleep(&nap);
         }
         if (ms.MPI_TAG == TAG_STOP)
         {

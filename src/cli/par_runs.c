@@ -367,8 +367,9 @@ static int chunk_store(runs_job *J, long k, const void *buf, size_t len, char *m
 static int runs_store(void *ctx, long k, const void *buf, size_t len, int remote, char *msg, size_t mlen)
 {
     runs_job *J = ctx;
-    (void) remote;
     long c = J->todo[k];
+    if (remote && J->P != NULL)
+        J->P->remote_runs += J->n - c * J->chunk < J->chunk ? J->n - c * J->chunk : J->chunk;
     if (chunk_store(J, c, buf, len, msg, mlen) != 0)
         return -1;
     if (J->P != NULL && J->P->ck != NULL)

@@ -23,6 +23,7 @@ typedef struct
     struct par_runs_entry *table;
     long tsize, tcount;
     long chunks_known, chunks_total;
+    long remote_runs;           /* runs computed by the other ranks */
 }
 par_runs_struct;
 
