@@ -4,6 +4,7 @@
 #include <string.h>
 #include <time.h>
 #include <pthread.h>
+#include <flint/flint.h>
 #ifdef FOILX_MPI
 #include <mpi.h>
 #endif
@@ -162,6 +163,7 @@ static void *local_main(void *arg)
     j->status = st;
     j->done = 1;
     pthread_mutex_unlock(&j->lock);
+    flint_cleanup();  /* this thread's FLINT caches (batch items use FLINT) */
     return NULL;
 }
 
