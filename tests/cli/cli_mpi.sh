@@ -23,6 +23,18 @@ export ASAN_OPTIONS
 OMP_NUM_THREADS=1
 export OMP_NUM_THREADS
 
+# --resume of a file that is no checkpoint (any build): exit 2, one line, no output.
+printf 'not a checkpoint\n' > bad.runs
+"$foilx" basins --n 6 --no-progress --csv bad.csv --resume bad.runs > bad.out 2> bad.err
+check "basins --resume of another file: exit 2" [ $? = 2 ]
+check "basins --resume of another file: one line on stderr, no CSV" [ "$(wc -l < bad.err)" = 1 -a ! -e bad.csv ]
+"$foilx" sweep --param a --range 1:2 --param2 a --range2 1:2 --csv bad.csv > bad.out 2> bad.err
+check "sweep --param2 equal to --param: exit 2, one line, no CSV" [ $? = 2 -a "$(wc -l < bad.err)" = 1 -a ! -e bad.csv ]
+"$foilx" sweep --param a --range 1:2 --param2 E --range2 1:2 --csv bad.csv > bad.out 2> bad.err
+check "sweep --param2 E with rest starts: exit 2" [ $? = 2 -a ! -e bad.csv ]
+"$foilx" sweep --param a --range 1:2 --range2 1:2 --csv bad.csv > bad.out 2> bad.err
+check "sweep --range2 without --param2: exit 2" [ $? = 2 -a ! -e bad.csv ]
+
 if ! command -v mpirun > /dev/null 2>&1; then
     echo "skip: mpirun is absent (apt-get install openmpi-bin libopenmpi-dev): no MPI test"
     exit 0
