@@ -13,11 +13,13 @@
 #include "fig.h"
 #include "figx_plot.h"
 #include "output.h"
+#include "par_run.h"
+#include "par_runs.h"
 
 static const char usage_text[] =
     "Usage: foilx basins [--n N | --nx NX --ny NY] [--x LO:HI] [--y LO:HI]\n"
     "                    [--init rest|aimed] [--V V] [--out FIG] [--csv FILE] [--grid FILE]\n"
-    "                    [parameters] [integrator options]\n\n"
+    "                    [--resume FILE] [parameters] [integrator options]\n\n"
     "Labels every pixel centre of a grid of initial positions by the outcome of its\n"
     "trajectory (HEURISTIC floating-point integration, see foilx orbit): falls-left,\n"
     "falls-right, escapes, undecided, or in-disc (not a physical position).\n"
@@ -25,7 +27,9 @@ static const char usage_text[] =
     "Mirror symmetry y -> -y is used when the y range is symmetric; the grid is\n"
     "refined only near basin boundaries from a coarse lattice (--stride, 1 = brute force).\n"
     "--out draws the image (.png/.svg/.pdf) and writes its CSV (i, j, x, y, label,\n"
-    "t, integrated) beside it; --grid writes the binary grid (format in notes/dynamics.md).";
+    "t, integrated) beside it; --grid writes the binary grid (format in notes/dynamics.md).\n"
+    "Under mpirun (build with FOILX_MPI) the trajectories are shared among the ranks, with the\n"
+    "same files; --resume FILE keeps completed chunks of trajectories and reuses them.";
 
 static const cli_opt opts[] = {
     CLI_PARAM_OPTS,
@@ -40,6 +44,7 @@ static const cli_opt opts[] = {
     { "halo", "H", "0 or 1: also check the neighbouring coarse cells (default 1)" },
     { "no-symmetry", NULL, "do not use the mirror symmetry y -> -y" },
     { "no-early", NULL, "no early classification by the proven capture annuli" },
+    { "resume", "FILE", "checkpoint: append completed chunks of trajectories, reuse those already there" },
     { "no-progress", NULL, "no progress bar (shown only when stderr is a terminal)" },
     DYN_CLI_OPTS,
     { "out", "FIG", "image (.png, .svg, .pdf); the CSV is written beside it" },
@@ -173,7 +178,7 @@ static int draw(const char *path, const model_d_t M, const foilx_params_t p, con
     return figx_close(f, path, msg, len);
 }
 
-int cmd_basins(int argc, char **argv)
+static int basins_main(int argc, char **argv)
 {
     cli_t c;
     foilx_params_t p;
@@ -234,6 +239,26 @@ int cmd_basins(int argc, char **argv)
     model_d_init(M, p);
     dyn_basins_t B;
     dyn_basins_init(B);
+    /* mpirun: the trajectories of each level across the ranks (par_runs.h). */
+    par_runs_struct pr;
+    par_runs_init(&pr, bo->progress, bo->progress_data, "basins");
+    const char *resume = cli_str(c, "resume", NULL);
+    if (par_size() > 1 && par_rank() != 0)
+    {
+        status = par_runs_serve() == 0 ? 0 : 1;
+        goto done;
+    }
+    if (resume != NULL && !par_runs_resume(&pr, resume, msg, sizeof msg))
+    {
+        cli_error(c, "%s", msg);
+        status = 2;
+        goto done;
+    }
+    if (par_size() > 1 || resume != NULL)
+    {
+        bo->runs = par_runs;
+        bo->runs_data = &pr;
+    }
     status = 1;
     int computed = dyn_basins_compute(B, M, o, bo);
     dyn_cli_progress_end(&prog);
@@ -322,15 +347,28 @@ int cmd_basins(int argc, char **argv)
                 fprintf(so, "%s source none; ", k ? "right" : "left");
         fprintf(so, "%ld trajectories decided early\n", B->nearly);
     }
+    par_traffic_line(so, pr.remote_runs, "trajectory computed by the others");
+    par_runs_report(so, &pr, resume);
     if (fig) fprintf(so, "figure: %s\n", fig);
     if (csv && strcmp(csv, "-")) fprintf(so, "csv: %s\n", csv);
     if (grid) fprintf(so, "grid: %s\n", grid);
     status = 0;
 done:
+    par_runs_clear(&pr);
     dyn_basins_clear(B);
 out:
     foilx_params_clear(p);
     return status;
+}
+
+/* Under mpirun (FOILX_MPI) every rank parses the same arguments; rank 0
+   computes and writes, the others integrate the trajectories it sends. */
+int cmd_basins(int argc, char **argv)
+{
+    par_mpi_start(&argc, &argv);
+    int st = basins_main(argc, argv);
+    par_mpi_end();
+    return st;
 }
 
 #include "dyn_reproduce.h"

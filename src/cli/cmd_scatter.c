@@ -11,19 +11,23 @@
 #include "fig.h"
 #include "figx_plot.h"
 #include "output.h"
+#include "par_run.h"
+#include "par_runs.h"
 
 #define MAX_E 8
 
 static const char usage_text[] =
     "Usage: foilx scatter [--E E1,E2,...] [--b0 LO:HI] [--n N] [--y0 Y0] [--out FIG] [--out-b1 FIG]\n"
-    "                     [parameters] [integrator options]\n\n"
+    "                     [--resume FILE] [parameters] [integrator options]\n\n"
     "Scattering runs of Appendix A: start at (b0, y0) with velocity (0, v), v from the\n"
     "energy E; HEURISTIC integration until the foil escapes or falls onto a source.\n"
     "theta = atan2(-xdot, ydot) at the escape (= -arctan(xdot/ydot) of the paper when\n"
     "ydot > 0); b1 = signed distance from the origin to the final line of motion (b1 = b0\n"
     "for the incoming line). Ranges of b0 that fall onto a singularity are listed and\n"
     "bounded by dotted lines. --out draws theta(b0) (Fig. 7), --out-b1 b1(b0) (Fig. 8);\n"
-    "the CSV (E, b0, outcome, theta, b1, t, drift) is written beside the first figure.";
+    "the CSV (E, b0, outcome, theta, b1, t, drift) is written beside the first figure.\n"
+    "Under mpirun (build with FOILX_MPI) the runs are shared among the ranks, with the same\n"
+    "files; --resume FILE keeps completed chunks of runs and reuses them.";
 
 static const cli_opt opts[] = {
     CLI_PARAM_OPTS,
@@ -31,6 +35,7 @@ static const cli_opt opts[] = {
     { "b0", "LO:HI", "range of impact parameters (default -6:6)" },
     { "n", "N", "impact parameters per energy (default 1201)" },
     { "y0", "Y0", "start line y = y0 (default -30)" },
+    { "resume", "FILE", "checkpoint: append completed chunks of trajectories, reuse those already there" },
     { "no-progress", NULL, "no progress report" },
     { "no-early", NULL, "no early classification of falls by the proven capture annuli" },
     DYN_CLI_OPTS,
@@ -142,7 +147,7 @@ static int draw(const char *path, int which, int nE, const double *E, dyn_scatte
     return figx_close(f, path, msg, len);
 }
 
-int cmd_scatter(int argc, char **argv)
+static int scatter_main(int argc, char **argv)
 {
     cli_t c;
     foilx_params_t p;
@@ -154,9 +159,11 @@ int cmd_scatter(int argc, char **argv)
     int nE = 0;
     dyn_scatter_struct S[MAX_E];
     dyn_cli_progress_struct prog;
+    par_runs_struct pr;
     int st = cli_parse(c, "scatter", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
+    par_runs_init(&pr, NULL, NULL, "scatter");
     memset(S, 0, sizeof S);
     foilx_params_init(p);
     fmpq_init(lo); fmpq_init(hi); fmpq_init(q);
@@ -236,6 +243,26 @@ int cmd_scatter(int argc, char **argv)
                 cli_error(c, "start (b0, y0) = (%g, %g) is inside a contact disc or has U >= E = %g", b, so->y0, E[e]);
                 goto out;
             }
+    }
+    /* mpirun: the runs across the ranks (par_runs.h). */
+    pr.progress = so->progress;
+    pr.progress_data = so->progress_data;
+    const char *resume = cli_str(c, "resume", NULL);
+    if (par_size() > 1 && par_rank() != 0)
+    {
+        status = par_runs_serve() == 0 ? 0 : 1;
+        goto out;
+    }
+    if (resume != NULL && !par_runs_resume(&pr, resume, msg, sizeof msg))
+    {
+        cli_error(c, "%s", msg);
+        status = 2;
+        goto out;
+    }
+    if (par_size() > 1 || resume != NULL)
+    {
+        so->runs = par_runs;
+        so->runs_data = &pr;
     }
     status = 1;
     double total = 0;
@@ -335,16 +362,29 @@ int cmd_scatter(int argc, char **argv)
     }
     fprintf(out, "%ld trajectories in %.2f s (%.0f trajectories/s), %ld steps\n", (long) nE * so->n, total,
             nE * so->n / fmax(total, 1e-9), steps);
+    par_traffic_line(out, pr.remote_runs, "trajectory computed by the others");
+    par_runs_report(out, &pr, resume);
     if (fig) fprintf(out, "figure: %s\n", fig);
     if (fig1) fprintf(out, "figure: %s\n", fig1);
     if (csv && strcmp(csv, "-")) fprintf(out, "csv: %s\n", csv);
     status = 0;
 out:
+    par_runs_clear(&pr);
     for (int e = 0; e < nE; e++)
         dyn_scatter_clear(S + e);
     foilx_params_clear(p);
     fmpq_clear(lo); fmpq_clear(hi); fmpq_clear(q);
     return status;
+}
+
+/* Under mpirun (FOILX_MPI) every rank parses the same arguments; rank 0
+   computes and writes, the others integrate the runs it sends. */
+int cmd_scatter(int argc, char **argv)
+{
+    par_mpi_start(&argc, &argv);
+    int st = scatter_main(argc, argv);
+    par_mpi_end();
+    return st;
 }
 
 #include "dyn_reproduce.h"
