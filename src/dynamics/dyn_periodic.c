@@ -940,3 +940,33 @@ int dyn_periodic_d_brake_on_line(double *x, double *t, double *pres, const model
     }
     return -1;
 }
+
+int dyn_periodic_d_brake_mirror_on_line(double *x, double *t, double *pres, const model_d_t M, double y0,
+                                        const dyn_periodic_opts_t o)
+{
+    double xx = *x, tt = *t;
+    for (int it = 0; it < 30; it++)
+    {
+        double s0[4] = { xx, y0, 0, 0 }, s1[4], Phi[16], f[4];
+        if (!(tt > 0) || dyn_periodic_d_flow(s1, Phi, NULL, M, s0, tt, o) != 0)
+            return -1;
+        dyn_periodic_d_field(f, M, s1);
+        /* (y, p_x)(t; x) = 0: columns d/dx and d/dt. */
+        double a = Phi[1 * 4 + 0], b = f[1], c = Phi[2 * 4 + 0], d = f[2];
+        double det = a * d - b * c;
+        *pres = hypot(s1[1], s1[2]);
+        if (*pres <= o->tol)
+        {
+            *x = xx;
+            *t = tt;
+            return 0;
+        }
+        if (!isfinite(det) || det == 0)
+            return -1;
+        double dx = -(d * s1[1] - b * s1[2]) / det, dt = -(-c * s1[1] + a * s1[2]) / det;
+        double lam = fabs(dx) > 0.1 * M->R ? 0.1 * M->R / fabs(dx) : 1;
+        xx += lam * dx;
+        tt += lam * dt;
+    }
+    return -1;
+}

@@ -188,6 +188,15 @@ int dyn_periodic_family_compute(dyn_periodic_family_t F, const model_d_t M, doub
 int dyn_periodic_d_brake_on_line(double *x, double *t, double *pres, const model_d_t M, double y0,
                                  const dyn_periodic_opts_t o);
 
+/* Brake orbits symmetric under the mirror y -> -y through the line
+   y = y0: Newton on (x, t) for y(t) = 0, p_x(t) = 0 from the rest start
+   (x, y0, 0, 0) (the fixed set of the mirror composed with time reversal).
+   A solution is a brake orbit of period 4 t from (x, y0) to (x, -y0) and
+   back, crossing the axis perpendicularly. Returns 0 with x, t and the
+   final |(y, p_x)| in *pres, -1 if Newton did not converge. */
+int dyn_periodic_d_brake_mirror_on_line(double *x, double *t, double *pres, const model_d_t M, double y0,
+                                        const dyn_periodic_opts_t o);
+
 /* From the rest start (x, y, 0, 0): the time of the first local minimum of
    |p| after t_skip (a brake-orbit half period when the start lies on one),
    within tmax; writes |p| there into *pmin. Returns 0, -1 if none. */
