@@ -25,6 +25,8 @@ int cmd_surface(int argc, char **argv);
 int cmd_streamlines(int argc, char **argv);
 int cmd_basins(int argc, char **argv);
 int cmd_scatter(int argc, char **argv);
+int cmd_periodic(int argc, char **argv);
+int cmd_manifold(int argc, char **argv);
 int cmd_sweep(int argc, char **argv); int cmd_merge(int argc, char **argv);  /* sweeps (MPI) */
 
 /* paper audit */

@@ -36,6 +36,8 @@ static const command commands[] = {
     { "surface", cmd_surface, "the potential U as surface and shaded map (Figs. 2, 11)" },
     { "streamlines", cmd_streamlines, "streamlines around the foil at rest (Figs. 9, 12)" },
     { "basins", cmd_basins, "basins of the sources on the plane of initial positions (Figs. 5, 6)" },
+    { "periodic", cmd_periodic, "periodic orbits: Lyapunov families, Floquet multipliers (numerical)" },
+    { "manifold", cmd_manifold, "the Fig. 5 separating curve as brake points of periodic orbits (numerical)" },
     { "scatter", cmd_scatter, "scattering angle and deviation against b0 (Figs. 7, 8)" },
     { "sweep", cmd_sweep, "outcome fractions across a parameter (MPI, resume, shards)" }, { "merge", cmd_merge, "the files of a sweep from its shards" },
 

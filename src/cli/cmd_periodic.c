@@ -1,0 +1,413 @@
+/* foilx periodic: the Lyapunov family of periodic orbits born at an
+   equilibrium of flow type saddle x centre (floating point, dyn_periodic.h):
+   members with period, energy, shooting point (%.17g, for a later
+   certification), Floquet multipliers and stability; text, JSON, CSV, and
+   figures of the orbits in the plane and of the period against the energy. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+#include "commands.h"
+#include "dyn_cli.h"
+#include "dyn_periodic.h"
+#include "fig.h"
+#include "figx_plot.h"
+#include "output.h"
+#include "poly_equilibria.h"
+
+static const char usage_text[] =
+    "Usage: foilx periodic [--eq K] [--members N] [--amplitude A] [--ds S] [--ds-max S]\n"
+    "                      [--json] [--csv FILE] [--out FIG] [--out-period FIG] [parameters]\n\n"
+    "NUMERICAL (floating point, heuristic): the Lyapunov family of periodic orbits born at\n"
+    "the equilibrium K (numbered as by foilx equilibria; default the first of flow type\n"
+    "saddle x centre with y >= 0), continued in energy from the linear limit (period\n"
+    "2 pi/omega, omega from the certified eigenvalue) by single shooting on the flow and its\n"
+    "variational equations with pseudo-arclength continuation. Each member: energy, period,\n"
+    "shooting point (17 digits), Floquet multipliers, stability, brake points (p = 0).\n"
+    "The family ends at a contact circle, another equilibrium, infinity, a period bound,\n"
+    "or where the corrector fails; multiplier crossings of +1/-1 are reported.\n"
+    "--out draws the orbits over the contours of U (CSV of the members beside it);\n"
+    "--out-period draws the period against the energy.";
+
+static const cli_opt opts[] = {
+    CLI_PARAM_OPTS,
+    { "eq", "K", "the equilibrium (1-based, as listed by foilx equilibria)" },
+    { "members", "N", "members to compute (default 200, at most 5000)" },
+    { "amplitude", "A", "amplitude of the first member in units of R (default 1e-3)" },
+    { "ds", "S", "first continuation step (weighted arclength, default 0.02)" },
+    { "ds-max", "S", "largest continuation step (default 0.2)" },
+    { "epsabs", "TOL", "integrator absolute tolerance (default 1e-13)" },
+    { "epsrel", "TOL", "integrator relative tolerance (default 1e-13)" },
+    { "stop-at-bifurcation", NULL, "end the family at the first multiplier crossing +1 or -1" },
+    { "json", NULL, "print JSON instead of text" },
+    { "csv", "FILE", "CSV of the members (- for standard output)" },
+    { "out", "FIG", "figure of the orbits in the plane (.png/.svg/.pdf); CSV beside it" },
+    { "out-period", "FIG", "figure of the period against the energy" },
+    { NULL, NULL, NULL }
+};
+
+static double mid(const arb_t x)
+{
+    return arf_get_d(arb_midref(x), ARF_RND_NEAR);
+}
+
+static void write_csv(FILE *fp, const dyn_periodic_family_t F, const char *hdr)
+{
+    fputs(hdr, fp);
+    fprintf(fp, "k,E,T,x,y,px,py,stable,trace,mult_re,mult_im,mult2_re,mult2_im,triv1_re,triv1_im,triv2_re,triv2_im,"
+                "det,closure,drift,rest1_x,rest1_y,rest2_x,rest2_y,gap_min\n");
+    for (int k = 0; k < F->n; k++)
+    {
+        const dyn_periodic_orbit_struct *o = &F->orb[k];
+        fprintf(fp, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
+                    "%.12g,%.3e,%.3e,%.15g,%.15g,%.15g,%.15g,%.6g\n",
+                k, o->E, o->T, o->s[0], o->s[1], o->s[2], o->s[3], o->stable, o->trace, o->mult_re[2], o->mult_im[2],
+                o->mult_re[3], o->mult_im[3], o->mult_re[0], o->mult_im[0], o->mult_re[1], o->mult_im[1], o->det,
+                o->closure, o->drift, o->rest[0][0], o->rest[0][1], o->rest[1][0], o->rest[1][1], o->gap_min);
+    }
+}
+
+/* The orbits in the plane: about 12 members, integrated again for drawing. */
+static int draw_orbits(const char *path, const model_d_t M, const dyn_periodic_family_t F, const char *title,
+                       char *msg, size_t len)
+{
+    double xlo = F->eq[0], xhi = F->eq[0], ylo = F->eq[1], yhi = F->eq[1];
+    for (int k = 0; k < F->n; k++)
+    {
+        xlo = fmin(xlo, F->orb[k].box[0]); xhi = fmax(xhi, F->orb[k].box[1]);
+        ylo = fmin(ylo, F->orb[k].box[2]); yhi = fmax(yhi, F->orb[k].box[3]);
+    }
+    double w = fmax(xhi - xlo, yhi - ylo), cx = 0.5 * (xlo + xhi), cy = 0.5 * (ylo + yhi);
+    w = fmax(w * 1.5, 1.0 * M->R);
+    xlo = cx - 0.5 * w; xhi = cx + 0.5 * w; ylo = cy - 0.5 * w; yhi = cy + 0.5 * w;
+    fig_t f;
+    figx_field_t G;
+    if (figx_field_init(G, 200, 200, xlo, xhi, ylo, yhi) != 0)
+    {
+        snprintf(msg, len, "out of memory");
+        return -1;
+    }
+    figx_field_set_U(G, M);
+    if (fig_open(f, path, FIG_COLUMN_WIDTH, FIG_COLUMN_WIDTH + 80, msg, len) != 0)
+    {
+        figx_field_clear(G);
+        return -1;
+    }
+    PLFLT lev[16];
+    int nl = figx_levels_quantile(lev, 16, G, 0.03, 0.97);
+    plschr(0, 0.8);
+    figx_frame(xlo, xhi, ylo, yhi, 1, 0.2);
+    plbox("bcnst", 0, 0, "bcnstv", 0, 0);
+    figx_contour(G, lev, nl, 3, 1, 1);
+    figx_contact_circles(M, 5, 1, 2, 0);
+    dyn_periodic_opts_t so;
+    dyn_periodic_opts_init(so);
+    int step = F->n > 12 ? F->n / 12 : 1;
+    for (int k = 0; k < F->n; k += step)
+    {
+        enum { NP = 400 };
+        PLFLT x[NP + 1], y[NP + 1];
+        double s[4];
+        memcpy(s, F->orb[k].s, sizeof s);
+        x[0] = s[0]; y[0] = s[1];
+        int ok = 1;
+        for (int i = 1; i <= NP && ok; i++)
+        {
+            ok = dyn_periodic_d_flow(s, NULL, NULL, M, s, F->orb[k].T / NP, so) == 0;
+            x[i] = s[0]; y[i] = s[1];
+        }
+        if (ok)
+        {
+            plcol0(6);
+            plline(NP + 1, x, y);
+        }
+    }
+    figx_points(1, &F->eq[0], &F->eq[1], 7, 1.0);
+    plcol0(1);
+    pllab("x#dc#u [L]", "y#dc#u [L]", "");
+    plmtex("t", 1.0, 0.5, 0.5, title);
+    const char *text[4] = { "periodic orbits (numerical, every few members)", "equilibrium (saddle x centre)",
+                            "contact circles (2.2)", "contours of U" };
+    const char kind[4] = { 'l', 's', 'l', 'l' };
+    const int col[4] = { 6, 7, 5, 3 };
+    figx_legend_below(4, text, kind, col, NULL, 1);
+    figx_field_clear(G);
+    return figx_close(f, path, msg, len);
+}
+
+static int draw_period(const char *path, const dyn_periodic_family_t F, const char *title, char *msg, size_t len)
+{
+    fig_t f;
+    double elo = F->U0, ehi = F->U0, tlo = F->T0, thi = F->T0;
+    for (int k = 0; k < F->n; k++)
+    {
+        elo = fmin(elo, F->orb[k].E); ehi = fmax(ehi, F->orb[k].E);
+        tlo = fmin(tlo, F->orb[k].T); thi = fmax(thi, F->orb[k].T);
+    }
+    double pe = 0.05 * (ehi - elo) + 1e-12, pt = 0.08 * (thi - tlo) + 1e-9;
+    if (fig_open(f, path, FIG_COLUMN_WIDTH, (int) (0.75 * FIG_COLUMN_WIDTH), msg, len) != 0)
+        return -1;
+    plschr(0, 0.8);
+    plenv(elo - pe, ehi + pe, tlo - pt, thi + pt, 0, 0);
+    pllab("energy E", "period T", "");
+    plmtex("t", 1.0, 0.5, 0.5, title);
+    PLFLT *e = malloc((F->n + 1) * sizeof(PLFLT)), *t = malloc((F->n + 1) * sizeof(PLFLT));
+    if (e != NULL && t != NULL)
+    {
+        e[0] = F->U0; t[0] = F->T0;
+        for (int k = 0; k < F->n; k++)
+        {
+            e[k + 1] = F->orb[k].E;
+            t[k + 1] = F->orb[k].T;
+        }
+        plcol0(6);
+        plline(F->n + 1, e, t);
+    }
+    free(e);
+    free(t);
+    double e0 = F->U0, t0 = F->T0;
+    figx_points(1, &e0, &t0, 7, 1.0);
+    const char *text[2] = { "members (numerical)", "2 pi/omega at the equilibrium (certified omega)" };
+    const char kind[2] = { 'l', 's' };
+    const int col[2] = { 6, 7 };
+    figx_legend(2, text, kind, col, NULL, PL_POSITION_TOP | PL_POSITION_LEFT);
+    return figx_close(f, path, msg, len);
+}
+
+static void print_json(FILE *fp, const cli_t c, const foilx_params_t p, const dyn_periodic_family_t F, int K,
+                       const char *omega_ball)
+{
+    fprintf(fp, "{\"command\": \"periodic\", \"numerical\": true, \"certified\": false,\n  \"parameters\": {\"a\": ");
+    foilx_json_string(fp, cli_param_text(c, p, "a"));
+    fprintf(fp, ", \"q1\": ");
+    foilx_json_string(fp, cli_param_text(c, p, "q1"));
+    fprintf(fp, ", \"q2\": ");
+    foilx_json_string(fp, cli_param_text(c, p, "q2"));
+    fprintf(fp, ", \"R\": ");
+    foilx_json_string(fp, cli_param_text(c, p, "R"));
+    fprintf(fp, ", \"rho\": ");
+    foilx_json_string(fp, cli_param_text(c, p, "rho"));
+    fprintf(fp, ", \"m\": ");
+    foilx_json_string(fp, cli_param_text(c, p, "m"));
+    fprintf(fp, "},\n  \"equilibrium\": {\"index\": %d, \"x\": %.17g, \"y\": %.17g, \"U\": %.17g, \"omega\": \"%s\", "
+                "\"T0\": %.17g},\n", K, F->eq[0], F->eq[1], F->U0, omega_ball, F->T0);
+    fprintf(fp, "  \"end\": \"%s\", \"end_reason\": ", dyn_periodic_end_name(F->end));
+    foilx_json_string(fp, F->end_reason);
+    fprintf(fp, ", \"folds\": %d, \"seconds\": %.3f,\n  \"bifurcations\": [", F->nfolds, F->seconds);
+    for (int i = 0; i < F->nbif; i++)
+        fprintf(fp, "%s{\"member\": %d, \"multiplier\": %d, \"E\": %.12g}", i ? ", " : "", F->bif[i].member,
+                F->bif[i].multiplier, F->bif[i].E);
+    fprintf(fp, "],\n  \"members\": [\n");
+    for (int k = 0; k < F->n; k++)
+    {
+        const dyn_periodic_orbit_struct *o = &F->orb[k];
+        fprintf(fp, "    {\"k\": %d, \"E\": %.17g, \"T\": %.17g, \"point\": [%.17g, %.17g, %.17g, %.17g], "
+                    "\"stable\": %s, \"trace\": %.12g, \"multipliers\": [[%.12g, %.12g], [%.12g, %.12g], [%.12g, %.12g], "
+                    "[%.12g, %.12g]], \"det\": %.12g, \"closure\": %.3e, \"drift\": %.3e, \"brake_points\": [",
+                k, o->E, o->T, o->s[0], o->s[1], o->s[2], o->s[3], o->stable ? "true" : "false", o->trace,
+                o->mult_re[0], o->mult_im[0], o->mult_re[1], o->mult_im[1], o->mult_re[2], o->mult_im[2],
+                o->mult_re[3], o->mult_im[3], o->det, o->closure, o->drift);
+        for (int j = 0; j < o->nrest; j++)
+            fprintf(fp, "%s[%.15g, %.15g]", j ? ", " : "", o->rest[j][0], o->rest[j][1]);
+        fprintf(fp, "]}%s\n", k + 1 < F->n ? "," : "");
+    }
+    fprintf(fp, "  ]}\n");
+}
+
+int cmd_periodic(int argc, char **argv)
+{
+    cli_t c;
+    foilx_params_t p;
+    long K, members;
+    int st = cli_parse(c, "periodic", usage_text, opts, argc, argv), status = 2;
+    if (st)
+        return st == 1 ? 0 : st;
+    foilx_params_init(p);
+    dyn_periodic_family_opts_t fo;
+    dyn_periodic_family_opts_init(fo);
+    poly_equilibria_t eq;
+    poly_equilibria_init(eq);
+    dyn_periodic_family_t F;
+    dyn_periodic_family_init(F);
+    if (!cli_params(p, c) || !cli_long(&K, c, "eq", 0, 0, 1000) || !cli_long(&members, c, "members", 200, 1, 5000)
+        || !dyn_cli_number(&fo->amplitude, c, "amplitude", "1e-3") || !dyn_cli_number(&fo->ds, c, "ds", "0.02")
+        || !dyn_cli_number(&fo->ds_max, c, "ds-max", "0.2") || !dyn_cli_number(&fo->shoot.epsabs, c, "epsabs", "1e-13")
+        || !dyn_cli_number(&fo->shoot.epsrel, c, "epsrel", "1e-13"))
+        goto out;
+    fo->members = (int) members;
+    fo->stop_at_bifurcation = cli_has(c, "stop-at-bifurcation");
+    if (fo->ds > fo->ds_max)
+        fo->ds = fo->ds_max;
+    char msg[512];
+    if (!dyn_periodic_family_opts_validate(fo, msg, sizeof msg))
+    {
+        cli_error(c, "%s", msg);
+        goto out;
+    }
+    const char *fig, *figT = cli_str(c, "out-period", NULL);
+    char csvbuf[4096];
+    if (!dyn_cli_figure(&fig, c, 0))
+        goto out;
+    if (figT != NULL && fig_device_for_path(figT) == NULL)
+    {
+        cli_error(c, "--out-period %s: the extension must be .png, .svg or .pdf", cli_show(figT));
+        goto out;
+    }
+    const char *csv = dyn_cli_csv(csvbuf, sizeof csvbuf, c, fig);
+    {
+        const char *paths[3] = { fig, csv, figT };
+        const char *what[3] = { "--out", cli_has(c, "csv") ? "--csv" : "the CSV beside --out", "--out-period" };
+        if (!cli_outputs(c, 3, paths, what))
+            goto out;
+    }
+    poly_equilibria_opts_t eo;
+    poly_equilibria_opts_init(eo);
+    status = 1;
+    poly_equilibria_solve(eq, p, eo);
+    if (!eq->count_certified)
+    {
+        cli_error(c, "the equilibria are not certified (%s): no family started", eq->reason);
+        goto out;
+    }
+    int k = -1;
+    if (K > 0)
+    {
+        if (K > eq->n)
+        {
+            cli_error(c, "--eq %ld: there are %ld equilibria", K, (long) eq->n);
+            status = 2;
+            goto out;
+        }
+        k = (int) K - 1;
+        if (eq->eq[k].phase_type != PHASE_SADDLE_CENTER)
+        {
+            cli_error(c, "--eq %ld: equilibrium %ld is of flow type %s, not saddle-center (no centre direction)", K, K,
+                      poly_phase_type_name(eq->eq[k].phase_type));
+            status = 2;
+            goto out;
+        }
+    }
+    else
+        for (slong i = 0; i < eq->n && k < 0; i++)
+            if (eq->eq[i].phase_type == PHASE_SADDLE_CENTER && mid(eq->eq[i].y) >= 0)
+                k = (int) i;
+    if (k < 0)
+    {
+        cli_error(c, "no equilibrium of flow type saddle-center%s for these parameters", K > 0 ? "" : " with y >= 0");
+        status = 1;
+        goto out;
+    }
+    model_d_t M;
+    model_d_init(M, p);
+    double ex = mid(eq->eq[k].x), ey = mid(eq->eq[k].y), hess[3], others[64];
+    int no = 0;
+    for (slong i = 0; i < eq->n && no < 32; i++)
+        if (i != k)
+        {
+            others[2 * no] = mid(eq->eq[i].x);
+            others[2 * no + 1] = mid(eq->eq[i].y);
+            no++;
+        }
+    model_d_eval(NULL, NULL, hess, M, ex, ey);
+    /* the centre direction: the lambda that is imaginary */
+    int li = arb_is_zero(acb_realref(eq->eq[k].lambda[1])) ? 1 : 0;
+    double omega = mid(acb_imagref(eq->eq[k].lambda[li]));
+    char omega_ball[128];
+    {
+        char *m = NULL, *r = NULL;
+        arb_t om;
+        arb_init(om);
+        arb_set(om, acb_imagref(eq->eq[k].lambda[li]));
+        foilx_arb_get_strs(&m, &r, om, 17);
+        arb_clear(om);
+        snprintf(omega_ball, sizeof omega_ball, "%s +/- %s", m ? m : "?", r ? r : "?");
+        flint_free(m);
+        flint_free(r);
+    }
+    if (dyn_periodic_family_compute(F, M, ex, ey, hess, omega, others, no, fo) != 0)
+    {
+        cli_error(c, "%s", F->end_reason);
+        goto out;
+    }
+    char title[512], hdr[2048];
+    snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; Lyapunov family of equilibrium %d (numerical)",
+             cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"),
+             cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"), k + 1);
+    snprintf(hdr, sizeof hdr,
+             "# foilx periodic: NUMERICAL (floating point, not certified): single shooting, GSL rk8pd epsabs %g epsrel %g,\n"
+             "# pseudo-arclength continuation; %s\n"
+             "# born at equilibrium %d (%.17g, %.17g), saddle x centre, omega = %s (certified), T0 = 2 pi/omega = %.17g\n",
+             fo->shoot.epsabs, fo->shoot.epsrel, title, k + 1, ex, ey, omega_ball, F->T0);
+    foilx_outfile_t oc;
+    FILE *fc = NULL;
+    foilx_outfile_group_begin();
+    if (csv != NULL && (fc = foilx_outfile_open(oc, csv)) == NULL)
+    {
+        cli_error(c, "%s: cannot be written (%s)", cli_show(csv), strerror(errno));
+        foilx_outfile_group_end(0);
+        status = 2;
+        goto out;
+    }
+    if (fc)
+        write_csv(fc, F, hdr);
+    if ((fig != NULL && draw_orbits(fig, M, F, title, msg, sizeof msg) != 0)
+        || (figT != NULL && draw_period(figT, F, title, msg, sizeof msg) != 0))
+    {
+        if (fc) foilx_outfile_abort(oc);
+        foilx_outfile_group_end(0);
+        cli_error(c, "%s", msg);
+        goto out;
+    }
+    if (fc && foilx_outfile_commit(oc) != 0)
+    {
+        foilx_outfile_group_end(0);
+        cli_write_error(c, csv);
+        goto out;
+    }
+    if (foilx_outfile_group_end(1) != 0)
+    {
+        cli_write_error(c, fig ? fig : csv ? csv : figT);
+        goto out;
+    }
+    FILE *so = (csv != NULL && !strcmp(csv, "-")) ? stderr : stdout;
+    if (cli_has(c, "json"))
+        print_json(so, c, p, F, k + 1, omega_ball);
+    else
+    {
+        fputs(hdr, so);
+        fprintf(so, "%5s %22s %22s %6s %14s %s\n", "k", "E", "T", "stable", "|multiplier|", "shooting point (x, y, px, py)");
+        for (int i = 0; i < F->n; i++)
+        {
+            const dyn_periodic_orbit_struct *o = &F->orb[i];
+            fprintf(so, "%5d %22.17g %22.17g %6s %14.6e %.17g %.17g %.17g %.17g\n", i, o->E, o->T, o->stable ? "yes" : "no",
+                    hypot(o->mult_re[2], o->mult_im[2]), o->s[0], o->s[1], o->s[2], o->s[3]);
+        }
+        double cl = 0, dr = 0, dd = 0;
+        for (int i = 0; i < F->n; i++)
+        {
+            cl = fmax(cl, F->orb[i].closure);
+            dr = fmax(dr, F->orb[i].drift);
+            dd = fmax(dd, fabs(F->orb[i].det - 1));
+        }
+        fprintf(so, "members: %d, E from %.12g to %.12g, T from %.12g to %.12g\n", F->n, F->orb[0].E, F->orb[F->n - 1].E,
+                F->orb[0].T, F->orb[F->n - 1].T);
+        fprintf(so, "end: %s (%s)\n", dyn_periodic_end_name(F->end), F->end_reason);
+        fprintf(so, "folds in E: %d; multiplier crossings of +1/-1: %d", F->nfolds, F->nbif);
+        for (int i = 0; i < F->nbif; i++)
+            fprintf(so, "%s%+d at member %d, E ~ %.10g", i ? "; " : " (", F->bif[i].multiplier, F->bif[i].member, F->bif[i].E);
+        fprintf(so, "%s\n", F->nbif ? ")" : "");
+        fprintf(so, "largest closure |phi_T(s) - s|: %.3e; largest energy drift: %.3e; largest |det Phi - 1|: %.3e\n", cl, dr, dd);
+        fprintf(so, "time: %.2f s\n", F->seconds);
+        if (fig) fprintf(so, "figure: %s\n", fig);
+        if (figT) fprintf(so, "figure: %s\n", figT);
+        if (csv && strcmp(csv, "-")) fprintf(so, "csv: %s\n", csv);
+    }
+    status = 0;
+out:
+    dyn_periodic_family_clear(F);
+    poly_equilibria_clear(eq);
+    foilx_params_clear(p);
+    return status;
+}
