@@ -233,6 +233,47 @@ int cmd_manifold(int argc, char **argv)
         if (pt[k].nchanges > 1)
             nmulti++;
     }
+    /* The other candidate: the stable manifolds of the Lyapunov orbits. For
+       a few lines, W^s of the line's orbit, both branches, grown from d and
+       d/2: brake points found away from the orbit, and the smallest |p|
+       passed (O(d) when the only approaches to p = 0 are the orbit's own
+       turning points). */
+    enum { NWS = 8 };
+    struct { double y, E, pm[2][2]; int nb[2][2]; } ws[NWS];
+    int nws = 0;
+    {
+        dyn_manifold_opts_t mo;
+        dyn_manifold_opts_init(mo);
+        mo->nu = 100;
+        mo->tmax = 300;
+        int nk = 0;
+        for (long k = 0; k < lines; k++)
+            nk += pt[k].kind == 1;
+        int every = nk > NWS ? (nk + NWS - 1) / NWS : 1, seen = 0;
+        for (long k = 0; k < lines && nws < NWS; k++)
+        {
+            if (pt[k].kind != 1 || seen++ % every != 0)
+                continue;
+            dyn_periodic_orbit_struct orb;
+            memset(&orb, 0, sizeof orb);
+            orb.s[0] = pt[k].x_orbit;
+            orb.s[1] = pt[k].y;
+            orb.T = pt[k].T;
+            if (dyn_periodic_d_measure(&orb, M, NULL, 0, po) != 0 || orb.stable)
+                continue;
+            ws[nws].y = pt[k].y;
+            ws[nws].E = pt[k].E;
+            for (int br = 0; br < 2; br++)
+                for (int h = 0; h < 2; h++)
+                {
+                    dyn_manifold_brake_struct b[16];
+                    mo->branch = br ? 1 : -1;
+                    mo->d = h ? 5e-7 : 1e-6;
+                    ws[nws].nb[br][h] = dyn_manifold_orbit_brake(b, 16, &ws[nws].pm[br][h], M, &orb, mo);
+                }
+            nws++;
+        }
+    }
     double secs = foilx_wall_seconds() - t0;
     char title[512], hdr[2048];
     snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; p(0) = 0", cli_param_text(c, p, "a"),
@@ -290,8 +331,14 @@ int cmd_manifold(int argc, char **argv)
         fprintf(so, ", \"m\": ");
         foilx_json_string(so, cli_param_text(c, p, "m"));
         fprintf(so, "},\n  \"bracket\": %.3e, \"max_distance\": %.3e, \"solved\": %d, \"lines\": %ld, "
-                    "\"lines_with_several_changes\": %d, \"seconds\": %.3f,\n  \"points\": [\n",
+                    "\"lines_with_several_changes\": %d, \"seconds\": %.3f,\n",
                 bracket, dmax, nsolved, lines, nmulti, secs);
+        fprintf(so, "  \"stable_manifolds\": [");
+        for (int i = 0; i < nws; i++)
+            fprintf(so, "%s{\"y\": %.10g, \"E\": %.12g, \"brake_points\": [%d, %d, %d, %d], \"min_p\": [%.3e, %.3e, %.3e, %.3e]}",
+                    i ? ", " : "", ws[i].y, ws[i].E, ws[i].nb[0][0], ws[i].nb[0][1], ws[i].nb[1][0], ws[i].nb[1][1],
+                    ws[i].pm[0][0], ws[i].pm[0][1], ws[i].pm[1][0], ws[i].pm[1][1]);
+        fprintf(so, "],\n  \"points\": [\n");
         for (long k = 0; k < lines; k++)
             fprintf(so, "    {\"y\": %.17g, \"label_changes\": %d, \"x_boundary\": %.17g, \"bracket\": %.3e, \"kind\": \"%s\", "
                         "\"x_orbit\": %.17g, \"distance\": %.3e, \"E\": %.17g, \"T\": %.17g}%s\n",
@@ -310,6 +357,14 @@ int cmd_manifold(int argc, char **argv)
         fprintf(so, "lines: %ld; brake orbit found on %d; largest distance boundary - brake point: %.3e (bracket %.1e)\n",
                 lines, nsolved, dmax, bracket);
         fprintf(so, "lines with more than one left/right change on the scan: %d; lines without a change: %d\n", nmulti, nnone);
+        fprintf(so, "stable manifolds of the Lyapunov orbits (grown from d = 1e-6 and d/2 along the monodromy's\n"
+                    "stable eigenvector, backwards for t <= 300; brake points = zeros of the tangential momentum at\n"
+                    "the minima of |p|; min |p| proportional to d = only the orbit's own turning points approached):\n");
+        for (int i = 0; i < nws; i++)
+            for (int br = 0; br < 2; br++)
+                fprintf(so, "  y %9.5f E %.10f branch %+d: brake points %d, %d; min |p| %.3e (d), %.3e (d/2), ratio %.3f\n",
+                        ws[i].y, ws[i].E, br ? 1 : -1, ws[i].nb[br][0], ws[i].nb[br][1], ws[i].pm[br][0], ws[i].pm[br][1],
+                        ws[i].pm[br][0] / ws[i].pm[br][1]);
         fprintf(so, "time: %.2f s\n", secs);
         if (fig) fprintf(so, "figure: %s\n", fig);
         if (csv && strcmp(csv, "-")) fprintf(so, "csv: %s\n", csv);

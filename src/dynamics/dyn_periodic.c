@@ -135,6 +135,10 @@ static int flow_run(double *y, int dim, double *drift, const model_d_struct *M, 
             dr = isfinite(d) ? d : HUGE_VAL;
         if (tr != NULL && track_push(tr, t, y) != 0)
             goto out;
+        /* A contact (d_k <= R (1 + 1e-4), dyn_integrate.h's gap): the run
+           ends; near the circle the steps collapse. */
+        if (dyn_d_contact_gap(M, 0, 1e-4, y[0], y[1]) <= 0 || dyn_d_contact_gap(M, 1, 1e-4, y[0], y[1]) <= 0)
+            goto out;
     }
     if (drift != NULL)
         *drift = dr;
@@ -969,4 +973,21 @@ int dyn_periodic_d_brake_mirror_on_line(double *x, double *t, double *pres, cons
         tt += lam * dt;
     }
     return -1;
+}
+
+int dyn_periodic_d_track(double **rows, long *n, const model_d_t M, const double *s0, double T,
+                         const dyn_periodic_opts_t o)
+{
+    track_struct tr = { NULL, 0, 0 };
+    double y[4], dr;
+    memcpy(y, s0, sizeof y);
+    int r = model_d_in_domain(M, y[0], y[1]) ? flow_run(y, 4, &dr, M, T, o, &tr) : -1;
+    *rows = tr.v;
+    *n = tr.n;
+    return r;
+}
+
+int dyn_periodic_d_step(double *s1, const model_d_t M, const double *s0, double tau)
+{
+    return step4(s1, M, s0, tau);
 }

@@ -49,6 +49,16 @@ void dyn_periodic_opts_init(dyn_periodic_opts_t o);
 int dyn_periodic_d_flow(double *s1, double *Phi, double *drift, const model_d_t M, const double *s0,
                         double T, const dyn_periodic_opts_t o);
 
+/* The accepted steps of the run from s0 over [0, T] (T < 0: backwards) as
+   rows (t, x, y, px, py), malloc'ed into *rows (free it), *n of them.
+   Returns 0, or -1 when the run stopped early (a contact, the step budget):
+   the rows up to there are kept. */
+int dyn_periodic_d_track(double **rows, long *n, const model_d_t M, const double *s0, double T,
+                         const dyn_periodic_opts_t o);
+
+/* One rk8pd step of length tau (either sign) from s0 into s1; 0 or -1. */
+int dyn_periodic_d_step(double *s1, const model_d_t M, const double *s0, double tau);
+
 /* The right-hand side f(s) of (1.5). */
 void dyn_periodic_d_field(double *f, const model_d_t M, const double *s);
 

@@ -8,6 +8,7 @@
    left/right change. The energies are placed against the CERTIFIED
    equilibrium values. */
 #include <math.h>
+#include <string.h>
 #include <gsl/gsl_errno.h>
 #include "harness.h"
 #include "dyn_manifold.h"
@@ -52,8 +53,37 @@ int main(void)
         TEST_CHECK(pt.dist <= 1e-9, "y = %g: boundary %.15g, brake point %.15g, distance %.3e", ys[i], pt.x_boundary,
                    pt.x_orbit, pt.dist);
         TEST_CHECK(pt.residual <= 1e-10, "y = %g: residual %.3e", ys[i], pt.residual);
-        if (kinds[i] == 1)
+        if (kinds[i] == 1 && pt.kind == 1)
         {
+            /* the stable manifold of this Lyapunov orbit, both branches, from
+               d and d/2: no brake point (p = 0) away from the orbit, and the
+               |p| minima it passes scale with d (they are the passages near
+               the orbit's own turning points: the linear approximation) */
+            dyn_periodic_orbit_struct orb;
+            memset(&orb, 0, sizeof orb);
+            orb.s[0] = pt.x_orbit;
+            orb.s[1] = pt.y;
+            orb.T = pt.T;
+            TEST_CHECK(dyn_periodic_d_measure(&orb, M, NULL, 0, po) == 0 && orb.closure <= 1e-9, "y = %g: orbit closure %.3e",
+                       ys[i], orb.closure);
+            dyn_manifold_opts_t mo;
+            dyn_manifold_opts_init(mo);
+            mo->nu = 100;
+            mo->tmax = 300;
+            for (int br = -1; br <= 1; br += 2)
+            {
+                double pm[2];
+                dyn_manifold_brake_struct b[16];
+                mo->branch = br;
+                for (int h = 0; h < 2; h++)
+                {
+                    mo->d = h ? 5e-7 : 1e-6;
+                    int nb = dyn_manifold_orbit_brake(b, 16, pm + h, M, &orb, mo);
+                    TEST_CHECK(nb == 0, "y = %g branch %d d %g: %d brake points on W^s", ys[i], br, mo->d, nb);
+                }
+                TEST_CHECK(pm[0] / pm[1] > 1.8 && pm[0] / pm[1] < 2.2, "y = %g branch %d: min |p| %.3e (d) vs %.3e (d/2)",
+                           ys[i], br, pm[0], pm[1]);
+            }
             TEST_CHECK(pt.E > Us && pt.E < Umax, "y = %g: E %.10g outside (U_s, U_max)", ys[i], pt.E);
             /* the other brake point lies on the same energy level */
             TEST_CHECK(fabs(model_d_U(M, pt.other[0], pt.other[1]) - pt.E) <= 1e-9, "y = %g: other brake point", ys[i]);
