@@ -69,20 +69,28 @@ int dyn_manifold_fig5_line(dyn_manifold_point_struct *pt, const model_d_t M, dou
     double t, pm;
     if (dyn_periodic_d_next_rest(&t, &pm, M, pt->x_boundary, y, 1.0, io->tmax, po) != 0)
         return 0;
-    double x = pt->x_boundary, res;
-    if (pm < 1e-3)
+    /* p returns to ~0 at t: a brake orbit of half period t (try that, then
+       the mirror-symmetric one of quarter period t/2: the Lyapunov orbits
+       of an equilibrium on the axis are both, and the quarter-period
+       problem is the better conditioned); otherwise the first minimum of
+       |p| is the perpendicular crossing of the axis at a quarter period. */
+    double x = pt->x_boundary, res, tt = t;
+    if (pm < 1e-2 && dyn_periodic_d_brake_on_line(&x, &tt, &res, M, y, po) == 0)
     {
-        if (dyn_periodic_d_brake_on_line(&x, &t, &res, M, y, po) == 0)
+        pt->kind = 1;
+        pt->T = 2 * tt;
+    }
+    else
+    {
+        x = pt->x_boundary;
+        tt = pm < 1e-2 ? 0.5 * t : t;
+        if (dyn_periodic_d_brake_mirror_on_line(&x, &tt, &res, M, y, po) == 0)
         {
-            pt->kind = 1;
-            pt->T = 2 * t;
+            pt->kind = 2;
+            pt->T = 4 * tt;
         }
     }
-    else if (dyn_periodic_d_brake_mirror_on_line(&x, &t, &res, M, y, po) == 0)
-    {
-        pt->kind = 2;
-        pt->T = 4 * t;
-    }
+    t = tt;
     if (pt->kind)
     {
         double s0[4] = { x, y, 0, 0 }, s1[4];

@@ -4,11 +4,14 @@
    bisection on the outcome of rest starts (dyn_integrate.h), and,
    independently, the point of the line where a periodic brake orbit has a
    turning point (p = 0), found by Newton (dyn_periodic.h):
-   - kind 1: a brake orbit of half period t (p = 0 again at t), the Lyapunov
-     orbits of the saddle x centre equilibria (energies between the saddle
-     and the saddle x saddle equilibrium);
+   - kind 1: a brake orbit of half period t (p = 0 again at t): for (2.1)
+     the Lyapunov orbits of the saddle x centre equilibria off the axis
+     (energies between the saddle and the saddle x saddle equilibrium);
    - kind 2: a brake orbit symmetric under y -> -y, of quarter period t
-     (crossing y = 0 with p_x = 0 at t), above the saddle x saddle energy.
+     (crossing y = 0 with p_x = 0 at t): for (2.1) above the saddle x
+     saddle energy; for a = 1.5 the Lyapunov orbits of the saddle x centre
+     equilibrium on the axis (symmetric, tried when the half-period
+     Newton does not converge).
    The union of these orbits over the energy is a two-dimensional invariant
    surface of the flow (continuing the centre manifold of the saddle x centre
    equilibria); its intersection with {p = 0} is a curve, and the motion
@@ -44,8 +47,8 @@ dyn_manifold_point_struct;
 
 /* Scans n rest starts on [xlo, xhi] x {y}, takes the first left/right
    label change, bisects it to width bracket_tol, then solves for the brake
-   orbit from the boundary point (kind 1 when |p| returns below 1e-3 at the
-   first minimum of |p|, else kind 2). Returns 0, or -1 when the line has no
+   orbit from the boundary point (kind 1 when |p| returns below 1e-2 at the
+   first minimum of |p| and that Newton converges, else kind 2). Returns 0, or -1 when the line has no
    left/right change (pt->nchanges = 0) or the integrator cannot be set up;
    pt->kind = 0 when Newton did not converge. */
 int dyn_manifold_fig5_line(dyn_manifold_point_struct *pt, const model_d_t M, double y, double xlo, double xhi,
