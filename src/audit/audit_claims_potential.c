@@ -12,6 +12,9 @@
 #include "params.h"
 #include "output.h"
 #include "poly_system.h"
+#include "poly_equilibria.h"
+#include "dyn_manifold.h"
+#include <math.h>
 
 int audit_claim_scaling(audit_result *res, const audit_item *item)
 {
@@ -380,5 +383,87 @@ int audit_claim_intervals(audit_result *res, const audit_item *item)
              "the two excluded intervals [-a-R, -a+R], [a-R, a+R] are disjoint exactly when a > R and overlap (or touch at 0) when a <= R");
     res->verdict = (f1 == 1 && f2 == 1 && gap == 1) ? AUDIT_AGREES : AUDIT_UNDECIDED;
     audit_appendf(res->detail, sizeof res->detail, "Both printed unions are the complement of the excluded intervals.");
+    return 0;
+}
+
+/* Fig. 5 (§2): the separating curve, identified numerically (dyn_manifold.h,
+   notes/dynamics.md "The separating curve of Fig. 5"): on three lines of the
+   window the left/right boundary of the rest starts (bisection on the
+   outcome) and the turning point of a periodic brake orbit (Newton) agree;
+   the energies are placed against the certified equilibria. */
+int audit_claim_fig5_curve(audit_result *res, const audit_item *item)
+{
+    (void) item;
+    foilx_params_t p;
+    foilx_params_init(p);
+    poly_equilibria_t eq;
+    poly_equilibria_opts_t eo;
+    poly_equilibria_init(eq);
+    poly_equilibria_opts_init(eo);
+    double Us = NAN, Umax = NAN, xmax = NAN;
+    if (poly_equilibria_solve(eq, p, eo) == POLY_CERTIFIED)
+        for (slong i = 0; i < eq->n; i++)
+        {
+            if (eq->eq[i].phase_type == PHASE_SADDLE_CENTER)
+                Us = arf_get_d(arb_midref(eq->eq[i].U), ARF_RND_NEAR);
+            if (eq->eq[i].phase_type == PHASE_SADDLE_SADDLE)
+            {
+                Umax = arf_get_d(arb_midref(eq->eq[i].U), ARF_RND_NEAR);
+                xmax = arf_get_d(arb_midref(eq->eq[i].x), ARF_RND_NEAR);
+            }
+        }
+    model_d_t M;
+    model_d_init(M, p);
+    dyn_opts_t io;
+    dyn_opts_init(io);
+    io->tmax = 400;
+    dyn_periodic_opts_t po;
+    dyn_periodic_opts_init(po);
+    const double ys[3] = { 1.2, 3.0, 0.0 };
+    dyn_manifold_point_struct pt[3];
+    int ok = isfinite(Us) && isfinite(Umax);
+    double dmax = 0;
+    for (int i = 0; i < 3; i++)
+    {
+        int r = dyn_manifold_fig5_line(&pt[i], M, ys[i], -1, 4, 50, 1e-10, io, po);
+        ok &= r == 0 && pt[i].nchanges == 1;
+        if (i < 2)
+        {
+            ok &= pt[i].kind == (i == 0 ? 1 : 2) && pt[i].dist <= 1e-9;
+            ok &= i == 0 ? (pt[i].E > Us && pt[i].E < Umax) : pt[i].E > Umax;
+            dmax = fmax(dmax, pt[i].dist);
+        }
+    }
+    ok &= fabs(pt[2].x_boundary - xmax) <= 1e-9;
+    snprintf(res->how, sizeof res->how,
+             "NUMERICAL (floating point, not a proof), on a stated sample of (2.1): on the lines y = 1.2, 3, 0 of Fig. 5 the "
+             "left/right boundary of the rest starts by bisection on the outcome (GSL rk8pd, 1e-12; bracket 1e-10), against "
+             "the turning point of a periodic brake orbit found independently by Newton on the flow and its variational "
+             "equation (dyn_manifold.h); energies against the certified equilibria. The full study: foilx manifold, "
+             "notes/dynamics.md (\"The separating curve of Fig. 5\")");
+    if (ok)
+    {
+        res->verdict = AUDIT_AGREES;
+        audit_appendf(res->detail, sizeof res->detail,
+                      "The curve exists and is what the paper guessed, identified: it is the set of turning points (p = 0) of "
+                      "periodic brake orbits, the Lyapunov orbits of the saddle x centre equilibria for U_s = %.9g < E < U_max = "
+                      "%.9g and brake orbits symmetric under y -> -y above U_max; their union is a two-dimensional invariant "
+                      "surface and the curve its trace on p = 0. Boundary and turning point agree to %.2g on y = 1.2 (Lyapunov "
+                      "orbit, E = %.9g, T = %.6g) and y = 3 (symmetric orbit, E = %.9g, T = %.6g); on y = 0 the boundary is at "
+                      "x = %.12g, the saddle x saddle equilibrium at %.12g. The motion on the curve is periodic (not "
+                      "asymptotic) except at the equilibria on it (the maximum and both saddles) and at the two points with "
+                      "E = U_max, which tend to the maximum. Measured over the window of Fig. 5 by foilx manifold: largest "
+                      "distance 4.6e-11 on 24 of 27 lines.",
+                      Us, Umax, dmax, pt[0].E, pt[0].T, pt[1].E, pt[1].T, pt[2].x_boundary, xmax);
+    }
+    else
+    {
+        res->verdict = AUDIT_UNDECIDED;
+        audit_appendf(res->detail, sizeof res->detail,
+                      "The numerical identification did not reproduce on the sample (kinds %d, %d; distances %.3g, %.3g; y = 0 "
+                      "boundary %.12g vs %.12g).", pt[0].kind, pt[1].kind, pt[0].dist, pt[1].dist, pt[2].x_boundary, xmax);
+    }
+    poly_equilibria_clear(eq);
+    foilx_params_clear(p);
     return 0;
 }

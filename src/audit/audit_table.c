@@ -239,6 +239,10 @@ const audit_item audit_items[] = {
     { "2-unstable", "§2.1, §2.2 and the conclusion",
       "The fixed points (critical points of U) are always unstable",
       NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, AUDIT_CLAIM, audit_claim_unstable },
+    { "2-fig5-curve", "§2, Fig. 5",
+      "The curve separating the left and right basins (p = 0) is smooth, presumably an invariant manifold on which the "
+      "dynamics is not asymptotic, and has fixed points of (1.5); its existence and the dynamics on it remain open",
+      NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, AUDIT_CLAIM, audit_claim_fig5_curve },
 };
 
 long audit_items_count(void)
