@@ -27,7 +27,8 @@ static const char usage_text[] =
     "variational equations with pseudo-arclength continuation. Each member: energy, period,\n"
     "shooting point (17 digits), Floquet multipliers, stability, brake points (p = 0).\n"
     "The family ends at a contact circle, another equilibrium, infinity, a period bound,\n"
-    "or where the corrector fails; multiplier crossings of +1/-1 are reported.\n"
+    "or where the corrector fails; multiplier crossings of +1/-1 are reported. Where\n"
+    "full-period shooting fails the brake orbits are continued by half-period shooting.\n"
     "--out draws the orbits over the contours of U (CSV of the members beside it);\n"
     "--out-period draws the period against the energy.";
 
@@ -57,15 +58,16 @@ static void write_csv(FILE *fp, const dyn_periodic_family_t F, const char *hdr)
 {
     fputs(hdr, fp);
     fprintf(fp, "k,E,T,x,y,px,py,stable,trace,mult_re,mult_im,mult2_re,mult2_im,triv1_re,triv1_im,triv2_re,triv2_im,"
-                "det,closure,drift,rest1_x,rest1_y,rest2_x,rest2_y,gap_min\n");
+                "det,closure,drift,rest1_x,rest1_y,rest2_x,rest2_y,gap_min,shooting\n");
     for (int k = 0; k < F->n; k++)
     {
         const dyn_periodic_orbit_struct *o = &F->orb[k];
         fprintf(fp, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
-                    "%.12g,%.3e,%.3e,%.15g,%.15g,%.15g,%.15g,%.6g\n",
+                    "%.12g,%.3e,%.3e,%.15g,%.15g,%.15g,%.15g,%.6g,%s\n",
                 k, o->E, o->T, o->s[0], o->s[1], o->s[2], o->s[3], o->stable, o->trace, o->mult_re[2], o->mult_im[2],
                 o->mult_re[3], o->mult_im[3], o->mult_re[0], o->mult_im[0], o->mult_re[1], o->mult_im[1], o->det,
-                o->closure, o->drift, o->rest[0][0], o->rest[0][1], o->rest[1][0], o->rest[1][1], o->gap_min);
+                o->closure, o->drift, o->rest[0][0], o->rest[0][1], o->rest[1][0], o->rest[1][1], o->gap_min,
+                k >= F->brake_from ? "half-period-brake" : "full-period");
     }
 }
 
@@ -205,10 +207,11 @@ static void print_json(FILE *fp, const cli_t c, const foilx_params_t p, const dy
         const dyn_periodic_orbit_struct *o = &F->orb[k];
         fprintf(fp, "    {\"k\": %d, \"E\": %.17g, \"T\": %.17g, \"point\": [%.17g, %.17g, %.17g, %.17g], "
                     "\"stable\": %s, \"trace\": %.12g, \"multipliers\": [[%.12g, %.12g], [%.12g, %.12g], [%.12g, %.12g], "
-                    "[%.12g, %.12g]], \"det\": %.12g, \"closure\": %.3e, \"drift\": %.3e, \"brake_points\": [",
+                    "[%.12g, %.12g]], \"det\": %.12g, \"closure\": %.3e, \"drift\": %.3e, \"shooting\": \"%s\", \"brake_points\": [",
                 k, o->E, o->T, o->s[0], o->s[1], o->s[2], o->s[3], o->stable ? "true" : "false", o->trace,
                 o->mult_re[0], o->mult_im[0], o->mult_re[1], o->mult_im[1], o->mult_re[2], o->mult_im[2],
-                o->mult_re[3], o->mult_im[3], o->det, o->closure, o->drift);
+                o->mult_re[3], o->mult_im[3], o->det, o->closure, o->drift,
+                k >= F->brake_from ? "half-period-brake" : "full-period");
         for (int j = 0; j < o->nrest; j++)
             fprintf(fp, "%s[%.15g, %.15g]", j ? ", " : "", o->rest[j][0], o->rest[j][1]);
         fprintf(fp, "]}%s\n", k + 1 < F->n ? "," : "");
@@ -394,6 +397,10 @@ int cmd_periodic(int argc, char **argv)
         fprintf(so, "members: %d, E from %.12g to %.12g, T from %.12g to %.12g\n", F->n, F->orb[0].E, F->orb[F->n - 1].E,
                 F->orb[0].T, F->orb[F->n - 1].T);
         fprintf(so, "end: %s (%s)\n", dyn_periodic_end_name(F->end), F->end_reason);
+        if (F->brake_from < F->n)
+            fprintf(so, "members %d..%d: half-period brake shooting after full-period shooting stopped (their full-period\n"
+                        "closure and multipliers are limited by double precision once |multiplier| > ~1e8)\n",
+                    F->brake_from, F->n - 1);
         fprintf(so, "folds in E: %d; multiplier crossings of +1/-1: %d", F->nfolds, F->nbif);
         for (int i = 0; i < F->nbif; i++)
             fprintf(so, "%s%+d at member %d, E ~ %.10g", i ? "; " : " (", F->bif[i].multiplier, F->bif[i].member, F->bif[i].E);

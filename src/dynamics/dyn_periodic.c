@@ -624,6 +624,7 @@ void dyn_periodic_family_opts_init(dyn_periodic_family_opts_t o)
     o->r_stop = 0;
     o->T_max = 0;
     o->stop_at_bifurcation = 0;
+    o->brake = 1;
     dyn_periodic_opts_init(&o->shoot);
 }
 
@@ -695,6 +696,215 @@ static double wall(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* After a member was appended: bifurcations, folds, and the ends of the
+   family. Returns 1 if the family ends here (F->end, F->end_reason set). */
+static int family_step_ends(dyn_periodic_family_struct *F, int *prev_dE_sign, const dyn_periodic_family_opts_struct *o,
+                            double R, double r_stop, double T_max)
+{
+    const dyn_periodic_orbit_struct *cur = &F->orb[F->n - 1];
+    const dyn_periodic_orbit_struct *prv = &F->orb[F->n - 2];
+    /* Bifurcations: trace - 2 or trace + 2 changed sign. */
+    for (int sgn = 1; sgn >= -1; sgn -= 2)
+    {
+        double a = prv->trace - 2 * sgn, b = cur->trace - 2 * sgn;
+        if (a * b < 0 && F->nbif < 16)
+        {
+            dyn_periodic_bif *bf = &F->bif[F->nbif++];
+            bf->member = F->n - 1;
+            bf->multiplier = sgn;
+            bf->E = prv->E + (cur->E - prv->E) * a / (a - b);
+        }
+    }
+    int dE_sign = cur->E > prv->E ? 1 : -1;
+    if (dE_sign != *prev_dE_sign)
+        F->nfolds++;
+    *prev_dE_sign = dE_sign;
+    /* Ends. */
+    if (cur->gap_min < o->gap_stop)
+    {
+        F->end = DYN_PERIODIC_END_CONTACT;
+        snprintf(F->end_reason, sizeof F->end_reason,
+                 "the orbit at E = %.10g comes within d/R - 1 = %.3g of a contact circle (2.2)", cur->E, cur->gap_min);
+        return 1;
+    }
+    if (cur->eq_min < o->eq_stop * R)
+    {
+        F->end = DYN_PERIODIC_END_EQUILIBRIUM;
+        snprintf(F->end_reason, sizeof F->end_reason,
+                 "the orbit at E = %.10g passes within %.3g of another equilibrium (T = %.6g = %.3g T0)",
+                 cur->E, cur->eq_min, cur->T, cur->T / F->T0);
+        return 1;
+    }
+    if (cur->E >= 0 || fmax(fmax(fabs(cur->box[0]), fabs(cur->box[1])), fmax(fabs(cur->box[2]), fabs(cur->box[3]))) > r_stop)
+    {
+        F->end = DYN_PERIODIC_END_INFINITY;
+        snprintf(F->end_reason, sizeof F->end_reason, "the orbit at E = %.10g reaches |z| > %g or E >= 0", cur->E, r_stop);
+        return 1;
+    }
+    if (cur->T > T_max)
+    {
+        F->end = DYN_PERIODIC_END_PERIOD;
+        snprintf(F->end_reason, sizeof F->end_reason, "the period %.6g exceeds %.6g (= %.3g T0)", cur->T, T_max,
+                 T_max / F->T0);
+        return 1;
+    }
+    if (o->stop_at_bifurcation && F->nbif > 0)
+    {
+        F->end = DYN_PERIODIC_END_BIFURCATION;
+        snprintf(F->end_reason, sizeof F->end_reason, "a Floquet multiplier crosses %+d near E = %.10g",
+                 F->bif[0].multiplier, F->bif[0].E);
+        return 1;
+    }
+    return 0;
+}
+
+/* Continuation of a family of brake orbits by half-period shooting, where
+   full-period shooting fails (multiplier Lambda: the half period has
+   condition ~sqrt(Lambda)). Unknowns v = (x0, y0, t) of the rest start
+   (x0, y0, 0, 0) with p(t) = 0 (2 equations) plus pseudo-arclength; the
+   tangent is the cross product of the two Jacobian rows. */
+static int brake_newton(double *v, int *iters, const model_d_struct *M, const double *vpred, const double *tan,
+                        const double *sc, const dyn_periodic_opts_struct *so)
+{
+    for (int it = 0; it < so->newton_max; it++)
+    {
+        double s0[4] = { v[0], v[1], 0, 0 }, s1[4], Phi[16], f[4];
+        if (!(v[2] > 0) || !model_d_in_domain(M, v[0], v[1]) || dyn_periodic_d_flow(s1, Phi, NULL, M, s0, v[2], so) != 0)
+            return -1;
+        dyn_periodic_d_field(f, M, s1);
+        double J[9] = { Phi[8] * sc[0], Phi[9] * sc[1], f[2] * sc[2],
+                        Phi[12] * sc[0], Phi[13] * sc[1], f[3] * sc[2],
+                        tan[0], tan[1], tan[2] };
+        double arc = 0;
+        for (int j = 0; j < 3; j++)
+            arc += (v[j] / sc[j] - vpred[j]) * tan[j];
+        double b[3] = { -s1[2], -s1[3], -arc }, dx[3];
+        if (hypot(s1[2], s1[3]) <= so->tol * 1e-1 && fabs(arc) <= 1e-9 && it > 0)
+        {
+            *iters = it;
+            return 0;
+        }
+        gsl_matrix_view Jm = gsl_matrix_view_array(J, 3, 3);
+        gsl_vector_view bv = gsl_vector_view_array(b, 3), xv = gsl_vector_view_array(dx, 3);
+        gsl_permutation *perm = gsl_permutation_alloc(3);
+        int sg, ok = perm && gsl_linalg_LU_decomp(&Jm.matrix, perm, &sg) == GSL_SUCCESS
+                     && gsl_linalg_LU_solve(&Jm.matrix, perm, &bv.vector, &xv.vector) == GSL_SUCCESS;
+        if (perm) gsl_permutation_free(perm);
+        if (!ok)
+            return -1;
+        double step = fmax(fabs(dx[0]), fmax(fabs(dx[1]), fabs(dx[2])));
+        double lam = step > 0.1 ? 0.1 / step : 1;
+        for (int j = 0; j < 3; j++)
+            v[j] += lam * dx[j] * sc[j];
+    }
+    return -1;
+}
+
+static int brake_tangent(double *tan, const model_d_struct *M, const double *v, const double *sc,
+                         const dyn_periodic_opts_struct *so)
+{
+    double s0[4] = { v[0], v[1], 0, 0 }, s1[4], Phi[16], f[4];
+    if (dyn_periodic_d_flow(s1, Phi, NULL, M, s0, v[2], so) != 0)
+        return -1;
+    dyn_periodic_d_field(f, M, s1);
+    double r1[3] = { Phi[8] * sc[0], Phi[9] * sc[1], f[2] * sc[2] }, r2[3] = { Phi[12] * sc[0], Phi[13] * sc[1], f[3] * sc[2] };
+    tan[0] = r1[1] * r2[2] - r1[2] * r2[1];
+    tan[1] = r1[2] * r2[0] - r1[0] * r2[2];
+    tan[2] = r1[0] * r2[1] - r1[1] * r2[0];
+    double n = sqrt(tan[0] * tan[0] + tan[1] * tan[1] + tan[2] * tan[2]);
+    if (!(n > 0))
+        return -1;
+    for (int j = 0; j < 3; j++)
+        tan[j] /= n;
+    return 0;
+}
+
+static void brake_continue(dyn_periodic_family_struct *F, const model_d_struct *M, const double *others, int nothers,
+                           const dyn_periodic_family_opts_struct *o, double r_stop, double T_max, int *prev_dE_sign)
+{
+    const dyn_periodic_opts_struct *so = &o->shoot;
+    const dyn_periodic_orbit_struct *a = &F->orb[F->n - 2], *b = &F->orb[F->n - 1];
+    double sc[3] = { M->R, M->R, F->T0 };
+    /* both brake points of the last two members: the one whose pairing with
+       the previous member is closest, as the continued point */
+    int ib = 0;
+    if (hypot(b->rest[1][0] - a->rest[1][0], b->rest[1][1] - a->rest[1][1])
+        < hypot(b->rest[0][0] - a->rest[0][0], b->rest[0][1] - a->rest[0][1]))
+        ib = 1;
+    double v[3] = { b->rest[ib][0], b->rest[ib][1], 0.5 * b->T }, tan[3], tprev[3];
+    int ia = hypot(a->rest[0][0] - v[0], a->rest[0][1] - v[1]) <= hypot(a->rest[1][0] - v[0], a->rest[1][1] - v[1]) ? 0 : 1;
+    double dprev[3] = { (v[0] - a->rest[ia][0]) / sc[0], (v[1] - a->rest[ia][1]) / sc[1], (v[2] - 0.5 * a->T) / sc[2] };
+    int it;
+    /* the tangent, oriented along the direction from the previous member */
+    if (brake_tangent(tan, M, v, sc, so) != 0)
+        return;
+    double dot = tan[0] * dprev[0] + tan[1] * dprev[1] + tan[2] * dprev[2];
+    if (dot < 0)
+        for (int j = 0; j < 3; j++)
+            tan[j] = -tan[j];
+    double ds = 0.01;
+    char reason[256];
+    snprintf(reason, sizeof reason, "%s", F->end_reason);
+    F->end = DYN_PERIODIC_END_MEMBERS;
+    F->brake_from = F->n;
+    while (F->n < o->members)
+    {
+        double vn[3], vpred[3];
+        int ok = 0;
+        while (ds >= o->ds_min)
+        {
+            for (int j = 0; j < 3; j++)
+            {
+                vpred[j] = v[j] / sc[j] + ds * tan[j];
+                vn[j] = vpred[j] * sc[j];
+            }
+            if (brake_newton(vn, &it, M, vpred, tan, sc, so) == 0)
+            {
+                ok = 1;
+                break;
+            }
+            ds *= 0.5;
+        }
+        if (!ok)
+        {
+            F->end = DYN_PERIODIC_END_NEWTON;
+            snprintf(F->end_reason, sizeof F->end_reason,
+                     "full-period shooting stopped (%.80s); half-period brake shooting then failed at the smallest step "
+                     "after E = %.10g, T = %.10g", reason, F->orb[F->n - 1].E, F->orb[F->n - 1].T);
+            return;
+        }
+        dyn_periodic_orbit_struct orb;
+        memset(&orb, 0, sizeof orb);
+        orb.s[0] = vn[0];
+        orb.s[1] = vn[1];
+        orb.T = 2 * vn[2];
+        if (dyn_periodic_d_measure(&orb, M, others, nothers, so) != 0 || family_push(F, &orb) != 0)
+        {
+            F->end = DYN_PERIODIC_END_NEWTON;
+            snprintf(F->end_reason, sizeof F->end_reason, "a half-period member after E = %.10g could not be measured",
+                     F->orb[F->n - 1].E);
+            return;
+        }
+        if (family_step_ends(F, prev_dE_sign, o, M->R, r_stop, T_max))
+            return;
+        memcpy(v, vn, sizeof v);
+        memcpy(tprev, tan, sizeof tan);
+        if (brake_tangent(tan, M, v, sc, so) != 0)
+        {
+            F->end = DYN_PERIODIC_END_NEWTON;
+            snprintf(F->end_reason, sizeof F->end_reason, "no half-period tangent at E = %.10g", F->orb[F->n - 1].E);
+            return;
+        }
+        if (tan[0] * tprev[0] + tan[1] * tprev[1] + tan[2] * tprev[2] < 0)
+            for (int j = 0; j < 3; j++)
+                tan[j] = -tan[j];
+        if (it <= 3)
+            ds = fmin(o->ds_max, 1.5 * ds);
+        else if (it >= 6)
+            ds *= 0.7;
+    }
 }
 
 int dyn_periodic_family_compute(dyn_periodic_family_t F, const model_d_t M, double ex, double ey,
@@ -804,60 +1014,9 @@ int dyn_periodic_family_compute(dyn_periodic_family_t F, const model_d_t M, doub
             snprintf(F->end_reason, sizeof F->end_reason, "out of memory");
             break;
         }
+        if (family_step_ends(F, &prev_dE_sign, o, M->R, r_stop, T_max))
+            break;
         cur = &F->orb[F->n - 1];
-        const dyn_periodic_orbit_struct *prv = &F->orb[F->n - 2];
-        /* Bifurcations: trace - 2 or trace + 2 changed sign. */
-        for (int sgn = 1; sgn >= -1; sgn -= 2)
-        {
-            double a = prv->trace - 2 * sgn, b = cur->trace - 2 * sgn;
-            if (a * b < 0 && F->nbif < 16)
-            {
-                dyn_periodic_bif *bf = &F->bif[F->nbif++];
-                bf->member = F->n - 1;
-                bf->multiplier = sgn;
-                bf->E = prv->E + (cur->E - prv->E) * a / (a - b);
-            }
-        }
-        int dE_sign = cur->E > prv->E ? 1 : -1;
-        if (dE_sign != prev_dE_sign)
-            F->nfolds++;
-        prev_dE_sign = dE_sign;
-        /* Ends. */
-        if (cur->gap_min < o->gap_stop)
-        {
-            F->end = DYN_PERIODIC_END_CONTACT;
-            snprintf(F->end_reason, sizeof F->end_reason,
-                     "the orbit at E = %.10g comes within d/R - 1 = %.3g of a contact circle (2.2)", cur->E, cur->gap_min);
-            break;
-        }
-        if (cur->eq_min < o->eq_stop * M->R)
-        {
-            F->end = DYN_PERIODIC_END_EQUILIBRIUM;
-            snprintf(F->end_reason, sizeof F->end_reason,
-                     "the orbit at E = %.10g passes within %.3g of another equilibrium (T = %.6g = %.3g T0)",
-                     cur->E, cur->eq_min, cur->T, cur->T / F->T0);
-            break;
-        }
-        if (cur->E >= 0 || fmax(fmax(fabs(cur->box[0]), fabs(cur->box[1])), fmax(fabs(cur->box[2]), fabs(cur->box[3]))) > r_stop)
-        {
-            F->end = DYN_PERIODIC_END_INFINITY;
-            snprintf(F->end_reason, sizeof F->end_reason, "the orbit at E = %.10g reaches |z| > %g or E >= 0", cur->E, r_stop);
-            break;
-        }
-        if (cur->T > T_max)
-        {
-            F->end = DYN_PERIODIC_END_PERIOD;
-            snprintf(F->end_reason, sizeof F->end_reason, "the period %.6g exceeds %.6g (= %.3g T0)", cur->T, T_max,
-                     T_max / F->T0);
-            break;
-        }
-        if (o->stop_at_bifurcation && F->nbif > 0)
-        {
-            F->end = DYN_PERIODIC_END_BIFURCATION;
-            snprintf(F->end_reason, sizeof F->end_reason, "a Floquet multiplier crosses %+d near E = %.10g",
-                     F->bif[0].multiplier, F->bif[0].E);
-            break;
-        }
         memcpy(tprev, tan, sizeof tan);
         if (tangent(tan, M, &S, cur) != 0)
         {
@@ -878,6 +1037,11 @@ int dyn_periodic_family_compute(dyn_periodic_family_t F, const model_d_t M, doub
         else if (it >= 6)
             ds *= 0.7;
     }
+    F->brake_from = -1;
+    if (F->end == DYN_PERIODIC_END_NEWTON && o->brake && F->n >= 2 && F->orb[F->n - 1].nrest == 2)
+        brake_continue(F, M, others, nothers, o, r_stop, T_max, &prev_dE_sign);
+    if (F->brake_from < 0)
+        F->brake_from = F->n;
     if (F->end == DYN_PERIODIC_END_MEMBERS)
         snprintf(F->end_reason, sizeof F->end_reason, "%d members computed (the family goes on)", F->n);
     F->seconds = wall() - t0;

@@ -137,6 +137,8 @@ typedef struct
     double r_stop;      /* stop when an orbit leaves |z| <= r_stop (default 10 (a + R)) */
     double T_max;       /* stop when T > T_max (default 50 T0) */
     int stop_at_bifurcation;  /* end the family at the first multiplier crossing of +-1 (default 0) */
+    int brake;          /* when full-period shooting fails, continue the brake orbits by half-period
+                           shooting from a turning point (default 1) */
     dyn_periodic_opts_struct shoot;
 }
 dyn_periodic_family_opts_struct;
@@ -171,6 +173,8 @@ typedef struct
     int nbif;
     dyn_periodic_bif bif[16];
     int nfolds;         /* turning points of E along the family (E' changes sign) */
+    int brake_from;     /* members from this index on were found by half-period brake shooting
+                           (n when none) */
     double seconds;
 }
 dyn_periodic_family_struct;
