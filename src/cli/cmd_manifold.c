@@ -25,9 +25,10 @@ static const char usage_text[] =
     "NUMERICAL (floating point, heuristic): Fig. 5's curve separating the rest starts that\n"
     "fall onto the left and onto the right source, identified. On N lines y = const of\n"
     "the window: the boundary by bisection on the outcome (to --bracket), and the point\n"
-    "of the line where a periodic brake orbit turns (p = 0) by Newton: a Lyapunov orbit\n"
-    "of a saddle x centre equilibrium (kind lyapunov, half period) or a brake orbit\n"
-    "symmetric under y -> -y (kind mirror, quarter period). Prints both, their distance,\n"
+    "of the line where a periodic brake orbit turns (p = 0) by Newton: by half-period\n"
+    "shooting (kind half-period; for (2.1) Lyapunov orbits of the saddle x centre\n"
+    "equilibria) or as a brake orbit symmetric under y -> -y (kind mirror, quarter\n"
+    "period). Prints both, their distance,\n"
     "E and the period. --out draws Fig. 5 (basins at --n x --n) with the curve, the\n"
     "boundary points and every few orbits; the CSV of the lines goes beside it.";
 
@@ -48,7 +49,7 @@ static const cli_opt opts[] = {
 
 static const char *kind_name(int k)
 {
-    return k == 1 ? "lyapunov" : k == 2 ? "mirror" : "none";
+    return k == 1 ? "half-period" : k == 2 ? "mirror" : "none";
 }
 
 static int draw(const char *path, const model_d_t M, const foilx_params_t p, const dyn_manifold_point_struct *pt,
@@ -145,7 +146,7 @@ static int draw(const char *path, const model_d_t M, const foilx_params_t p, con
     pllab("x#dc#u(0) [L]", "y#dc#u(0) [L]", "");
     plmtex("t", 1.0, 0.5, 0.5, title);
     const char *text[7] = { "falls onto the left source", "falls onto the right source", "boundary by bisection (numerical)",
-                            "brake points of periodic orbits (Newton)", "Lyapunov orbits (saddle x centre)",
+                            "brake points of periodic orbits (Newton)", "half-period brake orbits (Lyapunov)",
                             "mirror-symmetric brake orbits", cert ? "equilibria (certified)" : "equilibria (floating point)" };
     const char kind[7] = { 'b', 'b', 's', 's', 'l', 'l', 's' };
     const int col[7] = { 2, 4, 1, 12, 10, 11, 7 };
@@ -282,8 +283,9 @@ int cmd_manifold(int argc, char **argv)
     snprintf(hdr, sizeof hdr,
              "# foilx manifold: NUMERICAL (floating point, not certified); %s\n"
              "# lines y in [%g, %g] (%ld), x scanned on [%g, %g] at %ld rest starts, bisection to %g, tmax %g\n"
-             "# kind lyapunov: half-period brake orbit (Lyapunov orbit of a saddle x centre equilibrium);\n"
-             "# kind mirror: brake orbit symmetric under y -> -y (quarter period, crossing y = 0 with p_x = 0)\n",
+             "# kind half-period: brake orbit found by half-period shooting (for (2.1) the Lyapunov orbits of the\n"
+             "# saddle x centre equilibria); kind mirror: brake orbit symmetric under y -> -y found by quarter-period\n"
+             "# shooting (crossing y = 0 with p_x = 0; for (2.1) above the saddle x saddle energy)\n",
              title, w[2], w[3], lines, w[0], w[1], scan, bracket, tmax);
     foilx_outfile_t oc;
     FILE *fc = NULL;

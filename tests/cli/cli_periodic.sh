@@ -56,6 +56,6 @@ fi
 check "manifold exit 0 (got $st)" [ $st = 0 ]
 d=$(grep -v '^#' "$tmp/m.csv" | sed -n 2p | cut -d, -f7)
 k=$(grep -v '^#' "$tmp/m.csv" | sed -n 2p | cut -d, -f5)
-check "manifold kind lyapunov ($k)" [ "$k" = lyapunov ]
+check "manifold kind half-period ($k)" [ "$k" = half-period ]
 check "manifold distance $d <= 1e-9" awk -v d="$d" 'BEGIN { exit !(d != "" && d + 0 <= 1e-9) }'
 exit $fail
