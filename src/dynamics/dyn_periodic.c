@@ -845,7 +845,7 @@ static void brake_continue(dyn_periodic_family_struct *F, const model_d_struct *
         for (int j = 0; j < 3; j++)
             tan[j] = -tan[j];
     double ds = 0.01;
-    char reason[256];
+    char reason[512];
     snprintf(reason, sizeof reason, "%s", F->end_reason);
     F->end = DYN_PERIODIC_END_MEMBERS;
     F->brake_from = F->n;
@@ -871,7 +871,7 @@ static void brake_continue(dyn_periodic_family_struct *F, const model_d_struct *
         {
             F->end = DYN_PERIODIC_END_NEWTON;
             snprintf(F->end_reason, sizeof F->end_reason,
-                     "full-period shooting stopped (%.80s); half-period brake shooting then failed at the smallest step "
+                     "full-period shooting stopped (%.200s); half-period brake shooting then failed at the smallest step "
                      "after E = %.10g, T = %.10g", reason, F->orb[F->n - 1].E, F->orb[F->n - 1].T);
             return;
         }

@@ -169,7 +169,7 @@ typedef struct
     int n, alloc;
     dyn_periodic_orbit_struct *orb;
     dyn_periodic_end end;
-    char end_reason[256];
+    char end_reason[512];
     int nbif;
     dyn_periodic_bif bif[16];
     int nfolds;         /* turning points of E along the family (E' changes sign) */
