@@ -825,17 +825,28 @@ static void brake_continue(dyn_periodic_family_struct *F, const model_d_struct *
                            const dyn_periodic_family_opts_struct *o, double r_stop, double T_max, int *prev_dE_sign)
 {
     const dyn_periodic_opts_struct *so = &o->shoot;
-    const dyn_periodic_orbit_struct *a = &F->orb[F->n - 2], *b = &F->orb[F->n - 1];
+    const dyn_periodic_orbit_struct *b = &F->orb[F->n - 1];
     double sc[3] = { M->R, M->R, F->T0 };
-    /* both brake points of the last two members: the one whose pairing with
-       the previous member is closest, as the continued point */
-    int ib = 0;
-    if (hypot(b->rest[1][0] - a->rest[1][0], b->rest[1][1] - a->rest[1][1])
-        < hypot(b->rest[0][0] - a->rest[0][0], b->rest[0][1] - a->rest[0][1]))
-        ib = 1;
+    /* the previous member's brake points and half period: the member before,
+       or the equilibrium itself (half period T0/2) after a single member */
+    double ar[2][2], at;
+    if (F->n >= 2)
+    {
+        const dyn_periodic_orbit_struct *a = &F->orb[F->n - 2];
+        memcpy(ar, a->rest, sizeof ar);
+        at = 0.5 * a->T;
+    }
+    else
+    {
+        ar[0][0] = ar[1][0] = F->eq[0];
+        ar[0][1] = ar[1][1] = F->eq[1];
+        at = 0.5 * F->T0;
+    }
+    /* continue the brake point of b that moved least from the previous one */
+    int ib = hypot(b->rest[1][0] - ar[1][0], b->rest[1][1] - ar[1][1]) < hypot(b->rest[0][0] - ar[0][0], b->rest[0][1] - ar[0][1]);
     double v[3] = { b->rest[ib][0], b->rest[ib][1], 0.5 * b->T }, tan[3], tprev[3];
-    int ia = hypot(a->rest[0][0] - v[0], a->rest[0][1] - v[1]) <= hypot(a->rest[1][0] - v[0], a->rest[1][1] - v[1]) ? 0 : 1;
-    double dprev[3] = { (v[0] - a->rest[ia][0]) / sc[0], (v[1] - a->rest[ia][1]) / sc[1], (v[2] - 0.5 * a->T) / sc[2] };
+    int ia = hypot(ar[0][0] - v[0], ar[0][1] - v[1]) <= hypot(ar[1][0] - v[0], ar[1][1] - v[1]) ? 0 : 1;
+    double dprev[3] = { (v[0] - ar[ia][0]) / sc[0], (v[1] - ar[ia][1]) / sc[1], (v[2] - at) / sc[2] };
     int it;
     /* the tangent, oriented along the direction from the previous member */
     if (brake_tangent(tan, M, v, sc, so) != 0)
@@ -844,7 +855,8 @@ static void brake_continue(dyn_periodic_family_struct *F, const model_d_struct *
     if (dot < 0)
         for (int j = 0; j < 3; j++)
             tan[j] = -tan[j];
-    double ds = 0.01;
+    /* its own steps (scaled by R and T0): from 0.01 down to 1e-6, up to ds_max */
+    double ds = 0.01, ds_min = 1e-6;
     char reason[512];
     snprintf(reason, sizeof reason, "%s", F->end_reason);
     F->end = DYN_PERIODIC_END_MEMBERS;
@@ -853,7 +865,7 @@ static void brake_continue(dyn_periodic_family_struct *F, const model_d_struct *
     {
         double vn[3], vpred[3];
         int ok = 0;
-        while (ds >= o->ds_min)
+        while (ds >= ds_min)
         {
             for (int j = 0; j < 3; j++)
             {
@@ -1038,7 +1050,7 @@ int dyn_periodic_family_compute(dyn_periodic_family_t F, const model_d_t M, doub
             ds *= 0.7;
     }
     F->brake_from = -1;
-    if (F->end == DYN_PERIODIC_END_NEWTON && o->brake && F->n >= 2 && F->orb[F->n - 1].nrest == 2)
+    if (F->end == DYN_PERIODIC_END_NEWTON && o->brake && F->n >= 1 && F->orb[F->n - 1].nrest == 2)
         brake_continue(F, M, others, nothers, o, r_stop, T_max, &prev_dE_sign);
     if (F->brake_from < 0)
         F->brake_from = F->n;

@@ -138,7 +138,8 @@ typedef struct
     double T_max;       /* stop when T > T_max (default 50 T0) */
     int stop_at_bifurcation;  /* end the family at the first multiplier crossing of +-1 (default 0) */
     int brake;          /* when full-period shooting fails, continue the brake orbits by half-period
-                           shooting from a turning point (default 1) */
+                           shooting from a turning point of the last member (default 1; its own
+                           steps: 0.01 down to 1e-6, up to ds_max, in units of R and T0) */
     dyn_periodic_opts_struct shoot;
 }
 dyn_periodic_family_opts_struct;

@@ -129,6 +129,41 @@ int main(void)
         TEST_CHECK(fabs(tn - 0.5 * o->T) <= 1e-6 * o->T && pm <= 1e-6, "next rest at %.12g (T/2 = %.12g), |p| %.3e", tn,
                    0.5 * o->T, pm);
     }
+    /* the half-period brake continuation (forced: full-period steps that
+       never converge): the same family, T(E) against the members above */
+    {
+        dyn_periodic_family_opts_t bo;
+        dyn_periodic_family_opts_init(bo);
+        bo->members = 8;
+        bo->ds = bo->ds_min = bo->ds_max = 0.3;
+        dyn_periodic_family_t B;
+        dyn_periodic_family_init(B);
+        TEST_CHECK(dyn_periodic_family_compute(B, M, ex, ey, hess, omega, oth, nn, bo) == 0, "brake family: %s",
+                   B->end_reason);
+        TEST_CHECK(B->n == 8 && B->brake_from == 1, "brake family: %d members, brake from %d (%s)", B->n, B->brake_from,
+                   B->end_reason);
+        int compared = 0;
+        for (int i = 1; i < B->n; i++)
+        {
+            const dyn_periodic_orbit_struct *o = &B->orb[i];
+            TEST_CHECK(o->E > B->orb[i - 1].E && o->T > B->orb[i - 1].T, "brake member %d: E %.12g T %.12g not increasing",
+                       i, o->E, o->T);
+            TEST_CHECK(o->closure <= 1e-9 && fabs(o->det - 1) <= 1e-6, "brake member %d: closure %.3e det %.12g", i,
+                       o->closure, o->det);
+            TEST_CHECK(o->nrest == 2 && hypot(o->s[2], o->s[3]) == 0, "brake member %d: not started at rest", i);
+            for (int j = 1; j < F->n; j++)
+                if (F->orb[j - 1].E <= o->E && o->E <= F->orb[j].E)
+                {
+                    const dyn_periodic_orbit_struct *a = &F->orb[j - 1], *b = &F->orb[j];
+                    double Ti = a->T + (b->T - a->T) * (o->E - a->E) / (b->E - a->E);
+                    TEST_CHECK(fabs(Ti - o->T) <= 1e-5 * o->T, "brake member %d: T %.12g vs full-period family %.12g", i,
+                               o->T, Ti);
+                    compared++;
+                }
+        }
+        TEST_CHECK(compared >= 2, "only %d brake members inside the full-period family's energies", compared);
+        dyn_periodic_family_clear(B);
+    }
     /* the mirror family: the same periods */
     double exm = mid(eq->eq[km].x), eym = mid(eq->eq[km].y), hm[3];
     model_d_eval(NULL, NULL, hm, M, exm, eym);
