@@ -492,9 +492,6 @@ static int newton(double *s, double *T, double *E, int *iters, const model_d_str
         if (dyn_periodic_d_flow(s1, Phi, NULL, M, s, *T, o) != 0)
             return -1;
         shoot_system(J, G, M, S, s, *T, *E, s_ref, s1, Phi);
-        double res = 0;
-        for (int i = 0; i < 6; i++)
-            res = fmax(res, fabs(G[i]) * (i < 4 ? S->c[i] : 1) / (i < 4 ? 1 : 1));
         double closure = 0;
         for (int i = 0; i < 4; i++)
             closure = fmax(closure, fabs(s1[i] - s[i]));
@@ -531,9 +528,6 @@ static int newton(double *s, double *T, double *E, int *iters, const model_d_str
         double step = 0;
         for (int j = 0; j < n; j++)
             step = fmax(step, fabs(dx[j]));
-        if (getenv("DYN_PERIODIC_DEBUG"))
-            fprintf(stderr, "newton it %d closure %.3e phase %.3e energy %.3e arc %.3e step %.3e\n", it, closure,
-                    G[4], G[5] * S->c[5], arc, step);
         /* Damp very long steps (a bad predictor). */
         double lam = step > 0.2 ? 0.2 / step : 1;
         last_step = lam * step;
@@ -544,7 +538,6 @@ static int newton(double *s, double *T, double *E, int *iters, const model_d_str
             *E += lam * dx[5] * S->c[5];
         if (!(*T > 0) || !isfinite(*T))
             return -1;
-        (void) res;
     }
     return -1;
 }
@@ -1042,8 +1035,6 @@ int dyn_periodic_family_compute(dyn_periodic_family_t F, const model_d_t M, doub
         if (dot < 0)
             for (int j = 0; j < 6; j++)
                 tan[j] = -tan[j];
-        if (getenv("DYN_PERIODIC_DEBUG"))
-            fprintf(stderr, "member %d ds %.3e iterations %d\n", F->n - 1, ds, it);
         if (it <= 3)
             ds = fmin(o->ds_max, 1.5 * ds);
         else if (it >= 6)
