@@ -27,6 +27,8 @@ int cmd_basins(int argc, char **argv);
 int cmd_boundary(int argc, char **argv);
 int cmd_dimension(int argc, char **argv);
 int cmd_scatter(int argc, char **argv);
+int cmd_periodic(int argc, char **argv);
+int cmd_manifold(int argc, char **argv);
 int cmd_sweep(int argc, char **argv); int cmd_merge(int argc, char **argv);  /* sweeps (MPI) */
 
 /* paper audit */

@@ -38,6 +38,8 @@ static const command commands[] = {
     { "basins", cmd_basins, "basins of the sources on the plane of initial positions (Figs. 5, 6)" },
     { "boundary", cmd_boundary, "basin boundaries as curves: bisection and continuation (heuristic)" },
     { "dimension", cmd_dimension, "box-counting dimension and uncertainty exponent of Figs. 5-7 boundaries" },
+    { "periodic", cmd_periodic, "periodic orbits: Lyapunov families, Floquet multipliers (numerical)" },
+    { "manifold", cmd_manifold, "the Fig. 5 separating curve as brake points of periodic orbits (numerical)" },
     { "scatter", cmd_scatter, "scattering angle and deviation against b0 (Figs. 7, 8)" },
     { "sweep", cmd_sweep, "outcome fractions across a parameter (MPI, resume, shards)" }, { "merge", cmd_merge, "the files of a sweep from its shards" },
 
