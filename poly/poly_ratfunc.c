@@ -6,7 +6,7 @@ void poly_ratfunc_init(poly_ratfunc_t f, const fmpq_mpoly_ctx_t ctx)
 {
     fmpq_mpoly_init(f->num, ctx);
     fmpq_mpoly_init(f->den, ctx);
-    fmpq_mpoly_set_ui(f->den, 1, ctx);  /* not _one: GCC 12 misreads its inline body (-Wstringop-overflow) */
+    fmpq_mpoly_one(f->den, ctx);
 }
 
 void poly_ratfunc_clear(poly_ratfunc_t f, const fmpq_mpoly_ctx_t ctx)
@@ -24,7 +24,7 @@ void poly_ratfunc_set(poly_ratfunc_t f, const poly_ratfunc_t g, const fmpq_mpoly
 void poly_ratfunc_set_mpoly(poly_ratfunc_t f, const fmpq_mpoly_t p, const fmpq_mpoly_ctx_t ctx)
 {
     fmpq_mpoly_set(f->num, p, ctx);
-    fmpq_mpoly_set_ui(f->den, 1, ctx);  /* not _one: GCC 12 misreads its inline body (-Wstringop-overflow) */
+    fmpq_mpoly_one(f->den, ctx);
 }
 
 void poly_ratfunc_canonicalise(poly_ratfunc_t f, const fmpq_mpoly_ctx_t ctx)
@@ -33,7 +33,7 @@ void poly_ratfunc_canonicalise(poly_ratfunc_t f, const fmpq_mpoly_ctx_t ctx)
     fmpq_t lc;
     if (fmpq_mpoly_is_zero(f->num, ctx))
     {
-        fmpq_mpoly_set_ui(f->den, 1, ctx);  /* not _one: GCC 12 misreads its inline body (-Wstringop-overflow) */
+        fmpq_mpoly_one(f->den, ctx);
         return;
     }
     fmpq_mpoly_init(g, ctx);
