@@ -27,6 +27,9 @@ void poly_ratfunc_set_mpoly(poly_ratfunc_t f, const fmpq_mpoly_t p, const fmpq_m
     fmpq_mpoly_one(f->den, ctx);
 }
 
+/* Kept out of line: inlined into its callers (as hidden visibility allows), GCC 12
+   misreads FLINT's inline fmpq_mpoly_one there (-Wstringop-overflow false positive). */
+__attribute__((noinline))
 void poly_ratfunc_canonicalise(poly_ratfunc_t f, const fmpq_mpoly_ctx_t ctx)
 {
     fmpq_mpoly_t g;
