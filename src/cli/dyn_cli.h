@@ -16,7 +16,7 @@
     { "epsrel", "TOL", "relative tolerance per step (default 1e-12)" }, \
     { "tmax", "T", "time limit: still running then = undecided" }, \
     { "contact-gap", "G", "contact event at distance R(1+G) from a source (default 1e-4)" }, \
-    { "r-far", "R", "escape radius (default 10 (a + R))" }
+    { "r-far", "R", "escape radius (default 10 (a + R); scatter and dimension --fig 7: 300)" }
 
 /* Reads the options over the defaults already in o (tmax_def is the
    command's default time limit) and validates them; 1 on success, else 0
