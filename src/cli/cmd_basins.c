@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "basins_certify.h"
 #include "cli.h"
 #include "commands.h"
 #include "dyn_basins.h"
@@ -25,7 +26,8 @@ static const char usage_text[] =
     "Mirror symmetry y -> -y is used when the y range is symmetric; the grid is\n"
     "refined only near basin boundaries from a coarse lattice (--stride, 1 = brute force).\n"
     "--out draws the image (.png/.svg/.pdf) and writes its CSV (i, j, x, y, label,\n"
-    "t, integrated) beside it; --grid writes the binary grid (format in notes/dynamics.md).";
+    "t, integrated) beside it; --grid writes the binary grid (format in notes/dynamics.md).\n"
+    "--certify: every pixel CERTIFIED by validated integration or marked undecided (notes/validated.md).";
 
 static const cli_opt opts[] = {
     CLI_PARAM_OPTS,
@@ -42,6 +44,7 @@ static const cli_opt opts[] = {
     { "no-early", NULL, "no early classification by the proven capture annuli" },
     { "no-progress", NULL, "no progress bar (shown only when stderr is a terminal)" },
     DYN_CLI_OPTS,
+    BASINS_CERTIFY_OPTS,
     { "out", "FIG", "image (.png, .svg, .pdf); the CSV is written beside it" },
     { "csv", "FILE", "CSV of the labels (- for standard output)" },
     { "grid", "FILE", "binary grid of labels and event times" },
@@ -249,6 +252,11 @@ int cmd_basins(int argc, char **argv)
     else
         snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; speed V=%g at the origin (2.5)",
                  cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"), bo->V);
+    if (cli_has(c, "certify"))
+    {
+        status = basins_certify_run(c, p, M, B, bo, fig, csv, grid, title);
+        goto done;
+    }
     snprintf(hdr, sizeof hdr,
              "# foilx basins (heuristic integration: GSL %s, epsabs %g, epsrel %g, tmax %g, contact gap %g)\n"
              "# %s; grid %d x %d pixel centres over [%g, %g] x [%g, %g]; stride %d, halo %d\n"

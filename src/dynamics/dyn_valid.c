@@ -15,8 +15,27 @@ const char *dyn_valid_status_name(dyn_valid_status s)
     }
 }
 
+static const char *const method_names[DYN_VALID_METHODS] = { "direct" };
+
+const char *dyn_valid_method_name(dyn_valid_method m)
+{
+    return m >= 0 && m < DYN_VALID_METHODS ? method_names[m] : "unknown";
+}
+
+int dyn_valid_method_from_name(dyn_valid_method *m, const char *name)
+{
+    for (int k = 0; k < DYN_VALID_METHODS; k++)
+        if (!strcmp(name, method_names[k]))
+        {
+            *m = (dyn_valid_method) k;
+            return 0;
+        }
+    return -1;
+}
+
 void dyn_valid_opts_init(dyn_valid_opts_t o)
 {
+    o->method = DYN_VALID_DIRECT;
     o->prec = 64;
     o->order = 20;
     o->step_tol = 1e-15;
@@ -810,14 +829,60 @@ static void energy_tighten(arb_ptr X, const model_arb_t M, const arb_t H0, slong
     arb_clear(v);
 }
 
+void dyn_valid_events_init(dyn_valid_events_t ev)
+{
+    memset(ev, 0, sizeof(*ev));
+    arb_init(ev->E_max);
+    arb_init(ev->E_lo);
+    arf_init(ev->vmin + 0);
+    arf_init(ev->vmin + 1);
+}
+
+void dyn_valid_events_clear(dyn_valid_events_t ev)
+{
+    arb_clear(ev->E_max);
+    arb_clear(ev->E_lo);
+    arf_clear(ev->vmin + 0);
+    arf_clear(ev->vmin + 1);
+}
+
+void dyn_valid_events_prepare(dyn_valid_events_t ev, const foilx_params_t p, const arb_t E_lo,
+                              const arb_t E_max, const dyn_valid_opts_t o)
+{
+    model_arb_t M;
+    model_arb_init(M, p, o->prec);
+    arb_set(ev->E_max, E_max);
+    arb_set(ev->E_lo, E_lo);
+    for (int k = 0; k < 2; k++)
+    {
+        ev->lemma[k] = 0;
+        ev->gap[k] = 0;
+        for (double g = o->contact_gap; g >= 1e-8 * o->contact_gap && !ev->lemma[k]; g *= 0.25)
+            if (capture_lemma(M, k, g, E_max, ev->vmin + k, o->prec))
+            {
+                ev->lemma[k] = 1;
+                ev->gap[k] = g;
+            }
+    }
+    ev->r_esc = arb_is_positive(E_lo) ? dyn_valid_escape_radius(M, E_lo, o->prec) : 0;
+    model_arb_clear(M);
+}
+
 int dyn_valid_outcome(dyn_valid_result_t res, const foilx_params_t p, arb_srcptr state0,
                       const dyn_valid_opts_t o)
 {
-    return dyn_valid_outcome_obs(res, p, state0, o, NULL, NULL);
+    return dyn_valid_outcome_ev(res, p, state0, o, NULL, NULL, NULL);
 }
 
 int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_srcptr state0,
                           const dyn_valid_opts_t o, dyn_valid_observer obs, void *arg)
+{
+    return dyn_valid_outcome_ev(res, p, state0, o, NULL, obs, arg);
+}
+
+int dyn_valid_outcome_ev(dyn_valid_result_t res, const foilx_params_t p, arb_srcptr state0,
+                         const dyn_valid_opts_t o, const dyn_valid_events_t ev,
+                         dyn_valid_observer obs, void *arg)
 {
     const slong prec = o->prec, K = o->order < 2 ? 2 : (o->order > 60 ? 60 : o->order);
     model_arb_t M;
@@ -871,14 +936,27 @@ int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_sr
         arb_set_arf(Elo, u);
         arf_clear(u);
     }
-    for (int k = 0; k < 2; k++)
-        for (double g = o->contact_gap; g >= 1e-8 * o->contact_gap && !lemma[k]; g *= 0.25)
-            if (capture_lemma(M, k, g, Emax, vmin + k, prec))
-            {
-                lemma[k] = 1;
-                gapk[k] = g;
-            }
-    res->r_esc = dyn_valid_escape_radius(M, Elo, prec);
+    /* Shared event data (the lemma for E <= ev->E_max holds for this box when
+       its energy is below; the escape radius for E >= ev->E_lo likewise). */
+    if (ev != NULL && arb_le(Emax, ev->E_max))
+        for (int k = 0; k < 2; k++)
+        {
+            lemma[k] = ev->lemma[k];
+            gapk[k] = ev->gap[k];
+            arf_set(vmin + k, ev->vmin + k);
+        }
+    else
+        for (int k = 0; k < 2; k++)
+            for (double g = o->contact_gap; g >= 1e-8 * o->contact_gap && !lemma[k]; g *= 0.25)
+                if (capture_lemma(M, k, g, Emax, vmin + k, prec))
+                {
+                    lemma[k] = 1;
+                    gapk[k] = g;
+                }
+    if (ev != NULL && arb_is_positive(ev->E_lo) && arb_ge(Elo, ev->E_lo))
+        res->r_esc = ev->r_esc;
+    else
+        res->r_esc = dyn_valid_escape_radius(M, Elo, prec);
     arf_set_d(tmax, o->tmax);
     arf_zero(t);
 

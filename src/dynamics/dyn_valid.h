@@ -64,8 +64,22 @@ dyn_valid_status;
 /* "falls-left", "falls-right", "escapes", "undecided", "failed". */
 const char *dyn_valid_status_name(dyn_valid_status s);
 
+/* Wrapping control (notes/validated.md, section 3). */
+typedef enum
+{
+    DYN_VALID_DIRECT = 0,   /* one box per time, coefficients over that box */
+    DYN_VALID_METHODS
+}
+dyn_valid_method;
+
+/* "direct" */
+const char *dyn_valid_method_name(dyn_valid_method m);
+/* 0 and *m set, or -1 for an unknown name */
+int dyn_valid_method_from_name(dyn_valid_method *m, const char *name);
+
 typedef struct
 {
+    dyn_valid_method method; /* default DYN_VALID_DIRECT */
     slong prec;          /* working precision in bits (default 64) */
     slong order;         /* Taylor order K (default 20, range 2..60) */
     double step_tol;     /* target radius of the remainder per step, relative to
@@ -128,6 +142,34 @@ int dyn_valid_outcome(dyn_valid_result_t res, const foilx_params_t p, arb_srcptr
                       const dyn_valid_opts_t o);
 int dyn_valid_outcome_obs(dyn_valid_result_t res, const foilx_params_t p, arb_srcptr state0,
                           const dyn_valid_opts_t o, dyn_valid_observer obs, void *arg);
+
+/* Event data shared by many starts (basins): the capture lemmas of both
+   sources proven for energies <= E_max (widths gap[k], lower bounds vmin[k] of
+   the regular part V over the annuli) and the escape radius for energies
+   >= E_lo (0 if E_lo <= 0 or none found). A start whose energy ball is above
+   E_max (or below E_lo) computes its own. */
+typedef struct
+{
+    arb_t E_max, E_lo;
+    int lemma[2];
+    double gap[2];
+    arf_struct vmin[2];
+    double r_esc;
+}
+dyn_valid_events_struct;
+
+typedef dyn_valid_events_struct dyn_valid_events_t[1];
+
+void dyn_valid_events_init(dyn_valid_events_t ev);
+void dyn_valid_events_clear(dyn_valid_events_t ev);
+/* Proves the lemmas (widths o->contact_gap, /4, ...) and the escape radius
+   at precision o->prec. */
+void dyn_valid_events_prepare(dyn_valid_events_t ev, const foilx_params_t p, const arb_t E_lo,
+                              const arb_t E_max, const dyn_valid_opts_t o);
+/* dyn_valid_outcome_obs with shared event data (ev may be NULL, obs may be NULL). */
+int dyn_valid_outcome_ev(dyn_valid_result_t res, const foilx_params_t p, arb_srcptr state0,
+                         const dyn_valid_opts_t o, const dyn_valid_events_t ev,
+                         dyn_valid_observer obs, void *arg);
 
 /* Taylor coefficients of the solution of (1.5) through every point of the box
    s[4]: coef[i*(K+1) + k] encloses the k-th coefficient of component i, for

@@ -1,0 +1,364 @@
+/* foilx basins --certify: the certified basins (dyn_valid_basins.h), their
+   figure (undecided pixels in their own colour), CSV, grid and report. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "basins_certify.h"
+#include "dyn_cli.h"
+#include "dyn_crit.h"
+#include "dyn_valid_basins.h"
+#include "fig.h"
+#include "figx_plot.h"
+#include "output.h"
+
+static const char *label_name(int l)
+{
+    return l == DYN_LABEL_FORBIDDEN ? "in-disc" : dyn_valid_status_name((dyn_valid_status) l);
+}
+
+/* The printed decimals enclose the doubles' interval (17 digits of the next
+   double outwards). */
+static void print_lo(FILE *fp, double x)
+{
+    if (isnan(x))
+        return;
+    fprintf(fp, "%.17g", nextafter(x, -INFINITY));
+}
+
+static void print_hi(FILE *fp, double x)
+{
+    if (isnan(x))
+        return;
+    fprintf(fp, "%.17g", nextafter(x, INFINITY));
+}
+
+static void write_csv(FILE *fp, const dyn_valid_basins_t B, const dyn_basins_opts_t bo, const dyn_basins_t H,
+                      const char *hdr)
+{
+    fprintf(fp, "%s", hdr);
+    fprintf(fp, "i,j,x,y,label,certified,t_lo,t_hi,gap,r_esc,pass,steps,fp_label,reason\n");
+    for (int j = 0; j < B->ny; j++)
+        for (int i = 0; i < B->nx; i++)
+        {
+            long k = (long) j * B->nx + i;
+            int l = B->label[k], cert = l <= DYN_VALID_ESCAPES;
+            fprintf(fp, "%d,%d,%.10g,%.10g,%s,%d,", i, j, dyn_basins_x(bo, i), dyn_basins_y(bo, j),
+                    label_name(l), cert);
+            if (l == DYN_VALID_FALLS_LEFT || l == DYN_VALID_FALLS_RIGHT)
+            {
+                print_lo(fp, B->t_lo[k]);
+                fputc(',', fp);
+                print_hi(fp, B->t_hi[k]);
+                fprintf(fp, ",%.6g,,", B->gap[k]);
+            }
+            else if (l == DYN_VALID_ESCAPES)
+                fprintf(fp, "%.17g,%.17g,,%.6g,", B->t_lo[k], B->t_hi[k], B->r_esc[k]);
+            else if (l == DYN_LABEL_FORBIDDEN)
+                fprintf(fp, ",,,,");
+            else
+            {
+                fputc(',', fp);
+                print_lo(fp, B->t_hi[k]);
+                fprintf(fp, ",,,");
+            }
+            fprintf(fp, "%d,%d,%s,", B->pass[k], B->nsteps[k],
+                    H->label[k] == DYN_LABEL_FORBIDDEN ? "in-disc" : dyn_outcome_name((dyn_outcome) H->label[k]));
+            if (B->reason[k] != NULL)
+                fprintf(fp, "\"%s\"", B->reason[k]);
+            fputc('\n', fp);
+        }
+}
+
+static void write_grid(FILE *fp, const dyn_valid_basins_t B, const dyn_basins_opts_t bo)
+{
+    fprintf(fp, "FOILX-BASINS 1\n%d %d %.17g %.17g %.17g %.17g\n", B->nx, B->ny, bo->xlo, bo->xhi,
+            bo->ylo, bo->yhi);
+    long N = (long) B->nx * B->ny;
+    fwrite(B->label, 1, N, fp);
+    for (long k = 0; k < N; k++)
+    {
+        float t = B->label[k] <= DYN_VALID_ESCAPES ? (float) B->t_hi[k] : NAN;
+        fwrite(&t, sizeof t, 1, fp);
+    }
+}
+
+static int draw(const char *path, const model_d_t M, const foilx_params_t p, const dyn_valid_basins_t B,
+                const dyn_basins_opts_t bo, const char *title, char *msg, size_t len)
+{
+    fig_t f;
+    int nx = B->nx, ny = B->ny;
+    double aspect = (bo->yhi - bo->ylo) / (bo->xhi - bo->xlo);
+    int height = (int) fmin(900, fmax(250, 0.85 * FIG_COLUMN_WIDTH * aspect / 0.70));
+    PLFLT **img;
+    plAlloc2dGrid(&img, nx, ny);
+    for (int i = 0; i < nx; i++)
+        for (int j = 0; j < ny; j++)
+            img[i][j] = B->label[(long) j * nx + i];
+    if (fig_open(f, path, FIG_COLUMN_WIDTH, height, msg, len) != 0)
+    {
+        plFree2dGrid(img, nx, ny);
+        return -1;
+    }
+    /* labels 0..5: left dark grey, right light grey, escapes white,
+       undecided orange, failed red, in-disc white */
+    PLINT r[6] = { 90, 190, 255, 230, 200, 255 }, g[6] = { 90, 190, 255, 140, 0, 255 },
+          b[6] = { 90, 190, 255, 0, 0, 255 };
+    plscmap1n(6);
+    plscmap1(r, g, b, 6);
+    plschr(0, 0.8);
+    figx_frame(bo->xlo, bo->xhi, bo->ylo, bo->yhi, 1, 0.22);
+    plimage((PLFLT_MATRIX) img, nx, ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi, 0, 5,
+            bo->xlo, bo->xhi, bo->ylo, bo->yhi);
+    plcol0(1);
+    plbox("bcnst", 0, 0, "bcnstv", 0, 0);
+    figx_contact_circles(M, 5, 1, 2, 0);
+    dyn_crit_point pts[64];
+    int cert, np = dyn_crit_find(pts, 64, &cert, NULL, 0, p), nin = 0;
+    double ex[64], ey[64];
+    for (int k = 0; k < np; k++)
+        if (pts[k].x >= bo->xlo && pts[k].x <= bo->xhi && pts[k].y >= bo->ylo && pts[k].y <= bo->yhi)
+        {
+            ex[nin] = pts[k].x;
+            ey[nin++] = pts[k].y;
+        }
+    figx_points(nin, ex, ey, 7, 1.0);
+    plcol0(1);
+    pllab("x#dc#u(0) [L]", "y#dc#u(0) [L]", "");
+    plmtex("t", 1.0, 0.5, 0.5, title);
+    char tu[160], tf[96];
+    snprintf(tu, sizeof tu, "undecided: %ld px (%.2f%% certified)",
+             B->count[DYN_VALID_UNDECIDED], B->ndomain ? 100.0 * B->ncert / B->ndomain : 100.0);
+    snprintf(tf, sizeof tf, "failed: %ld px", B->count[DYN_VALID_FAILED]);
+    const char *text[7] = { "left source (certified)", "right source (certified)",
+                            "escapes (certified, white)", tu, tf, "contact circles (2.2)",
+                            cert ? "equilibria (certified)" : "equilibria (floating point)" };
+    const char kind[7] = { 'b', 'b', 'b', 'b', 'b', 'l', 's' };
+    const int col[7] = { 2, 4, 0, 8, 9, 5, 7 };
+    const char *t2[7];
+    char k2[7];
+    int c2[7], n2 = 0;
+    for (int e = 0; e < 7; e++)
+    {
+        if (e < 3 && B->count[e] == 0)
+            continue;
+        if (e == 4 && B->count[DYN_VALID_FAILED] == 0)
+            continue;
+        if (e == 6 && nin == 0)
+            continue;
+        t2[n2] = text[e];
+        k2[n2] = kind[e];
+        c2[n2] = col[e];
+        n2++;
+    }
+    plscol0(2, 90, 90, 90);
+    plscol0(4, 190, 190, 190);
+    plscol0(8, 230, 140, 0);
+    plscol0(9, 200, 0, 0);
+    figx_legend_below(n2, t2, k2, c2, NULL, 2);
+    plFree2dGrid(img, nx, ny);
+    return figx_close(f, path, msg, len);
+}
+
+/* distinct reasons of the undecided/failed pixels */
+typedef struct { const char *s[16]; long n[16]; int k; long other; } reasons_struct;
+
+static void reasons_count(reasons_struct *R, const dyn_valid_basins_t B)
+{
+    memset(R, 0, sizeof *R);
+    for (long q = 0; q < (long) B->nx * B->ny; q++)
+    {
+        const char *r = B->reason[q];
+        if (r == NULL)
+            continue;
+        int f = 0;
+        while (f < R->k && strcmp(R->s[f], r) != 0)
+            f++;
+        if (f == R->k)
+        {
+            if (R->k == 16)
+            {
+                R->other++;
+                continue;
+            }
+            R->s[R->k++] = r;
+        }
+        R->n[f]++;
+    }
+}
+
+static void report_text(FILE *so, const dyn_valid_basins_t B, const dyn_valid_basins_opts_t vo,
+                        const reasons_struct *R, const char *hdr)
+{
+    fputs(hdr, so);
+    fprintf(so, "certified: %ld of %ld pixels in the domain (%.2f%%); undecided %ld, failed %ld\n", B->ncert,
+            B->ndomain, B->ndomain ? 100.0 * B->ncert / B->ndomain : 100.0, B->count[DYN_VALID_UNDECIDED],
+            B->count[DYN_VALID_FAILED]);
+    fprintf(so, "labels: falls-left %ld, falls-right %ld, escapes %ld, undecided %ld, failed %ld, in-disc %ld (proven)\n",
+            B->count[0], B->count[1], B->count[2], B->count[3], B->count[4], B->count[5]);
+    fprintf(so, "validated runs per pass: %ld", B->nrun[0]);
+    for (int q = 1; q < vo->passes; q++)
+        fprintf(so, ", %ld", B->nrun[q]);
+    fprintf(so, " (pass q: %ld bits times 2^(q-1), order %ld + 10 (q-1))\n", (long) vo->v.prec, (long) vo->v.order);
+    for (int f = 0; f < R->k; f++)
+        fprintf(so, "  not certified: %ld pixels, %s\n", R->n[f], R->s[f]);
+    fprintf(so, "floating-point labels (heuristic) where both decide: %ld agree, %ld disagree; "
+                "%ld pixels certified where floating point is undecided\n",
+            B->hint_agree, B->hint_disagree, B->hint_undecided);
+    fprintf(so, "time: %.1f s wall, %.1f s CPU, %d threads\n", B->seconds, B->cpu_seconds, B->threads);
+}
+
+static void report_json(FILE *so, const foilx_params_t p, const dyn_valid_basins_t B,
+                        const dyn_valid_basins_opts_t vo, const dyn_basins_opts_t bo, const reasons_struct *R,
+                        const char *fig, const char *csv, const char *grid)
+{
+    fprintf(so, "{\"command\": \"basins --certify\", \"certified\": %s,\n", B->ncert == B->ndomain ? "true" : "false");
+    fprintf(so, "  \"parameters\": {\"a\": \"%s\", \"q1\": \"%s\", \"q2\": \"%s\", \"R\": \"%s\", \"rho\": \"%s\", "
+                "\"m\": \"%s\"},\n", p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text);
+    fprintf(so, "  \"grid\": {\"nx\": %d, \"ny\": %d, \"x\": [%.17g, %.17g], \"y\": [%.17g, %.17g], \"init\": \"%s\", "
+                "\"V\": %.17g},\n", bo->nx, bo->ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi,
+            bo->init == DYN_INIT_AIMED ? "aimed" : "rest", bo->V);
+    fprintf(so, "  \"method\": \"%s\", \"prec\": %ld, \"order\": %ld, \"passes\": %d, \"runs_per_pass\": [",
+            dyn_valid_method_name(vo->v.method), (long) vo->v.prec, (long) vo->v.order, vo->passes);
+    for (int q = 0; q < vo->passes; q++)
+        fprintf(so, q ? ", %ld" : "%ld", B->nrun[q]);
+    fprintf(so, "],\n  \"pixels_in_domain\": %ld, \"certified_pixels\": %ld, \"certified_fraction\": %.6f,\n",
+            B->ndomain, B->ncert, B->ndomain ? (double) B->ncert / B->ndomain : 1.0);
+    fprintf(so, "  \"counts\": {\"falls-left\": %ld, \"falls-right\": %ld, \"escapes\": %ld, \"undecided\": %ld, "
+                "\"failed\": %ld, \"in-disc\": %ld},\n", B->count[0], B->count[1], B->count[2], B->count[3],
+            B->count[4], B->count[5]);
+    fprintf(so, "  \"not_certified\": [");
+    for (int f = 0; f < R->k; f++)
+    {
+        fprintf(so, f ? ", {\"reason\": " : "{\"reason\": ");
+        foilx_json_string(so, R->s[f]);
+        fprintf(so, ", \"pixels\": %ld}", R->n[f]);
+    }
+    fprintf(so, "],\n  \"floating_point\": {\"agree\": %ld, \"disagree\": %ld, \"certified_where_undecided\": %ld},\n",
+            B->hint_agree, B->hint_disagree, B->hint_undecided);
+    fprintf(so, "  \"seconds\": %.3f, \"cpu_seconds\": %.3f, \"threads\": %d,\n  \"figure\": ", B->seconds,
+            B->cpu_seconds, B->threads);
+    const char *paths[3] = { fig, csv, grid };
+    for (int q = 0; q < 3; q++)
+    {
+        if (paths[q] && (q != 1 || strcmp(paths[q], "-")))
+            foilx_json_string(so, paths[q]);
+        else
+            fprintf(so, "null");
+        fprintf(so, q == 0 ? ", \"csv\": " : q == 1 ? ", \"grid\": " : "}\n");
+    }
+}
+
+int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M, const dyn_basins_t H,
+                       const dyn_basins_opts_t bo, const char *fig, const char *csv, const char *grid,
+                       const char *title)
+{
+    dyn_valid_basins_opts_t vo;
+    long passes;
+    const char *meth;
+    char msg[512];
+    dyn_valid_basins_opts_init(vo);
+    if (!cli_long(&passes, c, "passes", vo->passes, 1, 4)
+        || !cli_choice(&meth, c, "valid-method", dyn_valid_method_name(vo->v.method), "direct|lohner"))
+        return 2;
+    vo->passes = (int) passes;
+    if (dyn_valid_method_from_name(&vo->v.method, meth) != 0)
+    {
+        cli_error(c, "--valid-method %s: not available", cli_show(meth));
+        return 2;
+    }
+    if ((double) bo->nx * bo->ny > 4e5)
+    {
+        cli_error(c, "--certify on %d x %d pixels is too large (at most 400000 pixels: about 5 ms each per core)",
+                  bo->nx, bo->ny);
+        return 2;
+    }
+    dyn_cli_progress_struct prog;
+    dyn_cli_progress_init(&prog);
+    dyn_basins_opts_struct bc = *bo;
+    bc.progress = cli_has(c, "no-progress") ? NULL : dyn_cli_progress;
+    bc.progress_data = &prog;
+    dyn_valid_basins_t B;
+    dyn_valid_basins_init(B);
+    int computed = dyn_valid_basins_compute(B, p, &bc, vo, H->label);
+    dyn_cli_progress_end(&prog);
+    if (computed != 0)
+    {
+        cli_error(c, "the certified computation failed (out of memory?)");
+        return 1;
+    }
+    reasons_struct R;
+    reasons_count(&R, B);
+    char hdr[2048], ftitle[700];
+    snprintf(hdr, sizeof hdr,
+             "# foilx basins --certify: validated Taylor integration in Arb balls (method %s, order %ld, %ld bits, "
+             "%d passes); CERTIFIED labels unless undecided/failed\n"
+             "# %s; grid %d x %d pixel centres over [%g, %g] x [%g, %g] (each the exact rational centre)\n"
+             "# falls: contact time in [t_lo, t_hi]; escapes: t_lo = t_hi = time of the proven escape criterion "
+             "(radius r_esc); undecided: t_hi = time reached; fp_label: floating-point (heuristic) label\n",
+             dyn_valid_method_name(vo->v.method), (long) vo->v.order, (long) vo->v.prec, vo->passes, title,
+             bo->nx, bo->ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi);
+    snprintf(ftitle, sizeof ftitle, "%s (certified)", title);
+    int status = 1;
+    foilx_outfile_t oc, og;
+    FILE *fc = NULL, *fg = NULL;
+    foilx_outfile_group_begin();
+    if (csv != NULL && (fc = foilx_outfile_open(oc, csv)) == NULL)
+    {
+        cli_error(c, "%s: cannot be written (%s)", cli_show(csv), strerror(errno));
+        foilx_outfile_group_end(0);
+        status = 2;
+        goto done;
+    }
+    if (grid != NULL && (fg = foilx_outfile_open(og, grid)) == NULL)
+    {
+        if (fc) foilx_outfile_abort(oc);
+        cli_error(c, "%s: cannot be written (%s)", cli_show(grid), strerror(errno));
+        foilx_outfile_group_end(0);
+        status = 2;
+        goto done;
+    }
+    if (fc) write_csv(fc, B, bo, H, hdr);
+    if (fg) write_grid(fg, B, bo);
+    if (fig != NULL && draw(fig, M, p, B, bo, ftitle, msg, sizeof msg) != 0)
+    {
+        if (fc) foilx_outfile_abort(oc);
+        if (fg) foilx_outfile_abort(og);
+        foilx_outfile_group_end(0);
+        cli_error(c, "%s", msg);
+        goto done;
+    }
+    if (fc && foilx_outfile_commit(oc) != 0)
+    {
+        if (fg) foilx_outfile_abort(og);
+        foilx_outfile_group_end(0);
+        cli_write_error(c, csv);
+        goto done;
+    }
+    if (fg && foilx_outfile_commit(og) != 0)
+    {
+        foilx_outfile_group_end(0);
+        cli_write_error(c, grid);
+        goto done;
+    }
+    if (foilx_outfile_group_end(1) != 0)
+    {
+        cli_write_error(c, fig ? fig : csv ? csv : grid);
+        goto done;
+    }
+    FILE *so = (csv != NULL && !strcmp(csv, "-")) ? stderr : stdout;
+    if (cli_has(c, "json"))
+        report_json(so, p, B, vo, bo, &R, fig, csv, grid);
+    else
+    {
+        report_text(so, B, vo, &R, hdr);
+        if (fig) fprintf(so, "figure: %s\n", fig);
+        if (csv && strcmp(csv, "-")) fprintf(so, "csv: %s\n", csv);
+        if (grid) fprintf(so, "grid: %s\n", grid);
+    }
+    status = B->ncert == B->ndomain ? 0 : 1;
+done:
+    dyn_valid_basins_clear(B);
+    return status;
+}
