@@ -2,7 +2,7 @@
    (2.1), rest, [-5, 5] x [-4, 4]) or Fig. 6 (a = 1.5, aimed V = 1.5,
    [-6, 6]^2) at N x N, wall and CPU time, certified fraction, per-pass runs,
    the undecided reasons, and the agreement with the floating-point basins.
-   Usage: b_valid_basins [N [FIG [PASSES [METHOD]]]] (default 200 5 2 default). */
+   Usage: b_valid_basins [N [FIG [PASSES [METHOD [ESCALATE]]]]] (default 200 5 2 direct lohner). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,6 +36,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "unknown method %s\n", argv[4]);
         return 2;
     }
+    if (argc > 5 && dyn_valid_method_from_name(&vo->escalate, argv[5]) != 0)
+    {
+        fprintf(stderr, "unknown method %s\n", argv[5]);
+        return 2;
+    }
     model_d_t M;
     model_d_init(M, p);
     dyn_opts_t o;
@@ -54,6 +59,9 @@ int main(int argc, char **argv)
     printf("labels: left %ld right %ld escapes %ld undecided %ld failed %ld in-disc %ld; runs per pass %ld %ld %ld %ld\n",
            B->count[0], B->count[1], B->count[2], B->count[3], B->count[4], B->count[5],
            B->nrun[0], B->nrun[1], B->nrun[2], B->nrun[3]);
+    for (int q = 0; q < passes; q++)
+        printf("  pass %d: %ld runs, %.2f s CPU, %.2f ms per run\n", q + 1, B->nrun[q], B->pass_cpu[q],
+               B->nrun[q] ? 1e3 * B->pass_cpu[q] / B->nrun[q] : 0.0);
     printf("floating point vs certified: agree %ld, disagree %ld, certified where fp undecided %ld\n",
            B->hint_agree, B->hint_disagree, B->hint_undecided);
     /* reasons */

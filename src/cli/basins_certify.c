@@ -197,10 +197,15 @@ static void report_text(FILE *so, const dyn_valid_basins_t B, const dyn_valid_ba
             B->count[DYN_VALID_FAILED]);
     fprintf(so, "labels: falls-left %ld, falls-right %ld, escapes %ld, undecided %ld, failed %ld, in-disc %ld (proven)\n",
             B->count[0], B->count[1], B->count[2], B->count[3], B->count[4], B->count[5]);
-    fprintf(so, "validated runs per pass: %ld", B->nrun[0]);
-    for (int q = 1; q < vo->passes; q++)
-        fprintf(so, ", %ld", B->nrun[q]);
-    fprintf(so, " (pass q: %ld bits times 2^(q-1), order %ld + 10 (q-1))\n", (long) vo->v.prec, (long) vo->v.order);
+    fprintf(so, "validated runs per pass:");
+    for (int q = 1; q <= vo->passes; q++)
+    {
+        dyn_valid_opts_struct o;
+        dyn_valid_basins_pass_opts(&o, vo, q);
+        fprintf(so, "%s %ld (%s, %ld bits, order %ld)", q > 1 ? "," : "", B->nrun[q - 1],
+                dyn_valid_method_name(o.method), (long) o.prec, (long) o.order);
+    }
+    fputc('\n', so);
     for (int f = 0; f < R->k; f++)
         fprintf(so, "  not certified: %ld pixels, %s\n", R->n[f], R->s[f]);
     fprintf(so, "floating-point labels (heuristic) where both decide: %ld agree, %ld disagree; "
@@ -219,10 +224,14 @@ static void report_json(FILE *so, const foilx_params_t p, const dyn_valid_basins
     fprintf(so, "  \"grid\": {\"nx\": %d, \"ny\": %d, \"x\": [%.17g, %.17g], \"y\": [%.17g, %.17g], \"init\": \"%s\", "
                 "\"V\": %.17g},\n", bo->nx, bo->ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi,
             bo->init == DYN_INIT_AIMED ? "aimed" : "rest", bo->V);
-    fprintf(so, "  \"method\": \"%s\", \"prec\": %ld, \"order\": %ld, \"passes\": %d, \"runs_per_pass\": [",
-            dyn_valid_method_name(vo->v.method), (long) vo->v.prec, (long) vo->v.order, vo->passes);
-    for (int q = 0; q < vo->passes; q++)
-        fprintf(so, q ? ", %ld" : "%ld", B->nrun[q]);
+    fprintf(so, "  \"passes\": [");
+    for (int q = 1; q <= vo->passes; q++)
+    {
+        dyn_valid_opts_struct o;
+        dyn_valid_basins_pass_opts(&o, vo, q);
+        fprintf(so, "%s{\"method\": \"%s\", \"prec\": %ld, \"order\": %ld, \"runs\": %ld}", q > 1 ? ", " : "",
+                dyn_valid_method_name(o.method), (long) o.prec, (long) o.order, B->nrun[q - 1]);
+    }
     fprintf(so, "],\n  \"pixels_in_domain\": %ld, \"certified_pixels\": %ld, \"certified_fraction\": %.6f,\n",
             B->ndomain, B->ncert, B->ndomain ? (double) B->ncert / B->ndomain : 1.0);
     fprintf(so, "  \"counts\": {\"falls-left\": %ld, \"falls-right\": %ld, \"escapes\": %ld, \"undecided\": %ld, "
@@ -263,11 +272,9 @@ int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M,
         || !cli_choice(&meth, c, "valid-method", dyn_valid_method_name(vo->v.method), "direct|lohner"))
         return 2;
     vo->passes = (int) passes;
-    if (dyn_valid_method_from_name(&vo->v.method, meth) != 0)
-    {
-        cli_error(c, "--valid-method %s: not available", cli_show(meth));
-        return 2;
-    }
+    dyn_valid_method_from_name(&vo->v.method, meth);  /* one of the choices */
+    if (vo->v.method == DYN_VALID_LOHNER)
+        vo->escalate = DYN_VALID_LOHNER;
     if ((double) bo->nx * bo->ny > 4e5)
     {
         cli_error(c, "--certify on %d x %d pixels is too large (at most 400000 pixels: about 5 ms each per core)",
@@ -292,7 +299,7 @@ int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M,
     reasons_count(&R, B);
     char hdr[2048], ftitle[700];
     snprintf(hdr, sizeof hdr,
-             "# foilx basins --certify: validated Taylor integration in Arb balls (method %s, order %ld, %ld bits, "
+             "# foilx basins --certify: validated Taylor integration in Arb balls (pass 1: method %s, order %ld, %ld bits; "
              "%d passes); CERTIFIED labels unless undecided/failed\n"
              "# %s; grid %d x %d pixel centres over [%g, %g] x [%g, %g] (each the exact rational centre)\n"
              "# falls: contact time in [t_lo, t_hi]; escapes: t_lo = t_hi = time of the proven escape criterion "

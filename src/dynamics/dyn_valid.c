@@ -1,7 +1,9 @@
 /* Validated integration of (1.5): see dyn_valid.h and notes/validated.md. */
 #include <math.h>
 #include <string.h>
+#include <arb_mat.h>
 #include "dyn_valid.h"
+#include "dyn_valid_c1.h"
 
 const char *dyn_valid_status_name(dyn_valid_status s)
 {
@@ -15,7 +17,7 @@ const char *dyn_valid_status_name(dyn_valid_status s)
     }
 }
 
-static const char *const method_names[DYN_VALID_METHODS] = { "direct" };
+static const char *const method_names[DYN_VALID_METHODS] = { "direct", "lohner" };
 
 const char *dyn_valid_method_name(dyn_valid_method m)
 {
@@ -790,6 +792,267 @@ static double state_rad(arb_srcptr X)
     return r;
 }
 
+/* ---------------------------------------------------------------------------
+   Lohner wrapping control (QR version, as CAPD's C0/C1 Lohner algorithm):
+   the set of states is kept as {xbar + Bm r : r in R} (xbar an exact point,
+   Bm an exact 4x4 matrix, R a box). One step of size h, after the direct
+   step from the hull X0 = xbar + Bm R has proven the a priori enclosure N
+   and the remainder F_{K+1}(N) h^(K+1):
+     y  = Phi(xbar, h) enclosed: Taylor at the point + the same remainder;
+     A  = DPhi(X0, h) enclosed: sum_{k<=K1} DF_k(X0) h^k + DF_{K1+1}(N) VB h^(K1+1),
+          VB an enclosure of DPhi(x0, tau), x0 in X0, tau in [0, h], proven by
+          the Picard test VB >= I + [0,h] J(N) VB (J the Jacobian of (1.5)),
+          and DF_{K1+1}(Phi(x0,tau)) DPhi(x0,tau) is the (K1+1)-th time
+          coefficient of DPhi(x0, .) at tau (the flow property);
+     by the mean value theorem Phi(xbar + Bm r, h) in y + (A Bm) r;
+     xbar' = mid y, Q = QR factor of mid(A Bm) (columns sorted by
+     |column| rad(R_j)), R' = (Q^-1 A Bm) R + Q^-1 (y - xbar') with Q^-1 the
+     ball inverse of the exact Q; the new hull xbar' + Q R' is intersected
+     with the direct step's box (both are enclosures).
+   --------------------------------------------------------------------------- */
+
+typedef struct
+{
+    dyn_valid_c1_ptr C1;
+    slong K1, prec;
+    arb_ptr pc, dc0, dcB;
+    arb_mat_t A, VB, W, J, T, Bm, Q, Qi, AB;
+    arb_struct xbar[4], R[4], y[4], v[4];
+    int active;
+}
+lohner_struct;
+
+static void lohner_init(lohner_struct *L, const model_arb_struct *M, slong K, slong prec)
+{
+    L->K1 = K < 6 ? K : 6;
+    L->prec = prec;
+    L->C1 = dyn_valid_c1_new(M, L->K1 + 1, prec);
+    L->pc = _arb_vec_init(4 * (K + 1));
+    L->dc0 = _arb_vec_init(16 * (L->K1 + 1));
+    L->dcB = _arb_vec_init(16 * (L->K1 + 2));
+    arb_mat_init(L->A, 4, 4); arb_mat_init(L->VB, 4, 4); arb_mat_init(L->W, 4, 4);
+    arb_mat_init(L->J, 4, 4); arb_mat_init(L->T, 4, 4); arb_mat_init(L->Bm, 4, 4);
+    arb_mat_init(L->Q, 4, 4); arb_mat_init(L->Qi, 4, 4); arb_mat_init(L->AB, 4, 4);
+    for (int i = 0; i < 4; i++)
+    {
+        arb_init(L->xbar + i); arb_init(L->R + i); arb_init(L->y + i); arb_init(L->v + i);
+    }
+    L->active = 0;
+}
+
+static void lohner_clear(lohner_struct *L, slong K)
+{
+    dyn_valid_c1_free(L->C1);
+    _arb_vec_clear(L->pc, 4 * (K + 1));
+    _arb_vec_clear(L->dc0, 16 * (L->K1 + 1));
+    _arb_vec_clear(L->dcB, 16 * (L->K1 + 2));
+    arb_mat_clear(L->A); arb_mat_clear(L->VB); arb_mat_clear(L->W);
+    arb_mat_clear(L->J); arb_mat_clear(L->T); arb_mat_clear(L->Bm);
+    arb_mat_clear(L->Q); arb_mat_clear(L->Qi); arb_mat_clear(L->AB);
+    for (int i = 0; i < 4; i++)
+    {
+        arb_clear(L->xbar + i); arb_clear(L->R + i); arb_clear(L->y + i); arb_clear(L->v + i);
+    }
+}
+
+/* xbar = mid X, Bm = I, R = X - xbar */
+static void lohner_start(lohner_struct *L, arb_srcptr X)
+{
+    arb_mat_one(L->Bm);
+    for (int i = 0; i < 4; i++)
+    {
+        arb_set_arf(L->xbar + i, arb_midref(X + i));
+        arb_sub(L->R + i, X + i, L->xbar + i, L->prec);
+    }
+    L->active = 1;
+}
+
+/* The hull xbar + Bm R, intersected into X (X must already enclose the set). */
+static void lohner_hull(arb_ptr X, lohner_struct *L)
+{
+    for (int i = 0; i < 4; i++)
+    {
+        arb_dot(L->v + i, L->xbar + i, 0, arb_mat_entry(L->Bm, i, 0), 1, L->R, 1, 4, L->prec);
+        if (!arb_intersection(X + i, X + i, L->v + i, L->prec))
+            arb_set(X + i, L->v + i);  /* cannot happen for correct enclosures */
+    }
+}
+
+/* The matrix enclosure VB of DPhi over the step (Picard test), J over N. */
+static int lohner_vb(lohner_struct *L, const model_arb_struct *M, arb_srcptr N, const arb_t T)
+{
+    const slong prec = L->prec;
+    arb_t U;
+    arb_struct g[2], H[3];
+    arb_init(U);
+    arb_init(g + 0); arb_init(g + 1);
+    for (int i = 0; i < 3; i++)
+        arb_init(H + i);
+    model_arb_eval(U, g, H, M, N + 0, N + 1, prec);
+    arb_mat_zero(L->J);
+    arb_inv(arb_mat_entry(L->J, 0, 2), M->mu, prec);
+    arb_set(arb_mat_entry(L->J, 1, 3), arb_mat_entry(L->J, 0, 2));
+    arb_neg(arb_mat_entry(L->J, 2, 0), H + 0);
+    arb_neg(arb_mat_entry(L->J, 2, 1), H + 1);
+    arb_neg(arb_mat_entry(L->J, 3, 0), H + 1);
+    arb_neg(arb_mat_entry(L->J, 3, 1), H + 2);
+    arb_mat_scalar_mul_arb(L->J, L->J, T, prec);   /* [0, h] J */
+    int ok = 0;
+    arb_mat_one(L->W);
+    for (int it = 0; it < 12 && !ok; it++)
+    {
+        arb_mat_mul(L->T, L->J, L->W, prec);
+        for (int i = 0; i < 4; i++)
+            arb_add_ui(arb_mat_entry(L->T, i, i), arb_mat_entry(L->T, i, i), 1, prec);
+        ok = 1;
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++)
+                if (!arb_contains(arb_mat_entry(L->W, i, j), arb_mat_entry(L->T, i, j)))
+                    ok = 0;
+        if (ok)
+            arb_mat_set(L->VB, L->T);
+        else
+            for (int i = 0; i < 4; i++)
+                for (int j = 0; j < 4; j++)
+                {
+                    arb_ptr w = arb_mat_entry(L->W, i, j);
+                    arb_union(w, w, arb_mat_entry(L->T, i, j), prec);
+                    inflate(w, prec);
+                    inflate(w, prec);
+                }
+    }
+    arb_clear(U);
+    arb_clear(g + 0); arb_clear(g + 1);
+    for (int i = 0; i < 3; i++)
+        arb_clear(H + i);
+    return ok;
+}
+
+/* Q of the QR factorisation of mid(AB) (double Gram-Schmidt, columns sorted by
+   |column| rad(R_j)); Q is exact, its inverse a ball matrix. 0 if degenerate. */
+static int lohner_qr(lohner_struct *L)
+{
+    double a[4][4], q[4][4], wgt[4];
+    int perm[4] = { 0, 1, 2, 3 };
+    for (int j = 0; j < 4; j++)
+    {
+        double nn = 0;
+        for (int i = 0; i < 4; i++)
+        {
+            a[i][j] = arf_get_d(arb_midref(arb_mat_entry(L->AB, i, j)), ARF_RND_NEAR);
+            nn += a[i][j] * a[i][j];
+        }
+        wgt[j] = sqrt(nn) * (mag_get_d(arb_radref(L->R + j)) + 1e-300);
+    }
+    for (int i = 0; i < 4; i++)
+        for (int j = i + 1; j < 4; j++)
+            if (wgt[perm[j]] > wgt[perm[i]])
+            {
+                int t = perm[i];
+                perm[i] = perm[j];
+                perm[j] = t;
+            }
+    for (int c = 0; c < 4; c++)
+    {
+        double v[4];
+        for (int i = 0; i < 4; i++)
+            v[i] = a[i][perm[c]];
+        for (int pass = 0; pass < 2; pass++)
+            for (int b = 0; b < c; b++)
+            {
+                double d = 0;
+                for (int i = 0; i < 4; i++)
+                    d += q[i][b] * v[i];
+                for (int i = 0; i < 4; i++)
+                    v[i] -= d * q[i][b];
+            }
+        double nn = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+        if (!(nn > 1e-200) || !isfinite(nn))
+            return 0;
+        for (int i = 0; i < 4; i++)
+            q[i][c] = v[i] / nn;
+    }
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            arb_set_d(arb_mat_entry(L->Q, i, j), q[i][j]);
+    return arb_mat_inv(L->Qi, L->Q, L->prec);
+}
+
+/* After valid_step from the hull X0 (S->rem, S->N, h set): the Lohner update;
+   X1 (the direct step's box) is intersected with the new hull. 1 on success;
+   0 leaves the set as the box X1 (restart). */
+static int lohner_step(lohner_struct *L, stepper_struct *S, const model_arb_struct *M, arb_ptr X1,
+                       arb_srcptr X0, double rscale)
+{
+    const slong K = S->K, K1 = L->K1, prec = L->prec;
+    /* y = Phi(xbar, h) */
+    if (!taylor_core(L->pc, K + 1, &S->C, L->xbar, K, prec))
+        return 0;
+    for (int i = 0; i < 4; i++)
+    {
+        arb_srcptr c = L->pc + i * (K + 1);
+        arb_set(L->y + i, c + K);
+        for (slong k = K - 1; k >= 0; k--)
+        {
+            arb_mul(L->y + i, L->y + i, S->hb, prec);
+            arb_add(L->y + i, L->y + i, c + k, prec);
+        }
+        arb_add(L->y + i, L->y + i, S->rem + i, prec);
+    }
+    /* A = DPhi(X0, h) */
+    if (!lohner_vb(L, M, S->N, S->T))
+        return 0;
+    if (!dyn_valid_c1_taylor(NULL, L->dc0, L->C1, X0, K1)
+        || !dyn_valid_c1_taylor(NULL, L->dcB, L->C1, S->N, K1 + 1))
+        return 0;
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+        {
+            arb_srcptr c = L->dc0 + (4 * i + j) * (K1 + 1);
+            arb_ptr a = arb_mat_entry(L->A, i, j);
+            arb_set(a, c + K1);
+            for (slong k = K1 - 1; k >= 0; k--)
+            {
+                arb_mul(a, a, S->hb, prec);
+                arb_add(a, a, c + k, prec);
+            }
+            arb_set(arb_mat_entry(L->T, i, j), L->dcB + (4 * i + j) * (K1 + 2) + K1 + 1);
+        }
+    arb_mat_mul(L->W, L->T, L->VB, prec);
+    arb_pow_ui(S->tmp, S->hb, K1 + 1, prec);
+    if (rscale != 1.0)
+    {
+        /* TEST HOOK: the same deliberately wrong remainder */
+        arb_t sc;
+        arb_init(sc);
+        arb_set_d(sc, rscale);
+        arb_mul(S->tmp, S->tmp, sc, prec);
+        arb_clear(sc);
+    }
+    arb_mat_scalar_mul_arb(L->W, L->W, S->tmp, prec);
+    arb_mat_add(L->A, L->A, L->W, prec);
+    arb_mat_mul(L->AB, L->A, L->Bm, prec);
+    /* new representation */
+    if (!lohner_qr(L))
+        return 0;
+    for (int i = 0; i < 4; i++)
+    {
+        arb_set_arf(L->xbar + i, arb_midref(L->y + i));
+        arb_sub(L->v + i, L->y + i, L->xbar + i, prec);   /* y - xbar' */
+    }
+    arb_mat_mul(L->T, L->Qi, L->AB, prec);
+    for (int i = 0; i < 4; i++)
+    {
+        arb_dot(L->y + i, NULL, 0, arb_mat_entry(L->T, i, 0), 1, L->R, 1, 4, prec);
+        arb_dot(L->y + i, L->y + i, 0, arb_mat_entry(L->Qi, i, 0), 1, L->v, 1, 4, prec);
+    }
+    for (int i = 0; i < 4; i++)
+        arb_swap(L->R + i, L->y + i);
+    arb_mat_set(L->Bm, L->Q);
+    lohner_hull(X1, L);
+    return 1;
+}
+
 /* Energy tightening (never replacing): every exact state in X has H = H0 for
    some H0 in the ball, so p_i^2 = 2 mu (H0 - U(x, y)) - p_j^2 with U over the
    position box; for the momentum component i of larger magnitude with a
@@ -899,6 +1162,10 @@ int dyn_valid_outcome_ev(dyn_valid_result_t res, const foilx_params_t p, arb_src
 
     model_arb_init(M, p, prec);
     stepper_init(&S, M, K, prec);
+    lohner_struct L;
+    const int lohner = o->method == DYN_VALID_LOHNER;
+    if (lohner)
+        lohner_init(&L, M, K, prec);
     for (int i = 0; i < 4; i++)
     {
         arb_init(X + i); arb_init(X1 + i); arb_init(B + i);
@@ -984,6 +1251,15 @@ int dyn_valid_outcome_ev(dyn_valid_result_t res, const foilx_params_t p, arb_src
         {
             res->reason = "no a priori enclosure (step size underflow)";
             break;
+        }
+        if (lohner)
+        {
+            /* the set is the Lohner parallelepiped; on a failed update it
+               restarts from the direct step's box */
+            if (!L.active)
+                lohner_start(&L, X);
+            if (!lohner_step(&L, &S, M, X1, X, o->remainder_scale))
+                L.active = 0;
         }
         arb_set_arf(t0b, t);
         hlast = arf_get_d(h, ARF_RND_DOWN);
@@ -1132,6 +1408,8 @@ int dyn_valid_outcome_ev(dyn_valid_result_t res, const foilx_params_t p, arb_src
 done:
     model_arb_clear(M);
     stepper_clear(&S);
+    if (lohner)
+        lohner_clear(&L, K);
     for (int i = 0; i < 4; i++)
     {
         arb_clear(X + i); arb_clear(X1 + i); arb_clear(B + i);

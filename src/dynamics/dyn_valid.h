@@ -68,11 +68,12 @@ const char *dyn_valid_status_name(dyn_valid_status s);
 typedef enum
 {
     DYN_VALID_DIRECT = 0,   /* one box per time, coefficients over that box */
+    DYN_VALID_LOHNER = 1,   /* Lohner QR parallelepiped with the variational series */
     DYN_VALID_METHODS
 }
 dyn_valid_method;
 
-/* "direct" */
+/* "direct", "lohner" */
 const char *dyn_valid_method_name(dyn_valid_method m);
 /* 0 and *m set, or -1 for an unknown name */
 int dyn_valid_method_from_name(dyn_valid_method *m, const char *name);

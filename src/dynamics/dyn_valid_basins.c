@@ -13,14 +13,17 @@
 void dyn_valid_basins_opts_init(dyn_valid_basins_opts_t vo)
 {
     dyn_valid_opts_init(&vo->v);
-    vo->v.t_tol = 0.05;
+    vo->v.t_tol = 1;
     vo->passes = 2;
+    vo->escalate = DYN_VALID_LOHNER;
     vo->min_certified = 0.99;
 }
 
 int dyn_valid_basins_opts_validate(const dyn_valid_basins_opts_t vo, char *msg, size_t len)
 {
-    if (vo->passes < 1 || vo->passes > 4)
+    if (vo->escalate < 0 || vo->escalate >= DYN_VALID_METHODS || vo->v.method < 0 || vo->v.method >= DYN_VALID_METHODS)
+        snprintf(msg, len, "unknown method");
+    else if (vo->passes < 1 || vo->passes > 4)
         snprintf(msg, len, "passes %d must be in 1..4", vo->passes);
     else if (vo->v.prec < 32 || vo->v.prec > 1024)
         snprintf(msg, len, "precision %ld bits must be in 32..1024", (long) vo->v.prec);
@@ -134,10 +137,16 @@ static int in_disc(const model_arb_t M, arb_srcptr s, slong prec)
     return in;
 }
 
-static void pass_opts(dyn_valid_opts_struct *o, const dyn_valid_opts_struct *v, int pass)
+/* Pass q >= 2: method vo->escalate; the precision doubles with every pass
+   after the method change (or from pass 2 on if it is the same method). */
+void dyn_valid_basins_pass_opts(dyn_valid_opts_struct *o, const dyn_valid_basins_opts_t vo, int pass)
 {
-    *o = *v;
-    for (int k = 1; k < pass; k++)
+    *o = vo->v;
+    if (pass < 2)
+        return;
+    int same = vo->escalate == vo->v.method;
+    o->method = vo->escalate;
+    for (int k = same ? 1 : 2; k < pass; k++)
     {
         o->prec *= 2;
         o->order = o->order + 10 > 60 ? 60 : o->order + 10;
@@ -259,10 +268,11 @@ int dyn_valid_basins_compute(dyn_valid_basins_t B, const foilx_params_t p, const
     for (int pass = 1; pass <= vo->passes && ntodo > 0; pass++)
     {
         dyn_valid_opts_struct o;
-        pass_opts(&o, &vo->v, pass);
+        dyn_valid_basins_pass_opts(&o, vo, pass);
         char stage[64];
-        snprintf(stage, sizeof stage, "certified basins, pass %d (%ld bits)", pass, (long) o.prec);
+        snprintf(stage, sizeof stage, "certify, pass %d (%s %ld)", pass, dyn_valid_method_name(o.method), (long) o.prec);
         done = 0;
+        clock_t cp = clock();
 #pragma omp parallel for schedule(dynamic, 2)
         for (long q = 0; q < ntodo; q++)
         {
@@ -317,6 +327,7 @@ int dyn_valid_basins_compute(dyn_valid_basins_t B, const foilx_params_t p, const
         }
         if (bo->progress)
             bo->progress(bo->progress_data, stage, ntodo, ntodo);
+        B->pass_cpu[pass - 1] = (double) (clock() - cp) / CLOCKS_PER_SEC;
         /* count the runs of this pass, keep the undecided for the next */
         long nn = 0;
         for (long q = 0; q < ntodo; q++)

@@ -17,11 +17,12 @@
      with left/right swapped when q1 = q2 (exact rationals) and xlo = -xhi;
    - the capture lemmas and the escape radius are proven once for the energy
      range of the whole grid (dyn_valid_events_prepare) instead of per pixel;
-   - escalation: a pixel left undecided by pass 1 (o->prec bits, order
-     o->order) is retried at twice the precision, order + 10 and step_tol
-     times 1e-15 (pass 2), and so on up to bo->passes; the direct method's
-     enclosures start at the rounding level, so the extra bits buy the long
-     runs near the separating curve the room to grow.
+   - escalation: a pixel left undecided by pass 1 (vo->v: by default the
+     cheap direct method) is retried by pass 2 with vo->escalate (by default
+     the Lohner method, whose enclosures grow far slower on the long runs
+     near the separating curve), then passes 3, 4 at twice the precision,
+     order + 10 and step_tol times 1e-15 each (if escalate is the pass-1
+     method, the doubling starts at pass 2).
    The floating-point labels of dyn_basins (HEURISTIC) can be passed as a
    hint; they are only compared (agreement counts), never used as a proof.
    Parallel over pixels with OpenMP; the result does not depend on the number
@@ -38,9 +39,11 @@ extern "C" {
 
 typedef struct
 {
-    dyn_valid_opts_struct v;  /* pass 1 options (default: dyn_valid_opts_init with t_tol 0.05:
-                                 the label needs no tight contact-time ball) */
+    dyn_valid_opts_struct v;  /* pass 1 options (default: dyn_valid_opts_init, method direct,
+                                 with t_tol 1: the label needs no tight contact-time ball;
+                                 the first certified ball is usually ~0.01 wide anyway) */
     int passes;               /* 1..4 (default 2), see above */
+    dyn_valid_method escalate; /* method of passes 2.. (default DYN_VALID_LOHNER) */
     double min_certified;     /* informative target fraction (default 0.99) */
 }
 dyn_valid_basins_opts_struct;
@@ -50,6 +53,9 @@ typedef dyn_valid_basins_opts_struct dyn_valid_basins_opts_t[1];
 void dyn_valid_basins_opts_init(dyn_valid_basins_opts_t vo);
 /* 1 if usable, else 0 with a one-line reason. */
 int dyn_valid_basins_opts_validate(const dyn_valid_basins_opts_t vo, char *msg, size_t len);
+
+/* The options of pass q (1..passes). */
+void dyn_valid_basins_pass_opts(dyn_valid_opts_struct *o, const dyn_valid_basins_opts_t vo, int pass);
 
 /* Per pixel k = j * nx + i. */
 typedef struct
@@ -68,6 +74,7 @@ typedef struct
     long ndomain;           /* pixels not in a disc */
     long ncert;             /* certified pixels (falls-left, falls-right, escapes) */
     long nrun[4];           /* validated runs per pass */
+    double pass_cpu[4];     /* process CPU seconds per pass */
     long hint_agree, hint_disagree;  /* against the floating-point labels, where both decide */
     long hint_undecided;    /* certified here, undecided in floating point */
     double seconds;         /* wall clock */

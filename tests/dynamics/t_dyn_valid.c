@@ -371,6 +371,38 @@ static long ref_run(long *checked, long *failed, const foilx_params_t p, const d
     return R.missed;
 }
 
+/* (e) several reference points of a wide box, all inside every step's box */
+typedef struct
+{
+    model_arb_struct *M;
+    arb_struct ref[4];
+    arf_t tref;
+    long checked, missed, steps;
+    double rad;
+}
+box_obs;
+
+static int box_observe(void *arg, const arb_t t0, const arb_t t1, arb_srcptr B, arb_srcptr s1)
+{
+    box_obs *W = arg;
+    arf_t dt;
+    (void) t0; (void) B;
+    arf_init(dt);
+    arf_sub(dt, arb_midref(t1), W->tref, ARF_PREC_EXACT, ARF_RND_DOWN);
+    ref_advance(W->ref, W->M, dt);
+    arf_set(W->tref, arb_midref(t1));
+    W->rad = 0;
+    for (int i = 0; i < 4; i++)
+    {
+        W->checked++;
+        if (!arb_contains_arf(s1 + i, arb_midref(W->ref + i)))
+            W->missed++;
+        W->rad = fmax(W->rad, mag_get_d(arb_radref(s1 + i)));
+    }
+    arf_clear(dt);
+    return ++W->steps >= 60;
+}
+
 static double rnd(flint_rand_t st, double lo, double hi)
 {
     return lo + (hi - lo) * (double) n_randint(st, 1u << 30) / (double) (1u << 30);
@@ -491,11 +523,14 @@ int main(void)
         arb_clear(T); arb_clear(E);
     }
 
-    /* b, c. the reference at every step end; the mutation is caught */
+    /* b, c. the reference at every step end; the mutation is caught; both methods */
+    for (int meth = 0; meth < DYN_VALID_METHODS; meth++)
     {
         dyn_valid_opts_t ob, om;
         dyn_valid_opts_init(ob);
         dyn_valid_opts_init(om);
+        ob->method = om->method = (dyn_valid_method) meth;
+        printf("method %s:\n", dyn_valid_method_name(ob->method));
         om->prec = 128;
         om->order = 6;
         om->step_tol = 1e-13;
@@ -530,6 +565,61 @@ int main(void)
         TEST_CHECK(gsl_checked > 100 && gsl_missed == 0, "GSL comparison: %ld of %ld", gsl_missed, gsl_checked);
         TEST_CHECK(checked[0] > 100 && checked[1] > 100, "too few checks");
         TEST_CHECK(missed[2] > 0, "the mutation (remainder x 1e-6) was not caught");
+    }
+
+    /* e. a wide initial box (radius 1e-7 in position, 1e-6 in momentum): the
+       reference from the centre and 6 random points of the box stays inside
+       every step's enclosure (the claim is for every point), for both methods;
+       and the Lohner enclosure grows less than the direct one */
+    {
+        double wid[DYN_VALID_METHODS] = { 0 };
+        const double d0[4] = { 0.5, 1.0, 0.3, -0.2 };
+        long misses = 0, checks = 0;
+        for (int meth = 0; meth < DYN_VALID_METHODS; meth++)
+        {
+            dyn_valid_opts_t ow;
+            dyn_valid_opts_init(ow);
+            ow->method = (dyn_valid_method) meth;
+            ow->max_rad = 1;
+            ow->energy_tighten = 0;
+            for (int q = 0; q < 7; q++)
+            {
+                double d[4];
+                for (int i = 0; i < 4; i++)
+                    d[i] = d0[i] + (q == 0 ? 0 : (i < 2 ? 1e-7 : 1e-6) * rnd(st, -1, 1));
+                box_obs W;
+                model_arb_t Mr;
+                model_arb_init(Mr, p, REF_PREC);
+                W.M = Mr;
+                W.steps = 0;
+                W.checked = W.missed = 0;
+                W.rad = 0;
+                arf_init(W.tref);
+                for (int i = 0; i < 4; i++)
+                {
+                    arb_init(W.ref + i);
+                    arb_set_d(W.ref + i, d[i]);
+                    arb_set_d(s + i, d0[i]);
+                    mag_set_d(arb_radref(s + i), i < 2 ? 1e-7 : 1e-6);
+                }
+                dyn_valid_outcome_obs(res, p, s, ow, box_observe, &W);
+                checks += W.checked;
+                misses += W.missed;
+                TEST_CHECK(W.missed == 0, "method %s, box point %d: %ld components outside", dyn_valid_method_name(ow->method),
+                           q, W.missed);
+                TEST_CHECK(W.steps >= 60, "method %s: only %ld steps (%s)", dyn_valid_method_name(ow->method), W.steps,
+                           res->reason ? res->reason : "");
+                wid[meth] = W.rad;
+                for (int i = 0; i < 4; i++)
+                    arb_clear(W.ref + i);
+                arf_clear(W.tref);
+                model_arb_clear(Mr);
+            }
+        }
+        printf("wide box: %ld components of 7 reference points checked, %ld outside; largest radius after 60 steps: "
+               "direct %.3g, lohner %.3g\n", checks, misses, wid[0], wid[1]);
+        TEST_CHECK(checks > 1000, "too few checks");
+        TEST_CHECK(wid[1] < 0.5 * wid[0], "the Lohner enclosure (%g) is not narrower than the direct one (%g)", wid[1], wid[0]);
     }
 
     /* d. labels against dyn_integrate on Fig. 5 starts; an escape */
