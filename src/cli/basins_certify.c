@@ -260,7 +260,7 @@ static void report_json(FILE *so, const foilx_params_t p, const dyn_valid_basins
 }
 
 int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M, const dyn_basins_t H,
-                       const dyn_basins_opts_t bo, const char *fig, const char *csv, const char *grid,
+                       const dyn_basins_opts_t bo, double tmax, const char *fig, const char *csv, const char *grid,
                        const char *title)
 {
     dyn_valid_basins_opts_t vo;
@@ -272,6 +272,7 @@ int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M,
         || !cli_choice(&meth, c, "valid-method", dyn_valid_method_name(vo->v.method), "direct|lohner"))
         return 2;
     vo->passes = (int) passes;
+    vo->v.tmax = tmax;
     dyn_valid_method_from_name(&vo->v.method, meth);  /* one of the choices */
     if (vo->v.method == DYN_VALID_LOHNER)
         vo->escalate = DYN_VALID_LOHNER;

@@ -15,9 +15,10 @@
 
 /* The exit status: 0 every pixel decided and every output written, 1 some
    undecided (outputs written) or a failure, 2 bad input. fig, csv, grid are
-   the checked output paths (or NULL); title the figure's parameter line. */
+   the checked output paths (or NULL); title the figure's parameter line;
+   tmax the time limit of every run (--tmax). */
 int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M, const dyn_basins_t H,
-                       const dyn_basins_opts_t bo, const char *fig, const char *csv, const char *grid,
+                       const dyn_basins_opts_t bo, double tmax, const char *fig, const char *csv, const char *grid,
                        const char *title);
 
 #endif

@@ -254,7 +254,7 @@ int cmd_basins(int argc, char **argv)
                  cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"), bo->V);
     if (cli_has(c, "certify"))
     {
-        status = basins_certify_run(c, p, M, B, bo, fig, csv, grid, title);
+        status = basins_certify_run(c, p, M, B, bo, o->tmax, fig, csv, grid, title);
         goto done;
     }
     snprintf(hdr, sizeof hdr,

@@ -38,6 +38,7 @@ static const cli_opt opts[] = {
     { "out", "FIG", "draw the orbit into FIG (.png, .svg or .pdf); CSV beside it" },
     { "certify", NULL, "certified outcome by validated integration (notes/validated.md)" },
     { "json", NULL, "with --certify: print JSON" },
+    { "valid-method", "M", "with --certify: auto (default: direct, then lohner if the enclosure outgrew), direct, lohner" },
     { NULL, NULL, NULL }
 };
 
@@ -182,11 +183,23 @@ static int certify_run(cli_t c, const foilx_params_t p, double tmax)
         }
         arb_set_fmpq(s + i, q, 128);
     }
+    const char *meth;
+    if (!cli_choice(&meth, c, "valid-method", "auto", "auto|direct|lohner"))
+        goto out;
     dyn_valid_opts_init(o);
     o->tmax = tmax;
+    if (strcmp(meth, "auto"))
+        dyn_valid_method_from_name(&o->method, meth);
     dyn_valid_result_init(res);
     double t0 = foilx_wall_seconds();
     int st = dyn_valid_outcome(res, p, s, o);
+    /* auto: the Lohner method where the direct enclosure outgrew (long runs) */
+    if (!strcmp(meth, "auto") && st == DYN_VALID_UNDECIDED && res->reason != NULL
+        && (strstr(res->reason, "max_rad") || strstr(res->reason, "underflow")))
+    {
+        o->method = DYN_VALID_LOHNER;
+        st = dyn_valid_outcome(res, p, s, o);
+    }
     double secs = foilx_wall_seconds() - t0;
     int decided = st <= DYN_VALID_ESCAPES;
     FILE *fp = stdout;
@@ -227,13 +240,13 @@ static int certify_run(cli_t c, const foilx_params_t p, double tmax)
             fprintf(fp, i < 3 ? ", " : "},\n  ");
         }
         fprintf(fp, "\"annulus_gap\": %.17g, \"escape_radius\": %.17g, \"steps\": %ld, \"order\": %ld, "
-                    "\"prec\": %ld, \"seconds\": %.6f}\n", res->gap, res->r_esc, res->nsteps, (long) o->order,
-                (long) o->prec, secs);
+                    "\"prec\": %ld, \"method\": \"%s\", \"seconds\": %.6f}\n", res->gap, res->r_esc, res->nsteps,
+                (long) o->order, (long) o->prec, dyn_valid_method_name(o->method), secs);
     }
     else
     {
-        fprintf(fp, "# foilx orbit --certify: validated Taylor integration in Arb balls (order %ld, %ld bits), "
-                    "CERTIFIED unless undecided\n", (long) o->order, (long) o->prec);
+        fprintf(fp, "# foilx orbit --certify: validated Taylor integration in Arb balls (%s method, order %ld, %ld bits), "
+                    "CERTIFIED unless undecided\n", dyn_valid_method_name(o->method), (long) o->order, (long) o->prec);
         fprintf(fp, "# parameters (exact rationals) a=%s q1=%s q2=%s R=%s rho=%s m=%s; initial state exact decimals\n",
                 p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text);
         fprintf(fp, "energy: ");

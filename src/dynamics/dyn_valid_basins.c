@@ -335,8 +335,10 @@ int dyn_valid_basins_compute(dyn_valid_basins_t B, const foilx_params_t p, const
             long k = todo[q];
             if (B->pass[k] == pass)
                 B->nrun[pass - 1]++;
-            /* undecided only: a failed start (domain, energy check) is not retried */
-            if (B->label[k] == DYN_VALID_UNDECIDED)
+            /* undecided by the enclosures only: a failed start (domain, energy
+               check) or one stopped by the time limit / step budget is not retried */
+            const char *r = B->reason[k];
+            if (B->label[k] == DYN_VALID_UNDECIDED && r != NULL && !strstr(r, "time limit") && !strstr(r, "budget"))
                 todo[nn++] = k;
         }
         ntodo = nn;
