@@ -128,7 +128,7 @@ static int draw(const char *path, const model_d_t M, const foilx_params_t p, con
     pllab("x#dc#u(0) [L]", "y#dc#u(0) [L]", "");
     plmtex("t", 1.0, 0.5, 0.5, title);
     char tu[160], tf[96];
-    snprintf(tu, sizeof tu, "undecided: %ld px (%.2f%% certified)",
+    snprintf(tu, sizeof tu, "undecided: %ld (%.2f%% cert.)",
              B->count[DYN_VALID_UNDECIDED], B->ndomain ? 100.0 * B->ncert / B->ndomain : 100.0);
     snprintf(tf, sizeof tf, "failed: %ld px", B->count[DYN_VALID_FAILED]);
     const char *text[7] = { "left source (certified)", "right source (certified)",
@@ -307,7 +307,7 @@ int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M,
              "(radius r_esc); undecided: t_hi = time reached; fp_label: floating-point (heuristic) label\n",
              dyn_valid_method_name(vo->v.method), (long) vo->v.order, (long) vo->v.prec, vo->passes, title,
              bo->nx, bo->ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi);
-    snprintf(ftitle, sizeof ftitle, "%s (certified)", title);
+    snprintf(ftitle, sizeof ftitle, "%s", title);
     int status = 1;
     foilx_outfile_t oc, og;
     FILE *fc = NULL, *fg = NULL;
