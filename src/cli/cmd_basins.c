@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "basins_certify.h"
 #include "cli.h"
 #include "commands.h"
 #include "dyn_basins.h"
@@ -29,7 +30,8 @@ static const char usage_text[] =
     "--out draws the image (.png/.svg/.pdf) and writes its CSV (i, j, x, y, label,\n"
     "t, integrated) beside it; --grid writes the binary grid (format in notes/dynamics.md).\n"
     "Under mpirun (build with FOILX_MPI) the trajectories are shared among the ranks, with the\n"
-    "same files; --resume FILE keeps completed chunks of trajectories and reuses them.";
+    "same files; --resume FILE keeps completed chunks of trajectories and reuses them.\n"
+    "--certify: every pixel CERTIFIED by validated integration or marked undecided (notes/validated.md).";
 
 static const cli_opt opts[] = {
     CLI_PARAM_OPTS,
@@ -47,6 +49,7 @@ static const cli_opt opts[] = {
     { "resume", "FILE", "checkpoint: append completed chunks of trajectories, reuse those already there" },
     { "no-progress", NULL, "no progress bar (shown only when stderr is a terminal)" },
     DYN_CLI_OPTS,
+    BASINS_CERTIFY_OPTS,
     { "out", "FIG", "image (.png, .svg, .pdf); the CSV is written beside it" },
     { "csv", "FILE", "CSV of the labels (- for standard output)" },
     { "grid", "FILE", "binary grid of labels and event times" },
@@ -274,6 +277,11 @@ static int basins_main(int argc, char **argv)
     else
         snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; speed V=%g at the origin (2.5)",
                  cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"), bo->V);
+    if (cli_has(c, "certify"))
+    {
+        status = basins_certify_run(c, p, M, B, bo, o->tmax, fig, csv, grid, title);
+        goto done;
+    }
     snprintf(hdr, sizeof hdr,
              "# foilx basins (heuristic integration: GSL %s, epsabs %g, epsrel %g, tmax %g, contact gap %g)\n"
              "# %s; grid %d x %d pixel centres over [%g, %g] x [%g, %g]; stride %d, halo %d\n"
