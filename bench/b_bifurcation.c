@@ -35,6 +35,7 @@ int main(int argc, char **argv)
             foilx_params_set_str(p, "q1", cases[c][0]);
             foilx_params_set_str(p, "q2", cases[c][1]);
             bif_opts_init(o);
+            o->hi_inf = 0;   /* the range (0, 5) of the figures below */
             bif_table_init(T);
             double t0 = foilx_wall_seconds();
             status |= bif_table_compute(T, p, o);

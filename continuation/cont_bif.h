@@ -121,7 +121,12 @@ typedef struct
     int claim_checked, claim_proven;
     char claim_text[512];
     double seconds;
-    fmpq_t lo, hi;             /* the range used */
+    fmpq_t lo, hi;             /* the range used (hi unused when hi_inf) */
+    int hi_inf;                /* the range is (lo, infinity) */
+    /* hi_inf: the proof that the last cell reaches a -> infinity */
+    int tail_proven;
+    fmpq_t root_bound;         /* every complex root of every critical polynomial has modulus <= root_bound */
+    char tail_text[400];
 }
 bif_table_struct;
 
@@ -129,7 +134,8 @@ typedef bif_table_struct bif_table_t[1];
 
 typedef struct
 {
-    fmpq_t lo, hi;             /* range of a (default 0:5) */
+    fmpq_t lo, hi;             /* range of a (default 0:infinity, hi = 5 unused) */
+    int hi_inf;                /* 1 (default): the range is (lo, infinity), hi is not used */
     slong prec;                /* isolation precision (default 128) */
 }
 bif_opts_struct;
@@ -140,7 +146,7 @@ typedef bif_opts_struct bif_opts_t[1];
    as foilx_params_check does (a is not used: not checked), the size limit
    BIF_MAX_DIGITS, and, when o is not NULL, the range (0 <= lo < hi, ends of
    at most BIF_MAX_DIGITS digits) and the precision (BIF_PREC_MIN ..
-   BIF_PREC_MAX bits). Returns FOILX_PARAMS_OK (0) or an error code of
+   BIF_PREC_MAX bits); hi is not checked when o->hi_inf. Returns FOILX_PARAMS_OK (0) or an error code of
    params.h with a one-line reason in msg (if not NULL). */
 int bif_params_check(char *msg, size_t len, const foilx_params_t p, const bif_opts_struct *o);
 
@@ -156,8 +162,19 @@ int bif_table_compute(bif_table_t T, const foilx_params_t p, const bif_opts_t o)
 /* Midpoints of the critical values, for plots. Returns how many. */
 slong bif_table_critical_doubles(double *v, slong nmax, const bif_table_t T);
 
-/* Output: text, json or latex. */
-void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, const char *format);
+/* 1 if the count or the types differ across the critical value i (or a
+   count next to it is not certified): a value that is not only potential. */
+int bif_table_value_changes(const bif_table_t T, slong i);
+
+/* Rational upper bound on the absolute values of the complex roots of f
+   (degree >= 1): the Fujiwara bound 2 max |a_{n-k}/a_n|^(1/k) (k < n) and
+   |a_0/(2 a_n)|^(1/n), rounded up to a rational by ball arithmetic. */
+void bif_root_bound(fmpq_t B, const fmpz_poly_t f);
+
+/* Output: text, json or latex. The text lists every critical value when all
+   is set, else only those where the count or the types change (the cells
+   between them merged); json and latex always give the whole table. */
+void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, const char *format, int all);
 
 /* The list of critical polynomials (univariate in a, integer coefficients)
    with a label each; bif_critical_polys allocates *polys and *labels

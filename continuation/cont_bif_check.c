@@ -11,7 +11,7 @@ static int fail(char *msg, size_t len, int code, const char *text)
     return code;
 }
 
-static int opts_check(char *msg, size_t len, const fmpq_t lo, const fmpq_t hi, slong prec);
+static int opts_check(char *msg, size_t len, const fmpq_t lo, const fmpq_t hi, int hi_inf, slong prec);
 
 int bif_params_check(char *msg, size_t len, const foilx_params_t p, const bif_opts_struct *o)
 {
@@ -32,17 +32,17 @@ int bif_params_check(char *msg, size_t len, const foilx_params_t p, const bif_op
     {
         return fail(msg, len, e, m);
     }
-    return o == NULL ? FOILX_PARAMS_OK : opts_check(msg, len, o->lo, o->hi, o->prec);
+    return o == NULL ? FOILX_PARAMS_OK : opts_check(msg, len, o->lo, o->hi, o->hi_inf, o->prec);
 }
 
-static int opts_check(char *msg, size_t len, const fmpq_t lo, const fmpq_t hi, slong prec)
+static int opts_check(char *msg, size_t len, const fmpq_t lo, const fmpq_t hi, int hi_inf, slong prec)
 {
     char m[320];
     if (fmpq_sgn(lo) < 0)
         return fail(msg, len, FOILX_PARAMS_OUT_OF_DOMAIN, "the range of a must lie in a >= 0 (lower end negative)");
-    if (fmpq_cmp(lo, hi) >= 0)
+    if (!hi_inf && fmpq_cmp(lo, hi) >= 0)
         return fail(msg, len, FOILX_PARAMS_OUT_OF_DOMAIN, "the range of a is empty: its lower end must be below its upper end");
-    if (foilx_fmpq_digits(lo) > BIF_MAX_DIGITS || foilx_fmpq_digits(hi) > BIF_MAX_DIGITS)
+    if (foilx_fmpq_digits(lo) > BIF_MAX_DIGITS || (!hi_inf && foilx_fmpq_digits(hi) > BIF_MAX_DIGITS))
     {
         snprintf(m, sizeof m, "the range of a is too large: its ends have numerator and denominator of "
                  "at most %d digits each", BIF_MAX_DIGITS);

@@ -18,6 +18,7 @@ void bif_opts_init(bif_opts_t o)
     fmpq_init(o->lo);
     fmpq_init(o->hi);
     fmpq_set_si(o->hi, 5, 1);
+    o->hi_inf = 1;
     o->prec = 128;
 }
 
@@ -32,6 +33,7 @@ void bif_table_init(bif_table_t T)
     memset(T, 0, sizeof *T);
     fmpq_init(T->lo);
     fmpq_init(T->hi);
+    fmpq_init(T->root_bound);
 }
 
 void bif_table_clear(bif_table_t T)
@@ -49,9 +51,56 @@ void bif_table_clear(bif_table_t T)
     flint_free(T->cell);
     fmpq_clear(T->lo);
     fmpq_clear(T->hi);
+    fmpq_clear(T->root_bound);
     memset(T, 0, sizeof *T);
     fmpq_init(T->lo);
     fmpq_init(T->hi);
+    fmpq_init(T->root_bound);
+}
+
+void bif_root_bound(fmpq_t B, const fmpz_poly_t f)
+{
+    slong n = fmpz_poly_degree(f);
+    arb_t t, u, m;
+    arf_t ub;
+    arb_init(t); arb_init(u); arb_init(m);
+    arf_init(ub);
+    arb_zero(m);
+    for (slong k = 1; k <= n; k++)
+    {
+        if (fmpz_is_zero(f->coeffs + n - k))
+            continue;
+        arb_set_fmpz(t, f->coeffs + n - k);
+        arb_abs(t, t);
+        arb_set_fmpz(u, f->coeffs + n);
+        arb_abs(u, u);
+        if (k == n)
+            arb_mul_2exp_si(u, u, 1);
+        arb_div(t, t, u, 64);
+        arb_root_ui(t, t, (ulong) k, 64);
+        arb_max(m, m, t, 64);
+    }
+    arb_mul_2exp_si(m, m, 1);
+    arb_get_ubound_arf(ub, m, 64);
+    arf_get_fmpq(B, ub);
+    /* a short rational above it: the simplest in [B, 17 B / 16] */
+    fmpq_t u2;
+    fmpq_init(u2);
+    fmpq_mul_si(u2, B, 17);
+    fmpq_div_2exp(u2, u2, 4);
+    if (fmpq_sgn(B) > 0)
+        fmpq_simplest_between(B, B, u2);
+    fmpq_clear(u2);
+    arb_clear(t); arb_clear(u); arb_clear(m);
+    arf_clear(ub);
+}
+
+int bif_table_value_changes(const bif_table_t T, slong i)
+{
+    const bif_count_struct *l = &T->cell[i].count, *r = &T->cell[i + 1].count;
+    return l->status != BIF_OK || r->status != BIF_OK || l->n_axis != r->n_axis || l->n_off != r->n_off
+           || l->n_saddle != r->n_saddle || l->n_max != r->n_max || l->n_min != r->n_min
+           || l->n_type_undecided != r->n_type_undecided;
 }
 
 slong bif_table_critical_doubles(double *v, slong nmax, const bif_table_t T)
@@ -270,6 +319,7 @@ int bif_table_compute(bif_table_t T, const foilx_params_t p, const bif_opts_t o)
     T->status = BIF_UNDECIDED;
     fmpq_set(T->lo, o->lo);
     fmpq_set(T->hi, o->hi);
+    T->hi_inf = o->hi_inf;
     if (bif_params_check(T->reason, sizeof T->reason, p, o) != FOILX_PARAMS_OK)
     {
         T->status = BIF_ERROR;
@@ -355,16 +405,16 @@ int bif_table_compute(bif_table_t T, const foilx_params_t p, const bif_opts_t o)
                     fmpz_neg(fmpq_numref(q), I[k].f->coeffs);
                     fmpz_set(fmpq_denref(q), I[k].f->coeffs + 1);
                     fmpq_canonicalise(q);
-                    int inside = fmpq_sgn(q) > 0 && q_cmp(q, o->lo) > 0 && q_cmp(q, o->hi) < 0;
+                    int inside = fmpq_sgn(q) > 0 && q_cmp(q, o->lo) > 0 && (o->hi_inf || q_cmp(q, o->hi) < 0);
                     fmpq_clear(q);
                     if (!inside)
                         continue;
                 }
                 else
                 {
-                    if (arb_is_nonpositive(r) || arb_le(r, lo) || arb_ge(r, hi))
+                    if (arb_is_nonpositive(r) || arb_le(r, lo) || (!o->hi_inf && arb_ge(r, hi)))
                         continue;
-                    if (!(arb_is_positive(r) && arb_gt(r, lo) && arb_lt(r, hi)))
+                    if (!(arb_is_positive(r) && arb_gt(r, lo) && (o->hi_inf || arb_lt(r, hi))))
                     {
                         undecided = 1;
                         continue;
@@ -407,6 +457,42 @@ int bif_table_compute(bif_table_t T, const foilx_params_t p, const bif_opts_t o)
         arf_clear(l); arf_clear(u);
         closed_form(T->crit[i].closed, sizeof T->crit[i].closed, T->crit[i].poly, T->crit[i].value);
     }
+    if (o->hi_inf)
+    {
+        /* The last cell reaches infinity: arb_fmpz_poly_complex_roots isolated
+           all deg f roots of every irreducible factor f, so no real root lies
+           beyond the last one kept; independently, the Fujiwara bound B
+           bounds every root, and every isolated ball must lie below it. */
+        fmpq_t b;
+        fmpq_init(b);
+        fmpq_zero(T->root_bound);
+        for (slong k = 0; k < nI; k++)
+        {
+            bif_root_bound(b, I[k].f);
+            if (q_cmp(b, T->root_bound) > 0)
+                fmpq_set(T->root_bound, b);
+        }
+        fmpq_clear(b);
+        T->tail_proven = 1;
+        for (slong i = 0; i < T->ncrit; i++)
+            if (q_cmp(T->crit[i].hi, T->root_bound) > 0)
+                T->tail_proven = 0;
+        char *bs = fmpq_get_str(NULL, 10, T->root_bound);
+        char bsh[48];
+        if (strlen(bs) <= 40)
+            snprintf(bsh, sizeof bsh, "%s", bs);
+        else
+            snprintf(bsh, sizeof bsh, "%.6g (exact in the JSON)", fmpq_get_d(T->root_bound));
+        if (T->tail_proven)
+            snprintf(T->tail_text, sizeof T->tail_text,
+                     "proven: all complex roots of the %ld distinct irreducible factors of the critical polynomials are "
+                     "isolated (none is missed), every root has modulus <= %s (Fujiwara bound), and no real root "
+                     "lies beyond %s; so the last cell extends to a -> infinity and its certified count holds there",
+                     (long) nI, bsh, T->ncrit ? "the last critical value" : "the lower end");
+        else
+            snprintf(T->tail_text, sizeof T->tail_text, "not proven: an isolated root exceeds the root bound");
+        flint_free(bs);
+    }
     /* cells and their witnesses */
     T->ncell = T->ncrit + 1;
     T->cell = flint_malloc(T->ncell * sizeof(bif_cell_struct));
@@ -416,10 +502,18 @@ int bif_table_compute(bif_table_t T, const foilx_params_t p, const bif_opts_t o)
         fmpq_init(T->cell[i].witness);
         const fmpq *l = i == 0 ? o->lo : T->crit[i - 1].hi;
         const fmpq *u = i == T->ncrit ? o->hi : T->crit[i].lo;
-        /* the simplest rational in the middle half of the gap */
+        /* the simplest rational in the middle half of the gap; in the
+           unbounded last cell, of (l, l + max(1, l)) */
         fmpq_t d, l2, u2;
         fmpq_init(d); fmpq_init(l2); fmpq_init(u2);
-        fmpq_sub(d, u, l);
+        if (i == T->ncrit && o->hi_inf)
+        {
+            fmpq_set(d, l);
+            if (fmpq_cmp_si(d, 1) < 0)
+                fmpq_one(d);
+        }
+        else
+            fmpq_sub(d, u, l);
         fmpq_div_2exp(d, d, 2);
         fmpq_add(l2, l, d);
         fmpq_sub(u2, u, d);
@@ -433,9 +527,11 @@ int bif_table_compute(bif_table_t T, const foilx_params_t p, const bif_opts_t o)
         T->claim_checked = 1;
         T->claim_proven = bif_claim_axes(T->claim_text, sizeof T->claim_text, S);
     }
-    T->status = all ? BIF_OK : BIF_UNDECIDED;
+    T->status = all && (!o->hi_inf || T->tail_proven) ? BIF_OK : BIF_UNDECIDED;
     if (!all)
         snprintf(T->reason, sizeof T->reason, "some cell counts are undecided");
+    else if (T->status != BIF_OK)
+        snprintf(T->reason, sizeof T->reason, "the last cell is not proven to reach infinity");
 out:
     for (slong k = 0; k < nI; k++)
         fmpz_poly_clear(I[k].f);

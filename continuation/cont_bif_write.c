@@ -9,6 +9,11 @@ static char *q_str(const fmpq_t q)
     return fmpq_get_str(NULL, 10, q);
 }
 
+static const char *eq_word(long n)
+{
+    return n == 1 || n == -1 ? "equilibrium" : "equilibria";
+}
+
 static void types_text(char *buf, size_t n, const bif_count_struct *c)
 {
     snprintf(buf, n, "%ld saddle, %ld maximum, %ld minimum%s", (long) c->n_saddle, (long) c->n_max,
@@ -28,9 +33,9 @@ static void event_text(char *buf, size_t n, const bif_count_struct *l, const bif
         return;
     }
     if (doff)
-        u += snprintf(buf + u, n - u, "%ld off-axis equilibria %s", labs(doff), doff > 0 ? "born" : "vanish");
+        u += snprintf(buf + u, n - u, "%ld off-axis %s %s", labs(doff), eq_word(doff), doff > 0 ? "born" : "vanish");
     if (da)
-        u += snprintf(buf + u, u < n ? n - u : 0, "%s%ld on-axis equilibria %s", u ? ", " : "", labs(da),
+        u += snprintf(buf + u, u < n ? n - u : 0, "%s%ld on-axis %s %s", u ? ", " : "", labs(da), eq_word(da),
                       da > 0 ? "born" : "vanish");
     if (u < n)
         u += snprintf(buf + u, n - u, "%stypes: saddle %+ld, maximum %+ld, minimum %+ld", u ? "; " : "", ds, dm, dn);
@@ -47,20 +52,35 @@ static void cell_bounds(char *l, char *u, size_t n, const bif_table_t T, slong i
     else
         snprintf(l, n, "c%ld", (long) i);
     if (i == T->ncrit)
-        snprintf(u, n, "%s", hi);
+        snprintf(u, n, "%s", T->hi_inf ? "inf" : hi);
     else
         snprintf(u, n, "c%ld", (long) i + 1);
 }
 
-void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, const char *format)
+void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, const char *format, int all)
 {
-    char *lo_s = q_str(T->lo), *hi_s = q_str(T->hi);
+    char *lo_s = q_str(T->lo), *hi_s = T->hi_inf ? NULL : q_str(T->hi);
+    if (hi_s == NULL)
+    {
+        hi_s = flint_malloc(4);
+        strcpy(hi_s, "inf");
+    }
     char l[32], u[32], ty[128];
     if (!strcmp(format, "json"))
     {
         fprintf(fp, "{\n  \"q1\": \"%s\", \"q2\": \"%s\", \"R\": \"%s\", \"exact\": true,\n", p->q1_text, p->q2_text, p->R_text);
         fprintf(fp, "  \"status\": \"%s\", \"reason\": ", T->status == BIF_OK ? "certified" : T->status == BIF_ERROR ? "refused" : "undecided");
         foilx_json_string(fp, T->reason);
+        fprintf(fp, ",\n  \"range\": [\"%s\", \"%s\"]", lo_s, hi_s);
+        if (T->hi_inf)
+        {
+            char *b = q_str(T->root_bound);
+            fprintf(fp, ",\n  \"to_infinity\": {\"proven\": %s, \"root_bound\": \"%s\", \"certificate\": ",
+                    T->tail_proven ? "true" : "false", b);
+            foilx_json_string(fp, T->tail_text);
+            fprintf(fp, "}");
+            flint_free(b);
+        }
         fprintf(fp, ",\n  \"critical_polynomials\": %ld, \"seconds\": %.3f,\n  \"critical_values\": [\n", (long) T->npolys, T->seconds);
         for (slong i = 0; i < T->ncrit; i++)
         {
@@ -76,6 +96,7 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
             event_text(ev, sizeof ev, &T->cell[i].count, &T->cell[i + 1].count);
             fprintf(fp, ", \"event\": ");
             foilx_json_string(fp, ev);
+            fprintf(fp, ", \"changes\": %s", T->ncell == T->ncrit + 1 && bif_table_value_changes(T, i) ? "true" : "false");
             fprintf(fp, ", \"count_left\": %ld, \"count_right\": %ld}%s\n",
                     (long) (T->cell[i].count.n_axis + T->cell[i].count.n_off),
                     (long) (T->cell[i + 1].count.n_axis + T->cell[i + 1].count.n_off), i + 1 < T->ncrit ? "," : "");
@@ -136,16 +157,26 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
         flint_free(hi_s);
         return;
     }
+    int full = T->ncell == T->ncrit + 1;   /* cells computed (not a refused or failed table) */
+    slong nchange = 0;
+    for (slong i = 0; full && i < T->ncrit; i++)
+        nchange += bif_table_value_changes(T, i);
     fprintf(fp, "# certified bifurcation table in a: q1=%s q2=%s R=%s (exact rationals; rho, m do not move equilibria)\n",
             p->q1_text, p->q2_text, p->R_text);
+    fprintf(fp, "# range of a: (%s, %s)\n", lo_s, T->hi_inf ? "infinity" : hi_s);
     fprintf(fp, "# status: %s%s%s; %ld critical polynomials, %.2f s\n", T->status == BIF_OK ? "certified" : T->status == BIF_ERROR ? "refused" : "undecided",
             T->reason[0] ? ": " : "", T->reason, (long) T->npolys, T->seconds);
-    fprintf(fp, "critical values (every a where the number of equilibria can change; certified isolating intervals):\n");
-    for (slong i = 0; i < T->ncrit; i++)
+    if (all || !full)
+        fprintf(fp, "critical values (every a where the number of equilibria can change; certified isolating intervals):\n");
+    else
+        fprintf(fp, "values of a where the count or the types change (%ld of the %ld critical values; the other %ld are "
+                    "potential only: --all lists them):\n", (long) nchange, (long) T->ncrit, (long) (T->ncrit - nchange));
+    for (slong i = 0; full && i < T->ncrit; i++)
     {
+        if (!all && !bif_table_value_changes(T, i))
+            continue;
         const bif_critical_struct *c = T->crit + i;
         char *pol = fmpz_poly_get_str_pretty(c->poly, "a"), *m = foilx_arb_mid_str(c->value, 17);
-        char *ql = q_str(c->lo), *qh = q_str(c->hi);
         fprintf(fp, "  c%ld = %s", (long) i + 1, m);
         if (c->closed[0])
             fprintf(fp, " = %s", c->closed);
@@ -156,22 +187,48 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
         long nr = (long) (T->cell[i + 1].count.n_axis + T->cell[i + 1].count.n_off);
         char ev[256];
         event_text(ev, sizeof ev, &T->cell[i].count, &T->cell[i + 1].count);
-        fprintf(fp, "      as a increases through it: %ld -> %ld equilibria, %s\n      polynomials vanishing there: %s\n",
-                nl, nr, ev, c->origin);
-        flint_free(pol); flint_free(m); flint_free(ql); flint_free(qh);
+        fprintf(fp, "      as a increases through it: %ld -> %ld %s, %s\n      polynomials vanishing there: %s\n",
+                nl, nr, eq_word(nr), ev, c->origin);
+        flint_free(pol); flint_free(m);
     }
-    fprintf(fp, "cells (count certified at the rational witness; constant on the open cell):\n");
-    for (slong i = 0; i < T->ncell; i++)
+    if (all || !full)
+        fprintf(fp, "cells (count certified at the rational witness; constant on the open cell):\n");
+    else
+        fprintf(fp, "cells between them (count certified at the rational witness; constant on the open cells between "
+                    "the critical values; at a potential value itself it is not claimed):\n");
+    for (slong i = 0; full && i < T->ncell; )
     {
+        /* the run of cells i..j joined by potential values only */
+        slong j = i;
+        while (!all && j < T->ncrit && !bif_table_value_changes(T, j))
+            j++;
         const bif_count_struct *c = &T->cell[i].count;
         char *w = q_str(T->cell[i].witness);
         cell_bounds(l, u, sizeof l, T, i, p, lo_s, hi_s);
+        if (j > i)
+        {
+            char scratch[32];
+            cell_bounds(scratch, u, sizeof u, T, j, p, lo_s, hi_s);
+        }
         types_text(ty, sizeof ty, c);
-        fprintf(fp, "  (%s, %s)  a = %-8s %2ld equilibria (%ld on y = 0, %ld off it, %ld of those on x = 0): %s; "
-                    "core enumeration: %ld%s%s%s\n", l, u, w,
-                (long) (c->n_axis + c->n_off), (long) c->n_axis, (long) c->n_off, (long) c->n_off_x0, ty,
-                (long) c->n_core, c->core_certified ? " (certified)" : " (undecided)",
-                c->status == BIF_OK ? "" : "  UNDECIDED: ", c->status == BIF_OK ? "" : c->reason);
+        long n = (long) (c->n_axis + c->n_off);
+        fprintf(fp, "  (%s, %s)  a = %-8s %2ld %s (%ld on y = 0, %ld off it, %ld of those on x = 0): %s; "
+                    "core enumeration: %ld%s", l, u, w, n, eq_word(n), (long) c->n_axis, (long) c->n_off,
+                (long) c->n_off_x0, ty, (long) c->n_core, c->core_certified ? " (certified)" : " (undecided)");
+        if (j > i)
+            fprintf(fp, "; %ld potential value%s inside", (long) (j - i), j - i > 1 ? "s" : "");
+        fprintf(fp, "%s%s\n", c->status == BIF_OK ? "" : "  UNDECIDED: ", c->status == BIF_OK ? "" : c->reason);
+        flint_free(w);
+        i = j + 1;
+    }
+    if (T->hi_inf && full)
+    {
+        const bif_count_struct *c = &T->cell[T->ncrit].count;
+        char *w = q_str(T->cell[T->ncrit].witness);
+        long n = (long) (c->n_axis + c->n_off);
+        cell_bounds(l, u, sizeof l, T, T->ncrit, p, lo_s, hi_s);
+        fprintf(fp, "last cell (%s, inf), witness a = %s: %ld %s (%s); to a -> infinity: %s\n", l, w, n, eq_word(n),
+                c->status == BIF_OK ? "certified" : "undecided", T->tail_text);
         flint_free(w);
     }
     flint_free(lo_s);

@@ -9,20 +9,24 @@
 #include "output.h"
 
 static const char usage_text[] =
-    "Usage: foilx bifurcation [--q1 Q --q2 Q --R R] [--a-range LO:HI] [--format text|json|latex] [--out FILE]\n\n"
+    "Usage: foilx bifurcation [--q1 Q --q2 Q --R R] [--a-range LO:HI|LO:inf] [--all] [--format text|json|latex] [--out FILE]\n\n"
     "Certified bifurcation table in the parameter a for exact rational q1, q2, R: every\n"
     "value of a in (LO, HI) where the number of physical equilibria can change (real roots\n"
     "of exactly computed critical polynomials: degenerate critical points, contact with a\n"
     "source, arrival on y = 0, escape to infinity), each as an algebraic number (defining\n"
     "polynomial, isolating interval, closed form where cheap), and on each interval between\n"
     "them the number of equilibria and their types, certified at a rational witness.\n"
+    "With HI = inf (the default) the last cell is proven to extend to a -> infinity (all roots\n"
+    "of the critical polynomials isolated, a root bound). The text lists the values where the\n"
+    "count or the types change; --all also the potential values where nothing changes.\n"
     "For q1 = q2 it also decides the claim of Sec. 2.1 that all equilibria lie on the axes.";
 
 static const cli_opt opts[] = {
     { "q1", "Q", "intensity of the left source (default 5)" },
     { "q2", "Q", "intensity of the right source (default 1)" },
     { "R", "R", "radius of the foil (default 1)" },
-    { "a-range", "LO:HI", "range of a (default 0:5; LO >= 0)" },
+    { "a-range", "LO:HI", "range of a (default 0:inf; LO >= 0; HI a rational or inf)" },
+    { "all", NULL, "text: list every critical value, also those where nothing changes" },
     { "format", "FMT", "text, json or latex (default text)" },
     { "out", "FILE", "write to FILE instead of standard output" },
     { NULL, NULL, NULL }
@@ -39,9 +43,29 @@ int cmd_bifurcation(int argc, char **argv)
         return st == 1 ? 0 : st;
     foilx_params_init(p);
     bif_opts_init(o);
-    if (!cli_params(p, c) || !cli_choice(&fmt, c, "format", "text", "text|json|latex")
-        || !cli_range(o->lo, o->hi, c, "a-range", "0:5"))
+    if (!cli_params(p, c) || !cli_choice(&fmt, c, "format", "text", "text|json|latex"))
         goto out;
+    const char *ar = cli_str(c, "a-range", "0:inf"), *colon = strchr(ar, ':');
+    if (colon != NULL && (!strcmp(colon + 1, "inf") || !strcmp(colon + 1, "infinity")))
+    {
+        char left[256];
+        if ((size_t) (colon - ar) >= sizeof left)
+        {
+            cli_error(c, "--a-range '%s' is too long", cli_show(ar));
+            goto out;
+        }
+        memcpy(left, ar, (size_t) (colon - ar));
+        left[colon - ar] = '\0';
+        if (!cli_value_rational(o->lo, c, "a-range", left))
+            goto out;
+        o->hi_inf = 1;
+    }
+    else
+    {
+        o->hi_inf = 0;
+        if (!cli_range(o->lo, o->hi, c, "a-range", "0:inf"))
+            goto out;
+    }
     if (fmpq_sgn(o->lo) < 0)
     {
         cli_error(c, "--a-range %s: a must be > 0 (LO >= 0 needed)", cli_show(cli_str(c, "a-range", "")));
@@ -52,7 +76,12 @@ int cmd_bifurcation(int argc, char **argv)
         goto out;
     bif_table_t T;
     bif_table_init(T);
-    bif_table_compute(T, p, o);
+    if (bif_table_compute(T, p, o) == BIF_ERROR)
+    {
+        cli_error(c, "%s", T->reason);
+        bif_table_clear(T);
+        goto out;
+    }
     foilx_outfile_t f;
     FILE *fp = foilx_outfile_open(f, path);
     if (fp == NULL)
@@ -61,7 +90,7 @@ int cmd_bifurcation(int argc, char **argv)
         bif_table_clear(T);
         goto out;
     }
-    bif_table_write(fp, T, p, fmt);
+    bif_table_write(fp, T, p, fmt, cli_has(c, "all"));
     status = foilx_outfile_commit(f) ? cli_write_error(c, path) : (T->status == BIF_OK ? 0 : 1);
     bif_table_clear(T);
 out:
@@ -101,14 +130,14 @@ int reproduce_bifurcation(reproduce_t r)
                 status = 1;
                 continue;
             }
-            bif_table_write(fp, T, p, fmt[e]);
+            bif_table_write(fp, T, p, fmt[e], 0);
             if (foilx_outfile_commit(f) != 0)
                 status = 1;
             else
                 reproduce_add_file(r, name, e == 0 ? "certified bifurcation table (text)"
                                               : e == 1 ? "the same table (JSON)" : "the same table (LaTeX)");
         }
-        reproduce_add_text(r, "q1 = %s, q2 = %s, R = 1, a in (0, 5): %s, %ld critical values, %ld cells, %.2f s.%s%s",
+        reproduce_add_text(r, "q1 = %s, q2 = %s, R = 1, a in (0, infinity): %s, %ld critical values, %ld cells, %.2f s.%s%s",
                            cases[k][0], cases[k][1], st == BIF_OK ? "certified" : "UNDECIDED", (long) T->ncrit,
                            (long) T->ncell, T->seconds, T->claim_checked ? " Axes claim of Sec. 2.1: " : "",
                            T->claim_checked ? (T->claim_proven ? "proven for all a > 0." : "not proven.") : "");

@@ -76,6 +76,7 @@ int cmd_diagram(int argc, char **argv)
         bif_opts_init(bo);
         fmpq_set(bo->lo, lo);
         fmpq_set(bo->hi, hi);
+        bo->hi_inf = 0;
         if (bif_table_compute(T, p, bo) == BIF_OK)
             nmarks = bif_table_critical_doubles(marks, 256, T);
         else
@@ -131,6 +132,7 @@ static int diagram_job(reproduce_t rr, const char *q1, const char *q2, const cha
     bif_opts_init(bo);
     fmpq_set_si(bo->lo, 101, 100);
     fmpq_set_si(bo->hi, 3, 1);
+    bo->hi_inf = 0;
     double marks[256];
     slong nmarks = bif_table_compute(T, p, bo) == BIF_OK ? bif_table_critical_doubles(marks, 256, T) : 0;
     snprintf(title, sizeof title, "Equilibria: q#d1#u=%s, q#d2#u=%s, R=1", q1, q2);

@@ -39,7 +39,9 @@ static void refused(const char *name, const char *value, const char *lo, const c
     else if (name != NULL)
         TEST_CHECK(foilx_params_set_str(p, name, value), "parse %s", value);
     foilx_rational_parse(o->lo, lo);
-    foilx_rational_parse(o->hi, hi);
+    o->hi_inf = !strcmp(hi, "inf");
+    if (!o->hi_inf)
+        foilx_rational_parse(o->hi, hi);
     o->prec = prec;
     int e = bif_params_check(msg, sizeof msg, p, o);
     TEST_CHECK(e != FOILX_PARAMS_OK && strstr(msg, want), "%s = %s, range %s:%s, prec %ld: code %d '%s'",

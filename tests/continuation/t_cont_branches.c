@@ -208,6 +208,7 @@ static void check_boundary_ends(const char *q1, const char *q2, const char *Rs, 
     bif_opts_init(bo);
     fmpq_set_si(bo->lo, 1, 10);
     fmpq_set_si(bo->hi, 4, 1);
+    bo->hi_inf = 0;
     bif_table_init(T);
     TEST_CHECK(bif_table_compute(T, p, bo) == BIF_OK, "(%s,%s,R=%s) table: %s", q1, q2, Rs, T->reason);
     double acert = NAN;
