@@ -29,6 +29,7 @@ int audit_claim_negative(audit_result *res, const audit_item *item);
 int audit_claim_infinity(audit_result *res, const audit_item *item);
 int audit_claim_unstable(audit_result *res, const audit_item *item);
 int audit_claim_degrees(audit_result *res, const audit_item *item);
+int audit_claim_explicit(audit_result *res, const audit_item *item);   /* audit_claims_explicit.c */
 int audit_claim_intervals(audit_result *res, const audit_item *item);
 int audit_claim_only_origin_x(audit_result *res, const audit_item *item);
 int audit_claim_origin_type(audit_result *res, const audit_item *item);

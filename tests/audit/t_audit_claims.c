@@ -127,7 +127,7 @@ int main(void)
     /* the claims on the paper's statements */
     static const struct { const char *id; audit_verdict v; } expect[] = {
         { "2-negative", AUDIT_AGREES }, { "2-infinity", AUDIT_AGREES }, { "2-unstable", AUDIT_AGREES },
-        { "2-degrees", AUDIT_AGREES }, { "2.4-domain", AUDIT_AGREES }, { "2.1-x-physical", AUDIT_AGREES },
+        { "2-degrees", AUDIT_AGREES }, { "2-explicit", AUDIT_DISAGREES }, { "2.4-domain", AUDIT_AGREES }, { "2.1-x-physical", AUDIT_AGREES },
         { "2.6-type", AUDIT_AGREES }, { "2.1-y-plus", AUDIT_AGREES }, { "2.1-y-minus", AUDIT_AGREES_LOSS },
         { "2.7-origin", AUDIT_AGREES }, { "3.4-k0", AUDIT_AGREES }, { "3.4-one-real", AUDIT_AGREES },
         { "3.5-positive", AUDIT_AGREES }, { "3-unstable", AUDIT_AGREES }, { "2.2", AUDIT_AGREES },
