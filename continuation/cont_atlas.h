@@ -12,6 +12,8 @@
 
 #include <flint/fmpq.h>
 #include "params.h"
+#include <arb.h>
+#include <flint/fmpz_poly.h>
 #include "poly_atlas.h"
 
 #ifdef __cplusplus
@@ -51,6 +53,74 @@ atlas_count_struct;
    ATLAS_ERROR: a0 <= 0 or E not proven. */
 int atlas_count_closed(atlas_count_struct *res, const poly_atlas_system_t S, const poly_atlas_elim_t E,
                        const fmpq_t a0, const fmpq_t k0);
+
+/* ---- the event curves in (a, k) and the fibre over a rational k (cont_atlas_fibre.c) ---- */
+
+#define ATLAS_MAX_CURVES 32
+
+typedef struct
+{
+    fmpz_mpoly_t f;            /* a polynomial in (a, k) */
+    char name[24];             /* "fold", "pitchfork-y", ... */
+    char what[160];
+}
+atlas_curve_struct;
+
+typedef struct
+{
+    poly_atlas_system_struct *S;   /* allocated (flint_malloc) */
+    poly_atlas_elim_struct *E;
+    slong ncurves;
+    atlas_curve_struct curve[ATLAS_MAX_CURVES];
+    int ok;
+    char reason[200];
+    double seconds;
+}
+atlas_struct;
+
+typedef atlas_struct atlas_t[1];
+
+/* Derives the system, the elimination and the event curves: every (a, k)
+   where the number or the types of the equilibria can change with a at
+   fixed k (k not in {0, -1, 1}) lies on one of them (notes/atlas.md). */
+void atlas_init(atlas_t A);
+void atlas_clear(atlas_t A);
+
+typedef struct
+{
+    fmpz_poly_t poly;          /* irreducible, in a */
+    arb_t value;
+    int curve;                 /* index into atlas_struct.curve (the first that vanishes) */
+}
+atlas_section_struct;
+
+typedef struct
+{
+    fmpq_t k;
+    int status;                /* ATLAS_OK: sections isolated (k not special) */
+    char reason[200];
+    slong nsec;
+    atlas_section_struct *sec; /* sorted, pairwise disjoint, all in a > 0 */
+    slong ncell;               /* nsec + 1; the last cell reaches a -> infinity */
+    fmpq *witness;
+    atlas_count_struct *count; /* computed on demand (count_done) */
+    int *count_done;
+}
+atlas_fibre_struct;
+
+typedef atlas_fibre_struct atlas_fibre_t[1];
+
+/* The sections of the event curves over k = k0 (their positive real roots
+   in a, isolated), the cells between them with rational witnesses. Counts
+   are not computed here (atlas_fibre_cell_count). */
+int atlas_fibre_init(atlas_fibre_t Fb, const atlas_t A, const fmpq_t k0);
+void atlas_fibre_clear(atlas_fibre_t Fb);
+/* The certified count of cell i (at its witness; closed forms, else the
+   core's enumeration), cached. */
+const atlas_count_struct *atlas_fibre_cell_count(atlas_fibre_t Fb, const atlas_t A, slong i);
+/* Locates a0 in the fibre: the cell index (>= 0), or -1 - j when a0 is the
+   section j exactly (a root of its polynomial). */
+slong atlas_fibre_locate(const atlas_fibre_t Fb, const fmpq_t a0);
 
 #ifdef __cplusplus
 }
