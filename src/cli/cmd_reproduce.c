@@ -26,6 +26,7 @@ static const job jobs[] = {
     /* continuation, bifurcations, dipole */
     { "fig10", "Fig. 10: bifurcation diagram of the q1 = q2 equilibria", reproduce_fig10 },
     { "bifurcation", "Certified bifurcation tables for q1 = q2 and (q1, q2) = (5, 1)", reproduce_bifurcation },
+    { "atlas", "The atlas of the equilibria over the strip (a, k = q2/q1)", reproduce_atlas },
     { "dipole", "The dipole limit (Sec. 3): certified circular orbit and r(k)", reproduce_dipole },
 
     /* dynamics and figures */

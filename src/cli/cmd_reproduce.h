@@ -33,6 +33,7 @@ int reproduce_equilibria(reproduce_t r);
 /* continuation, bifurcations, dipole */
 int reproduce_fig10(reproduce_t r);
 int reproduce_bifurcation(reproduce_t r);
+int reproduce_atlas(reproduce_t r);
 int reproduce_dipole(reproduce_t r);
 
 /* dynamics and figures */

@@ -16,6 +16,7 @@ int cmd_continue(int argc, char **argv);
 int cmd_dipole(int argc, char **argv);
 int cmd_bifurcation(int argc, char **argv);
 int cmd_diagram(int argc, char **argv);
+int cmd_atlas(int argc, char **argv);
 
 /* dynamics and figures */
 int cmd_orbit(int argc, char **argv);

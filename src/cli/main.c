@@ -28,6 +28,7 @@ static const command commands[] = {
     { "dipole", cmd_dipole, "the dipole limit: certified circular orbits, r(k)" },
     { "bifurcation", cmd_bifurcation, "certified critical values of a and counts on every interval" },
     { "diagram", cmd_diagram, "bifurcation diagram of the equilibria against a (figure)" },
+    { "atlas", cmd_atlas, "equilibria over the whole parameter strip (a, k = q2/q1): curves, fibres, --query" },
 
     /* dynamics and figures */
     { "orbit", cmd_orbit, "one trajectory: outcome, event time, energy drift, CSV, figure" },

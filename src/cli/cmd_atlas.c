@@ -1,0 +1,487 @@
+/* foilx atlas: the equilibria over the strip {a > 0, -1 <= k <= 1} (R = 1,
+   q1 = 1, q2 = k): the elimination with a and k symbolic, the closed forms,
+   the event curves, the fibres over the paper's slices, and --query FILE
+   (lines "a k") answered by locating the point in the fibre over its k. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+#include "commands.h"
+#include "cont_atlas.h"
+#include "cont_bif.h"
+#include "output.h"
+
+static const char usage_text[] =
+    "Usage: foilx atlas [--query FILE] [--format text|json] [--out FILE]\n\n"
+    "The equilibria over the whole parameter space, reduced by the scaling, the mirror and the\n"
+    "sign to the strip a = a/R > 0, k = q2/q1 in [-1, 1] (notes/atlas.md): the elimination\n"
+    "with a and k symbolic (factors and their roles, the closed forms of the off-axis\n"
+    "equilibria), the event curves in (a, k), and the fibres over k = 1/5, 1 and -1.\n"
+    "--query FILE reads lines \"a k\" (exact rationals; # comments) and answers each by\n"
+    "locating a among the isolated sections of the curves over that k, with the certified\n"
+    "count of its cell (k = 0, 1, -1: the certified one-parameter table).";
+
+static const cli_opt opts[] = {
+    { "query", "FILE", "lines \"a k\" to locate (at most 100000 lines)" },
+    { "format", "FMT", "text or json (default text)" },
+    { "out", "FILE", "write to FILE instead of standard output" },
+    { NULL, NULL, NULL }
+};
+
+#define MAX_QUERY 100000
+#define MAX_QUERY_K 2000
+
+typedef struct
+{
+    fmpq_t k;
+    int special;               /* k in {0, 1, -1}: a table */
+    atlas_fibre_t F;
+    bif_table_t T;
+}
+slice_struct;
+
+static void count_text(char *buf, size_t n, const atlas_count_struct *c)
+{
+    long t = (long) (c->n_axis + c->n_off);
+    snprintf(buf, n, "%ld equilibri%s (%ld on y = 0, %ld off it; %ld saddle, %ld maximum, %ld minimum)%s", t,
+             t == 1 ? "um" : "a", (long) c->n_axis, (long) c->n_off, (long) c->n_saddle, (long) c->n_max,
+             (long) c->n_min, c->status == ATLAS_OK ? " certified" : " UNDECIDED");
+}
+
+static void bif_count_text(char *buf, size_t n, const bif_count_struct *c)
+{
+    long t = (long) (c->n_axis + c->n_off);
+    snprintf(buf, n, "%ld equilibri%s (%ld on y = 0, %ld off it; %ld saddle, %ld maximum, %ld minimum)%s", t,
+             t == 1 ? "um" : "a", (long) c->n_axis, (long) c->n_off, (long) c->n_saddle, (long) c->n_max,
+             (long) c->n_min, c->status == BIF_OK ? " certified" : " UNDECIDED");
+}
+
+static slice_struct *slice_get(slice_struct **S, slong *n, const atlas_t A, const fmpq_t k)
+{
+    for (slong i = 0; i < *n; i++)
+        if (fmpq_equal((*S)[i].k, k))
+            return *S + i;
+    *S = realloc(*S, (*n + 1) * sizeof(slice_struct));
+    slice_struct *s = *S + (*n)++;
+    fmpq_init(s->k);
+    fmpq_set(s->k, k);
+    s->special = fmpq_is_zero(k) || fmpq_is_one(k) || fmpq_cmp_si(k, -1) == 0;
+    bif_table_init(s->T);
+    memset(s->F, 0, sizeof s->F);
+    if (s->special)
+    {
+        foilx_params_t p;
+        bif_opts_t o;
+        foilx_params_init(p);
+        fmpq_one(p->q1);
+        fmpq_set(p->q2, k);
+        bif_opts_init(o);
+        bif_table_compute(s->T, p, o);
+        bif_opts_clear(o);
+        foilx_params_clear(p);
+    }
+    else
+        atlas_fibre_init(s->F, A, k);
+    return s;
+}
+
+static void slice_clear(slice_struct *s)
+{
+    fmpq_clear(s->k);
+    bif_table_clear(s->T);
+    if (!s->special)
+        atlas_fibre_clear(s->F);
+}
+
+/* one answer line: returns 1 if certified */
+static int answer(FILE *fp, const char *as, const char *ks, const fmpq_t a, slice_struct *s, const atlas_t A, int json,
+                  int last)
+{
+    char cell[200], cnt[200];
+    int ok = 0;
+    cell[0] = cnt[0] = '\0';
+    if (s->special)
+    {
+        const bif_table_struct *T = s->T;
+        if (T->status != BIF_OK)
+            snprintf(cell, sizeof cell, "undecided: the table at k = %s is not certified", ks);
+        else
+        {
+            slong i = 0;
+            int on = 0, amb = 0;
+            for (slong j = 0; j < T->ncrit; j++)
+            {
+                if (fmpq_cmp(a, T->crit[j].lo) < 0)
+                    break;
+                if (fmpq_cmp(a, T->crit[j].hi) <= 0)
+                {
+                    fmpq_poly_t q;
+                    fmpq_t v;
+                    fmpq_poly_init(q);
+                    fmpq_init(v);
+                    fmpq_poly_set_fmpz_poly(q, T->crit[j].poly);
+                    fmpq_poly_evaluate_fmpq(v, q, a);
+                    on = fmpq_is_zero(v);
+                    amb = !on;
+                    fmpq_poly_clear(q);
+                    fmpq_clear(v);
+                    i = j;
+                    break;
+                }
+                i = j + 1;
+            }
+            if (on)
+                snprintf(cell, sizeof cell, "on the critical value c%ld of the table at k = %s (count not claimed)",
+                         (long) i + 1, ks);
+            else if (amb)
+                snprintf(cell, sizeof cell, "undecided: inside the isolating interval of c%ld", (long) i + 1);
+            else
+            {
+                char *w = fmpq_get_str(NULL, 10, T->cell[i].witness);
+                snprintf(cell, sizeof cell, "cell %ld of the certified table at k = %s, witness a = %s", (long) i, ks, w);
+                flint_free(w);
+                bif_count_text(cnt, sizeof cnt, &T->cell[i].count);
+                ok = T->cell[i].count.status == BIF_OK;
+            }
+        }
+    }
+    else if (s->F->status != ATLAS_OK)
+        snprintf(cell, sizeof cell, "undecided: %.180s", s->F->reason);
+    else
+    {
+        slong c = atlas_fibre_locate(s->F, a);
+        if (c < 0)
+            snprintf(cell, sizeof cell, "on the section %ld over k = %s (curve %s; count not claimed)", (long) (-1 - c),
+                     ks, A->curve[s->F->sec[-1 - c].curve].name);
+        else
+        {
+            char *w = fmpq_get_str(NULL, 10, s->F->witness + c);
+            snprintf(cell, sizeof cell, "cell %ld of the fibre over k = %s (of %ld), witness a = %s", (long) c, ks,
+                     (long) s->F->ncell, w);
+            flint_free(w);
+            const atlas_count_struct *cc = atlas_fibre_cell_count(s->F, A, c);
+            count_text(cnt, sizeof cnt, cc);
+            ok = cc->status == ATLAS_OK;
+        }
+    }
+    if (json)
+    {
+        fprintf(fp, "    {\"a\": \"%s\", \"k\": \"%s\", \"certified\": %s, \"cell\": ", as, ks, ok ? "true" : "false");
+        foilx_json_string(fp, cell);
+        fprintf(fp, ", \"count\": ");
+        foilx_json_string(fp, cnt);
+        fprintf(fp, "}%s\n", last ? "" : ",");
+    }
+    else
+        fprintf(fp, "a = %s, k = %s: %s%s%s\n", as, ks, cell, cnt[0] ? ": " : "", cnt);
+    return ok;
+}
+
+static char *trim(char *s)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    size_t n = strlen(s);
+    while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\n' || s[n - 1] == '\r'))
+        s[--n] = '\0';
+    return s;
+}
+
+static void summary(FILE *fp, const atlas_t A, slice_struct **S, slong *ns, int json)
+{
+    const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
+    const char **v = poly_atlas_var_names();
+    const poly_atlas_elim_struct *E = A->E;
+    const char *ksl[3] = { "1/5", "1", "-1" };
+    if (json)
+    {
+        fprintf(fp, "{\n  \"strip\": \"a > 0, -1 <= k <= 1 (R = 1, q1 = 1, q2 = k)\", \"status\": \"%s\", \"seconds\": %.3f,\n",
+                A->ok ? "proven" : "undecided", A->seconds);
+        fprintf(fp, "  \"factors\": [\n");
+        const poly_atlas_factor_struct *L[3] = { E->fL, E->fS, E->fT };
+        slong n[3] = { E->nL, E->nS, E->nT };
+        const char *of[3] = { "L", "Res_Y(P, G)", "Res_x(P, G)" };
+        int first = 1;
+        for (int j = 0; j < 3; j++)
+            for (slong i = 0; i < n[j]; i++)
+            {
+                char *s = fmpz_mpoly_get_str_pretty(L[j][i].f, v, ctx);
+                fprintf(fp, "%s    {\"of\": \"%s\", \"factor\": \"%s\", \"multiplicity\": %ld, \"role\": \"%s\", \"why\": ",
+                        first ? "" : ",\n", of[j], s, (long) L[j][i].mult, poly_atlas_role_name(L[j][i].role));
+                foilx_json_string(fp, L[j][i].why);
+                fprintf(fp, "}");
+                first = 0;
+                flint_free(s);
+            }
+        char *q = fmpz_mpoly_get_str_pretty(E->Q, v, ctx), *u = fmpz_mpoly_get_str_pretty(E->U0, v, ctx);
+        char *w = fmpz_mpoly_get_str_pretty(E->V0, v, ctx), *d = fmpz_mpoly_get_str_pretty(E->W, v, ctx);
+        char *l = fmpz_mpoly_get_str_pretty(E->L5, v, ctx);
+        fprintf(fp, "\n  ],\n  \"closed_form\": {\"Q\": \"%s\", \"U0\": \"%s\", \"V0\": \"%s\", \"W\": \"%s\", \"L5\": \"%s\"},\n",
+                q, u, w, d, l);
+        flint_free(q); flint_free(u); flint_free(w); flint_free(d); flint_free(l);
+        fprintf(fp, "  \"curves\": [\n");
+        for (slong i = 0; i < A->ncurves; i++)
+        {
+            char *s = fmpz_mpoly_get_str_pretty(A->curve[i].f, v, ctx);
+            fprintf(fp, "    {\"name\": \"%s\", \"what\": ", A->curve[i].name);
+            foilx_json_string(fp, A->curve[i].what);
+            fprintf(fp, ", \"polynomial\": \"%s\"}%s\n", s, i + 1 < A->ncurves ? "," : "");
+            flint_free(s);
+        }
+        fprintf(fp, "  ],\n  \"slices\": [\n");
+    }
+    else
+    {
+        fprintf(fp, "# foilx atlas: the strip a > 0, -1 <= k = q2/q1 <= 1 (R = 1, q1 = 1; every parameter set by scaling, "
+                    "mirror, sign: notes/atlas.md)\n");
+        fprintf(fp, "# elimination with a and k symbolic: %s, %.2f s (curves included)\n", A->ok ? "proven" : "UNDECIDED",
+                A->seconds);
+        fprintf(fp, "factors (role: exact identity):\n");
+        const poly_atlas_factor_struct *L[3] = { E->fL, E->fS, E->fT };
+        slong n[3] = { E->nL, E->nS, E->nT };
+        const char *of[3] = { "L = P(x, 0)", "Res_Y(P, G)", "Res_x(P, G)" };
+        for (int j = 0; j < 3; j++)
+            for (slong i = 0; i < n[j]; i++)
+            {
+                char *s = fmpz_mpoly_get_str_pretty(L[j][i].f, v, ctx);
+                fprintf(fp, "  %-11s (%.70s%s)^%ld  %s: %s\n", of[j], s, strlen(s) > 70 ? "..." : "", (long) L[j][i].mult,
+                        poly_atlas_role_name(L[j][i].role), L[j][i].why);
+                flint_free(s);
+            }
+        char *q = fmpz_mpoly_get_str_pretty(E->Q, v, ctx), *u = fmpz_mpoly_get_str_pretty(E->U0, v, ctx);
+        char *w = fmpz_mpoly_get_str_pretty(E->V0, v, ctx), *d = fmpz_mpoly_get_str_pretty(E->W, v, ctx);
+        fprintf(fp, "off-axis equilibria in closed form: x a root of\n  Q = %s\nand y^2 = (U0 + V0 x)/W with\n  U0 = %s\n  "
+                    "V0 = %s\n  W = %s\n", q, u, w, d);
+        flint_free(q); flint_free(u); flint_free(w); flint_free(d);
+        fprintf(fp, "event curves in (a, k) (the count or types can change with a at fixed k only on them):\n");
+        for (slong i = 0; i < A->ncurves; i++)
+        {
+            char *s = fmpz_mpoly_get_str_pretty(A->curve[i].f, v, ctx);
+            fprintf(fp, "  %-20s %s: %.100s%s\n", A->curve[i].name, A->curve[i].what, s, strlen(s) > 100 ? "... (JSON)" : "");
+            flint_free(s);
+        }
+        fprintf(fp, "slices (the paper's k = 1/5, 1, -1; counts certified on each cell, to a -> infinity):\n");
+    }
+    for (int j = 0; j < 3; j++)
+    {
+        fmpq_t k;
+        fmpq_init(k);
+        foilx_rational_parse(k, ksl[j]);
+        slice_struct *s = slice_get(S, ns, A, k);
+        if (json)
+            fprintf(fp, "    {\"k\": \"%s\", \"cells\": [", ksl[j]);
+        else
+            fprintf(fp, "  k = %s:", ksl[j]);
+        slong nc = s->special ? s->T->ncell : s->F->ncell;
+        long prev = -1;
+        int firstc = 1;
+        for (slong i = 0; i < nc; i++)
+        {
+            long cnt, st;
+            char lo[64];
+            if (s->special)
+            {
+                cnt = (long) (s->T->cell[i].count.n_axis + s->T->cell[i].count.n_off);
+                st = s->T->cell[i].count.status == BIF_OK;
+                if (i == 0)
+                    snprintf(lo, sizeof lo, "0");
+                else
+                {
+                    char *m = foilx_arb_mid_str(s->T->crit[i - 1].value, 10);
+                    snprintf(lo, sizeof lo, "%s", m);
+                    flint_free(m);
+                }
+            }
+            else
+            {
+                const atlas_count_struct *c = atlas_fibre_cell_count(s->F, A, i);
+                cnt = (long) (c->n_axis + c->n_off);
+                st = c->status == ATLAS_OK;
+                if (i == 0)
+                    snprintf(lo, sizeof lo, "0");
+                else
+                {
+                    char *m = foilx_arb_mid_str(s->F->sec[i - 1].value, 10);
+                    snprintf(lo, sizeof lo, "%s", m);
+                    flint_free(m);
+                }
+            }
+            if (cnt == prev)
+                continue;
+            prev = cnt;
+            if (json)
+                fprintf(fp, "%s{\"from\": \"%s\", \"count\": %ld, \"certified\": %s}", firstc ? "" : ", ", lo, cnt,
+                        st ? "true" : "false");
+            else
+                fprintf(fp, " from a = %s: %ld%s;", lo, cnt, st ? "" : " (undecided)");
+            firstc = 0;
+        }
+        if (json)
+            fprintf(fp, "]}%s\n", j < 2 ? "," : "");
+        else
+            fprintf(fp, " to infinity\n");
+        fmpq_clear(k);
+    }
+    if (json)
+        fprintf(fp, "  ],\n  \"decomposition\": \"fibres over rational k only: the projection onto k (critical k values) "
+                    "is not computed\"\n}\n");
+    else
+        fprintf(fp, "not done: the projection onto k (the critical k values of a cylindrical decomposition); the "
+                    "fibres above are exact over each rational k.\n");
+}
+
+int cmd_atlas(int argc, char **argv)
+{
+    cli_t c;
+    const char *fmt;
+    int st = cli_parse(c, "atlas", usage_text, opts, argc, argv), status = 2;
+    if (st)
+        return st == 1 ? 0 : st;
+    if (!cli_choice(&fmt, c, "format", "text", "text|json"))
+        return 2;
+    const char *path = cli_str(c, "out", NULL), *what = "--out", *qpath = cli_str(c, "query", NULL);
+    if (!cli_outputs(c, 1, &path, &what))
+        return 2;
+    /* read and check the whole query first: bad input leaves no output */
+    char **as = NULL, **ks = NULL;
+    fmpq *aq = NULL, *kq = NULL;
+    slong nq = 0;
+    if (qpath != NULL)
+    {
+        FILE *in = fopen(qpath, "r");
+        if (in == NULL)
+        {
+            cli_error(c, "--query '%s': cannot be read (%s)", cli_show(qpath), strerror(errno));
+            return 2;
+        }
+        char line[512];
+        long lineno = 0;
+        int bad = 0;
+        while (!bad && fgets(line, sizeof line, in) != NULL)
+        {
+            lineno++;
+            char *s = trim(line);
+            if (*s == '\0' || *s == '#')
+                continue;
+            char *sp = strpbrk(s, " \t");
+            if (sp == NULL)
+            {
+                cli_error(c, "--query '%s' line %ld: '%s' is not \"a k\"", cli_show(qpath), lineno, cli_show(s));
+                bad = 1;
+                break;
+            }
+            *sp = '\0';
+            char *k = trim(sp + 1);
+            fmpq_t a0, k0;
+            fmpq_init(a0); fmpq_init(k0);
+            if (!foilx_rational_parse(a0, s) || !foilx_rational_parse(k0, k) || fmpq_sgn(a0) <= 0
+                || fmpq_cmp_si(k0, 1) > 0 || fmpq_cmp_si(k0, -1) < 0 || foilx_fmpq_digits(a0) > 30
+                || foilx_fmpq_digits(k0) > 30)
+            {
+                cli_error(c, "--query '%s' line %ld: '%s %s' is not a point of the strip (exact rationals a > 0, "
+                          "-1 <= k <= 1, at most 30 digits)", cli_show(qpath), lineno, cli_show(s), cli_show(k));
+                bad = 1;
+            }
+            else if (nq >= MAX_QUERY)
+            {
+                cli_error(c, "--query '%s': more than %d points", cli_show(qpath), MAX_QUERY);
+                bad = 1;
+            }
+            else
+            {
+                as = realloc(as, (nq + 1) * sizeof(char *));
+                ks = realloc(ks, (nq + 1) * sizeof(char *));
+                aq = realloc(aq, (nq + 1) * sizeof(fmpq));
+                kq = realloc(kq, (nq + 1) * sizeof(fmpq));
+                as[nq] = strdup(s);
+                ks[nq] = strdup(k);
+                fmpq_init(aq + nq); fmpq_init(kq + nq);
+                fmpq_set(aq + nq, a0); fmpq_set(kq + nq, k0);
+                nq++;
+            }
+            fmpq_clear(a0); fmpq_clear(k0);
+        }
+        fclose(in);
+        /* distinct k bounded */
+        slong nk = 0;
+        for (slong i = 0; i < nq && !bad; i++)
+        {
+            int seen = 0;
+            for (slong j = 0; j < i && !seen; j++)
+                seen = fmpq_equal(kq + i, kq + j);
+            nk += !seen;
+            if (nk > MAX_QUERY_K)
+            {
+                cli_error(c, "--query '%s': more than %d distinct values of k", cli_show(qpath), MAX_QUERY_K);
+                bad = 1;
+            }
+        }
+        if (bad)
+            goto free_query;
+    }
+    atlas_t A;
+    atlas_init(A);
+    slice_struct *S = NULL;
+    slong ns = 0;
+    foilx_outfile_t f;
+    FILE *fp = foilx_outfile_open(f, path);
+    if (fp == NULL)
+    {
+        cli_error(c, "--out '%s': cannot be written (%s)", cli_show(path), strerror(errno));
+        status = 2;
+    }
+    else
+    {
+        int json = !strcmp(fmt, "json"), all = A->ok;
+        if (qpath == NULL)
+            summary(fp, A, &S, &ns, json);
+        else
+        {
+            if (json)
+                fprintf(fp, "{\n  \"answers\": [\n");
+            for (slong i = 0; i < nq; i++)
+                all &= answer(fp, as[i], ks[i], aq + i, slice_get(&S, &ns, A, kq + i), A, json, i + 1 == nq);
+            if (json)
+                fprintf(fp, "  ]\n}\n");
+        }
+        status = foilx_outfile_commit(f) ? cli_write_error(c, path) : (all ? 0 : 1);
+    }
+    for (slong i = 0; i < ns; i++)
+        slice_clear(S + i);
+    free(S);
+    atlas_clear(A);
+free_query:
+    for (slong i = 0; i < nq; i++)
+    {
+        free(as[i]); free(ks[i]);
+        fmpq_clear(aq + i); fmpq_clear(kq + i);
+    }
+    free(as); free(ks); free(aq); free(kq);
+    return status;
+}
+
+/* reproduce: the atlas summary (text and JSON) */
+#include "cmd_reproduce.h"
+
+int reproduce_atlas(reproduce_t r)
+{
+    const char *ext[2] = { "txt", "json" };
+    int status = 0;
+    for (int e = 0; e < 2; e++)
+    {
+        char name[64], path[4096];
+        snprintf(name, sizeof name, "atlas.%s", ext[e]);
+        reproduce_path(path, sizeof path, r, name);
+        char *args[] = { "atlas", "--format", e ? "json" : "text", "--out", path, NULL };
+        int st = cmd_atlas(5, args);
+        if (st == 0)
+            reproduce_add_file(r, name, e ? "the atlas (JSON, notes/json-format.md)"
+                                          : "the atlas of the equilibria over the strip (a, k = q2/q1): factors, closed "
+                                            "forms, event curves, slices k = 1/5, 1, -1");
+        status |= st != 0;
+    }
+    reproduce_add_text(r, "Atlas over the strip a > 0, -1 <= k <= 1: elimination with a and k symbolic proven; "
+                          "off-axis equilibria in closed form; fibres over rational k certified (notes/atlas.md).");
+    return status;
+}

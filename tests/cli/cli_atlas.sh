@@ -1,0 +1,58 @@
+#!/bin/sh
+# foilx atlas: the summary (text, JSON), --query (located counts against foilx equilibria), bad input.
+F="$1"
+T=$(mktemp -d /tmp/foilx_cli_atlas_XXXXXX)
+trap 'rm -rf "$T"' EXIT
+fail=0
+bad() {
+    out="$1"; shift
+    "$F" "$@" >"$T/out" 2>"$T/err"
+    st=$?
+    if [ $st -ne 2 ] || [ "$(wc -l <"$T/err")" -ne 1 ] || { [ -n "$out" ] && [ -e "$out" ]; }; then
+        echo "FAIL: $* -> status $st, stderr:"; cat "$T/err"; fail=1
+    fi
+}
+"$F" atlas >"$T/s" || { echo "FAIL: atlas summary"; fail=1; }
+grep -q '^# elimination with a and k symbolic: proven' "$T/s" || { echo "FAIL: not proven"; fail=1; }
+grep -q '^  k = 1/5: from a = 0: 0; from a = 1.000000000: 1; from a = 1.772467429: 5; from a = 1.909466262: 3; to infinity$' "$T/s" \
+    || { echo "FAIL: slice 1/5"; grep 'k = 1/5' "$T/s"; fail=1; }
+grep -q '^  k = 1: from a = 0: 0; from a = 1.000000000: 1; from a = 1.414213562: 5; from a = 1.553773974: 3; to infinity$' "$T/s" \
+    || { echo "FAIL: slice 1"; fail=1; }
+"$F" atlas --format json >"$T/j" || { echo "FAIL: json"; fail=1; }
+grep -q '"closed_form": {"Q": "' "$T/j" && grep -q '"name": "fold"' "$T/j" || { echo "FAIL: json content"; fail=1; }
+if command -v python3 >/dev/null; then
+    python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$T/j" || { echo "FAIL: json does not parse"; fail=1; }
+fi
+# queries: the located count equals foilx equilibria at the point (q1 = 1, q2 = k, R = 1)
+cat >"$T/q" <<'Q'
+# a k
+2 1/5
+3/2 1/5
+11/6 1/5
+1 1/5
+3/2 1
+2 -1
+7/4 -1/3
+3/5 7/10
+5/4 0
+Q
+"$F" atlas --query "$T/q" >"$T/a"; st=$?
+[ $st -le 1 ] || { echo "FAIL: query status $st"; fail=1; }
+[ "$(wc -l <"$T/a")" -eq 9 ] || { echo "FAIL: 9 answers expected"; cat "$T/a"; fail=1; }
+grep -q '^a = 1, k = 1/5: on the section' "$T/a" || { echo "FAIL: a = 1 is on a section"; fail=1; }
+while read -r a k; do
+    case "$a" in '#'*|'') continue;; esac
+    [ "$a" = 1 ] && continue
+    n=$("$F" equilibria --a "$a" --q1 1 --q2 "$k" --format json | sed -n 's/.*"count": \([0-9]*\).*/\1/p' | head -1)
+    grep "^a = $a, k = $k: " "$T/a" | grep -q ": $n equilibri" || { echo "FAIL: a=$a k=$k: core $n"; grep "^a = $a, k = $k:" "$T/a"; fail=1; }
+done <"$T/q"
+"$F" atlas --query "$T/q" --format json >"$T/aj"
+grep -c '"certified": true' "$T/aj" | grep -q '^8$' || { echo "FAIL: json answers"; cat "$T/aj"; fail=1; }
+printf '2 3/2\n' >"$T/b1"; bad "$T/o" atlas --query "$T/b1" --out "$T/o"
+printf '0 1/2\n' >"$T/b2"; bad "$T/o" atlas --query "$T/b2" --out "$T/o"
+printf '2\n' >"$T/b3"; bad "$T/o" atlas --query "$T/b3" --out "$T/o"
+printf '2 x\n' >"$T/b4"; bad "$T/o" atlas --query "$T/b4" --out "$T/o"
+bad "$T/o" atlas --query "$T/none" --out "$T/o"
+bad "$T/o" atlas --format xml --out "$T/o"
+[ $fail -eq 0 ] && echo "cli_atlas: PASS"
+exit $fail
