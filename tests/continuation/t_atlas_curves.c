@@ -8,7 +8,9 @@
      y = 0 Res_x(Q, U0 + V0 x) = 0, the on-axis fold disc_x L5 = 0, the
      on-axis contact L5(+-a +-1) = 0, the pitchfork on x = 0 Q(0) = 0 (ball
      evaluation at the certified critical value contains 0), and the values
-     the curves predict are met: on k = 1/5 the fold is a root of F(a, 1/5). */
+     the curves predict are met: on k = 1/5 the fold is a root of F(a, 1/5);
+   - off the axis, crossing x = 0, escape to infinity and contact with a
+     circle happen only on the special lines k = 0, 1, -1 (exact forms). */
 #include "harness.h"
 #include "cont_atlas.h"
 #include "cont_bif.h"
@@ -95,6 +97,42 @@ int main(void)
     fmpz_mpoly_t Q0;
     fmpz_mpoly_init(Q0, ctx);
     fmpz_mpoly_evaluate_one_fmpz(Q0, E->Q, ATLAS_VAR_X, (fmpz[]) { 0 }, ctx);
+    /* the off-axis events confined to the special lines: Q(0) = (4a^2+1)(k-1)^2(k+1) (x = 0 only on k = +-1),
+       lc_x Q = 16 a^2 k (k+1) (infinity only on k = 0, -1), and the contact curves are a power of a times a
+       polynomial in k dividing (k^3 - k)^12 (contact only on k = 0, +-1) */
+    fmpz_mpoly_set_str_pretty(t, "(4*a^2+1)*(k-1)^2*(k+1)", v, ctx);
+    TEST_CHECK(fmpz_mpoly_equal(Q0, t, ctx), "Q(0) is not (4a^2+1)(k-1)^2(k+1)");
+    {
+        slong vx = ATLAS_VAR_X;
+        ulong e2 = 2;
+        fmpz_mpoly_t lc;
+        fmpz_mpoly_init(lc, ctx);
+        fmpz_mpoly_get_coeff_vars_ui(lc, E->Q, &vx, &e2, 1, ctx);
+        fmpz_mpoly_set_str_pretty(t, "16*a^2*k*(k+1)", v, ctx);
+        TEST_CHECK(fmpz_mpoly_equal(lc, t, ctx), "lc_x Q is not 16 a^2 k (k+1)");
+        fmpz_mpoly_clear(lc, ctx);
+    }
+    for (int s = -1; s <= 1; s += 2)
+    {
+        fmpz_mpoly_t u, w, g, kk;
+        fmpz_mpoly_init(u, ctx); fmpz_mpoly_init(w, ctx); fmpz_mpoly_init(g, ctx); fmpz_mpoly_init(kk, ctx);
+        fmpz_mpoly_gen(x, ATLAS_VAR_X, ctx);
+        fmpz_mpoly_set_str_pretty(u, s > 0 ? "(x - a)^2" : "(x + a)^2", v, ctx);
+        fmpz_mpoly_mul(u, u, E->W, ctx);
+        fmpz_mpoly_add(u, u, Ycl, ctx);
+        fmpz_mpoly_sub(u, u, E->W, ctx);
+        fmpz_mpoly_resultant(w, E->Q, u, ATLAS_VAR_X, ctx);
+        /* divide out the largest power of a */
+        fmpz_mpoly_set_str_pretty(g, "a", v, ctx);
+        while (fmpz_mpoly_divides(u, w, g, ctx))
+            fmpz_mpoly_swap(u, w, ctx);
+        fmpz_mpoly_set_str_pretty(kk, "(k^3 - k)^12", v, ctx);
+        if (!fmpz_mpoly_is_zero(w, ctx))
+            fmpz_mpoly_scalar_mul_fmpz(kk, kk, fmpz_mpoly_leadcoeff(w), ctx);   /* the integer content of w */
+        TEST_CHECK(fmpz_mpoly_degree_si(w, ATLAS_VAR_A, ctx) == 0 && fmpz_mpoly_divides(u, kk, w, ctx),
+                   "the %s contact curve is not confined to k in {0, 1, -1}", s > 0 ? "right" : "left");
+        fmpz_mpoly_clear(u, ctx); fmpz_mpoly_clear(w, ctx); fmpz_mpoly_clear(g, ctx); fmpz_mpoly_clear(kk, ctx);
+    }
     const char *q1s[2] = { "1", "5" };
     const slong kd[2] = { 1, 5 };
     for (int sl = 0; sl < 2; sl++)
