@@ -92,6 +92,19 @@ int main(int argc, char **argv)
            "median %.3f ms\n", n, 1e3 * median(t1, n), und, 1e3 * median(t2, n));
     flint_randclear(st);
     fmpq_clear(a); fmpq_clear(k);
+    {
+        double s = foilx_wall_seconds();
+        atlas_t At;
+        atlas_cad_t C;
+        atlas_init(At);
+        atlas_cad_compute(C, At);
+        printf("b_atlas whole atlas (elimination, 20 curves, projection onto k: %ld polynomials of degree <= %ld, %ld critical k, "
+               "%ld k-intervals, %ld open 2-cells counted): %s, %.2f s wall (budget 60 s)\n", (long) C->nproj, (long) C->maxdeg,
+               (long) C->ncrit, (long) C->nint, (long) C->ncells2, C->status == ATLAS_OK ? "certified" : "UNDECIDED",
+               foilx_wall_seconds() - s);
+        atlas_cad_clear(C);
+        atlas_clear(At);
+    }
     poly_atlas_elim_clear(E, S);
     poly_atlas_system_clear(S);
     free(t1); free(t2);

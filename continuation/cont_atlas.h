@@ -122,6 +122,40 @@ const atlas_count_struct *atlas_fibre_cell_count(atlas_fibre_t Fb, const atlas_t
    section j exactly (a root of its polynomial). */
 slong atlas_fibre_locate(const atlas_fibre_t Fb, const fmpq_t a0);
 
+/* ---- the cylindrical decomposition of the strip (cont_atlas_cad.c) ---- */
+
+typedef struct
+{
+    int status;                /* ATLAS_OK: every critical k isolated, every 2-cell counted and certified */
+    char reason[200];
+    slong nproj;               /* projection polynomials in k formed */
+    slong maxdeg;              /* their largest degree */
+    slong ncrit;               /* critical k values in (-1, 1), 0 among them */
+    fmpz_poly_struct *kpoly;   /* irreducible defining polynomial of each */
+    arb_struct *kval;          /* isolating balls, sorted, disjoint */
+    slong nint;                /* open k-intervals: ncrit + 1 */
+    atlas_fibre_struct *fib;   /* the fibre over the rational witness of each interval */
+    slong ncells2;             /* 2-cells (open) */
+    slong count_cells[16];     /* number of 2-cells with each count (0..15) */
+    slong max_count;
+    double seconds;
+}
+atlas_cad_struct;
+
+typedef atlas_cad_struct atlas_cad_t[1];
+
+/* The projection onto k of the event curves (leading and constant
+   coefficients in a, discriminants in a, pairwise resultants in a of their
+   irreducible factors), its real roots in (-1, 1) isolated (with k = 0), and
+   over a rational witness of each open k-interval the fibre with every
+   a-cell counted (certified). Over an interval the sections are delineable,
+   so the cell i of the fibre over any rational k in it is the same 2-cell. */
+int atlas_cad_compute(atlas_cad_t C, const atlas_t A);
+void atlas_cad_clear(atlas_cad_t C);
+/* The open k-interval containing the rational k0 (>= 0), or -1 - j when k0
+   is the critical value j, or -1000000 outside (-1, 1). */
+slong atlas_cad_locate_k(const atlas_cad_t C, const fmpq_t k0);
+
 #ifdef __cplusplus
 }
 #endif

@@ -95,10 +95,11 @@ static void slice_clear(slice_struct *s)
 }
 
 /* one answer line: returns 1 if certified */
-static int answer(FILE *fp, const char *as, const char *ks, const fmpq_t a, slice_struct *s, const atlas_t A, int json,
-                  int last)
+static int answer(FILE *fp, const char *as, const char *ks, const fmpq_t a, slice_struct *s, const atlas_t A,
+                  const atlas_cad_t C, int json, int last)
 {
     char cell[200], cnt[200];
+    slong ki;
     int ok = 0;
     cell[0] = cnt[0] = '\0';
     if (s->special)
@@ -148,6 +149,27 @@ static int answer(FILE *fp, const char *as, const char *ks, const fmpq_t a, slic
     }
     else if (s->F->status != ATLAS_OK)
         snprintf(cell, sizeof cell, "undecided: %.180s", s->F->reason);
+    else if (C->status == ATLAS_OK && (ki = atlas_cad_locate_k(C, s->k)) >= 0)
+    {
+        /* in the open k-interval ki: the sections over k are those over its witness, in order */
+        atlas_fibre_struct *W = C->fib + ki;
+        slong c = atlas_fibre_locate(s->F, a);
+        if (s->F->ncell != W->ncell)
+            snprintf(cell, sizeof cell, "undecided: %ld cells over k = %s, %ld over the interval's witness", (long) s->F->ncell,
+                     ks, (long) W->ncell);
+        else if (c < 0)
+            snprintf(cell, sizeof cell, "on the section %ld over k-interval %ld (curve %s; count not claimed)", (long) (-1 - c),
+                     (long) ki, A->curve[s->F->sec[-1 - c].curve].name);
+        else
+        {
+            char *kw = fmpq_get_str(NULL, 10, W->k), *aw = fmpq_get_str(NULL, 10, W->witness + c);
+            snprintf(cell, sizeof cell, "2-cell (%ld, %ld) of the decomposition, witness (a, k) = (%s, %s)", (long) ki, (long) c,
+                     aw, kw);
+            flint_free(kw); flint_free(aw);
+            count_text(cnt, sizeof cnt, W->count + c);
+            ok = W->count[c].status == ATLAS_OK;
+        }
+    }
     else
     {
         slong c = atlas_fibre_locate(s->F, a);
@@ -188,7 +210,7 @@ static char *trim(char *s)
     return s;
 }
 
-static void summary(FILE *fp, const atlas_t A, slice_struct **S, slong *ns, int json)
+static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct **S, slong *ns, int json)
 {
     const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
     const char **v = poly_atlas_var_names();
@@ -323,12 +345,56 @@ static void summary(FILE *fp, const atlas_t A, slice_struct **S, slong *ns, int 
             fprintf(fp, " to infinity\n");
         fmpq_clear(k);
     }
+    char counts[256];
+    size_t u = 0;
+    counts[0] = '\0';
+    for (int n = 0; n < 16; n++)
+        if (C->count_cells[n] && u < sizeof counts)
+            u += snprintf(counts + u, sizeof counts - u, "%s%d: %ld", u ? ", " : "", n, (long) C->count_cells[n]);
     if (json)
-        fprintf(fp, "  ],\n  \"decomposition\": \"fibres over rational k only: the projection onto k (critical k values) "
-                    "is not computed\"\n}\n");
+    {
+        fprintf(fp, "  ],\n  \"decomposition\": {\"status\": \"%s\", \"projection_polynomials\": %ld, \"max_degree\": %ld, "
+                    "\"critical_k\": [", C->status == ATLAS_OK ? "certified" : "undecided", (long) C->nproj, (long) C->maxdeg);
+        for (slong i = 0; i < C->ncrit; i++)
+        {
+            char *m = foilx_arb_mid_str(C->kval + i, 15), *pl = fmpz_poly_get_str_pretty(C->kpoly + i, "k");
+            fprintf(fp, "%s{\"value\": \"%s\", \"polynomial\": \"%s\"}", i ? ", " : "", m, pl);
+            flint_free(m); flint_free(pl);
+        }
+        fprintf(fp, "],\n    \"intervals\": [\n");
+        for (slong i = 0; i < C->nint; i++)
+        {
+            const atlas_fibre_struct *Fb = C->fib + i;
+            char *kw = fmpq_get_str(NULL, 10, Fb->k);
+            fprintf(fp, "      {\"k_witness\": \"%s\", \"cells\": [", kw);
+            flint_free(kw);
+            for (slong j = 0; j < Fb->ncell; j++)
+            {
+                char *aw = fmpq_get_str(NULL, 10, Fb->witness + j);
+                const atlas_count_struct *c = Fb->count + j;
+                fprintf(fp, "%s{\"a_witness\": \"%s\", \"upper\": %s%s%s, \"count\": %ld, \"on_axis\": %ld, \"saddle\": %ld, "
+                            "\"maximum\": %ld, \"certified\": %s}", j ? ", " : "", aw, j < Fb->nsec ? "\"" : "",
+                        j < Fb->nsec ? A->curve[Fb->sec[j].curve].name : "\"infinity\"", j < Fb->nsec ? "\"" : "",
+                        (long) (c->n_axis + c->n_off), (long) c->n_axis, (long) c->n_saddle, (long) c->n_max,
+                        c->status == ATLAS_OK ? "true" : "false");
+                flint_free(aw);
+            }
+            fprintf(fp, "]}%s\n", i + 1 < C->nint ? "," : "");
+        }
+        fprintf(fp, "    ],\n    \"two_cells\": %ld, \"counts\": \"%s\", \"max_count_open_cells\": %ld, \"seconds\": %.2f}\n}\n",
+                (long) C->ncells2, counts, (long) C->max_count, C->seconds);
+    }
     else
-        fprintf(fp, "not done: the projection onto k (the critical k values of a cylindrical decomposition); the "
-                    "fibres above are exact over each rational k.\n");
+    {
+        fprintf(fp, "cylindrical decomposition of the open strip 0 < a, -1 < k < 1: %s, %.1f s\n",
+                C->status == ATLAS_OK ? "certified" : "UNDECIDED", C->seconds);
+        fprintf(fp, "  projection onto k: %ld polynomials (degree <= %ld), %ld critical k values in (-1, 1) (k = 0 among them), "
+                    "%ld open k-intervals\n", (long) C->nproj, (long) C->maxdeg, (long) C->ncrit, (long) C->nint);
+        fprintf(fp, "  %ld open 2-cells, each with a rational witness and a certified count; 2-cells by count: %s\n",
+                (long) C->ncells2, counts);
+        fprintf(fp, "  proven: on the open 2-cells the count is one of the above; the maximum there is %ld; the curves "
+                    "and points of the decomposition (lower-dimensional cells) are not counted\n", (long) C->max_count);
+    }
 }
 
 int cmd_atlas(int argc, char **argv)
@@ -421,7 +487,9 @@ int cmd_atlas(int argc, char **argv)
             goto free_query;
     }
     atlas_t A;
+    atlas_cad_t C;
     atlas_init(A);
+    atlas_cad_compute(C, A);
     slice_struct *S = NULL;
     slong ns = 0;
     foilx_outfile_t f;
@@ -433,15 +501,15 @@ int cmd_atlas(int argc, char **argv)
     }
     else
     {
-        int json = !strcmp(fmt, "json"), all = A->ok;
+        int json = !strcmp(fmt, "json"), all = A->ok && C->status == ATLAS_OK;
         if (qpath == NULL)
-            summary(fp, A, &S, &ns, json);
+            summary(fp, A, C, &S, &ns, json);
         else
         {
             if (json)
                 fprintf(fp, "{\n  \"answers\": [\n");
             for (slong i = 0; i < nq; i++)
-                all &= answer(fp, as[i], ks[i], aq + i, slice_get(&S, &ns, A, kq + i), A, json, i + 1 == nq);
+                all &= answer(fp, as[i], ks[i], aq + i, slice_get(&S, &ns, A, kq + i), A, C, json, i + 1 == nq);
             if (json)
                 fprintf(fp, "  ]\n}\n");
         }
@@ -450,6 +518,7 @@ int cmd_atlas(int argc, char **argv)
     for (slong i = 0; i < ns; i++)
         slice_clear(S + i);
     free(S);
+    atlas_cad_clear(C);
     atlas_clear(A);
 free_query:
     for (slong i = 0; i < nq; i++)

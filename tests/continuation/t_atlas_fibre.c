@@ -4,6 +4,8 @@
      counts between them, equal those of the certified bifurcation table of
      (q1, q2) = (5, 1) (to a -> infinity), and so do the other slices
      k = 7/10, -1/2 (tables of (10, 7) and (2, -1));
+   - the decomposition (projection onto k, fibres over the interval witnesses)
+     is certified, its open 2-cells have counts 0, 1, 2, 3, 5 (never 4), max 5;
    - at 1500 random rational points (a, k) (fixed seed; k from a pool of 40
      random rationals in (-1, 1), so fibres are shared; a fifth of the points
      exactly on a section where it is rational), the located cell's certified
@@ -18,6 +20,11 @@
 static __attribute__((noinline)) char *qs(const fmpq *q)
 {
     return fmpq_get_str(NULL, 10, q);
+}
+
+static __attribute__((noinline)) slong locate_k(const atlas_cad_t C, const fmpq *k)
+{
+    return atlas_cad_locate_k(C, k);
 }
 
 static slong tot(const atlas_count_struct *c)
@@ -87,6 +94,11 @@ int main(void)
     check_slice(A, 1, 5);
     check_slice(A, 7, 10);
     check_slice(A, -1, 2);
+    atlas_cad_t C;
+    TEST_CHECK(atlas_cad_compute(C, A) == ATLAS_OK, "decomposition: %s", C->reason);
+    TEST_CHECK(C->max_count == 5 && C->count_cells[4] == 0 && C->count_cells[5] > 0,
+               "decomposition: max count %ld, cells with 4: %ld", (long) C->max_count, (long) C->count_cells[4]);
+    int n2 = 0;
     enum { NK = 40 };
     atlas_fibre_struct *F = flint_malloc(NK * sizeof(atlas_fibre_struct));
     for (int i = 0; i < NK; i++)
@@ -144,6 +156,21 @@ int main(void)
             nsad += R->eq[i].potential_type == POTENTIAL_SADDLE;
             nmax += R->eq[i].potential_type == POTENTIAL_MAXIMUM;
         }
+        /* the 2-cell of the decomposition: same cell index over the interval's witness */
+        slong ki = locate_k(C, f->k);
+        if (ki >= 0 && R->status == POLY_CERTIFIED)
+        {
+            TEST_CHECK(C->fib[ki].ncell == f->ncell, "k = %s: %ld cells, %ld over the interval's witness", qs(f->k),
+                       (long) f->ncell, (long) C->fib[ki].ncell);
+            if (C->fib[ki].ncell == f->ncell)
+            {
+                const atlas_count_struct *c2 = C->fib[ki].count + c;
+                TEST_CHECK(c2->status == ATLAS_OK && R->n == tot(c2) && nsad == c2->n_saddle && nmax == c2->n_max,
+                           "a = %s, k = %s: 2-cell (%ld, %ld) count %ld, core %ld", qs(a), qs(f->k), (long) ki, (long) c,
+                           (long) tot(c2), (long) R->n);
+                n2++;
+            }
+        }
         if (R->status == POLY_CERTIFIED && cc->status == ATLAS_OK)
         {
             TEST_CHECK(R->n == tot(cc) && nsad == cc->n_saddle && nmax == cc->n_max,
@@ -157,7 +184,10 @@ int main(void)
         foilx_params_clear(p);
     }
     TEST_CHECK(off >= n / 2, "only %d located points compared", off);
-    printf("t_atlas_fibre: %d points compared, %d exactly on rational sections\n", off, on);
+    TEST_CHECK(n2 >= n / 2, "only %d points located in 2-cells", n2);
+    printf("t_atlas_fibre: %d points compared (%d through the 2-cells of the decomposition), %d exactly on rational sections\n",
+           off, n2, on);
+    atlas_cad_clear(C);
     for (int i = 0; i < NK; i++)
         atlas_fibre_clear(F + i);
     flint_free(F);
