@@ -228,7 +228,8 @@ for ps in bif_sets:
     cmd = ['bifurcation'] + ps
     what = ' '.join(cmd)
     try:
-        balls = re.findall(r'the only root of (\S+) in the ball ' + NUM + r' \+/- (\S+) ', run(cmd))
+        # --all: the text lists every critical value (by default only those where the count changes)
+        balls = re.findall(r'the only root of (\S+) in the ball ' + NUM + r' \+/- (\S+) ', run(cmd + ['--all']))
         crit = json.loads(run(cmd + ['--format', 'json']))['critical_values']
         if len(balls) != len(crit) or not crit:
             fail('%s: %d balls, %d critical values' % (what, len(balls), len(crit)))
