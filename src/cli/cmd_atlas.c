@@ -551,6 +551,7 @@ int reproduce_atlas(reproduce_t r)
         status |= st != 0;
     }
     reproduce_add_text(r, "Atlas over the strip a > 0, -1 <= k <= 1: elimination with a and k symbolic proven; "
-                          "off-axis equilibria in closed form; fibres over rational k certified (notes/atlas.md).");
+                          "off-axis equilibria in closed form; the cylindrical decomposition of the open strip with a "
+                          "certified count on every open 2-cell (atlas.txt, notes/atlas.md).");
     return status;
 }
