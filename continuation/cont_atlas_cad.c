@@ -186,7 +186,8 @@ int atlas_cad_compute(atlas_cad_t C, const atlas_t A)
             }
             _acb_vec_clear(z, d);
         }
-        qsort(R, nr, sizeof(kroot), cmp_kroot);
+        if (nr > 1)
+            qsort(R, nr, sizeof(kroot), cmp_kroot);
         for (slong i = 0; i + 1 < nr; i++)
             if (arb_overlaps(&R[i].v, &R[i + 1].v))
                 und = 1;

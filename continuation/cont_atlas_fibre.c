@@ -253,7 +253,8 @@ int atlas_fibre_init(atlas_fibre_t Fb, const atlas_t A, const fmpq_t k0)
             }
             _acb_vec_clear(z, d);
         }
-        qsort(Fb->sec, Fb->nsec, sizeof(atlas_section_struct), cmp_sec);
+        if (Fb->nsec > 1)
+            qsort(Fb->sec, Fb->nsec, sizeof(atlas_section_struct), cmp_sec);
         for (slong i = 0; i + 1 < Fb->nsec; i++)
             if (arb_overlaps(Fb->sec[i].value, Fb->sec[i + 1].value))
                 und = 1;

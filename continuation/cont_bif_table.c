@@ -434,7 +434,8 @@ int bif_table_compute(bif_table_t T, const foilx_params_t p, const bif_opts_t o)
             _acb_vec_clear(z, d);
         }
         arb_clear(lo); arb_clear(hi);
-        qsort(T->crit, T->ncrit, sizeof(bif_critical_struct), cmp_crit);
+        if (T->ncrit > 1)   /* qsort(NULL, 0) is undefined */
+            qsort(T->crit, T->ncrit, sizeof(bif_critical_struct), cmp_crit);
         for (slong i = 0; i + 1 < T->ncrit; i++)
             if (arb_overlaps(T->crit[i].value, T->crit[i + 1].value))
                 undecided = 1;
