@@ -74,6 +74,7 @@ void foilx_bifurcation_opts_init(foilx_bifurcation_opts_t o)
     fmpq_set(o->lo, b->lo);
     fmpq_set(o->hi, b->hi);
     o->prec = b->prec;
+    o->hi_inf = b->hi_inf;
     bif_opts_clear(b);
 }
 
@@ -109,9 +110,11 @@ foilx_status foilx_bifurcation_compute(foilx_bifurcation_t T, const foilx_params
         fmpq_set(b->lo, o->lo);
         fmpq_set(b->hi, o->hi);
         b->prec = o->prec;
+        b->hi_inf = o->hi_inf != 0;
     }
     fmpq_set(T->lo, b->lo);
     fmpq_set(T->hi, b->hi);
+    T->hi_inf = b->hi_inf;
     if (b->prec < BIF_PREC_MIN || b->prec > BIF_PREC_MAX)
     {
         bif_opts_clear(b);

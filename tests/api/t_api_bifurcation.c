@@ -78,6 +78,7 @@ int main(void)
     o->prec = 128;
     fmpq_set_si(o->lo, 3, 1);
     fmpq_set_si(o->hi, 2, 1);
+    o->hi_inf = 0;
     TEST_CHECK(foilx_bifurcation_compute(T, p, o) == FOILX_EDOMAIN, "empty range: %s", T->reason);
     {
         char big[60];

@@ -52,7 +52,8 @@ typedef struct
     foilx_critical_value_struct *crit;
     slong ncell;           /* ncrit + 1 (0 when refused) */
     foilx_cell_struct *cell;
-    fmpq_t lo, hi;         /* the range of a used */
+    fmpq_t lo, hi;         /* the range of a used (hi unused when hi_inf) */
+    int hi_inf;            /* the range was (lo, infinity) */
     int claim_checked;     /* q1 = q2 only: the paper's claim that every equilibrium */
     int claim_proven;      /* lies on an axis, for every a > 0, was checked / proven */
     char *claim_text;      /* the certificate in words, or "" */
@@ -67,8 +68,10 @@ FOILX_API void foilx_bifurcation_clear(foilx_bifurcation_t T);
 
 typedef struct
 {
-    fmpq_t lo, hi;         /* the range of a (default 0 to 5); 0 <= lo < hi, at most 40 digits */
+    fmpq_t lo, hi;         /* the range of a; 0 <= lo < hi, at most 40 digits */
     slong prec;            /* isolation precision in bits (default 128; 32 .. 8192) */
+    int hi_inf;            /* 1 (default): the range is (lo, infinity) and hi is not used; the
+                              last cell is then proven to reach a -> infinity (notes/bifurcation.md) */
 }
 foilx_bifurcation_opts_struct;
 

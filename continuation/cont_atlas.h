@@ -1,0 +1,163 @@
+/* The certified atlas of the equilibria over the whole parameter space
+   (notes/atlas.md).
+
+   The parameter space: the equilibria of (1.4) and their types depend only
+   on A = a/R and on k = q2/q1 with |k| <= 1 (atlas_reduce_params), by three
+   exact symmetries of U (checked in tests/continuation/t_atlas_symmetry.c):
+   scaling U(lx, ly; la, lR, mq1, mq2) = m^2 U(x, y; a, R, q1, q2), the mirror
+   U(-x, y; q2, q1) = U(x, y; q1, q2), and the sign (q1, q2) -> (-q1, -q2)
+   (U unchanged, a special case of the scaling with m = -1). */
+#ifndef FOILX_CONT_ATLAS_H
+#define FOILX_CONT_ATLAS_H
+
+#include <flint/fmpq.h>
+#include "params.h"
+#include <arb.h>
+#include <flint/fmpz_poly.h>
+#include "poly_atlas.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The point of the strip {A > 0, -1 <= k <= 1} equivalent to p: A = a/R,
+   k = q2/q1 when |q2| <= |q1| (mirrored = 0), else k = q1/q2 (mirrored = 1:
+   the equilibria of p are those of (A, k) mirrored x -> -x, then scaled by R).
+   Returns 0 (and sets nothing) when q1 = q2 = 0 or a, R are not positive. */
+int atlas_reduce_params(fmpq_t A, fmpq_t k, int *mirrored, const foilx_params_t p);
+
+/* ---- the count from the closed forms (cont_atlas_count.c) ---- */
+
+enum { ATLAS_OK = 0, ATLAS_UNDECIDED = 1, ATLAS_ERROR = 2 };
+
+typedef struct
+{
+    int status;                /* ATLAS_OK: complete and certified */
+    slong n_axis, n_off;       /* on y = 0; off it (y and -y counted) */
+    slong n_saddle, n_max, n_min, n_type_undecided;   /* types of U */
+    char reason[200];
+}
+atlas_count_struct;
+
+/* The certified number and types of the equilibria at (a, k) = (a0, k0)
+   (R = 1, q1 = 1, q2 = k0) from the elimination E: on the axis the real
+   roots of the carrier L5(x, a0, k0) outside the discs; off it the two roots
+   x of Q(x, a0, k0) with y^2 = (U0 + V0 x)/W (closed form, radicals of
+   degree 2), kept when real, y^2 > 0 and outside the discs. Certified
+   (ATLAS_OK) when the exact conditions under which the generic
+   factorisation specialises hold at the point (notes/atlas.md: k0 not in
+   {0, -1, 1}, Q(., a0, k0) square-free and prime to the other factors of
+   Res_Y(P, G), the leading coefficients in y^2 of P and G not zero there,
+   the fibres over the spurious abscissae as generic); otherwise
+   ATLAS_UNDECIDED with the reason (the general enumeration decides there).
+   ATLAS_ERROR: a0 <= 0 or E not proven. */
+int atlas_count_closed(atlas_count_struct *res, const poly_atlas_system_t S, const poly_atlas_elim_t E,
+                       const fmpq_t a0, const fmpq_t k0);
+
+/* ---- the event curves in (a, k) and the fibre over a rational k (cont_atlas_fibre.c) ---- */
+
+#define ATLAS_MAX_CURVES 32
+
+typedef struct
+{
+    fmpz_mpoly_t f;            /* a polynomial in (a, k) */
+    char name[24];             /* "fold", "pitchfork-y", ... */
+    char what[160];
+}
+atlas_curve_struct;
+
+typedef struct
+{
+    poly_atlas_system_struct *S;   /* allocated (flint_malloc) */
+    poly_atlas_elim_struct *E;
+    slong ncurves;
+    atlas_curve_struct curve[ATLAS_MAX_CURVES];
+    int ok;
+    char reason[200];
+    double seconds;
+}
+atlas_struct;
+
+typedef atlas_struct atlas_t[1];
+
+/* Derives the system, the elimination and the event curves: every (a, k)
+   where the number or the types of the equilibria can change with a at
+   fixed k (k not in {0, -1, 1}) lies on one of them (notes/atlas.md). */
+void atlas_init(atlas_t A);
+void atlas_clear(atlas_t A);
+
+typedef struct
+{
+    fmpz_poly_t poly;          /* irreducible, in a */
+    arb_t value;
+    int curve;                 /* index into atlas_struct.curve (the first that vanishes) */
+}
+atlas_section_struct;
+
+typedef struct
+{
+    fmpq_t k;
+    int status;                /* ATLAS_OK: sections isolated (k not special) */
+    char reason[200];
+    slong nsec;
+    atlas_section_struct *sec; /* sorted, pairwise disjoint, all in a > 0 */
+    slong ncell;               /* nsec + 1; the last cell reaches a -> infinity */
+    fmpq *witness;
+    atlas_count_struct *count; /* computed on demand (count_done) */
+    int *count_done;
+}
+atlas_fibre_struct;
+
+typedef atlas_fibre_struct atlas_fibre_t[1];
+
+/* The sections of the event curves over k = k0 (their positive real roots
+   in a, isolated), the cells between them with rational witnesses. Counts
+   are not computed here (atlas_fibre_cell_count). */
+int atlas_fibre_init(atlas_fibre_t Fb, const atlas_t A, const fmpq_t k0);
+void atlas_fibre_clear(atlas_fibre_t Fb);
+/* The certified count of cell i (at its witness; closed forms, else the
+   core's enumeration), cached. */
+const atlas_count_struct *atlas_fibre_cell_count(atlas_fibre_t Fb, const atlas_t A, slong i);
+/* Locates a0 in the fibre: the cell index (>= 0), or -1 - j when a0 is the
+   section j exactly (a root of its polynomial). */
+slong atlas_fibre_locate(const atlas_fibre_t Fb, const fmpq_t a0);
+
+/* ---- the cylindrical decomposition of the strip (cont_atlas_cad.c) ---- */
+
+typedef struct
+{
+    int status;                /* ATLAS_OK: every critical k isolated, every 2-cell counted and certified */
+    char reason[200];
+    slong nproj;               /* projection polynomials in k formed */
+    slong maxdeg;              /* their largest degree */
+    slong ncrit;               /* critical k values in (-1, 1), 0 among them */
+    fmpz_poly_struct *kpoly;   /* irreducible defining polynomial of each */
+    arb_struct *kval;          /* isolating balls, sorted, disjoint */
+    slong nint;                /* open k-intervals: ncrit + 1 */
+    atlas_fibre_struct *fib;   /* the fibre over the rational witness of each interval */
+    slong ncells2;             /* 2-cells (open) */
+    slong count_cells[16];     /* number of 2-cells with each count (0..15) */
+    slong max_count;
+    double seconds;
+}
+atlas_cad_struct;
+
+typedef atlas_cad_struct atlas_cad_t[1];
+
+/* The projection onto k of the event curves (leading and constant
+   coefficients in a, discriminants in a, pairwise resultants in a of their
+   irreducible factors), its real roots in (-1, 1) isolated (with k = 0), and
+   over a rational witness of each open k-interval the fibre with every
+   a-cell counted (certified). Over an interval the sections are delineable,
+   so the cell i of the fibre over any rational k in it is the same 2-cell. */
+int atlas_cad_compute(atlas_cad_t C, const atlas_t A);
+void atlas_cad_clear(atlas_cad_t C);
+/* The open k-interval containing the rational k0 (>= 0), or -1 - j when k0
+   is the critical value j, or -1000000 outside (-1, 1). */
+slong atlas_cad_locate_k(const atlas_cad_t C, const fmpq_t k0);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
