@@ -11,21 +11,30 @@
 #include "cont_atlas.h"
 #include "cont_bif.h"
 #include "output.h"
+#include "atlas_figure.h"
+#include "fig.h"
 
 static const char usage_text[] =
-    "Usage: foilx atlas [--query FILE] [--format text|json] [--out FILE]\n\n"
+    "Usage: foilx atlas [--query FILE] [--format text|json] [--out FILE]\n"
+    "                   [--figure FILE.png|svg|pdf [--a-max A] [--rows N]]\n\n"
     "The equilibria over the whole parameter space, reduced by the scaling, the mirror and the\n"
     "sign to the strip a = a/R > 0, k = q2/q1 in [-1, 1] (notes/atlas.md): the elimination\n"
     "with a and k symbolic (factors and their roles, the closed forms of the off-axis\n"
     "equilibria), the event curves in (a, k), and the fibres over k = 1/5, 1 and -1.\n"
     "--query FILE reads lines \"a k\" (exact rationals; # comments) and answers each by\n"
     "locating a among the isolated sections of the curves over that k, with the certified\n"
-    "count of its cell (k = 0, 1, -1: the certified one-parameter table).";
+    "count of its cell (k = 0, 1, -1: the certified one-parameter table).\n"
+    "--figure draws the strip 0 < a < A (default 4), -1 < k < 1 coloured by the certified\n"
+    "count of the cell of each pixel centre (located, as --query), the sections of the event\n"
+    "curves as dots by kind, and the slices k = 1, 1/5, -1; its CSVs beside it.";
 
 static const cli_opt opts[] = {
     { "query", "FILE", "lines \"a k\" to locate (at most 100000 lines)" },
     { "format", "FMT", "text or json (default text)" },
     { "out", "FILE", "write to FILE instead of standard output" },
+    { "figure", "FILE", "the (a, k) figure (.png, .svg or .pdf) and its CSVs" },
+    { "a-max", "A", "the figure's range of a (exact rational, 0 < A <= 20; default 4)" },
+    { "rows", "N", "the figure's rows of k (even, 8 to 400; default 160; 2N columns of a)" },
     { NULL, NULL, NULL }
 };
 
@@ -407,8 +416,37 @@ int cmd_atlas(int argc, char **argv)
     if (!cli_choice(&fmt, c, "format", "text", "text|json"))
         return 2;
     const char *path = cli_str(c, "out", NULL), *what = "--out", *qpath = cli_str(c, "query", NULL);
-    if (!cli_outputs(c, 1, &path, &what))
+    const char *figpath = cli_str(c, "figure", NULL);
+    const char *outs[2] = { path, figpath }, *whats[2] = { what, "--figure" };
+    if (!cli_outputs(c, figpath ? 2 : 1, outs, whats))
         return 2;
+    if (figpath != NULL && fig_device_for_path(figpath) == NULL)
+    {
+        cli_error(c, "--figure '%s': the name must end in .png, .svg or .pdf", cli_show(figpath));
+        return 2;
+    }
+    long rows = 160;
+    const char *amax_s = cli_str(c, "a-max", "4");
+    fmpq_t amax;
+    fmpq_init(amax);
+    if (!foilx_rational_parse(amax, amax_s) || fmpq_sgn(amax) <= 0 || fmpq_cmp_si(amax, 20) > 0
+        || foilx_fmpq_digits(amax) > 30)
+    {
+        cli_error(c, "--a-max '%s': not an exact rational in (0, 20] (at most 30 digits)", cli_show(amax_s));
+        fmpq_clear(amax);
+        return 2;
+    }
+    if (!cli_long(&rows, c, "rows", rows, 8, 400))
+    {
+        fmpq_clear(amax);
+        return 2;
+    }
+    if (rows % 2 != 0)
+    {
+        cli_error(c, "--rows '%ld': must be even (no row on the special line k = 0)", rows);
+        fmpq_clear(amax);
+        return 2;
+    }
     /* read and check the whole query first: bad input leaves no output */
     char **as = NULL, **ks = NULL;
     fmpq *aq = NULL, *kq = NULL;
@@ -493,7 +531,20 @@ int cmd_atlas(int argc, char **argv)
     slice_struct *S = NULL;
     slong ns = 0;
     foilx_outfile_t f;
-    FILE *fp = foilx_outfile_open(f, path);
+    FILE *fp = NULL;
+    int figst = 0;
+    if (figpath != NULL)
+    {
+        char msg[600];
+        figst = atlas_figure_write(figpath, A, (int) rows, 2 * (int) rows, amax, msg, sizeof msg);
+        if (figst < 0)
+        {
+            cli_error(c, "%s", msg);
+            status = 1;
+            goto done;
+        }
+    }
+    fp = foilx_outfile_open(f, path);
     if (fp == NULL)
     {
         cli_error(c, "--out '%s': cannot be written (%s)", cli_show(path), strerror(errno));
@@ -513,14 +564,16 @@ int cmd_atlas(int argc, char **argv)
             if (json)
                 fprintf(fp, "  ]\n}\n");
         }
-        status = foilx_outfile_commit(f) ? cli_write_error(c, path) : (all ? 0 : 1);
+        status = foilx_outfile_commit(f) ? cli_write_error(c, path) : (all && figst == 0 ? 0 : 1);
     }
+done:
     for (slong i = 0; i < ns; i++)
         slice_clear(S + i);
     free(S);
     atlas_cad_clear(C);
     atlas_clear(A);
 free_query:
+    fmpq_clear(amax);
     for (slong i = 0; i < nq; i++)
     {
         free(as[i]); free(ks[i]);
@@ -542,12 +595,21 @@ int reproduce_atlas(reproduce_t r)
         char name[64], path[4096];
         snprintf(name, sizeof name, "atlas.%s", ext[e]);
         reproduce_path(path, sizeof path, r, name);
-        char *args[] = { "atlas", "--format", e ? "json" : "text", "--out", path, NULL };
-        int st = cmd_atlas(5, args);
+        char fig[4096];
+        reproduce_path(fig, sizeof fig, r, "atlas.png");
+        char *args[] = { "atlas", "--format", e ? "json" : "text", "--out", path, "--figure", fig, NULL };
+        int st = cmd_atlas(e ? 5 : 7, args);
         if (st == 0)
             reproduce_add_file(r, name, e ? "the atlas (JSON, notes/json-format.md)"
                                           : "the atlas of the equilibria over the strip (a, k = q2/q1): factors, closed "
                                             "forms, event curves, slices k = 1/5, 1, -1");
+        if (st == 0 && !e)
+        {
+            reproduce_add_file(r, "atlas.png", "the strip (a, k) coloured by the certified count of the cell of each "
+                                               "pixel centre, the event curves' sections by kind, the slices k = 1, 1/5, -1");
+            reproduce_add_file(r, "atlas.csv", "the pixels of atlas.png: exact centre, cell, certified count");
+            reproduce_add_file(r, "atlas_curves.csv", "the sections of the event curves over each row of atlas.png");
+        }
         status |= st != 0;
     }
     reproduce_add_text(r, "Atlas over the strip a > 0, -1 <= k <= 1: elimination with a and k symbolic proven; "

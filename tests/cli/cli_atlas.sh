@@ -54,5 +54,22 @@ printf '2\n' >"$T/b3"; bad "$T/o" atlas --query "$T/b3" --out "$T/o"
 printf '2 x\n' >"$T/b4"; bad "$T/o" atlas --query "$T/b4" --out "$T/o"
 bad "$T/o" atlas --query "$T/none" --out "$T/o"
 bad "$T/o" atlas --format xml --out "$T/o"
+# --figure: every certified pixel's count is the core's count at its exact centre (sampled)
+"$F" atlas --figure "$T/at.png" --rows 20 --out "$T/fs" || { echo "FAIL: atlas --figure"; fail=1; }
+[ -s "$T/at.png" ] && [ -s "$T/at_curves.csv" ] || { echo "FAIL: figure or curves CSV missing"; fail=1; }
+[ "$(grep -c '^[0-9]' "$T/at.csv")" -eq 800 ] || { echo "FAIL: 20 x 40 pixels expected"; fail=1; }
+grep '^[0-9]' "$T/at.csv" | awk -F, 'NR % 61 == 7' >"$T/sample"
+[ "$(wc -l <"$T/sample")" -ge 12 ] || { echo "FAIL: sample"; fail=1; }
+while IFS=, read -r j i k a cell n cert; do
+    [ "$cert" = 1 ] || { echo "FAIL: pixel $j,$i not certified"; fail=1; continue; }
+    ae="$((2 * i + 1))/20"; ke="$((2 * j - 19))/20"
+    m=$("$F" equilibria --a "$ae" --q1 1 --q2 "$ke" --format json | sed -n 's/.*"count": \([0-9]*\).*/\1/p' | head -1)
+    [ "$m" = "$n" ] || { echo "FAIL: pixel a=$ae k=$ke: figure $n, core $m"; fail=1; }
+done <"$T/sample"
+bad "$T/b.png" atlas --figure "$T/b.png" --rows 7
+bad "$T/b.png" atlas --figure "$T/b.png" --a-max 0
+bad "$T/b.png" atlas --figure "$T/b.png" --a-max 21
+bad "$T/b.txt" atlas --figure "$T/b.txt"
+[ ! -e "$T/b.csv" ] || { echo "FAIL: a refused figure left its CSV"; fail=1; }
 [ $fail -eq 0 ] && echo "cli_atlas: PASS"
 exit $fail
