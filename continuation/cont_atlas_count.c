@@ -17,6 +17,7 @@
 #include <acb.h>
 #include "cont_atlas.h"
 #include "model.h"
+#include "poly_classify.h"
 
 /* A(x, Y, a, k) at Y = Y0 (NULL: 0), a = a0, k = k0 as a polynomial in x; or
    with x = x0 given (x0 != NULL) as a polynomial in Y */
@@ -102,27 +103,13 @@ static int outside(const arb_t x, const arb_t Y, const fmpq_t a0, slong prec)
 
 static void classify(atlas_count_struct *res, const model_arb_t M, const arb_t x, const arb_t y, slong mult, slong prec)
 {
-    arb_struct h[3];
-    arb_t det, tr, t;
-    for (int i = 0; i < 3; i++)
-        arb_init(h + i);
-    arb_init(det); arb_init(tr); arb_init(t);
-    model_arb_eval(NULL, NULL, h, M, x, y, prec);
-    arb_mul(det, h + 0, h + 2, prec);
-    arb_sqr(t, h + 1, prec);
-    arb_sub(det, det, t, prec);
-    arb_add(tr, h + 0, h + 2, prec);
-    if (arb_is_negative(det))
-        res->n_saddle += mult;
-    else if (arb_is_positive(det) && arb_is_negative(tr))
-        res->n_max += mult;
-    else if (arb_is_positive(det) && arb_is_positive(tr))
-        res->n_min += mult;
-    else
-        res->n_type_undecided += mult;
-    for (int i = 0; i < 3; i++)
-        arb_clear(h + i);
-    arb_clear(det); arb_clear(tr); arb_clear(t);
+    switch (poly_hessian_type(M, x, y, prec))
+    {
+        case POTENTIAL_SADDLE: res->n_saddle += mult; break;
+        case POTENTIAL_MAXIMUM: res->n_max += mult; break;
+        case POTENTIAL_MINIMUM: res->n_min += mult; break;
+        default: res->n_type_undecided += mult;
+    }
 }
 
 static int fail(atlas_count_struct *res, int st, const char *why)

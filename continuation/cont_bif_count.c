@@ -15,6 +15,7 @@
 #include <arb_mat.h>
 #include "cont_bif.h"
 #include "model.h"
+#include "poly_classify.h"
 #include "poly_equilibria.h"
 
 /* value of A(x, Y) (a already substituted) on balls */
@@ -136,27 +137,13 @@ static int outside(const arb_t x, const arb_t Y, const fmpq_t a0, const fmpq_t R
 /* Hessian type at the box (x, y) */
 static void classify(bif_count_struct *res, const model_arb_t M, const arb_t x, const arb_t y, slong mult, slong prec)
 {
-    arb_struct h[3];
-    arb_t det, tr, t;
-    for (int i = 0; i < 3; i++)
-        arb_init(h + i);
-    arb_init(det); arb_init(tr); arb_init(t);
-    model_arb_eval(NULL, NULL, h, M, x, y, prec);
-    arb_mul(det, h + 0, h + 2, prec);
-    arb_sqr(t, h + 1, prec);
-    arb_sub(det, det, t, prec);
-    arb_add(tr, h + 0, h + 2, prec);
-    if (arb_is_negative(det))
-        res->n_saddle += mult;
-    else if (arb_is_positive(det) && arb_is_negative(tr))
-        res->n_max += mult;
-    else if (arb_is_positive(det) && arb_is_positive(tr))
-        res->n_min += mult;
-    else
-        res->n_type_undecided += mult;
-    for (int i = 0; i < 3; i++)
-        arb_clear(h + i);
-    arb_clear(det); arb_clear(tr); arb_clear(t);
+    switch (poly_hessian_type(M, x, y, prec))
+    {
+        case POTENTIAL_SADDLE: res->n_saddle += mult; break;
+        case POTENTIAL_MAXIMUM: res->n_max += mult; break;
+        case POTENTIAL_MINIMUM: res->n_min += mult; break;
+        default: res->n_type_undecided += mult;
+    }
 }
 
 /* 1: unique solution in the box, 0: none, -1: undecided */

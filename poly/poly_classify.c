@@ -117,3 +117,29 @@ out:
     return decided;
 }
 
+
+int poly_hessian_type(const model_arb_t M, const arb_t x, const arb_t y, slong prec)
+{
+    arb_struct h[3];
+    arb_t det, tr;
+    int type;
+    for (int i = 0; i < 3; i++)
+        arb_init(h + i);
+    arb_init(det); arb_init(tr);
+    model_arb_eval(NULL, NULL, h, M, x, y, prec);
+    arb_mul(det, h + 0, h + 2, prec);
+    arb_submul(det, h + 1, h + 1, prec);
+    arb_add(tr, h + 0, h + 2, prec);
+    if (arb_is_negative(det))
+        type = POTENTIAL_SADDLE;
+    else if (arb_is_positive(det) && arb_is_negative(tr))
+        type = POTENTIAL_MAXIMUM;
+    else if (arb_is_positive(det) && arb_is_positive(tr))
+        type = POTENTIAL_MINIMUM;
+    else
+        type = POTENTIAL_UNDECIDED;
+    for (int i = 0; i < 3; i++)
+        arb_clear(h + i);
+    arb_clear(det); arb_clear(tr);
+    return type;
+}

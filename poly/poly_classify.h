@@ -21,6 +21,11 @@ extern "C" {
    degenerate), 0 if the sign of det could not be proven (types undecided). */
 int poly_equilibrium_classify(poly_equilibrium_struct *e, int exact_zero, const model_arb_t M, slong prec);
 
+/* The type of U at the box (x, y) from the proven signs of det and trace of
+   Hess U: POTENTIAL_SADDLE (det < 0), POTENTIAL_MAXIMUM / _MINIMUM (det > 0,
+   trace < 0 / > 0), else POTENTIAL_UNDECIDED (counting tables use this). */
+int poly_hessian_type(const model_arb_t M, const arb_t x, const arb_t y, slong prec);
+
 #ifdef __cplusplus
 }
 #endif
