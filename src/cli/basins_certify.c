@@ -259,6 +259,36 @@ static void report_json(FILE *so, const foilx_params_t p, const dyn_valid_basins
     }
 }
 
+/* dyn_cli_write_group's writers */
+typedef struct
+{
+    const model_d_struct *M;
+    const foilx_params_struct *p;
+    const dyn_valid_basins_struct *B;
+    const dyn_basins_opts_struct *bo;
+    const dyn_basins_struct *H;
+    const char *hdr, *title;
+}
+certify_out_struct;
+
+static void certify_write_csv(FILE *fp, void *data)
+{
+    certify_out_struct *w = data;
+    write_csv(fp, w->B, w->bo, w->H, w->hdr);
+}
+
+static void certify_write_grid(FILE *fp, void *data)
+{
+    certify_out_struct *w = data;
+    write_grid(fp, w->B, w->bo);
+}
+
+static int certify_draw(const char *path, void *data, char *msg, size_t len)
+{
+    certify_out_struct *w = data;
+    return draw(path, w->M, w->p, w->B, w->bo, w->title, msg, len);
+}
+
 int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M, const dyn_basins_t H,
                        const dyn_basins_opts_t bo, double tmax, const char *fig, const char *csv, const char *grid,
                        const char *title)
@@ -266,7 +296,6 @@ int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M,
     dyn_valid_basins_opts_t vo;
     long passes;
     const char *meth;
-    char msg[512];
     dyn_valid_basins_opts_init(vo);
     if (!cli_long(&passes, c, "passes", vo->passes, 1, 4)
         || !cli_choice(&meth, c, "valid-method", dyn_valid_method_name(vo->v.method), "direct|lohner"))
@@ -309,50 +338,12 @@ int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M,
              bo->nx, bo->ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi);
     snprintf(ftitle, sizeof ftitle, "%s", title);
     int status = 1;
-    foilx_outfile_t oc, og;
-    FILE *fc = NULL, *fg = NULL;
-    foilx_outfile_group_begin();
-    if (csv != NULL && (fc = foilx_outfile_open(oc, csv)) == NULL)
+    certify_out_struct bw = { M, p, B, bo, H, hdr, ftitle };
+    const dyn_cli_writers w = { certify_write_csv, certify_write_grid, certify_draw, &bw };
+    int ws = dyn_cli_write_group(c, fig, csv, grid, &w);
+    if (ws != 0)
     {
-        cli_error(c, "%s: cannot be written (%s)", cli_show(csv), strerror(errno));
-        foilx_outfile_group_end(0);
-        status = 2;
-        goto done;
-    }
-    if (grid != NULL && (fg = foilx_outfile_open(og, grid)) == NULL)
-    {
-        if (fc) foilx_outfile_abort(oc);
-        cli_error(c, "%s: cannot be written (%s)", cli_show(grid), strerror(errno));
-        foilx_outfile_group_end(0);
-        status = 2;
-        goto done;
-    }
-    if (fc) write_csv(fc, B, bo, H, hdr);
-    if (fg) write_grid(fg, B, bo);
-    if (fig != NULL && draw(fig, M, p, B, bo, ftitle, msg, sizeof msg) != 0)
-    {
-        if (fc) foilx_outfile_abort(oc);
-        if (fg) foilx_outfile_abort(og);
-        foilx_outfile_group_end(0);
-        cli_error(c, "%s", msg);
-        goto done;
-    }
-    if (fc && foilx_outfile_commit(oc) != 0)
-    {
-        if (fg) foilx_outfile_abort(og);
-        foilx_outfile_group_end(0);
-        cli_write_error(c, csv);
-        goto done;
-    }
-    if (fg && foilx_outfile_commit(og) != 0)
-    {
-        foilx_outfile_group_end(0);
-        cli_write_error(c, grid);
-        goto done;
-    }
-    if (foilx_outfile_group_end(1) != 0)
-    {
-        cli_write_error(c, fig ? fig : csv ? csv : grid);
+        status = ws;
         goto done;
     }
     FILE *so = (csv != NULL && !strcmp(csv, "-")) ? stderr : stdout;

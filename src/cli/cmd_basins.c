@@ -181,6 +181,35 @@ static int draw(const char *path, const model_d_t M, const foilx_params_t p, con
     return figx_close(f, path, msg, len);
 }
 
+/* dyn_cli_write_group's writers */
+typedef struct
+{
+    const model_d_struct *M;
+    const foilx_params_struct *p;
+    const dyn_basins_struct *B;
+    const dyn_basins_opts_struct *bo;
+    const char *hdr, *title;
+}
+basins_out_struct;
+
+static void basins_write_csv(FILE *fp, void *data)
+{
+    basins_out_struct *w = data;
+    write_csv(fp, w->B, w->bo, w->hdr);
+}
+
+static void basins_write_grid(FILE *fp, void *data)
+{
+    basins_out_struct *w = data;
+    write_grid(fp, w->B, w->bo);
+}
+
+static int basins_draw(const char *path, void *data, char *msg, size_t len)
+{
+    basins_out_struct *w = data;
+    return draw(path, w->M, w->p, w->B, w->bo, w->title, msg, len);
+}
+
 static int basins_main(int argc, char **argv)
 {
     cli_t c;
@@ -290,51 +319,13 @@ static int basins_main(int argc, char **argv)
              "# upper bound of the contact time; empty t where the label was inferred by refinement (integrated = 0)\n",
              o->stepper, o->epsabs, o->epsrel, o->tmax, o->contact_gap, title, bo->nx, bo->ny,
              bo->xlo, bo->xhi, bo->ylo, bo->yhi, bo->stride, bo->halo);
-    foilx_outfile_t oc, og;
-    FILE *fc = NULL, *fg = NULL;
     /* The figure, the CSV and the grid land together or not at all. */
-    foilx_outfile_group_begin();
-    if (csv != NULL && (fc = foilx_outfile_open(oc, csv)) == NULL)
+    basins_out_struct bw = { M, p, B, bo, hdr, title };
+    const dyn_cli_writers wr = { basins_write_csv, basins_write_grid, basins_draw, &bw };
+    int ws = dyn_cli_write_group(c, fig, csv, grid, &wr);
+    if (ws != 0)
     {
-        cli_error(c, "%s: cannot be written (%s)", cli_show(csv), strerror(errno));
-        foilx_outfile_group_end(0);
-        status = 2;
-        goto done;
-    }
-    if (grid != NULL && (fg = foilx_outfile_open(og, grid)) == NULL)
-    {
-        if (fc) foilx_outfile_abort(oc);
-        cli_error(c, "%s: cannot be written (%s)", cli_show(grid), strerror(errno));
-        foilx_outfile_group_end(0);
-        status = 2;
-        goto done;
-    }
-    if (fc) write_csv(fc, B, bo, hdr);
-    if (fg) write_grid(fg, B, bo);
-    if (fig != NULL && draw(fig, M, p, B, bo, title, msg, sizeof msg) != 0)
-    {
-        if (fc) foilx_outfile_abort(oc);
-        if (fg) foilx_outfile_abort(og);
-        foilx_outfile_group_end(0);
-        cli_error(c, "%s", msg);
-        goto done;
-    }
-    if (fc && foilx_outfile_commit(oc) != 0)
-    {
-        if (fg) foilx_outfile_abort(og);
-        foilx_outfile_group_end(0);
-        cli_write_error(c, csv);
-        goto done;
-    }
-    if (fg && foilx_outfile_commit(og) != 0)
-    {
-        foilx_outfile_group_end(0);
-        cli_write_error(c, grid);
-        goto done;
-    }
-    if (foilx_outfile_group_end(1) != 0)
-    {
-        cli_write_error(c, fig ? fig : csv ? csv : grid);
+        status = ws;
         goto done;
     }
     FILE *so = (csv != NULL && !strcmp(csv, "-")) ? stderr : stdout;

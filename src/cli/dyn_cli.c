@@ -1,3 +1,5 @@
+#include <errno.h>
+#include <string.h>
 #include <stdio.h>
 #include <unistd.h>
 #include <flint/fmpq.h>
@@ -81,6 +83,56 @@ int dyn_cli_commit_figure(fig_t f, foilx_outfile_t oc, const cli_t c, const char
         ok = 0;
     }
     return ok;
+}
+
+int dyn_cli_write_group(const cli_t c, const char *fig, const char *csv, const char *grid, const dyn_cli_writers *w)
+{
+    foilx_outfile_t oc, og;
+    FILE *fc = NULL, *fg = NULL;
+    char msg[600];
+    foilx_outfile_group_begin();
+    if (csv != NULL && (fc = foilx_outfile_open(oc, csv)) == NULL)
+    {
+        cli_error(c, "%s: cannot be written (%s)", cli_show(csv), strerror(errno));
+        foilx_outfile_group_end(0);
+        return 2;
+    }
+    if (grid != NULL && (fg = foilx_outfile_open(og, grid)) == NULL)
+    {
+        if (fc) foilx_outfile_abort(oc);
+        cli_error(c, "%s: cannot be written (%s)", cli_show(grid), strerror(errno));
+        foilx_outfile_group_end(0);
+        return 2;
+    }
+    if (fc) w->write_csv(fc, w->data);
+    if (fg) w->write_grid(fg, w->data);
+    if (fig != NULL && w->draw(fig, w->data, msg, sizeof msg) != 0)
+    {
+        if (fc) foilx_outfile_abort(oc);
+        if (fg) foilx_outfile_abort(og);
+        foilx_outfile_group_end(0);
+        cli_error(c, "%s", msg);
+        return 1;
+    }
+    if (fc && foilx_outfile_commit(oc) != 0)
+    {
+        if (fg) foilx_outfile_abort(og);
+        foilx_outfile_group_end(0);
+        cli_write_error(c, csv);
+        return 1;
+    }
+    if (fg && foilx_outfile_commit(og) != 0)
+    {
+        foilx_outfile_group_end(0);
+        cli_write_error(c, grid);
+        return 1;
+    }
+    if (foilx_outfile_group_end(1) != 0)
+    {
+        cli_write_error(c, fig ? fig : csv ? csv : grid);
+        return 1;
+    }
+    return 0;
 }
 
 int dyn_cli_outputs(const cli_t c, const char *fig, const char *csv, const char *csv_what)

@@ -63,6 +63,22 @@ int dyn_cli_commit_figure(fig_t f, foilx_outfile_t oc, const cli_t c, const char
    and are not the same file; 1, else 0 after a one-line error (exit 2). */
 int dyn_cli_outputs(const cli_t c, const char *fig, const char *csv, const char *csv_what);
 
+/* The writers of a grid command's three outputs (each may be unused). */
+typedef struct
+{
+    void (*write_csv)(FILE *fp, void *data);
+    void (*write_grid)(FILE *fp, void *data);
+    int (*draw)(const char *path, void *data, char *msg, size_t len);   /* 0, or -1 with msg */
+    void *data;
+}
+dyn_cli_writers;
+
+/* Writes the CSV csv, the binary grid grid and the figure fig (any may be
+   NULL) together: all of them appear, or none (a foilx_outfile group).
+   0 on success; 2 when a file cannot be opened; 1 when a write or the
+   figure failed; one line on stderr for either failure. */
+int dyn_cli_write_group(const cli_t c, const char *fig, const char *csv, const char *grid, const dyn_cli_writers *w);
+
 /* Runs cmd(argc, argv) with its standard output going to the file
    logpath (written whole or not at all: temporary file + rename); for the
    reproduce jobs, which keep each command's printed values beside its
