@@ -168,6 +168,31 @@ static void write_csv(FILE *fp, const dyn_manifold_point_struct *pt, int np, con
                 pt[k].residual, pt[k].other[0], pt[k].other[1]);
 }
 
+/* dyn_cli_write_group's writers */
+typedef struct
+{
+    const model_d_struct *M;
+    const foilx_params_struct *p;
+    const dyn_manifold_point_struct *pt;
+    int np;
+    const double *w;
+    int n;
+    const char *hdr, *title;
+}
+manifold_out_struct;
+
+static void manifold_write_csv(FILE *fp, void *data)
+{
+    manifold_out_struct *m = data;
+    write_csv(fp, m->pt, m->np, m->hdr);
+}
+
+static int manifold_draw(const char *path, void *data, char *msg, size_t len)
+{
+    manifold_out_struct *m = data;
+    return draw(path, m->M, m->p, m->pt, m->np, m->w, m->n, m->title, msg, len);
+}
+
 int cmd_manifold(int argc, char **argv)
 {
     cli_t c;
@@ -199,7 +224,7 @@ int cmd_manifold(int argc, char **argv)
         goto out;
     }
     const char *fig;
-    char csvbuf[4096], msg[512];
+    char csvbuf[4096];
     if (!dyn_cli_figure(&fig, c, 0))
         goto out;
     const char *csv = dyn_cli_csv(csvbuf, sizeof csvbuf, c, fig);
@@ -287,34 +312,12 @@ int cmd_manifold(int argc, char **argv)
              "# saddle x centre equilibria); kind mirror: brake orbit symmetric under y -> -y found by quarter-period\n"
              "# shooting (crossing y = 0 with p_x = 0; for (2.1) above the saddle x saddle energy)\n",
              title, w[2], w[3], lines, w[0], w[1], scan, bracket, tmax);
-    foilx_outfile_t oc;
-    FILE *fc = NULL;
-    foilx_outfile_group_begin();
-    if (csv != NULL && (fc = foilx_outfile_open(oc, csv)) == NULL)
+    manifold_out_struct mw = { M, p, pt, (int) lines, w, (int) n, hdr, title };
+    const dyn_cli_writers wr = { manifold_write_csv, NULL, manifold_draw, &mw };
+    int wst = dyn_cli_write_group(c, fig, csv, NULL, &wr);
+    if (wst != 0)
     {
-        cli_error(c, "%s: cannot be written (%s)", cli_show(csv), strerror(errno));
-        foilx_outfile_group_end(0);
-        status = 2;
-        goto out;
-    }
-    if (fc)
-        write_csv(fc, pt, (int) lines, hdr);
-    if (fig != NULL && draw(fig, M, p, pt, (int) lines, w, (int) n, title, msg, sizeof msg) != 0)
-    {
-        if (fc) foilx_outfile_abort(oc);
-        foilx_outfile_group_end(0);
-        cli_error(c, "%s", msg);
-        goto out;
-    }
-    if (fc && foilx_outfile_commit(oc) != 0)
-    {
-        foilx_outfile_group_end(0);
-        cli_write_error(c, csv);
-        goto out;
-    }
-    if (foilx_outfile_group_end(1) != 0)
-    {
-        cli_write_error(c, fig ? fig : csv);
+        status = wst;
         goto out;
     }
     FILE *so = (csv != NULL && !strcmp(csv, "-")) ? stderr : stdout;

@@ -219,6 +219,30 @@ static void print_json(FILE *fp, const cli_t c, const foilx_params_t p, const dy
     fprintf(fp, "  ]}\n");
 }
 
+/* dyn_cli_write_group's writers: the CSV, the orbits and the period figures */
+typedef struct
+{
+    const model_d_struct *M;
+    const dyn_periodic_family_struct *F;
+    const char *hdr, *title, *fig, *figT;
+}
+periodic_out_struct;
+
+static void periodic_write_csv(FILE *fp, void *data)
+{
+    periodic_out_struct *w = data;
+    write_csv(fp, w->F, w->hdr);
+}
+
+static int periodic_draw(const char *path, void *data, char *msg, size_t len)
+{
+    periodic_out_struct *w = data;
+    (void) path;
+    if (w->fig != NULL && draw_orbits(w->fig, w->M, w->F, w->title, msg, len) != 0)
+        return -1;
+    return w->figT != NULL ? draw_period(w->figT, w->F, w->title, msg, len) : 0;
+}
+
 int cmd_periodic(int argc, char **argv)
 {
     cli_t c;
@@ -343,35 +367,12 @@ int cmd_periodic(int argc, char **argv)
              "# pseudo-arclength continuation; %s\n"
              "# born at equilibrium %d (%.17g, %.17g), saddle x centre, omega = %s (certified), T0 = 2 pi/omega = %.17g\n",
              fo->shoot.epsabs, fo->shoot.epsrel, title, k + 1, ex, ey, omega_ball, F->T0);
-    foilx_outfile_t oc;
-    FILE *fc = NULL;
-    foilx_outfile_group_begin();
-    if (csv != NULL && (fc = foilx_outfile_open(oc, csv)) == NULL)
+    periodic_out_struct pw = { M, F, hdr, title, fig, figT };
+    const dyn_cli_writers wr = { periodic_write_csv, NULL, periodic_draw, &pw };
+    int ws = dyn_cli_write_group(c, fig ? fig : figT, csv, NULL, &wr);
+    if (ws != 0)
     {
-        cli_error(c, "%s: cannot be written (%s)", cli_show(csv), strerror(errno));
-        foilx_outfile_group_end(0);
-        status = 2;
-        goto out;
-    }
-    if (fc)
-        write_csv(fc, F, hdr);
-    if ((fig != NULL && draw_orbits(fig, M, F, title, msg, sizeof msg) != 0)
-        || (figT != NULL && draw_period(figT, F, title, msg, sizeof msg) != 0))
-    {
-        if (fc) foilx_outfile_abort(oc);
-        foilx_outfile_group_end(0);
-        cli_error(c, "%s", msg);
-        goto out;
-    }
-    if (fc && foilx_outfile_commit(oc) != 0)
-    {
-        foilx_outfile_group_end(0);
-        cli_write_error(c, csv);
-        goto out;
-    }
-    if (foilx_outfile_group_end(1) != 0)
-    {
-        cli_write_error(c, fig ? fig : csv ? csv : figT);
+        status = ws;
         goto out;
     }
     FILE *so = (csv != NULL && !strcmp(csv, "-")) ? stderr : stdout;
