@@ -385,6 +385,14 @@ int reproduce_dyn_basins(reproduce_t r)
                                   "fig5.csv", "labels and event times per pixel");
     if (st == 0)
         reproduce_add_file(r, "fig5.bin", "the same grid in binary (format in notes/dynamics.md)");
+    const char *am[] = { "manifold", "--out", "@/fig5_manifold.png", NULL };
+    st |= reproduce_dyn_figure(r, cmd_manifold, "fig5_manifold.txt", am, "fig5_manifold.png",
+                               "Fig. 5 with the open question of Section 2 answered (numerical): the separating curve "
+                               "by bisection on 27 lines (black) coincides with the turning points (p = 0, magenta) of "
+                               "periodic brake orbits: the Lyapunov orbits of the two saddle x centre equilibria "
+                               "(orange) and, above the energy of the maximum, brake orbits symmetric in y (blue); "
+                               "the certified equilibria (green) lie on it (notes/dynamics.md).",
+                               "fig5_manifold.csv", "per line: the boundary, the brake point, their distance, E, period");
     int st2 = reproduce_dyn_figure(r, cmd_basins, "fig6.txt", a6, "fig6.png",
                                   "Fig. 6. Dependence of the attraction of the trajectory to the sources on the "
                                   "initial position for a = 1.5: white escapes to infinity, grey falls onto a source; initial "
