@@ -1082,8 +1082,10 @@ int dyn_periodic_d_next_rest(double *t, double *pmin, const model_d_t M, double 
     return found;
 }
 
-int dyn_periodic_d_brake_on_line(double *x, double *t, double *pres, const model_d_t M, double y0,
-                                 const dyn_periodic_opts_t o)
+/* Newton in (x, t) on s(t; (x, y0, 0, 0))[i0] = s[i1] = 0 from the rest start
+   on the line y = y0 (the two brake problems differ only in i0, i1). */
+static int line_brake_newton(double *x, double *t, double *pres, const model_d_t M, double y0,
+                             const dyn_periodic_opts_t o, int i0, int i1)
 {
     double xx = *x, tt = *t;
     for (int it = 0; it < 30; it++)
@@ -1092,10 +1094,10 @@ int dyn_periodic_d_brake_on_line(double *x, double *t, double *pres, const model
         if (!(tt > 0) || dyn_periodic_d_flow(s1, Phi, NULL, M, s0, tt, o) != 0)
             return -1;
         dyn_periodic_d_field(f, M, s1);
-        /* p(t; x) = 0: columns d/dx (Phi[2..3][0]) and d/dt (f[2..3]). */
-        double a = Phi[2 * 4 + 0], b = f[2], c = Phi[3 * 4 + 0], d = f[3];
+        /* columns d/dx (Phi[i][0]) and d/dt (f[i]) */
+        double a = Phi[i0 * 4 + 0], b = f[i0], c = Phi[i1 * 4 + 0], d = f[i1];
         double det = a * d - b * c;
-        *pres = hypot(s1[2], s1[3]);
+        *pres = hypot(s1[i0], s1[i1]);
         if (*pres <= o->tol)
         {
             *x = xx;
@@ -1104,7 +1106,7 @@ int dyn_periodic_d_brake_on_line(double *x, double *t, double *pres, const model
         }
         if (!isfinite(det) || det == 0)
             return -1;
-        double dx = -(d * s1[2] - b * s1[3]) / det, dt = -(-c * s1[2] + a * s1[3]) / det;
+        double dx = -(d * s1[i0] - b * s1[i1]) / det, dt = -(-c * s1[i0] + a * s1[i1]) / det;
         double lam = fabs(dx) > 0.1 * M->R ? 0.1 * M->R / fabs(dx) : 1;
         xx += lam * dx;
         tt += lam * dt;
@@ -1112,34 +1114,18 @@ int dyn_periodic_d_brake_on_line(double *x, double *t, double *pres, const model
     return -1;
 }
 
+/* p(t; x) = 0 */
+int dyn_periodic_d_brake_on_line(double *x, double *t, double *pres, const model_d_t M, double y0,
+                                 const dyn_periodic_opts_t o)
+{
+    return line_brake_newton(x, t, pres, M, y0, o, 2, 3);
+}
+
+/* (y, p_x)(t; x) = 0 */
 int dyn_periodic_d_brake_mirror_on_line(double *x, double *t, double *pres, const model_d_t M, double y0,
                                         const dyn_periodic_opts_t o)
 {
-    double xx = *x, tt = *t;
-    for (int it = 0; it < 30; it++)
-    {
-        double s0[4] = { xx, y0, 0, 0 }, s1[4], Phi[16], f[4];
-        if (!(tt > 0) || dyn_periodic_d_flow(s1, Phi, NULL, M, s0, tt, o) != 0)
-            return -1;
-        dyn_periodic_d_field(f, M, s1);
-        /* (y, p_x)(t; x) = 0: columns d/dx and d/dt. */
-        double a = Phi[1 * 4 + 0], b = f[1], c = Phi[2 * 4 + 0], d = f[2];
-        double det = a * d - b * c;
-        *pres = hypot(s1[1], s1[2]);
-        if (*pres <= o->tol)
-        {
-            *x = xx;
-            *t = tt;
-            return 0;
-        }
-        if (!isfinite(det) || det == 0)
-            return -1;
-        double dx = -(d * s1[1] - b * s1[2]) / det, dt = -(-c * s1[1] + a * s1[2]) / det;
-        double lam = fabs(dx) > 0.1 * M->R ? 0.1 * M->R / fabs(dx) : 1;
-        xx += lam * dx;
-        tt += lam * dt;
-    }
-    return -1;
+    return line_brake_newton(x, t, pres, M, y0, o, 1, 2);
 }
 
 int dyn_periodic_d_track(double **rows, long *n, const model_d_t M, const double *s0, double T,
