@@ -88,29 +88,8 @@ static int draw(const char *path, const model_d_t M, const foilx_params_t p, con
                 const dyn_basins_opts_t bo, const char *title, char *msg, size_t len)
 {
     fig_t f;
-    int nx = B->nx, ny = B->ny;
-    double aspect = (bo->yhi - bo->ylo) / (bo->xhi - bo->xlo);
-    int height = (int) fmin(900, fmax(250, 0.85 * FIG_COLUMN_WIDTH * aspect / 0.70));
-    PLFLT **img;
-    plAlloc2dGrid(&img, nx, ny);
-    for (int i = 0; i < nx; i++)
-        for (int j = 0; j < ny; j++)
-            img[i][j] = B->label[(long) j * nx + i];
-    if (fig_open(f, path, FIG_COLUMN_WIDTH, height, msg, len) != 0)
-    {
-        plFree2dGrid(img, nx, ny);
+    if (figx_basins_open(f, path, B->label, B->nx, B->ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi, msg, len) != 0)
         return -1;
-    }
-    /* labels 0..5: left dark grey, right light grey, escapes white,
-       undecided orange, failed red, in-disc white */
-    PLINT r[6] = { 90, 190, 255, 230, 200, 255 }, g[6] = { 90, 190, 255, 140, 0, 255 },
-          b[6] = { 90, 190, 255, 0, 0, 255 };
-    plscmap1n(6);
-    plscmap1(r, g, b, 6);
-    plschr(0, 0.8);
-    figx_frame(bo->xlo, bo->xhi, bo->ylo, bo->yhi, 1, 0.22);
-    plimage((PLFLT_MATRIX) img, nx, ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi, 0, 5,
-            bo->xlo, bo->xhi, bo->ylo, bo->yhi);
     plcol0(1);
     plbox("bcnst", 0, 0, "bcnstv", 0, 0);
     figx_contact_circles(M, 5, 1, 2, 0);
@@ -136,28 +115,9 @@ static int draw(const char *path, const model_d_t M, const foilx_params_t p, con
                             cert ? "equilibria (certified)" : "equilibria (floating point)" };
     const char kind[7] = { 'b', 'b', 'b', 'b', 'b', 'l', 's' };
     const int col[7] = { 2, 4, 0, 8, 9, 5, 7 };
-    const char *t2[7];
-    char k2[7];
-    int c2[7], n2 = 0;
-    for (int e = 0; e < 7; e++)
-    {
-        if (e < 3 && B->count[e] == 0)
-            continue;
-        if (e == 4 && B->count[DYN_VALID_FAILED] == 0)
-            continue;
-        if (e == 6 && nin == 0)
-            continue;
-        t2[n2] = text[e];
-        k2[n2] = kind[e];
-        c2[n2] = col[e];
-        n2++;
-    }
-    plscol0(2, 90, 90, 90);
-    plscol0(4, 190, 190, 190);
-    plscol0(8, 230, 140, 0);
-    plscol0(9, 200, 0, 0);
-    figx_legend_below(n2, t2, k2, c2, NULL, 2);
-    plFree2dGrid(img, nx, ny);
+    const int show[7] = { B->count[0] != 0, B->count[1] != 0, B->count[2] != 0, 1,
+                          B->count[DYN_VALID_FAILED] != 0, 1, nin != 0 };
+    figx_basins_legend(7, text, kind, col, show);
     return figx_close(f, path, msg, len);
 }
 

@@ -213,28 +213,8 @@ static int draw(const char *path, const model_d_t M, const dyn_basins_t G, const
                 char *msg, size_t len)
 {
     fig_t f;
-    int nx = G->nx, ny = G->ny;
-    double aspect = (go->yhi - go->ylo) / (go->xhi - go->xlo);
-    int height = (int) fmin(900, fmax(250, 0.85 * FIG_COLUMN_WIDTH * aspect / 0.70));
-    PLFLT **img;
-    plAlloc2dGrid(&img, nx, ny);
-    for (int i = 0; i < nx; i++)
-        for (int j = 0; j < ny; j++)
-            img[i][j] = G->label[(long) j * nx + i];
-    if (fig_open(f, path, FIG_COLUMN_WIDTH, height, msg, len) != 0)
-    {
-        plFree2dGrid(img, nx, ny);
+    if (figx_basins_open(f, path, G->label, G->nx, G->ny, go->xlo, go->xhi, go->ylo, go->yhi, msg, len) != 0)
         return -1;
-    }
-    /* The basins colours of foilx basins (labels 0..5). */
-    PLINT r[6] = { 90, 190, 255, 230, 200, 255 }, g[6] = { 90, 190, 255, 140, 0, 255 },
-          b[6] = { 90, 190, 255, 0, 0, 255 };
-    plscmap1n(6);
-    plscmap1(r, g, b, 6);
-    plschr(0, 0.8);
-    figx_frame(go->xlo, go->xhi, go->ylo, go->yhi, 1, 0.22);
-    plimage((PLFLT_MATRIX) img, nx, ny, go->xlo, go->xhi, go->ylo, go->yhi, 0, 5,
-            go->xlo, go->xhi, go->ylo, go->yhi);
     figx_contact_circles(M, 5, 1, 2, 0);
     /* The traced curves: one polyline per run of points of one curve. */
     plscol0(3, 0, 70, 200);
@@ -294,24 +274,9 @@ static int draw(const char *path, const model_d_t M, const dyn_basins_t G, const
                             cert ? "equilibria (certified)" : "equilibria (floating point)" };
     const char kind[7] = { 'b', 'b', 'b', 'b', 'l', 'l', 's' };
     const int col[7] = { 2, 4, 0, 8, 5, 3, 7 };
-    const char *t2[7];
-    char k2[7];
-    int c2[7], n2 = 0;
-    for (int e = 0; e < 7; e++)
-    {
-        if (e < 4 && G->count[e] == 0)
-            continue;
-        if (e == 6 && neq == 0)
-            continue;
-        t2[n2] = text[e];
-        k2[n2] = kind[e];
-        c2[n2] = col[e];
-        n2++;
-    }
-    plscol0(2, 90, 90, 90);
-    plscol0(4, 190, 190, 190);
-    figx_legend_below(n2, t2, k2, c2, NULL, 2);
-    plFree2dGrid(img, nx, ny);
+    const int show[7] = { G->count[0] != 0, G->count[1] != 0, G->count[2] != 0, G->count[3] != 0, 1, 1,
+                          neq != 0 };
+    figx_basins_legend(7, text, kind, col, show);
     return figx_close(f, path, msg, len);
 }
 

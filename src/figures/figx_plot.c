@@ -261,3 +261,50 @@ int figx_close(fig_t f, const char *path, char *msg, size_t len)
     }
     return 0;
 }
+
+int figx_basins_open(fig_t f, const char *path, const unsigned char *label, int nx, int ny, double xlo,
+                     double xhi, double ylo, double yhi, char *msg, size_t len)
+{
+    double aspect = (yhi - ylo) / (xhi - xlo);
+    int height = (int) fmin(900, fmax(250, 0.85 * FIG_COLUMN_WIDTH * aspect / 0.70));
+    PLFLT **img;
+    plAlloc2dGrid(&img, nx, ny);
+    for (int i = 0; i < nx; i++)
+        for (int j = 0; j < ny; j++)
+            img[i][j] = label[(long) j * nx + i];
+    if (fig_open(f, path, FIG_COLUMN_WIDTH, height, msg, len) != 0)
+    {
+        plFree2dGrid(img, nx, ny);
+        return -1;
+    }
+    PLINT r[6] = { 90, 190, 255, 230, 200, 255 }, g[6] = { 90, 190, 255, 140, 0, 255 },
+          b[6] = { 90, 190, 255, 0, 0, 255 };
+    plscmap1n(6);
+    plscmap1(r, g, b, 6);
+    plschr(0, 0.8);
+    figx_frame(xlo, xhi, ylo, yhi, 1, 0.22);
+    plimage((PLFLT_MATRIX) img, nx, ny, xlo, xhi, ylo, yhi, 0, 5, xlo, xhi, ylo, yhi);
+    plFree2dGrid(img, nx, ny);
+    return 0;
+}
+
+void figx_basins_legend(int n, const char *const *text, const char *kind, const int *col0, const int *show)
+{
+    enum { NMAX = 16 };
+    const char *t2[NMAX];
+    char k2[NMAX];
+    int c2[NMAX], n2 = 0;
+    for (int e = 0; e < n && n2 < NMAX; e++)
+        if (show[e])
+        {
+            t2[n2] = text[e];
+            k2[n2] = kind[e];
+            c2[n2] = col0[e];
+            n2++;
+        }
+    plscol0(2, 90, 90, 90);
+    plscol0(4, 190, 190, 190);
+    plscol0(8, 230, 140, 0);
+    plscol0(9, 200, 0, 0);
+    figx_legend_below(n2, t2, k2, c2, NULL, 2);
+}

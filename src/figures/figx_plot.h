@@ -76,6 +76,19 @@ void figx_frame_at(double xlo, double xhi, double ylo, double yhi, double vx0, d
 void figx_legend_below(int n, const char *const *text, const char *kind, const int *col0,
                        const int *lsty, int ncol);
 
+/* A basins figure (foilx basins, basins --certify, boundary): opens path at
+   the column width with a height from the aspect of the box, draws the frame
+   (equal scales, room for a legend below) and the label image label[j * nx + i]
+   in the basins colours (labels 0..5: left dark grey, right light grey,
+   escapes white, undecided orange, failed red, in-disc white). Returns 0, or
+   -1 with the reason in msg (then nothing is open). */
+int figx_basins_open(fig_t f, const char *path, const unsigned char *label, int nx, int ny, double xlo,
+                     double xhi, double ylo, double yhi, char *msg, size_t len);
+
+/* The legend below a basins figure: the entries e with show[e] != 0, the
+   label colours in cmap0 2 (left), 4 (right), 8 (undecided), 9 (failed). */
+void figx_basins_legend(int n, const char *const *text, const char *kind, const int *col0, const int *show);
+
 /* Closes the figure (fig_close: the file appears whole); returns 0, or -1
    with fig_error() ("PATH: reason") in msg. For the drawing functions of the
    commands, which report through (msg, len). */
