@@ -3,23 +3,8 @@
 # no file left); a line crossing in text, JSON and CSV agree; the CSV has the
 # documented columns; the traced Fig. 5 curve with --out writes the figure
 # and its CSV together, and every point's end labels differ.
-set -u
 foilx=$1
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-check() { d=$1; shift; if "$@"; then :; else echo "FAIL: $d" >&2; fail=1; fi; }
-bad() {
-    d=$1; word=$2; shift 2
-    (cd "$tmp" && "$foilx" "$@" > out.txt 2> err.txt); st=$?
-    check "$d: exit 2 (got $st)" [ $st = 2 ]
-    check "$d: one line on stderr" [ "$(wc -l < "$tmp/err.txt")" = 1 ]
-    check "$d: names '$word'" grep -q -- "$word" "$tmp/err.txt"
-    check "$d: nothing on stdout" [ ! -s "$tmp/out.txt" ]
-    left=$(ls "$tmp" | grep -v -e '^out.txt$' -e '^err.txt$' | head -1)
-    check "$d: no file left ($left)" [ -z "$left" ]
-    rm -f "$tmp/out.txt" "$tmp/err.txt"
-}
+. "$2/tests/cli/lib.sh"
 bad "negative tol" "tolerance" boundary --tol -1 --csv b.csv
 bad "bad line" "1.2.3" boundary --y 1.2.3 --csv b.csv
 bad "reversed window" "reversed" boundary --y 2:1 --csv b.csv

@@ -2,20 +2,8 @@
 # foilx dimension: bad input (one line on stderr naming the bad value, exit
 # 2, nothing on stdout); a small Fig. 5 run in JSON: the box-counting
 # dimension of the smooth boundary is 1 and the alpha interval contains 1.
-set -u
 foilx=$1
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-check() { d=$1; shift; if "$@"; then :; else echo "FAIL: $d" >&2; fail=1; fi; }
-bad() {
-    d=$1; word=$2; shift 2
-    "$foilx" "$@" > "$tmp/out.txt" 2> "$tmp/err.txt"; st=$?
-    check "$d: exit 2 (got $st)" [ $st = 2 ]
-    check "$d: one line on stderr" [ "$(wc -l < "$tmp/err.txt")" = 1 ]
-    check "$d: names '$word'" grep -q -- "$word" "$tmp/err.txt"
-    check "$d: nothing on stdout" [ ! -s "$tmp/out.txt" ]
-}
+. "$2/tests/cli/lib.sh"
 bad "no fig" "--fig" dimension
 bad "fig 8" "fig" dimension --fig 8
 bad "one line" "lines" dimension --fig 5 --lines 1

@@ -1,22 +1,8 @@
 #!/bin/sh
 # Dynamics commands on bad input: one line on stderr naming the bad value,
 # exit status 2, and no file written (not even a temporary one).
-set -u
 foilx=$1
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-check() { d=$1; shift; if "$@"; then :; else echo "FAIL: $d" >&2; fail=1; fi; }
-bad() {
-    d=$1; word=$2; shift 2
-    (cd "$tmp" && "$foilx" "$@" > out.txt 2> err.txt); st=$?
-    check "$d: exit 2 (got $st)" [ $st = 2 ]
-    check "$d: one line on stderr" [ "$(wc -l < "$tmp/err.txt")" = 1 ]
-    check "$d: names '$word'" grep -q -- "$word" "$tmp/err.txt"
-    left=$(ls "$tmp" | grep -v -e '^out.txt$' -e '^err.txt$' | head -1)
-    check "$d: no file left ($left)" [ -z "$left" ]
-    rm -f "$tmp/out.txt" "$tmp/err.txt"
-}
+. "$2/tests/cli/lib.sh"
 bad "orbit inside the left disc" "inside a contact disc" orbit --x0 -2 --y0 0.5 --out o.png
 bad "orbit inside the right disc" "inside a contact disc" orbit --x0 2.5 --y0 0 --csv o.csv
 bad "orbit negative tolerance" "tolerances" orbit --x0 0 --y0 1 --epsabs -1e-9 --csv o.csv
