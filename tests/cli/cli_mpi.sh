@@ -45,16 +45,24 @@ if ! grep -q '^ranks 2' probe.txt; then
     exit 0
 fi
 units() { n=$(grep -c "^$2 " "$1" 2> /dev/null); echo "${n:-0}"; }   # grep -c prints 0 and fails on no match
-# killrun FILE TAG MIN CMD...: runs CMD in the background, kills it (kill -9) once
-# FILE has MIN lines starting with TAG (or after 10 s).
+# killrun FILE TAG MIN OUT CMD...: runs CMD in the background, kills it (kill -9)
+# once FILE has MIN lines starting with TAG (or after 10 s). A loaded machine
+# can let the run finish between the poll and the kill (OUT then exists): it is
+# retried up to twice with a fresh checkpoint, killed at the first line.
 killrun() {
-    _f=$1; _t=$2; _m=$3; shift 3
-    "$@" > /dev/null 2>&1 &
-    _p=$!
-    _i=0
-    while [ "$(units "$_f" "$_t")" -lt "$_m" ] && [ $_i -lt 1000 ]; do sleep 0.01; _i=$((_i + 1)); done
-    kill -9 $_p 2> /dev/null
-    wait $_p 2> /dev/null
+    _f=$1; _t=$2; _m=$3; _o=$4; shift 4
+    for _try in 1 2 3; do
+        rm -f "$_f" "$_o"
+        "$@" > /dev/null 2>&1 &
+        _p=$!
+        _i=0
+        while [ "$(units "$_f" "$_t")" -lt "$_m" ] && [ $_i -lt 1000 ]; do sleep 0.01; _i=$((_i + 1)); done
+        kill -9 $_p 2> /dev/null
+        wait $_p 2> /dev/null
+        [ -e "$_o" ] || return 0
+        echo "note: run $_try finished before the kill; again" >&2
+        _m=1
+    done
 }
 
 # 1. basins: a small Fig. 6 grid (refinement levels are phases across the ranks).
@@ -71,7 +79,7 @@ same "basins: mpirun -np 3 = one process" ref b3.csv
 # killed and resumed (under 2 ranks), then resumed once more under 1 process
 B2="basins --n 80 --stride 2 --no-progress"
 "$foilx" $B2 --csv ref.csv > /dev/null
-killrun ck.runs c 30 "$foilx" $B2 --csv kb.csv --resume ck.runs
+killrun ck.runs c 30 kb.csv "$foilx" $B2 --csv kb.csv --resume ck.runs
 check "basins: killed before the end (no CSV)" [ ! -e kb.csv ]
 printf 'c 0123abcd 9' >> ck.runs   # a line cut by the kill
 $mpi -np 2 "$foilx" $B2 --csv kb.csv --resume ck.runs > kb.txt 2> k.err
@@ -92,7 +100,7 @@ cmp -s refb1.png s2b1.png
 check "scatter: mpirun -np 2 = one process (b1 figure)" [ $? = 0 ]
 rm -f ck.runs
 "$foilx" $S --csv ref.csv > /dev/null
-killrun ck.runs c 3 "$foilx" $S --csv ks.csv --resume ck.runs
+killrun ck.runs c 3 ks.csv "$foilx" $S --csv ks.csv --resume ck.runs
 check "scatter: killed before the end (no CSV)" [ ! -e ks.csv ]
 $mpi -np 2 "$foilx" $S --csv ks.csv --resume ck.runs > ks.txt
 same "scatter: killed and resumed = uninterrupted" ref ks.csv
@@ -126,7 +134,7 @@ same "sweep2: shards merged (under 2 ranks) = single run" ref m.csv m.json
 # a longer one to kill: 12 points x 6 blocks of a 30 x 30 grid
 W2="sweep --param a --range 1:3 --values 4 --param2 V --range2 1/2:2 --values2 3 --init aimed --x -6:6 --y -6:6 --n 30 --blocks 6 --bisect 1 --no-progress"
 "$foilx" $W2 --csv ref.csv --json ref.json > /dev/null
-killrun ck.units u 8 "$foilx" $W2 --csv kw.csv --json kw.json --resume ck.units
+killrun ck.units u 8 kw.csv "$foilx" $W2 --csv kw.csv --json kw.json --resume ck.units
 check "sweep2: killed before the end" [ ! -e kw.csv ]
 $mpi -np 2 "$foilx" $W2 --csv kw.csv --json kw.json --resume ck.units > kw.txt
 check "sweep2: resumed run took units from the checkpoint" grep -q '[1-9][0-9]* taken from files' kw.txt
