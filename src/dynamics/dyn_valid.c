@@ -819,6 +819,7 @@ typedef struct
     arb_mat_t A, VB, W, J, T, Bm, Q, Qi, AB;
     arb_struct xbar[4], R[4], y[4], v[4];
     int active;
+    int gronwall;  /* dyn_valid_flow_tangent: entrywise Gronwall bound when the Picard test fails */
 }
 lohner_struct;
 
@@ -838,6 +839,7 @@ static void lohner_init(lohner_struct *L, const model_arb_struct *M, slong K, sl
         arb_init(L->xbar + i); arb_init(L->R + i); arb_init(L->y + i); arb_init(L->v + i);
     }
     L->active = 0;
+    L->gronwall = 0;
 }
 
 static void lohner_clear(lohner_struct *L, slong K)
@@ -920,6 +922,36 @@ static int lohner_vb(lohner_struct *L, const model_arb_struct *M, arb_srcptr N, 
                     inflate(w, prec);
                     inflate(w, prec);
                 }
+    }
+    if (!ok && L->gronwall)
+    {
+        /* DPhi' = J DPhi, DPhi(0) = I: entrywise |DPhi(tau) - I| <= exp(|[0,h] J|) - I
+           (majorant of the Picard series), |.| the entrywise upper bounds */
+        arf_t u;
+        arf_init(u);
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++)
+            {
+                arb_get_abs_ubound_arf(u, arb_mat_entry(L->J, i, j), prec);
+                arb_set_arf(arb_mat_entry(L->W, i, j), u);
+            }
+        arb_mat_exp(L->T, L->W, prec);
+        ok = 1;
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++)
+            {
+                arb_ptr t = arb_mat_entry(L->T, i, j), v = arb_mat_entry(L->VB, i, j);
+                if (i == j)
+                    arb_sub_ui(t, t, 1, prec);
+                arb_get_abs_ubound_arf(u, t, prec);
+                arb_zero(v);
+                arb_add_error_arf(v, u);
+                if (i == j)
+                    arb_add_ui(v, v, 1, prec);
+                if (!arb_is_finite(v))
+                    ok = 0;
+            }
+        arf_clear(u);
     }
     arb_clear(U);
     arb_clear(g + 0); arb_clear(g + 1);
@@ -1419,4 +1451,192 @@ done:
     arf_clear(t); arf_clear(h); arf_clear(tmax); arf_clear(lo_c); arf_clear(hi_c); arf_clear(hu);
     arf_clear(vmin + 0); arf_clear(vmin + 1);
     return res->status;
+}
+
+/* ---------------------------------------------------------------------------
+   The flow of a box with one tangent vector (dyn_valid_c1.h), for the
+   periodic-orbit proofs. Lohner steps for the state; the tangent
+   v_k ⊇ DPhi(x0, t_k) v0 (every x0 in X0) is kept in the same coordinates,
+   v_k = c_k + Bm_k r_k (c_k an exact point): with A_k ⊇ DPhi(hull_k, h_k)
+   (Phi(x0, t_k) lies in hull_k, chain rule), c' = mid(A c),
+   r' = (Qi A Bm) r + Qi (A c - c'), so the interval product is never formed
+   (it wraps: the first attempt multiplied the 4 x 4 matrices and failed).
+   Over the window [T, T + dT]: Phi(x0, t) in the steps' a priori boxes N and
+   DPhi(x0, t) v0 = DPhi(Phi(x0, t_k), s) DPhi(x0, t_k) v0 in VB_k v_k.
+   --------------------------------------------------------------------------- */
+
+static void lohner_set_k1(lohner_struct *L, const model_arb_struct *M, slong K1)
+{
+    dyn_valid_c1_free(L->C1);
+    _arb_vec_clear(L->dc0, 16 * (L->K1 + 1));
+    _arb_vec_clear(L->dcB, 16 * (L->K1 + 2));
+    L->K1 = K1;
+    L->C1 = dyn_valid_c1_new(M, K1 + 1, L->prec);
+    L->dc0 = _arb_vec_init(16 * (K1 + 1));
+    L->dcB = _arb_vec_init(16 * (K1 + 2));
+}
+
+int dyn_valid_flow_tangent(arb_ptr X1, arb_ptr V1, arb_ptr Nw, arb_ptr Vw, const foilx_params_t p,
+                           arb_srcptr X0, arb_srcptr v0, const arf_t T, const arf_t dT,
+                           const dyn_valid_opts_t o, dyn_valid_observer obs, void *arg,
+                           long *nsteps, double *max_rad, const char **reason)
+{
+    const slong prec = o->prec, K = o->order < 2 ? 2 : (o->order > 60 ? 60 : o->order);
+    model_arb_t M;
+    stepper_struct S;
+    lohner_struct L;
+    arb_struct X[4], Y[4], B[4], c[4], r[4], w[4], vh[4], t4[4];
+    arf_t t, h, left;
+    arb_t t0b, t1b;
+    int ok = 0, phase = 0, first = 1;
+    long steps = 0;
+    double hlast = 0;
+    *reason = NULL;
+    model_arb_init(M, p, prec);
+    stepper_init(&S, M, K, prec);
+    lohner_init(&L, M, K, prec);
+    L.gronwall = 1;
+    /* the tangent is an output: its series to order min(K, 12) (K1 = 6 is enough
+       for the state, where A only multiplies the small box R) */
+    lohner_set_k1(&L, M, K < 12 ? K : 12);
+    arf_init(t); arf_init(h); arf_init(left);
+    arb_init(t0b); arb_init(t1b);
+    for (int i = 0; i < 4; i++)
+    {
+        arb_init(X + i); arb_init(Y + i); arb_init(B + i); arb_init(c + i); arb_init(r + i);
+        arb_init(w + i); arb_init(vh + i); arb_init(t4 + i);
+        arb_set(X + i, X0 + i);
+        arb_set_arf(c + i, arb_midref(v0 + i));
+        arb_sub(r + i, v0 + i, c + i, prec);   /* Bm = I at the start */
+    }
+    if (arf_sgn(T) < 0 || (dT != NULL && arf_sgn(dT) < 0))
+    {
+        *reason = "negative time";
+        goto done;
+    }
+    arf_zero(t);
+    lohner_start(&L, X);
+    for (;;)
+    {
+        /* phase 0: [0, T]; phase 1: [T, T + dT] (t counts from T) */
+        arf_sub(left, phase == 0 ? T : dT, t, ARF_PREC_EXACT, ARF_RND_DOWN);
+        if (arf_sgn(left) <= 0)
+        {
+            if (phase == 0)
+            {
+                for (int i = 0; i < 4; i++)
+                {
+                    arb_set(X1 + i, X + i);
+                    arb_dot(V1 + i, c + i, 0, arb_mat_entry(L.Bm, i, 0), 1, r, 1, 4, prec);
+                }
+                if (dT == NULL || arf_is_zero(dT))
+                {
+                    ok = 1;
+                    break;
+                }
+                phase = 1;
+                arf_zero(t);
+                continue;
+            }
+            ok = 1;
+            break;
+        }
+        if (++steps > o->max_steps)
+        {
+            *reason = "step budget exhausted";
+            break;
+        }
+        if (!taylor_core(S.c0, K + 1, &S.C, X, K, prec))
+        {
+            *reason = "state enclosure meets a contact disc";
+            break;
+        }
+        double tol = o->step_tol * state_scale(X);
+        propose_h(h, &S, tol, hlast > 0 ? 1.5 * hlast : 1e300);
+        if (arf_cmp(h, left) > 0)
+            arf_set(h, left);
+        if (arf_is_zero(h) || !valid_step(&S, Y, B, h, X, tol, o->remainder_scale, 1))
+        {
+            *reason = "no a priori enclosure (step size underflow)";
+            break;
+        }
+        /* the tangent hull before the step (Bm is replaced by the step) */
+        for (int i = 0; i < 4; i++)
+            arb_dot(vh + i, c + i, 0, arb_mat_entry(L.Bm, i, 0), 1, r, 1, 4, prec);
+        if (!lohner_step(&L, &S, M, Y, X, o->remainder_scale))
+        {
+            *reason = "Lohner step failed (degenerate QR or no matrix enclosure)";
+            break;
+        }
+        /* L.A ⊇ DPhi(X, h), L.T = Qi A Bm_old, L.Qi, L.Bm = Q new */
+        for (int i = 0; i < 4; i++)
+            arb_dot(w + i, NULL, 0, arb_mat_entry(L.A, i, 0), 1, c, 1, 4, prec);
+        for (int i = 0; i < 4; i++)
+        {
+            arb_set_arf(c + i, arb_midref(w + i));
+            arb_sub(w + i, w + i, c + i, prec);
+        }
+        for (int i = 0; i < 4; i++)
+        {
+            arb_dot(t4 + i, NULL, 0, arb_mat_entry(L.T, i, 0), 1, r, 1, 4, prec);
+            arb_dot(t4 + i, t4 + i, 0, arb_mat_entry(L.Qi, i, 0), 1, w, 1, 4, prec);
+        }
+        for (int i = 0; i < 4; i++)
+            arb_swap(r + i, t4 + i);
+        if (phase == 1)
+        {
+            for (int i = 0; i < 4; i++)
+            {
+                arb_dot(w + i, NULL, 0, arb_mat_entry(L.VB, i, 0), 1, vh, 1, 4, prec);
+                if (first)
+                {
+                    arb_set(Nw + i, S.N + i);
+                    arb_set(Vw + i, w + i);
+                }
+                else
+                {
+                    arb_union(Nw + i, Nw + i, S.N + i, prec);
+                    arb_union(Vw + i, Vw + i, w + i, prec);
+                }
+            }
+            first = 0;
+        }
+        hlast = arf_get_d(h, ARF_RND_DOWN);
+        if (obs != NULL)
+        {
+            arb_set_arf(t0b, t);
+            if (phase == 1)
+                arb_add_arf(t0b, t0b, T, ARF_PREC_EXACT);
+            arb_add_arf(t1b, t0b, h, ARF_PREC_EXACT);
+        }
+        arf_add(t, t, h, ARF_PREC_EXACT, ARF_RND_DOWN);
+        for (int i = 0; i < 4; i++)
+            arb_set(X + i, Y + i);
+        if (obs != NULL && obs(arg, t0b, t1b, S.N, X))
+        {
+            *reason = "stopped by the observer";
+            break;
+        }
+        if (max_rad != NULL)
+            *max_rad = fmax(*max_rad, fmax(state_rad(X), state_rad(S.N)));
+        if (state_relrad(X) > o->max_rad)
+        {
+            *reason = "enclosure radius exceeds max_rad";
+            break;
+        }
+    }
+done:
+    if (nsteps != NULL)
+        *nsteps += steps;
+    model_arb_clear(M);
+    stepper_clear(&S);
+    lohner_clear(&L, K);
+    arf_clear(t); arf_clear(h); arf_clear(left);
+    arb_clear(t0b); arb_clear(t1b);
+    for (int i = 0; i < 4; i++)
+    {
+        arb_clear(X + i); arb_clear(Y + i); arb_clear(B + i); arb_clear(c + i); arb_clear(r + i);
+        arb_clear(w + i); arb_clear(vh + i); arb_clear(t4 + i);
+    }
+    return ok;
 }

@@ -9,6 +9,7 @@
 #define FOILX_DYN_VALID_C1_H
 
 #include <arb.h>
+#include "dyn_valid.h"
 #include "model.h"
 
 #ifdef __cplusplus
@@ -27,6 +28,21 @@ void dyn_valid_c1_free(dyn_valid_c1_ptr C);
    for every initial point of the box s[4]. Returns 1, or 0 if the box is not
    proven to lie in the domain. K <= Kmax. */
 int dyn_valid_c1_taylor(arb_ptr coef, arb_ptr dcoef, dyn_valid_c1_ptr C, arb_srcptr s, slong K);
+
+/* The flow of the box X0 to the exact time T >= 0 with one tangent vector v0
+   (4 balls), Lohner method for the state and for the tangent (o->method is
+   ignored; o->prec, order, step_tol, max_rad, max_steps, remainder_scale are
+   used): X1 encloses Phi(x0, T) and V1 encloses DPhi(x0, T) v for every x0 in
+   X0 and v in v0. With dT (exact, may be NULL or 0) > 0, also Nw encloses
+   Phi(x0, t) and Vw encloses DPhi(x0, t) v for every t in [T, T + dT].
+   obs (may be NULL) gets every step: exact times t0 < t1, the enclosure over
+   [t0, t1] and the state box at t1. *nsteps (may be NULL) is increased by the
+   steps taken, *max_rad (may be NULL) raised to the largest state radius.
+   Returns 1, or 0 with *reason (static string) when a step fails. */
+int dyn_valid_flow_tangent(arb_ptr X1, arb_ptr V1, arb_ptr Nw, arb_ptr Vw, const foilx_params_t p,
+                           arb_srcptr X0, arb_srcptr v0, const arf_t T, const arf_t dT,
+                           const dyn_valid_opts_t o, dyn_valid_observer obs, void *arg,
+                           long *nsteps, double *max_rad, const char **reason);
 
 #ifdef __cplusplus
 }
