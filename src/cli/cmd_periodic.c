@@ -11,7 +11,9 @@
 #include "cli.h"
 #include "commands.h"
 #include "dyn_cli.h"
+#include "dyn_manifold.h"
 #include "dyn_periodic.h"
+#include "dyn_valid_periodic.h"
 #include "fig.h"
 #include "figx_plot.h"
 #include "output.h"
@@ -30,7 +32,17 @@ static const char usage_text[] =
     "or where the corrector fails; multiplier crossings of +1/-1 are reported. Where\n"
     "full-period shooting fails the brake orbits are continued by half-period shooting.\n"
     "--out draws the orbits over the contours of U (CSV of the members beside it);\n"
-    "--out-period draws the period against the energy.";
+    "--out-period draws the period against the energy.\n\n"
+    "--certify --y0 Y [--x0 X] [--kind auto|brake|mirror] [--prec P] [--json] [--csv FILE]:\n"
+    "CERTIFIED: a periodic brake orbit through the rest start (x0, Y) of Fig. 5 (Y an exact\n"
+    "rational), proven by a Krawczyk test on the reversor equations (dyn_valid_periodic.h):\n"
+    "brake, p(tau) = 0, period 2 tau (the Lyapunov orbits); mirror, y(tau) = p_x(tau) = 0,\n"
+    "period 4 tau (the orbits symmetric under y -> -y). The guess is floating point: without\n"
+    "--x0 the left/right boundary of Fig. 5 on the line (bisected, as foilx manifold, on the\n"
+    "--x window) and the brake orbit found by Newton from it; the printed boundary point is\n"
+    "compared with the certified turning point. Prints the x0 ball, the period ball, the\n"
+    "energy, the turning points' boxes; --csv writes the tube (every validated step's\n"
+    "enclosure). Exit 0 proven, 1 not proven (the reason is printed), 2 bad input.";
 
 static const cli_opt opts[] = {
     CLI_PARAM_OPTS,
@@ -46,6 +58,12 @@ static const cli_opt opts[] = {
     { "csv", "FILE", "CSV of the members (- for standard output)" },
     { "out", "FIG", "figure of the orbits in the plane (.png/.svg/.pdf); CSV beside it" },
     { "out-period", "FIG", "figure of the period against the energy" },
+    { "certify", NULL, "certified brake orbit through the line --y0 (see above)" },
+    { "y0", "Y", "with --certify: the line y = Y of rest starts (exact rational)" },
+    { "x0", "X", "with --certify: guess of the turning point on the line (default: the Fig. 5 boundary)" },
+    { "x", "LO:HI", "with --certify and no --x0: the window scanned for the boundary (default -5:5)" },
+    { "kind", "K", "with --certify: auto (default), brake (period 2 tau) or mirror (4 tau)" },
+    { "prec", "P", "with --certify: working precision in bits, 64..256 (default 64)" },
     { NULL, NULL, NULL }
 };
 
@@ -243,6 +261,329 @@ static int periodic_draw(const char *path, void *data, char *msg, size_t len)
     return w->figT != NULL ? draw_period(w->figT, w->F, w->title, msg, len) : 0;
 }
 
+
+/* ---- foilx periodic --certify ------------------------------------------ */
+
+/* the tube: every validated step's times and enclosure (6 balls a step) */
+typedef struct
+{
+    arb_ptr v;
+    long n, cap;
+}
+tube_struct;
+
+static int tube_obs(void *arg, const arb_t t0, const arb_t t1, arb_srcptr B, arb_srcptr s1)
+{
+    tube_struct *T = arg;
+    (void) s1;
+    if (T->n == T->cap)
+    {
+        long nc = T->cap ? 2 * T->cap : 1024;
+        arb_ptr nv = _arb_vec_init(6 * nc);
+        for (long i = 0; i < 6 * T->n; i++)
+            arb_swap(nv + i, T->v + i);
+        if (T->v)
+            _arb_vec_clear(T->v, 6 * T->cap);
+        T->v = nv;
+        T->cap = nc;
+    }
+    arb_ptr r = T->v + 6 * T->n++;
+    arb_set(r + 0, t0);
+    arb_set(r + 1, t1);
+    for (int i = 0; i < 4; i++)
+        arb_set(r + 2 + i, B + i);
+    return 0;
+}
+
+static slong ball_digits = 17;   /* digits of printed midpoints (more at higher --prec) */
+
+/* "mid +/- rad" (text), "\"name\": \"mid\", \"name_radius\": \"rad\"" (json), or "mid,rad" (csv) */
+static void put_ball(FILE *fp, const char *name, const arb_t x, int style)
+{
+    char *m = NULL, *r = NULL;
+    foilx_arb_get_strs(&m, &r, x, ball_digits);
+    if (style == 1)
+        fprintf(fp, "\"%s\": \"%s\", \"%s_radius\": \"%s\"", name, m, name, r);
+    else if (style == 2)
+        fprintf(fp, "%s,%s", m, r);
+    else
+        fprintf(fp, "%s = %s +/- %s", name, m, r);
+    flint_free(m);
+    flint_free(r);
+}
+
+typedef struct
+{
+    const tube_struct *T;
+    const char *hdr;
+}
+tube_out_struct;
+
+static void tube_write_csv(FILE *fp, void *data)
+{
+    const tube_out_struct *w = data;
+    fputs(w->hdr, fp);
+    fprintf(fp, "# the solutions from every start of the x0 ball over [t0, t1] lie in the box (x, y, px, py);\n"
+                "# the union covers the first half (brake) or quarter (mirror) of the orbit, the rest is its mirror image\n");
+    fprintf(fp, "step,t0,t1,x,x_rad,y,y_rad,px,px_rad,py,py_rad\n");
+    for (long k = 0; k < w->T->n; k++)
+    {
+        arb_srcptr r = w->T->v + 6 * k;
+        char *a = foilx_arb_mid_str(r + 0, 30), *b = foilx_arb_mid_str(r + 1, 30);
+        fprintf(fp, "%ld,%s,%s", k, a, b);   /* exact dyadic times, shown rounded */
+        flint_free(a);
+        flint_free(b);
+        for (int i = 0; i < 4; i++)
+        {
+            fputc(',', fp);
+            put_ball(fp, "", r + 2 + i, 2);
+        }
+        fputc('\n', fp);
+    }
+}
+
+static int certify_run(cli_t c, const foilx_params_t p)
+{
+    fmpq_t qy;
+    arb_t y0;
+    double yd, xg = 0, tg = 0, w[2] = { -5, 5 };
+    long prec;
+    const char *kind_s;
+    int status = 2, json = cli_has(c, "json");
+    tube_struct tube = { NULL, 0, 0 };
+    dyn_valid_periodic_result_t res;
+    dyn_manifold_point_struct pt;
+    memset(&pt, 0, sizeof pt);
+    fmpq_init(qy);
+    arb_init(y0);
+    dyn_valid_periodic_result_init(res);
+    if (cli_has(c, "out") || cli_has(c, "out-period"))
+    {
+        cli_error(c, "--out and --out-period are not available with --certify (use --csv for the tube)");
+        goto out;
+    }
+    if (!cli_has(c, "y0"))
+    {
+        cli_error(c, "--certify needs --y0 (the line of rest starts)");
+        goto out;
+    }
+    if (!cli_rational(qy, c, "y0", NULL) || !cli_q_double(&yd, c, "y0", cli_str(c, "y0", ""), qy)
+        || (cli_has(c, "x0") && !dyn_cli_number(&xg, c, "x0", NULL)) || !cli_range_d(w, w + 1, c, "x", "-5:5")
+        || !cli_choice(&kind_s, c, "kind", "auto", "auto|brake|mirror") || !cli_long(&prec, c, "prec", 64, 64, 256))
+        goto out;
+    const char *csv = cli_has(c, "csv") ? cli_str(c, "csv", NULL) : NULL;
+    if (csv != NULL && strcmp(csv, "-"))
+    {
+        const char *paths[1] = { csv };
+        const char *what[1] = { "--csv" };
+        if (!cli_outputs(c, 1, paths, what))
+            goto out;
+    }
+    arb_set_fmpq(y0, qy, 2 * prec + 64);
+    ball_digits = prec > 64 ? (slong) (prec * 0.30103) - 2 : 17;
+    status = 1;
+    model_d_t M;
+    model_d_init(M, p);
+    dyn_periodic_opts_t po;
+    dyn_periodic_opts_init(po);
+    double t0 = foilx_wall_seconds();
+    /* the floating-point guess (heuristic; the proof does not depend on it) */
+    int kind = !strcmp(kind_s, "brake") ? 1 : (!strcmp(kind_s, "mirror") ? 2 : 0), have_bd = 0;
+    const char *guess_fail = NULL;
+    double res_f = 0;
+    if (!cli_has(c, "x0"))
+    {
+        dyn_opts_t io;
+        dyn_opts_init(io);
+        io->tmax = 400;
+        if (dyn_manifold_fig5_line(&pt, M, yd, w[0], w[1], 200, 1e-10, io, po) != 0)
+            guess_fail = "no left/right boundary found on the line in the --x window: no guess";
+        else
+        {
+            have_bd = 1;
+            xg = pt.x_boundary;
+        }
+    }
+    double tn = 0, pm = 1, x = xg, t = 0;
+    if (guess_fail == NULL && dyn_periodic_d_next_rest(&tn, &pm, M, xg, yd, 1.0, 400, po) != 0)
+        guess_fail = "the rest start has no minimum of |p| before t = 400 (no return to rest, e.g. an equilibrium or a fall): no guess";
+    /* the manifold's rule: p returns to ~0 -> brake, else the first minimum is the axis crossing */
+    int found = 0;
+    if (guess_fail != NULL)
+        found = 1;   /* nothing to refine */
+    else if (kind != 2 && (kind == 1 || pm < 1e-2))
+    {
+        t = tn;
+        found = dyn_periodic_d_brake_on_line(&x, &t, &res_f, M, yd, po) == 0;
+        if (found)
+            kind = 1;
+    }
+    if (!found && kind != 1)
+    {
+        x = xg;
+        t = pm < 1e-2 ? 0.5 * tn : tn;
+        found = dyn_periodic_d_brake_mirror_on_line(&x, &t, &res_f, M, yd, po) == 0;
+        if (found)
+            kind = 2;
+    }
+    if (!found)
+    {
+        x = xg;
+        t = kind == 2 ? (pm < 1e-2 ? 0.5 * tn : tn) : tn;   /* Newton failed: try the raw guess */
+        if (kind == 0)
+            kind = pm < 1e-2 ? 1 : 2;
+    }
+    tg = t;
+    dyn_valid_periodic_opts_t o;
+    dyn_valid_periodic_opts_init(o);
+    o->v.prec = prec;
+    if (prec > 64)
+    {
+        o->v.order = 20 + (prec - 64) / 6;
+        o->v.step_tol = ldexp(1.0, -(int) (0.73 * prec));
+    }
+    dyn_valid_periodic_kind vk = kind == 2 ? DYN_VALID_BRAKE_MIRROR : DYN_VALID_BRAKE;
+    int proven = 0;
+    if (guess_fail != NULL)
+        res->reason = guess_fail;
+    else
+        proven = dyn_valid_periodic_prove(res, p, y0, x, tg, vk, o, tube_obs, &tube);
+    double secs = foilx_wall_seconds() - t0;
+    char hdr[1024];
+    snprintf(hdr, sizeof hdr,
+             "# foilx periodic --certify: %s; Krawczyk on the reversor equations, validated Lohner integration of the\n"
+             "# state and one tangent vector (order %ld, %ld bits); a=%s q1=%s q2=%s R=%s rho=%s m=%s, line y0 = %s (exact)\n",
+             proven ? "CERTIFIED" : "NOT PROVEN", (long) o->v.order, prec, p->a_text, p->q1_text, p->q2_text, p->R_text,
+             p->rho_text, p->m_text, cli_str(c, "y0", ""));
+    if (proven && csv != NULL)
+    {
+        tube_out_struct tw = { &tube, hdr };
+        const dyn_cli_writers wr = { tube_write_csv, NULL, NULL, &tw };
+        int ws = dyn_cli_write_group(c, NULL, csv, NULL, &wr);
+        if (ws != 0)
+        {
+            status = ws;
+            goto out;
+        }
+    }
+    FILE *fp = (csv != NULL && !strcmp(csv, "-")) ? stderr : stdout;
+    const char *kn = dyn_valid_periodic_kind_name(vk);
+    /* the boundary point (floating point bisection) against the certified turning point */
+    arb_t bd, dist;
+    arb_init(bd);
+    arb_init(dist);
+    int bd_in = 0;
+    if (have_bd && proven)
+    {
+        arb_set_d(bd, pt.x_boundary);
+        mag_set_d(arb_radref(bd), 0.5 * pt.bracket);
+        bd_in = arb_overlaps(bd, res->x0);
+        arb_sub(dist, bd, res->x0, 128);
+        arb_abs(dist, dist);
+    }
+    if (json)
+    {
+        fprintf(fp, "{\"command\": \"periodic --certify\", \"certified\": %s, \"kind\": \"%s\", \"reason\": ",
+                proven ? "true" : "false", kn);
+        if (res->reason)
+            foilx_json_string(fp, res->reason);
+        else
+            fprintf(fp, "null");
+        fprintf(fp, ",\n  \"parameters\": {\"a\": \"%s\", \"q1\": \"%s\", \"q2\": \"%s\", \"R\": \"%s\", "
+                    "\"rho\": \"%s\", \"m\": \"%s\"}, \"y0\": ", p->a_text, p->q1_text, p->q2_text, p->R_text,
+                p->rho_text, p->m_text);
+        foilx_json_string(fp, cli_str(c, "y0", ""));
+        fprintf(fp, ", \"guess\": {\"x0\": %.17g, \"tau\": %.17g, \"float_residual\": %.3e},\n  ", x, tg, res_f);
+        if (proven)
+        {
+            put_ball(fp, "x0", res->x0, 1);
+            fprintf(fp, ", ");
+            put_ball(fp, "tau", res->tau, 1);
+            fprintf(fp, ", ");
+            put_ball(fp, "period", res->T, 1);
+            fprintf(fp, ", ");
+            put_ball(fp, "energy", res->E, 1);
+            fprintf(fp, ",\n  \"start_box\": {");
+            put_ball(fp, "x", res->x0, 1);
+            fprintf(fp, ", ");
+            put_ball(fp, "y", res->y0, 1);
+            fprintf(fp, ", \"px\": \"0\", \"py\": \"0\"},\n  \"%s\": {", vk == DYN_VALID_BRAKE ? "turning_point_2" : "axis_crossing");
+            static const char *sn[4] = { "x", "y", "px", "py" };
+            for (int i = 0; i < 4; i++)
+            {
+                put_ball(fp, sn[i], res->ret + i, 1);
+                fprintf(fp, i < 3 ? ", " : "},\n  ");
+            }
+            if (have_bd)
+            {
+                fprintf(fp, "\"boundary\": {\"x\": %.17g, \"bracket\": %.3e, \"contains_turning_point\": %s, ", pt.x_boundary,
+                        pt.bracket, bd_in ? "true" : "false");
+                put_ball(fp, "distance", dist, 1);
+                fprintf(fp, "},\n  ");
+            }
+            fprintf(fp, "\"krawczyk_radius\": %.3e, \"tube_steps\": %ld, \"tube_radius\": %.3e, ", res->r, tube.n,
+                    res->tube_rad);
+        }
+        fprintf(fp, "\"steps\": %ld, \"prec\": %ld, \"order\": %ld, \"seconds\": %.3f}\n", res->nsteps, prec,
+                (long) o->v.order, secs);
+    }
+    else
+    {
+        fputs(hdr, fp);
+        fprintf(fp, "guess (floating point): x0 = %.17g, %s = %.17g (Newton residual %.3e)\n", x,
+                vk == DYN_VALID_BRAKE ? "half period" : "quarter period", tg, res_f);
+        if (!proven)
+            fprintf(fp, "NOT PROVEN: %s\n", res->reason ? res->reason : "?");
+        else
+        {
+            fprintf(fp, "proven: a unique %s orbit with the rest start (x0, y0) for x0 in the box below, period %s\n",
+                    kn, vk == DYN_VALID_BRAKE ? "2 tau (p = 0 at t = 0 and tau)" : "4 tau (y = p_x = 0 at tau, symmetric under y -> -y)");
+            fprintf(fp, "  ");
+            put_ball(fp, "x0", res->x0, 0);
+            fprintf(fp, "\n  ");
+            put_ball(fp, "tau", res->tau, 0);
+            fprintf(fp, "\n  ");
+            put_ball(fp, "period", res->T, 0);
+            fprintf(fp, "\n  ");
+            put_ball(fp, "energy", res->E, 0);
+            fprintf(fp, "\nturning points: (x0, y0)%s and\n", vk == DYN_VALID_BRAKE ? "" : ", (x0, -y0); axis crossing at tau");
+            static const char *sn[4] = { "x", "y", "px", "py" };
+            for (int i = 0; i < 4; i++)
+            {
+                fprintf(fp, "  ");
+                put_ball(fp, sn[i], res->ret + i, 0);
+                fprintf(fp, "\n");
+            }
+            if (have_bd)
+            {
+                fprintf(fp, "Fig. 5 boundary on the line (floating point bisection): x = %.17g, bracket %.3e; ", pt.x_boundary,
+                        pt.bracket);
+                char *m = NULL, *r = NULL;
+                foilx_arb_get_strs(&m, &r, dist, 3);
+                fprintf(fp, "%s the certified x0 (distance %s +/- %s)\n", bd_in ? "the bracket contains" : "the bracket misses",
+                        m, r);
+                flint_free(m);
+                flint_free(r);
+            }
+            fprintf(fp, "Krawczyk box radius (relative) %.3e; tube: %ld step enclosures, largest radius %.3e\n", res->r,
+                    tube.n, res->tube_rad);
+        }
+        fprintf(fp, "steps: %ld validated, %.3f s\n", res->nsteps, secs);
+        if (proven && csv && strcmp(csv, "-"))
+            fprintf(fp, "csv: %s\n", csv);
+    }
+    arb_clear(bd);
+    arb_clear(dist);
+    status = proven ? 0 : 1;
+out:
+    if (tube.v)
+        _arb_vec_clear(tube.v, 6 * tube.cap);
+    dyn_valid_periodic_result_clear(res);
+    arb_clear(y0);
+    fmpq_clear(qy);
+    return status;
+}
+
 int cmd_periodic(int argc, char **argv)
 {
     cli_t c;
@@ -252,6 +593,12 @@ int cmd_periodic(int argc, char **argv)
     if (st)
         return st == 1 ? 0 : st;
     foilx_params_init(p);
+    if (cli_has(c, "certify"))
+    {
+        status = cli_params(p, c) ? certify_run(c, p) : 2;
+        foilx_params_clear(p);
+        return status;
+    }
     dyn_periodic_family_opts_t fo;
     dyn_periodic_family_opts_init(fo);
     poly_equilibria_t eq;

@@ -212,17 +212,20 @@ int dyn_valid_periodic_prove(dyn_valid_periodic_result_t res, const foilx_params
             mag_zero(arb_radref(e));   /* C is any exact matrix: its midpoint */
         }
         double dn = 0;
+        int noise = 1;   /* the correction is below the width of G(m): Newton is done */
         for (int i = 0; i < 2; i++)
         {
             arb_dot(d + i, NULL, 0, arb_mat_entry(C, i, 0), 1, G, 1, 2, prec);
             dn = fmax(dn, ubd(d + i) / (1 + fabs(arf_get_d(m[i], ARF_RND_NEAR))));
+            if (arf_cmpabs_mag(arb_midref(d + i), arb_radref(d + i)) > 0)
+                noise = 0;
         }
         if (!isfinite(dn))
         {
             res->reason = "Newton correction not finite";
             goto done;
         }
-        if (it >= o->newton_iters || dn < ldexp(1.0, -(int) prec + 12))
+        if (it >= o->newton_iters || noise || dn < ldexp(1.0, -(int) prec + 12))
             break;
         for (int i = 0; i < 2; i++)
         {
