@@ -269,13 +269,18 @@ typedef struct
 {
     arb_ptr v;
     long n, cap;
+    double rad_end, rad_step;   /* largest radius of the state boxes at the step ends / of the step enclosures */
 }
 tube_struct;
 
 static int tube_obs(void *arg, const arb_t t0, const arb_t t1, arb_srcptr B, arb_srcptr s1)
 {
     tube_struct *T = arg;
-    (void) s1;
+    for (int i = 0; i < 4; i++)
+    {
+        T->rad_end = fmax(T->rad_end, mag_get_d(arb_radref(s1 + i)));
+        T->rad_step = fmax(T->rad_step, mag_get_d(arb_radref(B + i)));
+    }
     if (T->n == T->cap)
     {
         long nc = T->cap ? 2 * T->cap : 1024;
@@ -350,7 +355,7 @@ static int certify_run(cli_t c, const foilx_params_t p)
     long prec;
     const char *kind_s;
     int status = 2, json = cli_has(c, "json");
-    tube_struct tube = { NULL, 0, 0 };
+    tube_struct tube = { NULL, 0, 0, 0, 0 };
     dyn_valid_periodic_result_t res;
     dyn_manifold_point_struct pt;
     memset(&pt, 0, sizeof pt);
@@ -521,8 +526,8 @@ static int certify_run(cli_t c, const foilx_params_t p)
                 put_ball(fp, "distance", dist, 1);
                 fprintf(fp, "},\n  ");
             }
-            fprintf(fp, "\"krawczyk_radius\": %.3e, \"tube_steps\": %ld, \"tube_radius\": %.3e, ", res->r, tube.n,
-                    res->tube_rad);
+            fprintf(fp, "\"krawczyk_radius\": %.3e, \"tube_steps\": %ld, \"tube_step_radius\": %.3e, "
+                        "\"tube_end_radius\": %.3e, ", res->r, tube.n, tube.rad_step, tube.rad_end);
         }
         fprintf(fp, "\"steps\": %ld, \"prec\": %ld, \"order\": %ld, \"seconds\": %.3f}\n", res->nsteps, prec,
                 (long) o->v.order, secs);
@@ -546,7 +551,8 @@ static int certify_run(cli_t c, const foilx_params_t p)
             put_ball(fp, "period", res->T, 0);
             fprintf(fp, "\n  ");
             put_ball(fp, "energy", res->E, 0);
-            fprintf(fp, "\nturning points: (x0, y0)%s and\n", vk == DYN_VALID_BRAKE ? "" : ", (x0, -y0); axis crossing at tau");
+            fprintf(fp, "\n%s\n", vk == DYN_VALID_BRAKE ? "turning points: (x0, y0) and, at tau, the state box"
+                                                      : "turning points: (x0, +-y0); at tau, the axis crossing, state box");
             static const char *sn[4] = { "x", "y", "px", "py" };
             for (int i = 0; i < 4; i++)
             {
@@ -565,8 +571,9 @@ static int certify_run(cli_t c, const foilx_params_t p)
                 flint_free(m);
                 flint_free(r);
             }
-            fprintf(fp, "Krawczyk box radius (relative) %.3e; tube: %ld step enclosures, largest radius %.3e\n", res->r,
-                    tube.n, res->tube_rad);
+            fprintf(fp, "Krawczyk box radius (relative) %.3e; tube: %ld step enclosures (largest radius %.3e: the motion\n"
+                        "  within a step), state boxes at the step ends of radius <= %.3e\n", res->r, tube.n, tube.rad_step,
+                    tube.rad_end);
         }
         fprintf(fp, "steps: %ld validated, %.3f s\n", res->nsteps, secs);
         if (proven && csv && strcmp(csv, "-"))

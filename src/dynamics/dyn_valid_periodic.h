@@ -85,7 +85,7 @@ typedef struct
     arb_struct dg[4];        /* DG(X) row-major (dG_1/dx0, dG_1/dt, dG_2/dx0, dG_2/dt), for tests */
     double shift;            /* largest relative Newton correction of the guess */
     double r;                /* the relative box radius that succeeded (or the last tried) */
-    double tube_rad;         /* largest state radius along the final (tube) run */
+    double tube_rad;         /* largest radius of a state box or step enclosure along the tube run */
     long nsteps;             /* validated steps of all runs */
 }
 dyn_valid_periodic_result_struct;
