@@ -3,22 +3,8 @@
 # value, no file left), a short family as text, JSON and CSV with the first
 # period against 2 pi/omega printed by the command, and one line of the
 # Fig. 5 comparison with the boundary and the brake point within 1e-9.
-set -u
 foilx=$1
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-check() { d=$1; shift; if "$@"; then :; else echo "FAIL: $d" >&2; fail=1; fi; }
-bad() {
-    d=$1; word=$2; shift 2
-    (cd "$tmp" && "$foilx" "$@" > out.txt 2> err.txt); st=$?
-    check "$d: exit 2 (got $st)" [ $st = 2 ]
-    check "$d: one line on stderr" [ "$(wc -l < "$tmp/err.txt")" = 1 ]
-    check "$d: names '$word'" grep -q -- "$word" "$tmp/err.txt"
-    left=$(ls "$tmp" | grep -v -e '^out.txt$' -e '^err.txt$' | head -1)
-    check "$d: no file left ($left)" [ -z "$left" ]
-    rm -f "$tmp/out.txt" "$tmp/err.txt"
-}
+. "$2/tests/cli/lib.sh"
 bad "periodic members 0" "members" periodic --members 0 --csv p.csv
 bad "periodic members too many" "members" periodic --members 100000 --csv p.csv
 bad "periodic maximum has no centre" "saddle-saddle" periodic --eq 1 --csv p.csv

@@ -3,12 +3,8 @@
 # mirror-symmetric orbit through y = 3 proven (exit 0), their turning points
 # inside the brackets traced independently by foilx boundary, the tube CSV,
 # JSON, a refused proof (exit 1, no CSV) and bad input (exit 2, no output).
-set -u
 foilx=$1
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-check() { d=$1; shift; if "$@"; then :; else echo "FAIL: $d" >&2; fail=1; fi; }
+. "$2/tests/cli/lib.sh"
 
 "$foilx" periodic --certify --y0 1.8 --csv "$tmp/t.csv" > "$tmp/a.txt"
 check "y = 1.8 exit 0" [ $? = 0 ]
@@ -44,12 +40,10 @@ check "wrong kind exit 1" [ $? = 1 ]
 check "wrong kind reason" grep -q "^NOT PROVEN: " "$tmp/n.txt"
 check "no csv when not proven" [ ! -e "$tmp/n.csv" ]
 
-# bad input: exit 2, one line, no output
-for args in "--y0 abc" "--y0 1.8 --prec 32" "--y0 1.8 --kind loop" "--y0 1.8 --out $tmp/o.png" "--x0 1"; do
-    "$foilx" periodic --certify $args --csv "$tmp/e.csv" > "$tmp/e.txt" 2> "$tmp/e.err"
-    check "bad input ($args) exit 2" [ $? = 2 ]
-    check "bad input ($args) one line" [ "$(wc -l < "$tmp/e.err")" = 1 ]
-    check "bad input ($args) no output" [ ! -s "$tmp/e.txt" ]
-    check "bad input ($args) no csv" [ ! -e "$tmp/e.csv" ]
-done
+# bad input: exit 2, one line naming the value, no output, no file
+bad "certify y0 not rational" "'abc'" periodic --certify --y0 abc --csv e.csv
+bad "certify prec out of range" "--prec 32" periodic --certify --y0 1.8 --prec 32 --csv e.csv
+bad "certify unknown kind" "'loop'" periodic --certify --y0 1.8 --kind loop --csv e.csv
+bad "certify with a figure" "--out" periodic --certify --y0 1.8 --out o.png --csv e.csv
+bad "certify without y0" "--y0" periodic --certify --x0 1 --csv e.csv
 exit $fail
