@@ -91,6 +91,20 @@ if(OpenMP_C_FOUND)
 endif()
 set(FOILX_PRIVATE_LIBS ${FOILX_CALCIUM_LIBS} ${FOILX_GSL_LIBS} ${FOILX_OMP_LIBS})
 
+# The symbolic system, derived at build time by the library's own code
+# (poly/gen/gen_system.c) and compiled in as data (start-up, issue 13).
+add_executable(foilx_gen_system poly/gen/gen_system.c poly/gen/no_embedded.c
+  poly/poly_system.c poly/poly_system_embedded.c poly/poly_ratfunc.c src/model/params.c)
+target_include_directories(foilx_gen_system PRIVATE poly src/model)
+target_link_libraries(foilx_gen_system PRIVATE ${FOILX_BASE_LIBS})
+set(FOILX_SYSTEM_DATA ${CMAKE_CURRENT_BINARY_DIR}/generated/poly_system_data.c)
+add_custom_command(OUTPUT ${FOILX_SYSTEM_DATA}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND foilx_gen_system ${FOILX_SYSTEM_DATA}
+  DEPENDS foilx_gen_system
+  COMMENT "Deriving the symbolic system (poly/gen/gen_system.c)")
+list(APPEND FOILX_LIB_SOURCES ${FOILX_SYSTEM_DATA})
+
 # One compilation of the modules, position independent, every name hidden
 # but the FOILX_API ones; the static and the shared libraries share it.
 add_library(foilx_objs OBJECT ${FOILX_LIB_SOURCES})

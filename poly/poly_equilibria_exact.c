@@ -9,7 +9,6 @@
    resultants of the cleared system (P, G) (prep_resultants) and the exact
    roots of the cleared system on the contact circles (prep_circle_roots). */
 #include <stdio.h>
-#include <stdatomic.h>
 #include <flint/fmpz_mpoly.h>
 #include <flint/fmpz_poly_factor.h>
 #include "poly_equilibria_internal.h"
@@ -66,8 +65,6 @@ static void geometric_poly(fmpz_poly_t r, const foilx_params_t p, int s, int cir
     fmpq_poly_clear(t); fmpq_poly_clear(u);
 }
 
-static atomic_long solve_calls = 0;
-
 void poly_eq_prep_clear(prep_struct *W)
 {
     poly_system_clear(W->S);
@@ -95,14 +92,11 @@ static void prep_system(prep_struct *W, const foilx_params_t p)
 {
     fmpq_mpoly_t gy, y;
 
-    /* The first call of a process derives the numeric system directly (cheaper
-       than deriving the symbolic one); later calls use the symbolic derivation,
-       made once and specialised (poly_system_init_params_fast). Both give the
-       same canonical system (tests/t_poly_system.c). */
-    if (atomic_fetch_add(&solve_calls, 1) == 0)
-        poly_system_init_params(W->S, p);
-    else
-        poly_system_init_params_fast(W->S, p);
+    /* Every call specialises the symbolic system, which is embedded at build
+       time (poly_system_data.h), so the first call of a process costs what
+       the others do. poly_system_init_params, the direct derivation, stays
+       the reference (tests/t_poly_system.c: same canonical system). */
+    poly_system_init_params_fast(W->S, p);
     poly_bivar_init(W->P);
     poly_bivar_init(W->G);
     W->lp = NULL; W->nlp = 0;

@@ -6,6 +6,7 @@
 #include <flint/fmpq_vec.h>
 #include <flint/fmpz_vec.h>
 #include "poly_system.h"
+#include "poly_system_data.h"
 
 static const char *var_names[6] = { "x", "y", "a", "q1", "q2", "R" };
 
@@ -360,7 +361,7 @@ int poly_system_get_fmpq_poly_x(fmpq_poly_t res, const fmpq_mpoly_t f, const pol
 static pthread_mutex_t cache_lock = PTHREAD_MUTEX_INITIALIZER;
 static int cache_have = 0, cache_atexit = 0;
 static poly_system_t cache_sym;
-static slong cache_ex[8], cache_ey[8];   /* exponent of each den factor in den_x, den_y */
+static slong cache_ex[POLY_DATA_MAX_FACTORS], cache_ey[POLY_DATA_MAX_FACTORS];   /* exponent of each den factor in den_x, den_y */
 
 void poly_system_cache_clear(void)
 {
@@ -391,19 +392,31 @@ static slong multiplicity(const fmpq_mpoly_t f, const fmpq_mpoly_t d, const fmpq
     return e;
 }
 
+void poly_system_den_exponents(slong *ex, slong *ey, const poly_system_t S)
+{
+    for (slong k = 0; k < S->den_factors->num; k++)
+    {
+        ex[k] = multiplicity(S->ux->den, S->den_factors->poly + k, S->ctx);
+        ey[k] = multiplicity(S->uy->den, S->den_factors->poly + k, S->ctx);
+    }
+}
+
 const poly_system_struct *poly_system_symbolic_shared(void)
 {
     pthread_mutex_lock(&cache_lock);
     if (!cache_have)
     {
-        poly_system_init_symbolic(cache_sym);
-        if (cache_sym->den_factors->num > 8 || !fmpq_is_one(cache_sym->den_factors->constant))
-            flint_abort();   /* the symbolic denominator is D1 D2 (D1-R^2)(D2-R^2) N3 */
-        for (slong k = 0; k < cache_sym->den_factors->num; k++)
+        /* the system written at build time by this file's own derivation
+           (poly/gen/gen_system.c); derived here only if none is embedded */
+        if (!poly_system_init_symbolic_embedded(cache_sym, cache_ex, cache_ey))
         {
-            cache_ex[k] = multiplicity(cache_sym->ux->den, cache_sym->den_factors->poly + k, cache_sym->ctx);
-            cache_ey[k] = multiplicity(cache_sym->uy->den, cache_sym->den_factors->poly + k, cache_sym->ctx);
+            poly_system_init_symbolic(cache_sym);
+            if (cache_sym->den_factors->num > POLY_DATA_MAX_FACTORS)
+                flint_abort();
+            poly_system_den_exponents(cache_ex, cache_ey, cache_sym);
         }
+        if (cache_sym->den_factors->num > POLY_DATA_MAX_FACTORS || !fmpq_is_one(cache_sym->den_factors->constant))
+            flint_abort();   /* the symbolic denominator is D1 D2 (D1-R^2)(D2-R^2) N3 */
         cache_have = 1;
         if (!cache_atexit && atexit(cache_at_exit) == 0)
             cache_atexit = 1;

@@ -7,13 +7,17 @@
      D2 - R^2 (each vanishing on the expected set) and one quartic;
    - the invariant line: line/line_den equals px(x,0)/den(x,0);
    - the symbolic system specialised equals the numeric one as rational
-     functions (cross-multiplied). */
+     functions (cross-multiplied);
+   - the symbolic system embedded at build time (poly_system_data.h) equals
+     the one derived here at run time, field by field, and is what
+     poly_system_symbolic_shared serves. */
 #include <math.h>
 #include <flint/flint.h>
 #include "harness.h"
 #include "harness_params.h"
 #include "model.h"
 #include "poly_system.h"
+#include "poly_system_data.h"
 
 static void describe(char *buf, size_t n, const foilx_params_t p)
 {
@@ -50,6 +54,43 @@ int main(void)
                && poly_system_degree_xy(Ssym->line, Ssym) == 5,
                "symbolic degrees %ld %ld %ld", poly_system_degree_xy(Ssym->px, Ssym),
                poly_system_degree_xy(Ssym->g, Ssym), poly_system_degree_xy(Ssym->line, Ssym));
+
+    /* the embedded system is the derived one, exactly (they cannot drift) */
+    {
+        poly_system_t E;
+        slong ex[POLY_DATA_MAX_FACTORS], ey[POLY_DATA_MAX_FACTORS], dx[POLY_DATA_MAX_FACTORS], dy[POLY_DATA_MAX_FACTORS];
+        int have = poly_system_init_symbolic_embedded(E, ex, ey);
+        TEST_CHECK(have, "no symbolic system embedded in the library");
+        if (have)
+        {
+            const poly_system_struct *C = poly_system_symbolic_shared();
+            TEST_CHECK(C->den_factors->num <= POLY_DATA_MAX_FACTORS, "%ld factors", C->den_factors->num);
+            poly_system_den_exponents(dx, dy, Ssym);
+            const fmpq_mpoly_struct *a[10] = { E->px, E->py, E->den, E->g, E->line, E->line_den,
+                                               E->ux->num, E->ux->den, E->uy->num, E->uy->den };
+            const fmpq_mpoly_struct *b[10] = { Ssym->px, Ssym->py, Ssym->den, Ssym->g, Ssym->line,
+                                               Ssym->line_den, Ssym->ux->num, Ssym->ux->den,
+                                               Ssym->uy->num, Ssym->uy->den };
+            const fmpq_mpoly_struct *c[10] = { C->px, C->py, C->den, C->g, C->line, C->line_den,
+                                               C->ux->num, C->ux->den, C->uy->num, C->uy->den };
+            for (int i = 0; i < 10; i++)
+            {
+                TEST_CHECK(fmpq_mpoly_equal(a[i], b[i], Ssym->ctx) && fmpq_mpoly_length(a[i], E->ctx) > 0,
+                           "embedded field %d differs from the derived one", i);
+                TEST_CHECK(fmpq_mpoly_equal(c[i], b[i], Ssym->ctx), "shared field %d differs from the derived one", i);
+            }
+            TEST_CHECK(E->den_factors->num == Ssym->den_factors->num
+                       && fmpq_equal(E->den_factors->constant, Ssym->den_factors->constant),
+                       "embedded factors: %ld, derived %ld", E->den_factors->num, Ssym->den_factors->num);
+            for (slong k = 0; k < E->den_factors->num && k < Ssym->den_factors->num; k++)
+                TEST_CHECK(fmpq_mpoly_equal(E->den_factors->poly + k, Ssym->den_factors->poly + k, Ssym->ctx)
+                           && fmpz_equal(E->den_factors->exp + k, Ssym->den_factors->exp + k)
+                           && ex[k] == dx[k] && ey[k] == dy[k],
+                           "embedded factor %ld differs (exponents %ld %ld, derived %ld %ld)", k, ex[k], ey[k],
+                           dx[k], dy[k]);
+            poly_system_clear(E);
+        }
+    }
 
     for (long iter = 0; iter < TEST_ITERS(60); iter++)
     {

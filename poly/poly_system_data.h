@@ -1,0 +1,58 @@
+/* The symbolic system (poly_system_init_symbolic) as constant data, written
+   at build time by poly/gen/gen_system.c with the library's own derivation
+   and compiled into the library (build/generated/poly_system_data.c), so
+   that no process has to derive it (issue 13, start-up). Internal, not
+   installed. tests/poly/t_poly_system.c checks that the loaded system equals
+   the one derived at run time, field by field (exact equality). */
+#ifndef FOILX_POLY_SYSTEM_DATA_H
+#define FOILX_POLY_SYSTEM_DATA_H
+
+#include <stdint.h>
+#include "poly_system.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum { POLY_DATA_MAX_FACTORS = 8 };
+
+/* one fmpq_mpoly of the 6-variable context: content times a primitive
+   integer polynomial whose terms, in the context's (lex) order, are
+   coeff[i] x^exp[6i] y^exp[6i+1] a^... q1^... q2^... R^exp[6i+5] */
+typedef struct
+{
+    slong len;
+    const unsigned char *exp;
+    const int64_t *coeff;
+    const char *content;   /* fmpq in base 10 */
+}
+poly_system_data_poly;
+
+typedef struct
+{
+    int have;   /* 0: nothing embedded (the generator itself); derive at run time */
+    poly_system_data_poly px, py, den, g, line, line_den, ux_num, ux_den, uy_num, uy_den;
+    const char *factor_constant;
+    slong nfactors;
+    poly_system_data_poly factor[POLY_DATA_MAX_FACTORS];
+    slong factor_exp[POLY_DATA_MAX_FACTORS];
+    /* exponent of each factor in ux->den and uy->den (poly_system_den_exponents) */
+    slong ex[POLY_DATA_MAX_FACTORS], ey[POLY_DATA_MAX_FACTORS];
+}
+poly_system_data;
+
+extern const poly_system_data poly_system_embedded;
+
+/* S = the embedded symbolic system, ex/ey its denominator exponents; returns
+   0 (S untouched) if nothing is embedded. */
+int poly_system_init_symbolic_embedded(poly_system_t S, slong *ex, slong *ey);
+
+/* the exponents of each factor of S->den_factors in S->ux->den and
+   S->uy->den (exact divisions); S symbolic, at most POLY_DATA_MAX_FACTORS */
+void poly_system_den_exponents(slong *ex, slong *ey, const poly_system_t S);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
