@@ -266,15 +266,31 @@ static void prep_spurious_pieces(prep_struct *W, const foilx_params_t p, const f
 /* Off the axis: the squarefree factors of Res_Y(P, G) (W->rx, in x) and of
    Res_x(P, G) with the factor Y removed (W->ry, in Y). Returns 1, or 0 with
    W->undecided set when a resultant vanishes identically. */
-static int prep_resultants(prep_struct *W)
+static int prep_resultants(prep_struct *W, const foilx_params_t p)
 {
     fmpz_mpoly_ctx_t z;
     fmpz_mpoly_t Pz, Gz, r;
     fmpz_poly_t rp;
     int ok = 1;
+    fmpz_poly_init(rp);
+    {
+        /* the structure: the resultants embedded with a/R and k symbolic */
+        fmpz_poly_t rq;
+        fmpz_poly_init(rq);
+        if (poly_eq_resultants_embedded(rp, rq, W->P, W->G, p))
+        {
+            W->nrx = sqfree_parts(&W->rx, rp);
+            while (fmpz_poly_length(rq) > 0 && fmpz_is_zero(rq->coeffs + 0))
+                fmpz_poly_shift_right(rq, rq, 1);
+            W->nry = sqfree_parts(&W->ry, rq);
+            fmpz_poly_clear(rq);
+            fmpz_poly_clear(rp);
+            return 1;
+        }
+        fmpz_poly_clear(rq);
+    }
     fmpz_mpoly_ctx_init(z, 2, ORD_LEX);
     fmpz_mpoly_init(Pz, z); fmpz_mpoly_init(Gz, z); fmpz_mpoly_init(r, z);
-    fmpz_poly_init(rp);
     poly_bivar_get_fmpz_mpoly(Pz, W->P, z);
     poly_bivar_get_fmpz_mpoly(Gz, W->G, z);
     /* P and G have a nonconstant common factor iff one of the two
@@ -392,5 +408,5 @@ int poly_eq_prep_init(prep_struct *W, const foilx_params_t p)
         W->offaxis_none = 1;   /* G is a nonzero constant */
         return 1;
     }
-    return prep_resultants(W) && prep_circle_roots(W, p);
+    return prep_resultants(W, p) && prep_circle_roots(W, p);
 }

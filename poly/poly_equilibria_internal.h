@@ -159,6 +159,14 @@ void poly_eq_prep_clear(prep_struct *W);
 int poly_eq_attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_params_t p, slong prec,
                     char *reason, size_t rlen);
 
+/* Res_Y(P, G) (rx, in x) and Res_x(P, G) (ry, in Y), each primitive with a
+   positive leading coefficient, from the resultants embedded at build time
+   (poly_equilibria_res.c); returns 0 (rx, ry unspecified) when the exact
+   checks that make this valid fail or a resultant vanishes: the caller then
+   computes them per set. p: the parameters with (q1, q2) as given. */
+int poly_eq_resultants_embedded(fmpz_poly_t rx, fmpz_poly_t ry, const poly_bivar_t P, const poly_bivar_t G,
+                                const foilx_params_t p);
+
 #ifdef __cplusplus
 }
 #endif

@@ -43,6 +43,31 @@ poly_system_data;
 
 extern const poly_system_data poly_system_embedded;
 
+/* The cleared system with R = 1, q1 = 1, q2 = k (a, k symbolic; Y = y^2) and
+   its two resultants, for poly_equilibria_res.c. One integer polynomial in
+   four variables (u, v, a, k): term i has exponents exp[4i .. 4i+3] and its
+   coefficient is read from limbs in turn: a header word (bit 63 the sign,
+   the rest the number n of limbs), then n limbs (least significant first). */
+typedef struct
+{
+    slong len;
+    const unsigned char *exp;
+    const uint64_t *limbs;
+}
+poly_strip_data_poly;
+
+typedef struct
+{
+    int have;
+    /* P(x, Y, a, k) = num(dU/dx), G(x, Y, a, k) = num(dU/dy)/y (primitive),
+       ResY(x, 0, a, k) = Res_Y(P, G), ResX(0, Y, a, k) = Res_x(P, G) */
+    poly_strip_data_poly P, G, ResY, ResX;
+    slong degx_P, degY_P, degx_G, degY_G;   /* as polynomials in x, Y over Q(a, k) */
+}
+poly_strip_data;
+
+extern const poly_strip_data poly_strip_embedded;
+
 /* S = the embedded symbolic system, ex/ey its denominator exponents; returns
    0 (S untouched) if nothing is embedded. */
 int poly_system_init_symbolic_embedded(poly_system_t S, slong *ex, slong *ey);

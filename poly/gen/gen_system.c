@@ -6,7 +6,124 @@
 #include <stdlib.h>
 #include <stdint.h>
 #include <flint/fmpq.h>
+#include <flint/fmpz_mpoly.h>
+#include <flint/fmpz_vec.h>
 #include "poly_system_data.h"
+
+/* f(x, y, a, q1, q2, R) -> f(x, y, a, 1, k, 1) in (x, y, a, k), then y^2 -> Y,
+   made primitive with a positive leading coefficient */
+static int strip_poly(fmpz_mpoly_t res, const fmpq_mpoly_t f, const poly_system_t S, const fmpz_mpoly_ctx_t zc)
+{
+    fmpq_mpoly_ctx_t qc;
+    fmpq_mpoly_t t;
+    fmpq_t c;
+    ulong e[6], ex[4];
+    int ok = 1;
+    fmpq_mpoly_ctx_init(qc, 4, ORD_LEX);
+    fmpq_mpoly_init(t, qc);
+    fmpq_init(c);
+    for (slong i = 0; i < fmpq_mpoly_length(f, S->ctx); i++)
+    {
+        fmpq_mpoly_get_term_exp_ui(e, f, i, S->ctx);
+        fmpq_mpoly_get_term_coeff_fmpq(c, f, i, S->ctx);
+        ok &= e[POLY_VAR_Y] % 2 == 0;
+        ex[0] = e[POLY_VAR_X]; ex[1] = e[POLY_VAR_Y] / 2; ex[2] = e[POLY_VAR_A]; ex[3] = e[POLY_VAR_Q2];
+        fmpq_mpoly_push_term_fmpq_ui(t, c, ex, qc);
+    }
+    fmpq_mpoly_sort_terms(t, qc);
+    fmpq_mpoly_combine_like_terms(t, qc);
+    fmpq_mpoly_make_monic(t, t, qc);
+    fmpz_mpoly_set(res, t->zpoly, zc);
+    fmpq_mpoly_clear(t, qc);
+    fmpq_clear(c);
+    fmpq_mpoly_ctx_clear(qc);
+    return ok;
+}
+
+static void write_strip(FILE *out, const char *name, const fmpz_mpoly_t f, const fmpz_mpoly_ctx_t zc)
+{
+    slong n = fmpz_mpoly_length(f, zc);
+    ulong e[4];
+    fprintf(out, "static const unsigned char %s_exp[] = {", name);
+    for (slong i = 0; i < n; i++)
+    {
+        fmpz_mpoly_get_term_exp_ui(e, f, i, zc);
+        for (int v = 0; v < 4; v++)
+        {
+            if (e[v] > 255)
+                abort();
+            fprintf(out, "%s%lu", (i || v) ? "," : "", e[v]);
+        }
+    }
+    fprintf(out, "};\nstatic const uint64_t %s_limbs[] = {", name);
+    for (slong i = 0; i < n; i++)
+    {
+        const fmpz *c = f->coeffs + i;
+        fmpz_t a;
+        fmpz_init(a);
+        fmpz_abs(a, c);
+        slong nl = fmpz_size(a);
+        fprintf(out, "%s0x%llxu", i ? "," : "", (unsigned long long) nl | (fmpz_sgn(c) < 0 ? 1ULL << 63 : 0));
+        for (slong l = 0; l < nl; l++)
+        {
+            fmpz_t q;
+            fmpz_init(q);
+            fmpz_fdiv_q_2exp(q, a, 64 * l);
+            fmpz_fdiv_r_2exp(q, q, 64);
+            fprintf(out, ",0x%llxu", (unsigned long long) fmpz_get_ui(q));
+            fmpz_clear(q);
+        }
+        fmpz_clear(a);
+    }
+    fprintf(out, "};\n#define %s_DATA { %ld, %s_exp, %s_limbs }\n", name, n, name, name);
+}
+
+static void make_primitive(fmpz_mpoly_t f, const fmpz_mpoly_ctx_t zc)
+{
+    fmpz_t c;
+    fmpz_init(c);
+    _fmpz_vec_content(c, f->coeffs, fmpz_mpoly_length(f, zc));
+    if (fmpz_mpoly_length(f, zc) > 0 && fmpz_sgn(f->coeffs + 0) < 0)
+        fmpz_neg(c, c);
+    if (!fmpz_is_zero(c))
+        fmpz_mpoly_scalar_divexact_fmpz(f, f, c, zc);
+    fmpz_clear(c);
+}
+
+static slong degree_in(const fmpz_mpoly_t f, int v, const fmpz_mpoly_ctx_t zc)
+{
+    return fmpz_mpoly_degree_si(f, v, zc);
+}
+
+static void write_strip_all(FILE *out, const poly_system_t S)
+{
+    fmpz_mpoly_ctx_t zc;
+    fmpz_mpoly_t P, G, RY, RX, t;
+    fmpq_mpoly_t gy, y;
+    fmpz_mpoly_ctx_init(zc, 4, ORD_LEX);
+    fmpz_mpoly_init(P, zc); fmpz_mpoly_init(G, zc); fmpz_mpoly_init(RY, zc); fmpz_mpoly_init(RX, zc);
+    fmpz_mpoly_init(t, zc);
+    fmpq_mpoly_init(gy, S->ctx); fmpq_mpoly_init(y, S->ctx);
+    fmpq_mpoly_gen(y, POLY_VAR_Y, S->ctx);
+    if (!fmpq_mpoly_divides(gy, S->uy->num, y, S->ctx) || !strip_poly(P, S->ux->num, S, zc)
+        || !strip_poly(G, gy, S, zc) || !fmpz_mpoly_resultant(RY, P, G, 1, zc)
+        || !fmpz_mpoly_resultant(RX, P, G, 0, zc))
+        abort();
+    /* primitive, positive leading coefficient */
+    make_primitive(RY, zc);
+    make_primitive(RX, zc);
+    write_strip(out, "sP", P, zc);
+    write_strip(out, "sG", G, zc);
+    write_strip(out, "sResY", RY, zc);
+    write_strip(out, "sResX", RX, zc);
+    fprintf(out, "\nconst poly_strip_data poly_strip_embedded = {\n    1, sP_DATA, sG_DATA, sResY_DATA, sResX_DATA,\n"
+                 "    %ld, %ld, %ld, %ld\n};\n", degree_in(P, 0, zc), degree_in(P, 1, zc), degree_in(G, 0, zc),
+            degree_in(G, 1, zc));
+    fmpz_mpoly_clear(P, zc); fmpz_mpoly_clear(G, zc); fmpz_mpoly_clear(RY, zc); fmpz_mpoly_clear(RX, zc);
+    fmpz_mpoly_clear(t, zc);
+    fmpq_mpoly_clear(gy, S->ctx); fmpq_mpoly_clear(y, S->ctx);
+    fmpz_mpoly_ctx_clear(zc);
+}
 
 static int write_poly(FILE *out, const char *name, const fmpq_mpoly_t f, const fmpq_mpoly_ctx_t ctx)
 {
@@ -96,6 +213,7 @@ int main(int argc, char **argv)
             fprintf(out, " %ld,", ey[k]);
         fprintf(out, " },\n};\n");
         flint_free(c);
+        write_strip_all(out, S);
     }
     poly_system_clear(S);
     flint_cleanup();

@@ -3,3 +3,4 @@
 #include "poly_system_data.h"
 
 const poly_system_data poly_system_embedded = { 0 };
+const poly_strip_data poly_strip_embedded = { 0 };
