@@ -69,6 +69,23 @@ static void lambda_strings(char **re, char **im, const acb_t l, slong digits)
     *im = foilx_arb_mid_str(acb_imagref(l), digits);
 }
 
+/* the midpoint string of -v from that of v (flint_malloc'ed): "0" stays */
+static char *negated_str(const char *s)
+{
+    size_t n = strlen(s);
+    char *r = flint_malloc(n + 2);
+    if (s[0] == '-')
+        memcpy(r, s + 1, n);
+    else if (strcmp(s, "0") == 0)
+        memcpy(r, s, n + 1);
+    else
+    {
+        r[0] = '-';
+        memcpy(r + 1, s, n + 1);
+    }
+    return r;
+}
+
 static void write_params_line(FILE *fp, const foilx_params_t p, const char *prefix)
 {
     fprintf(fp, "%sparameters (read as exact rationals):", prefix);
@@ -154,9 +171,10 @@ static void write_json(FILE *fp, const foilx_params_t p, const char *const *text
     for (slong i = 0; i < res->n; i++)
     {
         const foilx_equilibrium_struct *e = res->eq + i;
-        char *x = foilx_arb_mid_str(e->x, digits), *y = foilx_arb_mid_str(e->y, digits);
-        char *xr = foilx_arb_rad_str(e->x, digits), *yr = foilx_arb_rad_str(e->y, digits);
-        char *U = foilx_arb_mid_str(e->U, digits), *Ur = foilx_arb_rad_str(e->U, digits);
+        char *x, *y, *xr, *yr, *U, *Ur;   /* each midpoint converted once (arb_get_str is the cost) */
+        foilx_arb_get_strs(&x, &xr, e->x, digits);
+        foilx_arb_get_strs(&y, &yr, e->y, digits);
+        foilx_arb_get_strs(&U, &Ur, e->U, digits);
         fprintf(fp, "%s\n    {\"x\": \"%s\", \"y\": \"%s\", \"x_radius\": \"%s\", \"y_radius\": \"%s\", "
                     "\"U\": \"%s\", \"U_radius\": \"%s\", \"on_axis\": %s,\n     \"potential_type\": \"%s\", "
                     "\"phase_type\": \"%s\",\n     \"hessian_eigenvalues\": [",
@@ -169,18 +187,17 @@ static void write_json(FILE *fp, const foilx_params_t p, const char *const *text
             flint_free(h);
         }
         fprintf(fp, "],\n     \"eigenvalues\": [");
-        for (int k = 0; k < 4; k++)
+        for (int k = 0; k < 2; k++)
         {
-            acb_t l;
-            char *re, *im;
-            acb_init(l);
-            acb_set(l, e->lambda[k / 2]);
-            if (k % 2)
-                acb_neg(l, l);
-            lambda_strings(&re, &im, l, digits);
-            fprintf(fp, "%s{\"re\": \"%s\", \"im\": \"%s\"}", k ? ", " : "", re, im);
-            flint_free(re); flint_free(im);
-            acb_clear(l);
+            /* +lambda and -lambda: arb_get_str prints |mid| with its sign in
+               front, so the strings of -lambda are those of lambda negated */
+            char *re, *im, *nre, *nim;
+            lambda_strings(&re, &im, e->lambda[k], digits);
+            nre = negated_str(re);
+            nim = negated_str(im);
+            fprintf(fp, "%s{\"re\": \"%s\", \"im\": \"%s\"}, {\"re\": \"%s\", \"im\": \"%s\"}",
+                    k ? ", " : "", re, im, nre, nim);
+            flint_free(re); flint_free(im); flint_free(nre); flint_free(nim);
         }
         fprintf(fp, "]}");
         flint_free(x); flint_free(y); flint_free(xr); flint_free(yr); flint_free(U); flint_free(Ur);
