@@ -94,9 +94,10 @@ static void prep_system(prep_struct *W, const foilx_params_t p)
 
     /* Every call specialises the symbolic system, which is embedded at build
        time (poly_system_data.h), so the first call of a process costs what
-       the others do. poly_system_init_params, the direct derivation, stays
-       the reference (tests/t_poly_system.c: same canonical system). */
-    poly_system_init_params_fast(W->S, p);
+       the others do; only the gradient's fields are made. poly_system_init_params,
+       the direct derivation, stays the reference (tests/t_poly_system.c: same
+       canonical fields). */
+    poly_system_init_params_gradient(W->S, p);
     poly_bivar_init(W->P);
     poly_bivar_init(W->G);
     W->lp = NULL; W->nlp = 0;

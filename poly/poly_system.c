@@ -529,7 +529,8 @@ static void mul_pow(fmpq_mpoly_t r, const fmpq_mpoly_t F, slong e, const fmpq_mp
         fmpq_mpoly_mul(r, r, F, ctx);
 }
 
-void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p_given)
+/* full = 0: the gradient only (ux, uy, line, line_den), for the enumeration */
+static void init_fast(poly_system_t S, const foilx_params_t p_given, int full)
 {
     const poly_system_struct *C = poly_system_symbolic_shared();
     foilx_params_t p;   /* normalised (q1, q2); the numerators are scaled back at the end */
@@ -567,11 +568,17 @@ void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p_given)
         ed[k] = FLINT_MAX(ex[k], ey[k]);
         mul_pow(S->ux->den, F[k], ex[k], S->ctx);
         mul_pow(S->uy->den, F[k], ey[k], S->ctx);
-        mul_pow(S->den, F[k], ed[k], S->ctx);
+        if (full)
+            mul_pow(S->den, F[k], ed[k], S->ctx);
     }
     /* canonical: monic denominators (the factors are monic; keep it exact anyway) */
     make_den_monic(S->ux, S->ctx);
     make_den_monic(S->uy, S->ctx);
+    if (!full)
+    {
+        fmpq_mpoly_zero(S->den, S->ctx);
+        goto line;
+    }
     fmpq_mpoly_get_term_coeff_fmpq(lc, S->den, 0, S->ctx);
     fmpq_mpoly_scalar_div_fmpq(S->den, S->den, lc, S->ctx);
     /* px = nx den/den_x, py = ny den/den_y */
@@ -594,6 +601,7 @@ void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p_given)
             S->den_factors->num = i + 1;
         }
     fmpq_mpoly_factor_sort(S->den_factors, S->ctx);
+line:
     line_univariate(S);
     scale_numerators(S, s2);
 
@@ -603,4 +611,14 @@ void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p_given)
     fmpq_clear(s2);
     fmpq_mpoly_clear(t, S->ctx); fmpq_mpoly_clear(y, S->ctx);
     fmpq_clear(lc);
+}
+
+void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p)
+{
+    init_fast(S, p, 1);
+}
+
+void poly_system_init_params_gradient(poly_system_t S, const foilx_params_t p)
+{
+    init_fast(S, p, 0);
 }

@@ -78,6 +78,10 @@ void poly_system_init_params(poly_system_t S, const foilx_params_t p);
    cancelled by exact division. The result equals poly_system_init_params
    (same canonical forms; tests/t_poly_system.c checks it). */
 void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p);
+/* The part of poly_system_init_params_fast that the enumeration reads: ux,
+   uy, line and line_den are set (equal to poly_system_init_params'); px, py,
+   den and g are zero and den_factors is empty. poly_system_clear as usual. */
+void poly_system_init_params_gradient(poly_system_t S, const foilx_params_t p);
 /* Symbolic parameters: context in x, y, a, q1, q2, R (this order). */
 void poly_system_init_symbolic(poly_system_t S);
 void poly_system_clear(poly_system_t S);

@@ -183,6 +183,16 @@ int main(void)
             TEST_CHECK(same, "poly_system_init_params_fast differs from poly_system_init_params: %s", desc);
             poly_system_clear(F);
         }
+        /* the enumeration's constructor: the same gradient fields */
+        {
+            poly_system_t F;
+            poly_system_init_params_gradient(F, p);
+            int same = poly_ratfunc_equal(F->ux, S->ux, S->ctx) && poly_ratfunc_equal(F->uy, S->uy, S->ctx)
+                       && fmpq_mpoly_equal(F->line, S->line, S->ctx)
+                       && fmpq_mpoly_equal(F->line_den, S->line_den, S->ctx);
+            TEST_CHECK(same, "poly_system_init_params_gradient differs from poly_system_init_params: %s", desc);
+            poly_system_clear(F);
+        }
 
         /* line / line_den = px(x,0) / den(x,0) */
         {
