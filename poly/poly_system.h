@@ -86,9 +86,11 @@ void poly_system_init_params_gradient(poly_system_t S, const foilx_params_t p);
 void poly_system_init_symbolic(poly_system_t S);
 void poly_system_clear(poly_system_t S);
 
-/* The symbolic system of the process (poly_system_init_symbolic), built on
-   the first call (under a mutex) and then read-only: callers must not modify
-   it or its context. Safe to call from any thread. */
+/* The symbolic system of the process (that of poly_system_init_symbolic),
+   loaded on the first call (under a mutex) from the data written at build
+   time (poly_system_data.h; derived at run time only if none is embedded)
+   and then read-only: callers must not modify it or its context. Safe to
+   call from any thread. */
 const poly_system_struct *poly_system_symbolic_shared(void);
 /* Frees the shared symbolic system now (the next use builds it again).
    Optional: an atexit handler frees it anyway, so programs are clean under
