@@ -9,7 +9,6 @@
    resultants of the cleared system (P, G) (prep_resultants) and the exact
    roots of the cleared system on the contact circles (prep_circle_roots). */
 #include <stdio.h>
-#include <stdatomic.h>
 #include <flint/fmpz_mpoly.h>
 #include <flint/fmpz_poly_factor.h>
 #include "poly_equilibria_internal.h"
@@ -66,8 +65,6 @@ static void geometric_poly(fmpz_poly_t r, const foilx_params_t p, int s, int cir
     fmpq_poly_clear(t); fmpq_poly_clear(u);
 }
 
-static atomic_long solve_calls = 0;
-
 void poly_eq_prep_clear(prep_struct *W)
 {
     poly_system_clear(W->S);
@@ -95,14 +92,12 @@ static void prep_system(prep_struct *W, const foilx_params_t p)
 {
     fmpq_mpoly_t gy, y;
 
-    /* The first call of a process derives the numeric system directly (cheaper
-       than deriving the symbolic one); later calls use the symbolic derivation,
-       made once and specialised (poly_system_init_params_fast). Both give the
-       same canonical system (tests/t_poly_system.c). */
-    if (atomic_fetch_add(&solve_calls, 1) == 0)
-        poly_system_init_params(W->S, p);
-    else
-        poly_system_init_params_fast(W->S, p);
+    /* Every call specialises the symbolic system, which is embedded at build
+       time (poly_system_data.h), so the first call of a process costs what
+       the others do; only the gradient's fields are made. poly_system_init_params,
+       the direct derivation, stays the reference (tests/t_poly_system.c: same
+       canonical fields). */
+    poly_system_init_params_gradient(W->S, p);
     poly_bivar_init(W->P);
     poly_bivar_init(W->G);
     W->lp = NULL; W->nlp = 0;
@@ -272,15 +267,31 @@ static void prep_spurious_pieces(prep_struct *W, const foilx_params_t p, const f
 /* Off the axis: the squarefree factors of Res_Y(P, G) (W->rx, in x) and of
    Res_x(P, G) with the factor Y removed (W->ry, in Y). Returns 1, or 0 with
    W->undecided set when a resultant vanishes identically. */
-static int prep_resultants(prep_struct *W)
+static int prep_resultants(prep_struct *W, const foilx_params_t p)
 {
     fmpz_mpoly_ctx_t z;
     fmpz_mpoly_t Pz, Gz, r;
     fmpz_poly_t rp;
     int ok = 1;
+    fmpz_poly_init(rp);
+    {
+        /* the structure: the resultants embedded with a/R and k symbolic */
+        fmpz_poly_t rq;
+        fmpz_poly_init(rq);
+        if (poly_eq_resultants_embedded(rp, rq, W->P, W->G, p))
+        {
+            W->nrx = sqfree_parts(&W->rx, rp);
+            while (fmpz_poly_length(rq) > 0 && fmpz_is_zero(rq->coeffs + 0))
+                fmpz_poly_shift_right(rq, rq, 1);
+            W->nry = sqfree_parts(&W->ry, rq);
+            fmpz_poly_clear(rq);
+            fmpz_poly_clear(rp);
+            return 1;
+        }
+        fmpz_poly_clear(rq);
+    }
     fmpz_mpoly_ctx_init(z, 2, ORD_LEX);
     fmpz_mpoly_init(Pz, z); fmpz_mpoly_init(Gz, z); fmpz_mpoly_init(r, z);
-    fmpz_poly_init(rp);
     poly_bivar_get_fmpz_mpoly(Pz, W->P, z);
     poly_bivar_get_fmpz_mpoly(Gz, W->G, z);
     /* P and G have a nonconstant common factor iff one of the two
@@ -398,5 +409,5 @@ int poly_eq_prep_init(prep_struct *W, const foilx_params_t p)
         W->offaxis_none = 1;   /* G is a nonzero constant */
         return 1;
     }
-    return prep_resultants(W) && prep_circle_roots(W, p);
+    return prep_resultants(W, p) && prep_circle_roots(W, p);
 }

@@ -78,13 +78,19 @@ void poly_system_init_params(poly_system_t S, const foilx_params_t p);
    cancelled by exact division. The result equals poly_system_init_params
    (same canonical forms; tests/t_poly_system.c checks it). */
 void poly_system_init_params_fast(poly_system_t S, const foilx_params_t p);
+/* The part of poly_system_init_params_fast that the enumeration reads: ux,
+   uy, line and line_den are set (equal to poly_system_init_params'); px, py,
+   den and g are zero and den_factors is empty. poly_system_clear as usual. */
+void poly_system_init_params_gradient(poly_system_t S, const foilx_params_t p);
 /* Symbolic parameters: context in x, y, a, q1, q2, R (this order). */
 void poly_system_init_symbolic(poly_system_t S);
 void poly_system_clear(poly_system_t S);
 
-/* The symbolic system of the process (poly_system_init_symbolic), built on
-   the first call (under a mutex) and then read-only: callers must not modify
-   it or its context. Safe to call from any thread. */
+/* The symbolic system of the process (that of poly_system_init_symbolic),
+   loaded on the first call (under a mutex) from the data written at build
+   time (poly_system_data.h; derived at run time only if none is embedded)
+   and then read-only: callers must not modify it or its context. Safe to
+   call from any thread. */
 const poly_system_struct *poly_system_symbolic_shared(void);
 /* Frees the shared symbolic system now (the next use builds it again).
    Optional: an atexit handler frees it anyway, so programs are clean under
