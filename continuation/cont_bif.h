@@ -171,11 +171,6 @@ int bif_table_value_changes(const bif_table_t T, slong i);
    |a_0/(2 a_n)|^(1/n), rounded up to a rational by ball arithmetic. */
 void bif_root_bound(fmpq_t B, const fmpz_poly_t f);
 
-/* Output: text, json or latex. The text lists every critical value when all
-   is set, else only those where the count or the types change (the cells
-   between them merged); json and latex always give the whole table. */
-void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, const char *format, int all);
-
 /* The list of critical polynomials (univariate in a, integer coefficients)
    with a label each; bif_critical_polys allocates *polys and *labels
    (free with bif_critical_polys_free). Returns the count, or -1 if an

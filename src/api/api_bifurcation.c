@@ -29,8 +29,10 @@ void foilx_bifurcation_init(foilx_bifurcation_t T)
     memset(T, 0, sizeof *T);
     fmpq_init(T->lo);
     fmpq_init(T->hi);
+    fmpq_init(T->root_bound);
     T->reason = api_empty;
     T->claim_text = api_empty;
+    T->tail_text = api_empty;
 }
 
 static void table_empty(foilx_bifurcation_t T)
@@ -45,16 +47,23 @@ static void table_empty(foilx_bifurcation_t T)
         free_text(T->crit[i].origin);
     }
     for (slong i = 0; i < T->ncell; i++)
+    {
         fmpq_clear(T->cell[i].witness);
+        free_text(T->cell[i].reason);
+    }
     free(T->crit);
     free(T->cell);
     free_text(T->reason);
     free_text(T->claim_text);
+    free_text(T->tail_text);
     T->crit = NULL;
     T->cell = NULL;
     T->ncrit = T->ncell = 0;
-    T->reason = T->claim_text = api_empty;
+    T->reason = T->claim_text = T->tail_text = api_empty;
     T->claim_checked = T->claim_proven = 0;
+    T->npolys = 0;
+    T->tail_proven = 0;
+    fmpq_zero(T->root_bound);
 }
 
 void foilx_bifurcation_clear(foilx_bifurcation_t T)
@@ -62,6 +71,7 @@ void foilx_bifurcation_clear(foilx_bifurcation_t T)
     table_empty(T);
     fmpq_clear(T->lo);
     fmpq_clear(T->hi);
+    fmpq_clear(T->root_bound);
     memset(T, 0, sizeof *T);
 }
 
@@ -155,6 +165,7 @@ foilx_status foilx_bifurcation_compute(foilx_bifurcation_t T, const foilx_params
         fmpq_set(c->hi, R->crit[i].hi);
         c->closed_form = dup_text(R->crit[i].closed);
         c->origin = dup_text(R->crit[i].origin);
+        c->changes = R->ncell == R->ncrit + 1 && bif_table_value_changes(R, i);
         if (c->closed_form == NULL || c->origin == NULL)
         {
             nomem = 1;
@@ -179,19 +190,35 @@ foilx_status foilx_bifurcation_compute(foilx_bifurcation_t T, const foilx_params
         c->n_min = k->n_min;
         c->n_saddle = k->n_saddle;
         c->n_type_undecided = k->n_type_undecided;
+        c->n_off_x0 = k->n_off_x0;
+        c->own_certified = k->own_certified;
+        c->core_certified = k->core_certified;
+        c->n_core = k->n_core;
+        c->reason = dup_text(k->reason);
+        if (c->reason == NULL)
+        {
+            nomem = 1;
+            c->reason = api_empty;
+        }
     }
     T->ncell = R->ncell;
     T->claim_checked = R->claim_checked;
     T->claim_proven = R->claim_proven;
     T->claim_text = dup_text(R->claim_text);
     T->reason = dup_text(R->status == BIF_OK ? "" : R->reason);
-    if (T->claim_text == NULL || T->reason == NULL)
+    T->npolys = R->npolys;
+    T->tail_proven = R->tail_proven;
+    fmpq_set(T->root_bound, R->root_bound);
+    T->tail_text = dup_text(R->tail_text);
+    if (T->claim_text == NULL || T->reason == NULL || T->tail_text == NULL)
     {
         nomem = 1;
         if (T->claim_text == NULL)
             T->claim_text = api_empty;
         if (T->reason == NULL)
             T->reason = api_empty;
+        if (T->tail_text == NULL)
+            T->tail_text = api_empty;
     }
     bif_table_clear(R);
     if (nomem)

@@ -277,6 +277,7 @@ foilx_status foilx_basins_compute(foilx_basins_t B, const foilx_params *p, const
         B->count[k] = R->count[k];
     B->ntraj = R->ntraj;
     B->nsteps = R->nsteps;
+    B->nearly = R->nearly;
     B->max_drift = R->max_drift;
     B->seconds = R->seconds;
     dyn_basins_clear(R);
@@ -357,6 +358,7 @@ foilx_status foilx_scatter_compute(foilx_scatter_t S, const foilx_params *p, con
     S->drift = R->drift; R->drift = NULL;
     S->outcome = R->outcome; R->outcome = NULL;
     S->nsteps = R->nsteps;
+    S->nearly = R->nearly;
     S->max_drift = R->max_drift;
     S->seconds = R->seconds;
     dyn_scatter_clear(R);

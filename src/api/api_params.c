@@ -97,6 +97,19 @@ foilx_status foilx_params_set_string(foilx_params *p, const char *name, const ch
     return foilx_params_set_str(p, name, text) ? FOILX_OK : FOILX_EBADVALUE;
 }
 
+foilx_status foilx_rational_set_string(fmpq_t value, const char *text)
+{
+    fmpq_t q;
+    if (text == NULL || strlen(text) > API_MAX_TEXT)
+        return FOILX_EBADVALUE;
+    fmpq_init(q);
+    int ok = foilx_rational_parse(q, text);
+    if (ok)
+        fmpq_swap(value, q);
+    fmpq_clear(q);
+    return ok ? FOILX_OK : FOILX_EBADVALUE;
+}
+
 foilx_status foilx_params_get_fmpq(fmpq_t value, const foilx_params *p, const char *name)
 {
     char *t;

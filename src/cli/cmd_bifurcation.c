@@ -1,12 +1,13 @@
 /* foilx bifurcation: the certified table of critical values of a and of the
-   number of equilibria on each interval between them. */
+   number of equilibria on each interval between them, through
+   foilx_bifurcation_compute (a client of the public API). */
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
-#include "cli.h"
+#include <foilx/foilx.h>
+#include "bif_write.h"
+#include "cli_client.h"
 #include "commands.h"
-#include "cont_bif.h"
-#include "output.h"
 
 static const char usage_text[] =
     "Usage: foilx bifurcation [--q1 Q --q2 Q --R R] [--a-range LO:HI|LO:inf] [--all] [--format text|json|latex] [--out FILE]\n\n"
@@ -35,15 +36,14 @@ static const cli_opt opts[] = {
 int cmd_bifurcation(int argc, char **argv)
 {
     cli_t c;
-    foilx_params_t p;
+    foilx_params *p = NULL;
     const char *fmt;
-    bif_opts_t o;
+    foilx_bifurcation_opts_t o;
     int st = cli_parse(c, "bifurcation", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
-    foilx_params_init(p);
-    bif_opts_init(o);
-    if (!cli_params(p, c) || !cli_choice(&fmt, c, "format", "text", "text|json|latex"))
+    foilx_bifurcation_opts_init(o);
+    if ((p = cli_params_new(c)) == NULL || !cli_choice(&fmt, c, "format", "text", "text|json|latex"))
         goto out;
     const char *ar = cli_str(c, "a-range", "0:inf"), *colon = strchr(ar, ':');
     if (colon != NULL && (!strcmp(colon + 1, "inf") || !strcmp(colon + 1, "infinity")))
@@ -74,28 +74,30 @@ int cmd_bifurcation(int argc, char **argv)
     const char *path = cli_str(c, "out", NULL), *what = "--out";
     if (!cli_outputs(c, 1, &path, &what))
         goto out;
-    bif_table_t T;
-    bif_table_init(T);
-    if (bif_table_compute(T, p, o) == BIF_ERROR)
+    foilx_bifurcation_t T;
+    foilx_bifurcation_init(T);
+    foilx_status bs = foilx_bifurcation_compute(T, p, o);
+    if (bs != FOILX_OK && bs != FOILX_UNDECIDED)
     {
-        cli_error(c, "%s", T->reason);
-        bif_table_clear(T);
+        cli_error(c, "%s", T->reason[0] ? T->reason : foilx_strerror(bs));
+        foilx_bifurcation_clear(T);
         goto out;
     }
-    foilx_outfile_t f;
-    FILE *fp = foilx_outfile_open(f, path);
+    cli_out *f;
+    FILE *fp = cli_out_open(&f, path);
     if (fp == NULL)
     {
         cli_error(c, "--out '%s': cannot be written (%s)", cli_show(path), strerror(errno));
-        bif_table_clear(T);
+        foilx_bifurcation_clear(T);
         goto out;
     }
-    bif_table_write(fp, T, p, fmt, cli_has(c, "all"));
-    status = foilx_outfile_commit(f) ? cli_write_error(c, path) : (T->status == BIF_OK ? 0 : 1);
-    bif_table_clear(T);
+    bif_write(fp, T, cli_param_given(c, p, "q1"), cli_param_given(c, p, "q2"), cli_param_given(c, p, "R"), fmt,
+              cli_has(c, "all"));
+    status = cli_out_commit(f) ? cli_write_error(c, path) : (bs == FOILX_OK ? 0 : 1);
+    foilx_bifurcation_clear(T);
 out:
-    foilx_params_clear(p);
-    bif_opts_clear(o);
+    foilx_params_free(p);
+    foilx_bifurcation_opts_clear(o);
     return status;
 }
 
@@ -108,43 +110,41 @@ int reproduce_bifurcation(reproduce_t r)
     int status = 0;
     for (int k = 0; k < 2; k++)
     {
-        foilx_params_t p;
-        bif_table_t T;
-        bif_opts_t o;
-        foilx_params_init(p);
-        foilx_params_set_str(p, "q1", cases[k][0]);
-        foilx_params_set_str(p, "q2", cases[k][1]);
-        bif_opts_init(o);
-        bif_table_init(T);
-        int st = bif_table_compute(T, p, o);
+        foilx_params *p = foilx_params_new();
+        foilx_bifurcation_t T;
+        if (p == NULL)
+            return 1;
+        foilx_params_set_string(p, "q1", cases[k][0]);
+        foilx_params_set_string(p, "q2", cases[k][1]);
+        foilx_bifurcation_init(T);
+        foilx_status st = foilx_bifurcation_compute(T, p, NULL);
         const char *ext[3] = { "txt", "json", "tex" }, *fmt[3] = { "text", "json", "latex" };
         for (int e = 0; e < 3; e++)
         {
             char name[128], path[4096];
-            foilx_outfile_t f;
+            cli_out *f;
             snprintf(name, sizeof name, "%s.%s", cases[k][2], ext[e]);
             reproduce_path(path, sizeof path, r, name);
-            FILE *fp = foilx_outfile_open(f, path);
+            FILE *fp = cli_out_open(&f, path);
             if (fp == NULL)
             {
                 status = 1;
                 continue;
             }
-            bif_table_write(fp, T, p, fmt[e], 0);
-            if (foilx_outfile_commit(f) != 0)
+            bif_write(fp, T, cases[k][0], cases[k][1], "1", fmt[e], 0);
+            if (cli_out_commit(f) != 0)
                 status = 1;
             else
                 reproduce_add_file(r, name, e == 0 ? "certified bifurcation table (text)"
                                               : e == 1 ? "the same table (JSON)" : "the same table (LaTeX)");
         }
         reproduce_add_text(r, "q1 = %s, q2 = %s, R = 1, a in (0, infinity): %s, %ld critical values, %ld cells, %.2f s.%s%s",
-                           cases[k][0], cases[k][1], st == BIF_OK ? "certified" : "UNDECIDED", (long) T->ncrit,
+                           cases[k][0], cases[k][1], st == FOILX_OK ? "certified" : "UNDECIDED", (long) T->ncrit,
                            (long) T->ncell, T->seconds, T->claim_checked ? " Axes claim of Sec. 2.1: " : "",
                            T->claim_checked ? (T->claim_proven ? "proven for all a > 0." : "not proven.") : "");
-        status |= st != BIF_OK;
-        bif_table_clear(T);
-        bif_opts_clear(o);
-        foilx_params_clear(p);
+        status |= st != FOILX_OK;
+        foilx_bifurcation_clear(T);
+        foilx_params_free(p);
     }
     return status;
 }

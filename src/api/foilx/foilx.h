@@ -25,6 +25,8 @@
 #include "foilx_equilibria.h"
 #include "foilx_dynamics.h"
 #include "foilx_bifurcation.h"
+#include "foilx_potential.h"
+#include "foilx_ball.h"
 
 /* The version of the headers; foilx_version() is the library's. */
 #define FOILX_VERSION_STRING "0.1.0"

@@ -31,6 +31,8 @@ typedef struct
     fmpq_t lo, hi;         /* isolating interval with rational ends */
     char *closed_form;     /* e.g. "Div(Sqrt(2), 4)" (Calcium's notation), or "" */
     char *origin;          /* which critical polynomials vanish there, in words */
+    int changes;           /* 1: the count or the types differ across it (or a count next to
+                              it is not certified); 0: a potential value only */
 }
 foilx_critical_value_struct;
 
@@ -41,6 +43,13 @@ typedef struct
     slong n;               /* equilibria at the witness (and on the whole cell) */
     slong n_axis, n_off;   /* on y = 0, off it (counting y and -y) */
     slong n_max, n_min, n_saddle, n_type_undecided;   /* critical points of U by type */
+    slong n_off_x0;        /* off-axis equilibria with x = 0 exactly */
+    /* the two independent enumerations at the witness: the table's own boxes
+       (own_certified: n above) and the certified equilibria of
+       foilx_equilibria_solve (core_certified: n_core) */
+    int own_certified, core_certified;
+    slong n_core;
+    char *reason;          /* why a count is undecided, or a note on one of the two enumerations; "" when none */
 }
 foilx_cell_struct;
 
@@ -58,6 +67,10 @@ typedef struct
     int claim_proven;      /* lies on an axis, for every a > 0, was checked / proven */
     char *claim_text;      /* the certificate in words, or "" */
     double seconds;
+    slong npolys;          /* critical polynomials formed */
+    int tail_proven;       /* hi_inf: the last cell is proven to reach a -> infinity */
+    fmpq_t root_bound;     /* hi_inf: every complex root of every critical polynomial has modulus <= it */
+    char *tail_text;       /* hi_inf: that proof in words, or "" */
 }
 foilx_bifurcation_struct;
 

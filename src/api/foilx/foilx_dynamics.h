@@ -140,6 +140,7 @@ typedef struct
     unsigned char *how;    /* 1 integrated, 2 decided early (proven annulus), 0 inferred */
     long count[6];         /* pixels per label */
     long ntraj, nsteps;
+    long nearly;           /* trajectories decided early (proven capture annulus) */
     double max_drift, seconds;
 }
 foilx_basins_struct;
@@ -179,6 +180,7 @@ typedef struct
     double *t, *drift;
     unsigned char *outcome;   /* a foilx_outcome */
     long nsteps;
+    long nearly;           /* falls decided early: their t is a proven upper bound of the contact time */
     double max_drift, seconds;
 }
 foilx_scatter_struct;

@@ -56,6 +56,12 @@ FOILX_API char *foilx_params_get_string(const foilx_params *p, const char *name)
    a must be positive". */
 FOILX_API foilx_status foilx_params_verify(char *msg, size_t msg_len, const foilx_params *p);
 
+/* Reads an exact rational as foilx_params_set_string does (an integer, a
+   decimal, a fraction; at most 4000 characters) into value: FOILX_OK, or
+   FOILX_EBADVALUE with value unchanged. For the ends of ranges and other
+   exact inputs that are not parameters. */
+FOILX_API foilx_status foilx_rational_set_string(fmpq_t value, const char *text);
+
 #ifdef __cplusplus
 }
 #endif

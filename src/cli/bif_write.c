@@ -1,12 +1,36 @@
-/* Text, JSON and LaTeX output of the certified bifurcation table. */
+/* Text, JSON and LaTeX output of the certified bifurcation table, from the
+   public result (foilx_bifurcation.h): the writer of the command line, a
+   client of the public API. */
 #include <stdlib.h>
 #include <string.h>
-#include "cont_bif.h"
-#include "output.h"
+#include <foilx/foilx.h>
+#include "cli_client.h"
+#include "bif_write.h"
 
 static char *q_str(const fmpq_t q)
 {
     return fmpq_get_str(NULL, 10, q);
+}
+
+static const char *status_word(foilx_status s)
+{
+    return s == FOILX_OK ? "certified" : s == FOILX_UNDECIDED ? "undecided" : "refused";
+}
+
+/* a ball's midpoint alone (a value for tables and plots, not an enclosure)
+   and its radius for that midpoint (malloc'ed) */
+static char *mid_str(const arb_t x, slong digits)
+{
+    char *m = NULL;
+    foilx_ball_get_strs(&m, NULL, x, digits);
+    return m;
+}
+
+static char *rad_str(const arb_t x, slong digits)
+{
+    char *r = NULL;
+    foilx_ball_get_strs(NULL, &r, x, digits);
+    return r;
 }
 
 static const char *eq_word(long n)
@@ -14,14 +38,14 @@ static const char *eq_word(long n)
     return n == 1 || n == -1 ? "equilibrium" : "equilibria";
 }
 
-static void types_text(char *buf, size_t n, const bif_count_struct *c)
+static void types_text(char *buf, size_t n, const foilx_cell_struct *c)
 {
     snprintf(buf, n, "%ld saddle, %ld maximum, %ld minimum%s", (long) c->n_saddle, (long) c->n_max,
              (long) c->n_min, c->n_type_undecided ? ", some undecided" : "");
 }
 
 /* what changes across a critical value, from the certified counts on both sides */
-static void event_text(char *buf, size_t n, const bif_count_struct *l, const bif_count_struct *r)
+static void event_text(char *buf, size_t n, const foilx_cell_struct *l, const foilx_cell_struct *r)
 {
     long da = (long) (r->n_axis - l->n_axis), doff = (long) (r->n_off - l->n_off);
     long ds = (long) (r->n_saddle - l->n_saddle), dm = (long) (r->n_max - l->n_max), dn = (long) (r->n_min - l->n_min);
@@ -43,10 +67,9 @@ static void event_text(char *buf, size_t n, const bif_count_struct *l, const bif
         snprintf(buf + u, n - u, " (the count is unchanged: a type change)");
 }
 
-static void cell_bounds(char *l, char *u, size_t n, const bif_table_t T, slong i, const foilx_params_t p,
+static void cell_bounds(char *l, char *u, size_t n, const foilx_bifurcation_t T, slong i,
                         const char *lo, const char *hi)
 {
-    (void) p;
     if (i == 0)
         snprintf(l, n, "%s", lo);
     else
@@ -57,7 +80,8 @@ static void cell_bounds(char *l, char *u, size_t n, const bif_table_t T, slong i
         snprintf(u, n, "c%ld", (long) i + 1);
 }
 
-void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, const char *format, int all)
+void bif_write(FILE *fp, const foilx_bifurcation_t T, const char *q1, const char *q2, const char *R,
+               const char *format, int all)
 {
     char *lo_s = q_str(T->lo), *hi_s = T->hi_inf ? NULL : q_str(T->hi);
     if (hi_s == NULL)
@@ -68,51 +92,51 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
     char l[32], u[32], ty[128];
     if (!strcmp(format, "json"))
     {
-        fprintf(fp, "{\n  \"q1\": \"%s\", \"q2\": \"%s\", \"R\": \"%s\", \"exact\": true,\n", p->q1_text, p->q2_text, p->R_text);
-        fprintf(fp, "  \"status\": \"%s\", \"reason\": ", T->status == BIF_OK ? "certified" : T->status == BIF_ERROR ? "refused" : "undecided");
-        foilx_json_string(fp, T->reason);
+        fprintf(fp, "{\n  \"q1\": \"%s\", \"q2\": \"%s\", \"R\": \"%s\", \"exact\": true,\n", q1, q2, R);
+        fprintf(fp, "  \"status\": \"%s\", \"reason\": ", status_word(T->status));
+        cli_json_string(fp, T->reason);
         fprintf(fp, ",\n  \"range\": [\"%s\", \"%s\"]", lo_s, hi_s);
         if (T->hi_inf)
         {
             char *b = q_str(T->root_bound);
             fprintf(fp, ",\n  \"to_infinity\": {\"proven\": %s, \"root_bound\": \"%s\", \"certificate\": ",
                     T->tail_proven ? "true" : "false", b);
-            foilx_json_string(fp, T->tail_text);
+            cli_json_string(fp, T->tail_text);
             fprintf(fp, "}");
             flint_free(b);
         }
         fprintf(fp, ",\n  \"critical_polynomials\": %ld, \"seconds\": %.3f,\n  \"critical_values\": [\n", (long) T->npolys, T->seconds);
         for (slong i = 0; i < T->ncrit; i++)
         {
-            const bif_critical_struct *c = T->crit + i;
-            char *pol = fmpz_poly_get_str_pretty(c->poly, "a"), *m = foilx_arb_mid_str(c->value, 20);
+            const foilx_critical_value_struct *c = T->crit + i;
+            char *pol = fmpz_poly_get_str_pretty(c->poly, "a"), *m = mid_str(c->value, 20);
             char *ql = q_str(c->lo), *qh = q_str(c->hi);
             fprintf(fp, "    {\"name\": \"c%ld\", \"polynomial\": \"%s\", \"interval\": [\"%s\", \"%s\"], \"value\": \"%s\", \"closed_form\": ",
                     (long) i + 1, pol, ql, qh, m);
-            foilx_json_string(fp, c->closed);
+            cli_json_string(fp, c->closed_form);
             fprintf(fp, ", \"origin\": ");
-            foilx_json_string(fp, c->origin);
+            cli_json_string(fp, c->origin);
             char ev[256];
-            event_text(ev, sizeof ev, &T->cell[i].count, &T->cell[i + 1].count);
+            event_text(ev, sizeof ev, &T->cell[i], &T->cell[i + 1]);
             fprintf(fp, ", \"event\": ");
-            foilx_json_string(fp, ev);
-            fprintf(fp, ", \"changes\": %s", T->ncell == T->ncrit + 1 && bif_table_value_changes(T, i) ? "true" : "false");
+            cli_json_string(fp, ev);
+            fprintf(fp, ", \"changes\": %s", T->ncell == T->ncrit + 1 && T->crit[i].changes ? "true" : "false");
             fprintf(fp, ", \"count_left\": %ld, \"count_right\": %ld}%s\n",
-                    (long) (T->cell[i].count.n_axis + T->cell[i].count.n_off),
-                    (long) (T->cell[i + 1].count.n_axis + T->cell[i + 1].count.n_off), i + 1 < T->ncrit ? "," : "");
-            flint_free(pol); flint_free(m); flint_free(ql); flint_free(qh);
+                    (long) (T->cell[i].n_axis + T->cell[i].n_off),
+                    (long) (T->cell[i + 1].n_axis + T->cell[i + 1].n_off), i + 1 < T->ncrit ? "," : "");
+            flint_free(pol); free(m); flint_free(ql); flint_free(qh);
         }
         fprintf(fp, "  ],\n  \"cells\": [\n");
         for (slong i = 0; i < T->ncell; i++)
         {
-            const bif_count_struct *c = &T->cell[i].count;
+            const foilx_cell_struct *c = &T->cell[i];
             char *w = q_str(T->cell[i].witness);
-            cell_bounds(l, u, sizeof l, T, i, p, lo_s, hi_s);
+            cell_bounds(l, u, sizeof l, T, i, lo_s, hi_s);
             fprintf(fp, "    {\"from\": \"%s\", \"to\": \"%s\", \"witness\": \"%s\", \"status\": \"%s\", \"count\": %ld, "
                         "\"on_axis\": %ld, \"off_axis\": %ld, \"off_axis_on_x0\": %ld, \"saddle\": %ld, \"maximum\": %ld, "
                         "\"minimum\": %ld, \"type_undecided\": %ld, \"count_boxes_certified\": %s, \"count_core\": %ld, "
                         "\"count_core_certified\": %s}%s\n",
-                    l, u, w, c->status == BIF_OK ? "certified" : "undecided", (long) (c->n_axis + c->n_off),
+                    l, u, w, c->status == FOILX_OK ? "certified" : "undecided", (long) (c->n_axis + c->n_off),
                     (long) c->n_axis, (long) c->n_off, (long) c->n_off_x0, (long) c->n_saddle, (long) c->n_max,
                     (long) c->n_min, (long) c->n_type_undecided, c->own_certified ? "true" : "false", (long) c->n_core,
                     c->core_certified ? "true" : "false", i + 1 < T->ncell ? "," : "");
@@ -122,7 +146,7 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
         if (T->claim_checked)
         {
             fprintf(fp, ",\n  \"claim_only_axes\": {\"proven\": %s, \"certificate\": ", T->claim_proven ? "true" : "false");
-            foilx_json_string(fp, T->claim_text);
+            cli_json_string(fp, T->claim_text);
             fprintf(fp, "}");
         }
         fprintf(fp, "\n}\n");
@@ -132,25 +156,25 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
     }
     if (!strcmp(format, "latex"))
     {
-        fprintf(fp, "%% foilx bifurcation: q1=%s, q2=%s, R=%s (exact); status %s\n", p->q1_text, p->q2_text, p->R_text,
-                T->status == BIF_OK ? "certified" : T->status == BIF_ERROR ? "refused" : "undecided");
+        fprintf(fp, "%% foilx bifurcation: q1=%s, q2=%s, R=%s (exact); status %s\n", q1, q2, R,
+                status_word(T->status));
         fprintf(fp, "\\begin{tabular}{llll}\n\\hline\ncell & witness $a$ & equilibria & types (of $U$)\\\\\n\\hline\n");
         for (slong i = 0; i < T->ncell; i++)
         {
-            const bif_count_struct *c = &T->cell[i].count;
+            const foilx_cell_struct *c = &T->cell[i];
             char *w = q_str(T->cell[i].witness);
-            cell_bounds(l, u, sizeof l, T, i, p, lo_s, hi_s);
+            cell_bounds(l, u, sizeof l, T, i, lo_s, hi_s);
             types_text(ty, sizeof ty, c);
             fprintf(fp, "$(%s, %s)$ & $%s$ & %ld%s & %s\\\\\n", l, u, w, (long) (c->n_axis + c->n_off),
-                    c->status == BIF_OK ? "" : " (undecided)", ty);
+                    c->status == FOILX_OK ? "" : " (undecided)", ty);
             flint_free(w);
         }
         fprintf(fp, "\\hline\n\\end{tabular}\n\n\\begin{tabular}{lll}\n\\hline\nvalue & defining polynomial & closed form\\\\\n\\hline\n");
         for (slong i = 0; i < T->ncrit; i++)
         {
-            char *pol = fmpz_poly_get_str_pretty(T->crit[i].poly, "a"), *m = foilx_arb_mid_str(T->crit[i].value, 15);
-            fprintf(fp, "$c_{%ld} = %s$ & $%s$ & \\texttt{%s}\\\\\n", (long) i + 1, m, pol, T->crit[i].closed);
-            flint_free(pol); flint_free(m);
+            char *pol = fmpz_poly_get_str_pretty(T->crit[i].poly, "a"), *m = mid_str(T->crit[i].value, 15);
+            fprintf(fp, "$c_{%ld} = %s$ & $%s$ & \\texttt{%s}\\\\\n", (long) i + 1, m, pol, T->crit[i].closed_form);
+            flint_free(pol); free(m);
         }
         fprintf(fp, "\\hline\n\\end{tabular}\n");
         flint_free(lo_s);
@@ -160,11 +184,11 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
     int full = T->ncell == T->ncrit + 1;   /* cells computed (not a refused or failed table) */
     slong nchange = 0;
     for (slong i = 0; full && i < T->ncrit; i++)
-        nchange += bif_table_value_changes(T, i);
+        nchange += T->crit[i].changes;
     fprintf(fp, "# certified bifurcation table in a: q1=%s q2=%s R=%s (exact rationals; rho, m do not move equilibria)\n",
-            p->q1_text, p->q2_text, p->R_text);
+            q1, q2, R);
     fprintf(fp, "# range of a: (%s, %s)\n", lo_s, T->hi_inf ? "infinity" : hi_s);
-    fprintf(fp, "# status: %s%s%s; %ld critical polynomials, %.2f s\n", T->status == BIF_OK ? "certified" : T->status == BIF_ERROR ? "refused" : "undecided",
+    fprintf(fp, "# status: %s%s%s; %ld critical polynomials, %.2f s\n", status_word(T->status),
             T->reason[0] ? ": " : "", T->reason, (long) T->npolys, T->seconds);
     if (all || !full)
         fprintf(fp, "critical values (every a where the number of equilibria can change; certified isolating intervals):\n");
@@ -173,23 +197,23 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
                     "potential only: --all lists them):\n", (long) nchange, (long) T->ncrit, (long) (T->ncrit - nchange));
     for (slong i = 0; full && i < T->ncrit; i++)
     {
-        if (!all && !bif_table_value_changes(T, i))
+        if (!all && !T->crit[i].changes)
             continue;
-        const bif_critical_struct *c = T->crit + i;
-        char *pol = fmpz_poly_get_str_pretty(c->poly, "a"), *m = foilx_arb_mid_str(c->value, 17);
+        const foilx_critical_value_struct *c = T->crit + i;
+        char *pol = fmpz_poly_get_str_pretty(c->poly, "a"), *m = mid_str(c->value, 17);
         fprintf(fp, "  c%ld = %s", (long) i + 1, m);
-        if (c->closed[0])
-            fprintf(fp, " = %s", c->closed);
-        char *rad = foilx_arb_rad_str(c->value, 17);
+        if (c->closed_form[0])
+            fprintf(fp, " = %s", c->closed_form);
+        char *rad = rad_str(c->value, 17);
         fprintf(fp, "\n      the only root of %s in the ball %s +/- %s (exact rational ends in the JSON)\n", pol, m, rad);
-        flint_free(rad);
-        long nl = (long) (T->cell[i].count.n_axis + T->cell[i].count.n_off);
-        long nr = (long) (T->cell[i + 1].count.n_axis + T->cell[i + 1].count.n_off);
+        free(rad);
+        long nl = (long) (T->cell[i].n_axis + T->cell[i].n_off);
+        long nr = (long) (T->cell[i + 1].n_axis + T->cell[i + 1].n_off);
         char ev[256];
-        event_text(ev, sizeof ev, &T->cell[i].count, &T->cell[i + 1].count);
+        event_text(ev, sizeof ev, &T->cell[i], &T->cell[i + 1]);
         fprintf(fp, "      as a increases through it: %ld -> %ld %s, %s\n      polynomials vanishing there: %s\n",
                 nl, nr, eq_word(nr), ev, c->origin);
-        flint_free(pol); flint_free(m);
+        flint_free(pol); free(m);
     }
     if (all || !full)
         fprintf(fp, "cells (count certified at the rational witness; constant on the open cell):\n");
@@ -200,15 +224,15 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
     {
         /* the run of cells i..j joined by potential values only */
         slong j = i;
-        while (!all && j < T->ncrit && !bif_table_value_changes(T, j))
+        while (!all && j < T->ncrit && !T->crit[j].changes)
             j++;
-        const bif_count_struct *c = &T->cell[i].count;
+        const foilx_cell_struct *c = &T->cell[i];
         char *w = q_str(T->cell[i].witness);
-        cell_bounds(l, u, sizeof l, T, i, p, lo_s, hi_s);
+        cell_bounds(l, u, sizeof l, T, i, lo_s, hi_s);
         if (j > i)
         {
             char scratch[32];
-            cell_bounds(scratch, u, sizeof u, T, j, p, lo_s, hi_s);
+            cell_bounds(scratch, u, sizeof u, T, j, lo_s, hi_s);
         }
         types_text(ty, sizeof ty, c);
         long n = (long) (c->n_axis + c->n_off);
@@ -217,18 +241,18 @@ void bif_table_write(FILE *fp, const bif_table_t T, const foilx_params_t p, cons
                 (long) c->n_off_x0, ty, (long) c->n_core, c->core_certified ? " (certified)" : " (undecided)");
         if (j > i)
             fprintf(fp, "; %ld potential value%s inside", (long) (j - i), j - i > 1 ? "s" : "");
-        fprintf(fp, "%s%s\n", c->status == BIF_OK ? "" : "  UNDECIDED: ", c->status == BIF_OK ? "" : c->reason);
+        fprintf(fp, "%s%s\n", c->status == FOILX_OK ? "" : "  UNDECIDED: ", c->status == FOILX_OK ? "" : c->reason);
         flint_free(w);
         i = j + 1;
     }
     if (T->hi_inf && full)
     {
-        const bif_count_struct *c = &T->cell[T->ncrit].count;
+        const foilx_cell_struct *c = &T->cell[T->ncrit];
         char *w = q_str(T->cell[T->ncrit].witness);
         long n = (long) (c->n_axis + c->n_off);
-        cell_bounds(l, u, sizeof l, T, T->ncrit, p, lo_s, hi_s);
+        cell_bounds(l, u, sizeof l, T, T->ncrit, lo_s, hi_s);
         fprintf(fp, "last cell (%s, inf), witness a = %s: %ld %s (%s); to a -> infinity: %s\n", l, w, n, eq_word(n),
-                c->status == BIF_OK ? "certified" : "undecided", T->tail_text);
+                c->status == FOILX_OK ? "certified" : "undecided", T->tail_text);
         flint_free(w);
     }
     flint_free(lo_s);
