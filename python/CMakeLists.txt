@@ -33,11 +33,10 @@ message(STATUS "FOILX_PYTHON: foilx for ${Python3_EXECUTABLE} ${Python3_VERSION}
 # The package in the build tree: build/python/foilx (PYTHONPATH=build/python).
 set(FOILX_PY_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR})
 Python3_add_library(foilx_python MODULE WITH_SOABI src/_foilx.c src/pyfx_glue.c)
-# The glue uses internal names: the target foilx has them all (the shared
-# library today; a static core once libfoilx.so exports the public API only,
-# and the extension then carries its own copy). --as-needed: no NEEDED entry
-# for what the extension does not call (PLplot).
-target_link_libraries(foilx_python PRIVATE foilx)
+# The glue is a client of the public API: it links libfoilx.so (which
+# exports only the foilx_ names), so an internal name cannot even link.
+# --as-needed: no NEEDED entry for what the extension does not call.
+target_link_libraries(foilx_python PRIVATE foilx_public)
 target_link_options(foilx_python PRIVATE "LINKER:--as-needed")
 target_include_directories(foilx_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_target_properties(foilx_python PROPERTIES OUTPUT_NAME _foilx

@@ -158,6 +158,15 @@ static int dyn_opts_arg(pyfx_dyn_opts *o, PyObject *t)
                             &o->max_steps);
 }
 
+/* the integrator options and the parameters of a dynamics call; NULL with
+   the exception set */
+static pyfx_params *dyn_args(pyfx_dyn_opts *o, PyObject *ot, PyObject *pt)
+{
+    if (!dyn_opts_arg(o, ot))
+        return NULL;
+    return params_arg(pt);
+}
+
 static PyObject *py_dyn_defaults(PyObject *self, PyObject *args)
 {
     pyfx_dyn_opts o;
@@ -183,9 +192,7 @@ static PyObject *py_trajectory(PyObject *self, PyObject *args)
     if (!PyArg_ParseTuple(args, "O!(dddd)O!l", &PyTuple_Type, &pt, s0 + 0, s0 + 1, s0 + 2, s0 + 3,
                           &PyTuple_Type, &ot, &max_points))
         return NULL;
-    if (!dyn_opts_arg(&o, ot))
-        return NULL;
-    pyfx_params *p = params_arg(pt);
+    pyfx_params *p = dyn_args(&o, ot, pt);
     if (p == NULL) return NULL;
     Py_BEGIN_ALLOW_THREADS
     st = pyfx_trajectory_run(&T, p, s0, &o, max_points, msg, sizeof msg);
@@ -226,9 +233,7 @@ static PyObject *py_basins(PyObject *self, PyObject *args)
                           &b.xlo, &b.xhi, &b.ylo, &b.yhi, &b.aimed, &b.V, &b.stride, &b.halo, &b.symmetry,
                           &b.early))
         return NULL;
-    if (!dyn_opts_arg(&o, ot))
-        return NULL;
-    pyfx_params *p = params_arg(pt);
+    pyfx_params *p = dyn_args(&o, ot, pt);
     if (p == NULL) return NULL;
     Py_BEGIN_ALLOW_THREADS
     st = pyfx_basins_compute(&B, p, &o, &b, msg, sizeof msg);
@@ -273,9 +278,7 @@ static PyObject *py_scatter(PyObject *self, PyObject *args)
     if (!PyArg_ParseTuple(args, "O!O!(ddddli)", &PyTuple_Type, &pt, &PyTuple_Type, &ot, &so.E, &so.y0, &so.blo,
                           &so.bhi, &so.n, &so.early))
         return NULL;
-    if (!dyn_opts_arg(&o, ot))
-        return NULL;
-    pyfx_params *p = params_arg(pt);
+    pyfx_params *p = dyn_args(&o, ot, pt);
     if (p == NULL) return NULL;
     Py_BEGIN_ALLOW_THREADS
     st = pyfx_scatter_compute(&S, p, &o, &so, msg, sizeof msg);
@@ -337,6 +340,5 @@ static struct PyModuleDef module = {
 
 PyMODINIT_FUNC PyInit__foilx(void)
 {
-    pyfx_setup();
     return PyModule_Create(&module);
 }

@@ -1,9 +1,7 @@
 /* The one file between the Python extension (_foilx.c) and libfoilx: plain C
    types in and out (decimal strings, doubles, byte arrays), so that the
-   extension never sees an Arb, FLINT or foilx type. Today it is written
-   against the library's internal module headers (params.h,
-   poly_equilibria.h, cont_bif.h, dyn_*.h, output.h); moving to the public
-   API (<foilx/foilx.h>) means rewriting pyfx_glue.c only.
+   extension never sees an Arb, FLINT or foilx type. pyfx_glue.c is written
+   against the public API (<foilx/foilx.h>) only.
 
    Every function validates its inputs and returns 0 on success, or
    PYFX_BAD_INPUT with a one-line message naming the bad value in msg (the
@@ -18,8 +16,6 @@
 enum { PYFX_OK = 0, PYFX_FAILED = 1, PYFX_BAD_INPUT = 2 };
 #define PYFX_MSG 1024
 
-/* once per process: GSL errors as return codes (never abort()) */
-void pyfx_setup(void);
 const char *pyfx_version(void);
 
 /* exact parameters a, q1, q2, R, rho, m (in this order), each the text of
@@ -36,7 +32,7 @@ char *pyfx_params_get(const pyfx_params *p, int i);
 char *pyfx_rational_normalise(const char *text);
 
 /* a printed ball: [mid - rad, mid + rad], the decimals read exactly,
-   contains the true value (foilx_arb_get_strs) */
+   contains the true value (foilx_ball_get_strs) */
 typedef struct { char *mid, *rad; } pyfx_ball;
 
 typedef struct
@@ -104,7 +100,7 @@ int pyfx_bifurcation_compute(pyfx_bifurcation *res, const pyfx_params *p, const 
                              const char *hi, long prec, long digits, char *msg, size_t len);
 void pyfx_bifurcation_clear(pyfx_bifurcation *res);
 
-/* ---- dynamics (HEURISTIC floating-point integration, dyn_integrate.h) ---- */
+/* ---- dynamics (HEURISTIC floating-point integration, foilx_dynamics.h) ---- */
 typedef struct
 {
     const char *stepper;

@@ -164,12 +164,20 @@ foilx_status foilx_orbit_compute(foilx_orbit_t orb, const foilx_params *p, const
         return st;
     if (record && d->max_steps > ORBIT_MAX_RECORD)
         return say(msg, msg_len, FOILX_ELIMIT, "recording allows at most 10^7 steps (max_steps)");
+    char buf[256];
     for (int k = 0; k < 4; k++)
         if (!isfinite(s0[k]))
-            return say(msg, msg_len, FOILX_EDOMAIN, "the initial state is not finite");
+        {
+            snprintf(buf, sizeof buf, "the initial state (%g, %g, %g, %g) is not finite", s0[0], s0[1], s0[2], s0[3]);
+            return say(msg, msg_len, FOILX_EDOMAIN, buf);
+        }
     model_d_init(M, p);
     if (!model_d_in_domain(M, s0[0], s0[1]))
-        return say(msg, msg_len, FOILX_EDOMAIN, "the initial position lies inside a contact disc");
+    {
+        snprintf(buf, sizeof buf, "the initial position (%.17g, %.17g) is inside a contact disc (x -+ a)^2 + y^2 <= R^2",
+                 s0[0], s0[1]);
+        return say(msg, msg_len, FOILX_EDOMAIN, buf);
+    }
     if (dyn_integrator_init(I, M, d) != 0)
         return say(msg, msg_len, FOILX_ENUMERIC, "GSL could not set up the integrator");
     dyn_integrator_run(r, I, s0, record ? record_state : NULL, record ? &rec : NULL);
@@ -214,6 +222,17 @@ void foilx_basins_opts_init(foilx_basins_opts_t bo)
     bo->early = d->early;
 }
 
+/* the same expressions as dyn_basins_x, dyn_basins_y (bit for bit) */
+double foilx_basins_x(const foilx_basins_opts_t bo, int i)
+{
+    return bo->xlo + (i + 0.5) * (bo->xhi - bo->xlo) / bo->nx;
+}
+
+double foilx_basins_y(const foilx_basins_opts_t bo, int j)
+{
+    return bo->ylo + (j + 0.5) * (bo->yhi - bo->ylo) / bo->ny;
+}
+
 void foilx_basins_init(foilx_basins_t B)
 {
     memset(B, 0, sizeof *B);
@@ -245,7 +264,10 @@ foilx_status foilx_basins_compute(foilx_basins_t B, const foilx_params *p, const
         if (bo->start != FOILX_START_AT_REST && bo->start != FOILX_START_AIMED)
             return say(msg, msg_len, FOILX_EOPTION, "start must be FOILX_START_AT_REST or FOILX_START_AIMED");
         if (bo->halo != 0 && bo->halo != 1)
-            return say(msg, msg_len, FOILX_EOPTION, "halo must be 0 or 1");
+        {
+            snprintf(buf, sizeof buf, "halo = %d: must be 0 or 1", bo->halo);
+            return say(msg, msg_len, FOILX_EOPTION, buf);
+        }
         b->nx = bo->nx; b->ny = bo->ny;
         b->xlo = bo->xlo; b->xhi = bo->xhi; b->ylo = bo->ylo; b->yhi = bo->yhi;
         b->init = bo->start == FOILX_START_AIMED ? DYN_INIT_AIMED : DYN_INIT_REST;
@@ -256,7 +278,10 @@ foilx_status foilx_basins_compute(foilx_basins_t B, const foilx_params *p, const
         b->early = bo->early != 0;
     }
     if (!(isfinite(b->xlo) && isfinite(b->xhi) && isfinite(b->ylo) && isfinite(b->yhi)))
-        return say(msg, msg_len, FOILX_EOPTION, "the window must be finite");
+    {
+        snprintf(buf, sizeof buf, "the region [%g, %g] x [%g, %g] is not finite", b->xlo, b->xhi, b->ylo, b->yhi);
+        return say(msg, msg_len, FOILX_EOPTION, buf);
+    }
     if (b->nx >= 1 && b->ny >= 1 && (double) b->nx * b->ny > 1e8)
         return say(msg, msg_len, FOILX_ELIMIT, "at most 10^8 pixels");
     if (!dyn_basins_opts_validate(b, buf, sizeof buf))
@@ -339,8 +364,8 @@ foilx_status foilx_scatter_compute(foilx_scatter_t S, const foilx_params *p, con
         double s[4], b0 = c->n == 1 ? c->blo : c->blo + (c->bhi - c->blo) * k / (c->n - 1);
         if (dyn_scatter_initial(s, M, c->E, b0, c->y0) != 0)
         {
-            snprintf(buf, sizeof buf, "the start (%g, %g) of run %ld lies in a contact disc or has U >= E", b0,
-                     c->y0, k);
+            snprintf(buf, sizeof buf, "start (b0, y0) = (%.17g, %.17g) of run %ld is inside a contact disc or has U >= E = %.17g",
+                     b0, c->y0, k, c->E);
             return say(msg, msg_len, FOILX_EDOMAIN, buf);
         }
     }

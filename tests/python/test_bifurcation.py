@@ -36,7 +36,7 @@ def compare(args, kw):
     return t
 
 
-t = compare(["--q1", "1", "--q2", "1"], {"q1": 1, "q2": 1})
+t = compare(["--q1", "1", "--q2", "1", "--a-range", "0:5"], {"q1": 1, "q2": 1})
 check(t.status == "certified" and t.claim_only_axes is not None and t.claim_only_axes[0],
       "q1 = q2: certified, the claim 'equilibria on the axes only' proven")
 by_form = {c.closed_form: c for c in t.critical_values}

@@ -131,6 +131,11 @@ typedef foilx_basins_opts_struct foilx_basins_opts_t[1];
 
 FOILX_API void foilx_basins_opts_init(foilx_basins_opts_t bo);
 
+/* The centre of pixel column i, xlo + (i + 1/2)(xhi - xlo)/nx, and of row
+   j, ylo + (j + 1/2)(yhi - ylo)/ny: the starting points of the basins. */
+FOILX_API double foilx_basins_x(const foilx_basins_opts_t bo, int i);
+FOILX_API double foilx_basins_y(const foilx_basins_opts_t bo, int j);
+
 typedef struct
 {
     int nx, ny;
