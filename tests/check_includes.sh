@@ -43,5 +43,26 @@ for f in src/api/foilx/*.h src/*/*.[ch] poly/*.[ch] continuation/*.[ch] bench/*.
         bad=1
     done
 done
+
+# The clients of the public API (the "clients" block): quoted includes only of
+# other clients, angle-bracket ones only of public, FLINT, Arb and C headers.
+clients=$(sed -n '/^```clients$/,/^```$/p' notes/architecture.md | sed '1d;$d')
+[ -n "$clients" ] || { echo "check_includes: no clients block in notes/architecture.md"; exit 1; }
+std=" assert.h ctype.h errno.h float.h inttypes.h limits.h math.h stdarg.h stdbool.h stddef.h stdint.h stdio.h stdlib.h string.h time.h "
+for f in $clients; do
+    [ -f "$f" ] || { echo "$f: listed as a client of the public API but missing"; bad=1; continue; }
+    for h in $(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$f"); do
+        printf '%s\n' "$clients" | grep -q -e "/$h\$" || {
+            echo "$f: a client of the public API includes \"$h\", which is not a client header"; bad=1; }
+    done
+    for h in $(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*<\([^>]*\)>.*/\1/p' "$f"); do
+        case $h in
+            foilx/*|flint/*|arb.h|acb.h|arf.h|mag.h|arb_*.h|acb_*.h) continue ;;
+            Python.h) case $f in python/*) continue ;; esac ;;
+        esac
+        case $std in *" $h "*) continue ;; esac
+        echo "$f: a client of the public API includes <$h>, which is not a public header"; bad=1
+    done
+done
 [ $bad = 0 ] && echo "include rule: kept"
 exit $bad
