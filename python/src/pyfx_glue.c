@@ -383,12 +383,13 @@ int pyfx_trajectory_run(pyfx_trajectory *res, const pyfx_params *P, const double
         snprintf(msg, len, "out of memory");
         return PYFX_FAILED;
     }
-    for (long k = 0; k < n; k++)
+    foilx_hamiltonian_d_array(res->states, P->p, orb->states, n);   /* H first, then spread */
+    for (long k = n - 1; k >= 0; k--)
     {
-        double *r = res->states + 6 * k;
+        double *r = res->states + 6 * k, H = res->states[k];
         r[0] = orb->times[k];
         memcpy(r + 1, orb->states + 4 * k, 4 * sizeof(double));
-        r[5] = foilx_hamiltonian_d(P->p, r + 1);
+        r[5] = H;
     }
     res->outcome = foilx_outcome_name(full ? FOILX_OUTCOME_UNDECIDED : orb->outcome);
     res->reason = full ? "more states than max_points" : orb->reason;

@@ -208,6 +208,14 @@ double foilx_hamiltonian_d(const foilx_params *p, const double s[4])
     return model_d_hamiltonian(M, s);
 }
 
+void foilx_hamiltonian_d_array(double *H, const foilx_params *p, const double *s, long n)
+{
+    model_d_t M;
+    model_d_init(M, p);
+    for (long k = 0; k < n; k++)
+        H[k] = model_d_in_domain(M, s[4 * k], s[4 * k + 1]) ? model_d_hamiltonian(M, s + 4 * k) : NAN;
+}
+
 void foilx_basins_opts_init(foilx_basins_opts_t bo)
 {
     dyn_basins_opts_t d;

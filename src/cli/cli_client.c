@@ -52,6 +52,22 @@ int cli_out_commit(cli_out *o)
     return r;
 }
 
+void cli_out_abort(cli_out *o)
+{
+    foilx_outfile_abort(o->f);
+    free(o);
+}
+
+void cli_out_group_begin(void)
+{
+    foilx_outfile_group_begin();
+}
+
+int cli_out_group_end(int commit)
+{
+    return foilx_outfile_group_end(commit);
+}
+
 void cli_json_string(FILE *fp, const char *s)
 {
     foilx_json_string(fp, s);

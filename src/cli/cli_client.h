@@ -30,6 +30,13 @@ const char *cli_param_given(const cli_t c, const foilx_params *p, const char *na
 typedef struct cli_out_struct cli_out;
 FILE *cli_out_open(cli_out **o, const char *path);
 int cli_out_commit(cli_out *o);
+/* Removes the temporary file and frees o. */
+void cli_out_abort(cli_out *o);
+/* Files that land together or not at all (a figure and its CSV): between
+   begin and end, commits only complete and check their files; end(1) then
+   renames all of them into place (0 on success), end(0) removes them. */
+void cli_out_group_begin(void);
+int cli_out_group_end(int commit);
 
 /* s as a JSON string literal (with the quotes). */
 void cli_json_string(FILE *fp, const char *s);

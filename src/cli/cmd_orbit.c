@@ -1,18 +1,19 @@
 /* foilx orbit: one trajectory of (1.5): outcome, event time, energy drift,
-   the trajectory as CSV and optionally a figure over the contours of U. */
+   the trajectory as CSV and optionally a figure over the contours of U,
+   through foilx_orbit_compute (a client of the public API; the figure and
+   --certify are CLI helpers over internals the API does not cover). */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "cli.h"
+#include <foilx/foilx.h>
+#include "cli_client.h"
 #include "commands.h"
-#include "dyn_cli.h"
-#include "fig.h"
-#include "figx_plot.h"
-#include "output.h"
+#include "dyn_cli_client.h"
 #include "dyn_reproduce.h"
-#include "dyn_valid.h"
+#include "orbit_certify.h"
+#include "orbit_figure.h"
 
 static const char usage_text[] =
     "Usage: foilx orbit --x0 X --y0 Y [--px0 P --py0 P] [--tmax T] [--csv FILE] [--out FIG]\n"
@@ -42,41 +43,18 @@ static const cli_opt opts[] = {
     { NULL, NULL, NULL }
 };
 
+/* rows of 6: t x y px py H */
 typedef struct
 {
-    double *v;   /* rows of 6: t x y px py H */
-    long n, alloc;
-    const model_d_struct *M;
-    int oom;
+    double *v;
+    long n;
 }
 track_struct;
 
-static int record(void *arg, double t, const double *s)
-{
-    track_struct *tr = arg;
-    if (tr->n == tr->alloc)
-    {
-        long na = tr->alloc ? 2 * tr->alloc : 1024;
-        double *nv = realloc(tr->v, na * 6 * sizeof(double));
-        if (nv == NULL)
-        {
-            tr->oom = 1;
-            return 1;
-        }
-        tr->v = nv;
-        tr->alloc = na;
-    }
-    double *r = tr->v + 6 * tr->n++;
-    r[0] = t;
-    memcpy(r + 1, s, 4 * sizeof(double));
-    r[5] = model_d_hamiltonian(tr->M, s);
-    return 0;
-}
-
-static void write_csv(FILE *fp, const track_struct *tr, const dyn_result_t res, const char *params)
+static void write_csv(FILE *fp, const track_struct *tr, const foilx_orbit_t res, const char *params)
 {
     fprintf(fp, "# foilx orbit (heuristic integration); %s\n# outcome %s, event time %.12g, "
-                "relative energy drift %.3e\n", params, dyn_outcome_name(res->outcome), res->t, res->drift);
+                "relative energy drift %.3e\n", params, foilx_outcome_name(res->outcome), res->t, res->drift);
     fprintf(fp, "t,x,y,px,py,H\n");
     for (long k = 0; k < tr->n; k++)
     {
@@ -85,219 +63,42 @@ static void write_csv(FILE *fp, const track_struct *tr, const dyn_result_t res, 
     }
 }
 
-static int draw(const char *path, const model_d_t M, const track_struct *tr, const dyn_result_t res,
-                const char *params, char *msg, size_t len)
+/* the recorded states of orb as rows of 6 with H */
+static int track_of(track_struct *tr, const foilx_orbit_t orb, const foilx_params *p)
 {
-    double xlo = -M->a - 1.5 * M->R, xhi = M->a + 1.5 * M->R, ylo = -1.5 * M->R, yhi = 1.5 * M->R;
-    for (long k = 0; k < tr->n; k++)
+    double *H = malloc((size_t) (orb->n > 0 ? orb->n : 1) * sizeof *H);
+    tr->n = orb->n;
+    tr->v = malloc((size_t) (orb->n > 0 ? orb->n : 1) * 6 * sizeof(double));
+    if (H == NULL || tr->v == NULL)
     {
-        const double *r = tr->v + 6 * k;
-        xlo = fmin(xlo, r[1]); xhi = fmax(xhi, r[1]);
-        ylo = fmin(ylo, r[2]); yhi = fmax(yhi, r[2]);
-    }
-    double pad = 0.06 * fmax(xhi - xlo, yhi - ylo);
-    xlo -= pad; xhi += pad; ylo -= pad; yhi += pad;
-    yhi += 0.3 * (yhi - ylo);  /* room for the legend */
-    /* Equal axes: the page follows the box's aspect (within limits). */
-    double aspect = fmin(1.4, fmax(0.45, (yhi - ylo) / (xhi - xlo)));
-    int height = (int) (FIG_COLUMN_WIDTH * aspect * 0.92 + 60);
-    fig_t f;
-    figx_field_t F;
-    if (figx_field_init(F, 240, 240, xlo, xhi, ylo, yhi) != 0)
-    {
-        snprintf(msg, len, "out of memory");
+        free(H);
         return -1;
     }
-    figx_field_set_U(F, M);
-    if (fig_open(f, path, FIG_COLUMN_WIDTH, height, msg, len) != 0)
+    foilx_hamiltonian_d_array(H, p, orb->states, orb->n);
+    for (long k = 0; k < orb->n; k++)
     {
-        figx_field_clear(F);
-        return -1;
+        double *r = tr->v + 6 * k;
+        r[0] = orb->times[k];
+        memcpy(r + 1, orb->states + 4 * k, 4 * sizeof(double));
+        r[5] = H[k];
     }
-    PLFLT lev[16];
-    int nl = figx_levels_quantile(lev, 16, F, 0.03, 0.97);
-    plschr(0, 0.8);
-    plenv(xlo, xhi, ylo, yhi, 1, 0);
-    pllab("x#dc#u [L]", "y#dc#u [L]", "");
-    plmtex("t", 1.2, 0.5, 0.5, params);
-    figx_contour(F, lev, nl, 3, 1, 1);
-    figx_contact_circles(M, 5, 1, 2, 0);
-    PLFLT *x = malloc(tr->n * sizeof(PLFLT)), *y = malloc(tr->n * sizeof(PLFLT));
-    if (x != NULL && y != NULL && tr->n > 0)
-    {
-        for (long k = 0; k < tr->n; k++)
-        {
-            x[k] = tr->v[6 * k + 1];
-            y[k] = tr->v[6 * k + 2];
-        }
-        plcol0(6);
-        plwidth(2);
-        plline(tr->n, x, y);
-        plwidth(1);
-        double sx = x[0], sy = y[0], ex = x[tr->n - 1], ey = y[tr->n - 1];
-        figx_points(1, &sx, &sy, 1, 1.0);
-        figx_points(1, &ex, &ey, 5, 1.0);
-    }
-    free(x);
-    free(y);
-    char out[96];
-    snprintf(out, sizeof out, "trajectory: %s at t = %.4g", dyn_outcome_name(res->outcome), res->t);
-    const char *text[4] = { out, "start", "contact circles (2.2)", "contours of U" };
-    const char kind[4] = { 'l', 's', 'l', 'l' };
-    const int col[4] = { 6, 1, 5, 3 };
-    figx_legend(4, text, kind, col, NULL, PL_POSITION_TOP | PL_POSITION_RIGHT);
-    figx_field_clear(F);
-    return figx_close(f, path, msg, len);
-}
-
-static void print_ball(FILE *fp, const char *name, const arb_t x, int json)
-{
-    char *m = foilx_arb_mid_str(x, 17), *r = foilx_arb_rad_str(x, 17);
-    if (json)
-        fprintf(fp, "\"%s\": \"%s\", \"%s_radius\": \"%s\"", name, m, name, r);
-    else
-        fprintf(fp, "%s = %s +/- %s", name, m, r);
-    flint_free(m);
-    flint_free(r);
-}
-
-/* foilx orbit --certify: returns the exit status (0 decided, 1 undecided/failed, 2 usage). */
-static int certify_run(cli_t c, const foilx_params_t p, double tmax)
-{
-    static const char *names[4] = { "x0", "y0", "px0", "py0" };
-    static const char *sn[4] = { "x", "y", "px", "py" };
-    arb_struct s[4];
-    fmpq_t q;
-    dyn_valid_opts_t o;
-    dyn_valid_result_t res;
-    int json = cli_has(c, "json"), status = 2;
-    fmpq_init(q);
-    for (int i = 0; i < 4; i++)
-        arb_init(s + i);
-    for (int i = 0; i < 4; i++)
-    {
-        if (!foilx_rational_parse(q, cli_str(c, names[i], "0")))
-        {
-            cli_error(c, "--%s %s: not a number", names[i], cli_str(c, names[i], "0"));
-            goto out;
-        }
-        arb_set_fmpq(s + i, q, 128);
-    }
-    const char *meth;
-    if (!cli_choice(&meth, c, "valid-method", "auto", "auto|direct|lohner"))
-        goto out;
-    dyn_valid_opts_init(o);
-    o->tmax = tmax;
-    if (strcmp(meth, "auto"))
-        dyn_valid_method_from_name(&o->method, meth);
-    dyn_valid_result_init(res);
-    double t0 = foilx_wall_seconds();
-    int st = dyn_valid_outcome(res, p, s, o);
-    /* auto: the Lohner method where the direct enclosure outgrew (long runs) */
-    if (!strcmp(meth, "auto") && st == DYN_VALID_UNDECIDED && res->reason != NULL
-        && (strstr(res->reason, "max_rad") || strstr(res->reason, "underflow")))
-    {
-        o->method = DYN_VALID_LOHNER;
-        st = dyn_valid_outcome(res, p, s, o);
-    }
-    double secs = foilx_wall_seconds() - t0;
-    int decided = st <= DYN_VALID_ESCAPES;
-    FILE *fp = stdout;
-    if (json)
-    {
-        fprintf(fp, "{\"command\": \"orbit --certify\", \"certified\": %s, \"outcome\": \"%s\", \"reason\": ",
-                decided ? "true" : "false", dyn_valid_status_name(st));
-        if (res->reason)
-            foilx_json_string(fp, res->reason);
-        else
-            fprintf(fp, "null");
-        fprintf(fp, ",\n  \"parameters\": {\"a\": \"%s\", \"q1\": \"%s\", \"q2\": \"%s\", \"R\": \"%s\", "
-                    "\"rho\": \"%s\", \"m\": \"%s\"},\n  ", p->a_text, p->q1_text, p->q2_text, p->R_text,
-                p->rho_text, p->m_text);
-        print_ball(fp, st == DYN_VALID_FALLS_LEFT || st == DYN_VALID_FALLS_RIGHT ? "contact_time" : "time",
-                   res->t, 1);
-        fprintf(fp, ",\n  ");
-        print_ball(fp, "H", res->H0, 1);
-        fprintf(fp, ",\n  \"state_time\": ");
-        {
-            /* t_state is an exact dyadic number: its decimal (rounded) and its exact value */
-            char *m = foilx_arb_mid_str(res->t_state, 30);
-            fmpz_t man, ex;
-            fmpz_init(man);
-            fmpz_init(ex);
-            arf_get_fmpz_2exp(man, ex, arb_midref(res->t_state));
-            char *ms = fmpz_get_str(NULL, 10, man), *es = fmpz_get_str(NULL, 10, ex);
-            fprintf(fp, "\"%s\", \"state_time_exact\": \"%s*2^%s\", \"state\": {", m, ms, es);
-            flint_free(ms);
-            flint_free(es);
-            fmpz_clear(man);
-            fmpz_clear(ex);
-            flint_free(m);
-        }
-        for (int i = 0; i < 4; i++)
-        {
-            print_ball(fp, sn[i], res->s + i, 1);
-            fprintf(fp, i < 3 ? ", " : "},\n  ");
-        }
-        fprintf(fp, "\"annulus_gap\": %.17g, \"escape_radius\": %.17g, \"steps\": %ld, \"order\": %ld, "
-                    "\"prec\": %ld, \"method\": \"%s\", \"seconds\": %.6f}\n", res->gap, res->r_esc, res->nsteps,
-                (long) o->order, (long) o->prec, dyn_valid_method_name(o->method), secs);
-    }
-    else
-    {
-        fprintf(fp, "# foilx orbit --certify: validated Taylor integration in Arb balls (%s method, order %ld, %ld bits), "
-                    "CERTIFIED unless undecided\n", dyn_valid_method_name(o->method), (long) o->order, (long) o->prec);
-        fprintf(fp, "# parameters (exact rationals) a=%s q1=%s q2=%s R=%s rho=%s m=%s; initial state exact decimals\n",
-                p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text);
-        fprintf(fp, "energy: ");
-        print_ball(fp, "H", res->H0, 0);
-        fprintf(fp, "\noutcome: %s%s%s%s\n", dyn_valid_status_name(st), decided ? " (certified)" : "",
-                res->reason ? " - " : "", res->reason ? res->reason : "");
-        if (st == DYN_VALID_FALLS_LEFT || st == DYN_VALID_FALLS_RIGHT)
-        {
-            fprintf(fp, "contact time (the foil touches the circle): ");
-            print_ball(fp, "t", res->t, 0);
-            fprintf(fp, "\n  the momentum is unbounded at the contact; state enclosure at the last validated time,\n"
-                        "  inside the annulus d <= R (1 + %g) moving inwards:\n", res->gap);
-        }
-        else if (st == DYN_VALID_ESCAPES)
-            fprintf(fp, "escape proven: |z| >= %g with z.p > 0 and H > 0 (never returns); state there:\n", res->r_esc);
-        else
-            fprintf(fp, "last validated state:\n");
-        {
-            char *m = foilx_arb_mid_str(res->t_state, 30);
-            fprintf(fp, "  t = %s (an exact dyadic number, shown to 30 digits)\n", m);
-            flint_free(m);
-        }
-        for (int i = 0; i < 4; i++)
-        {
-            fprintf(fp, "  ");
-            print_ball(fp, sn[i], res->s + i, 0);
-            fprintf(fp, "\n");
-        }
-        fprintf(fp, "steps: %ld validated, %.3f s\n", res->nsteps, secs);
-    }
-    status = decided ? 0 : 1;
-    dyn_valid_result_clear(res);
-out:
-    fmpq_clear(q);
-    for (int i = 0; i < 4; i++)
-        arb_clear(s + i);
-    return status;
+    free(H);
+    return 0;
 }
 
 int cmd_orbit(int argc, char **argv)
 {
     cli_t c;
-    foilx_params_t p;
-    dyn_opts_t o;
+    foilx_params *p = NULL;
+    foilx_dyn_opts_t o;
+    foilx_orbit_t res;
+    track_struct tr = { NULL, 0 };
     double s0[4];
     int st = cli_parse(c, "orbit", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
-    foilx_params_init(p);
-    dyn_opts_init(o);
-    if (!cli_params(p, c))
+    foilx_orbit_init(res);
+    if ((p = cli_params_new(c)) == NULL)
         goto out;
     if (!cli_has(c, "x0") || !cli_has(c, "y0"))
     {
@@ -306,7 +107,7 @@ int cmd_orbit(int argc, char **argv)
     }
     if (!dyn_cli_number(s0 + 0, c, "x0", NULL) || !dyn_cli_number(s0 + 1, c, "y0", NULL)
         || !dyn_cli_number(s0 + 2, c, "px0", "0") || !dyn_cli_number(s0 + 3, c, "py0", "0")
-        || !dyn_cli_opts(o, c, 200))
+        || !dyn_cli_opts_public(o, c, 200))
         goto out;
     const char *fig;
     char msg[512], csvbuf[4096];
@@ -315,9 +116,7 @@ int cmd_orbit(int argc, char **argv)
     const char *csv = dyn_cli_csv(csvbuf, sizeof csvbuf, c, fig);
     if (!dyn_cli_outputs(c, fig, csv, cli_has(c, "csv") ? "--csv" : "the CSV beside --out"))
         goto out;
-    model_d_t M;
-    model_d_init(M, p);
-    if (!model_d_in_domain(M, s0[0], s0[1]))
+    if (isnan(foilx_hamiltonian_d(p, s0)))   /* NaN exactly inside a disc */
     {
         cli_error(c, "initial position (%s, %s) is inside a contact disc (x -+ a)^2 + y^2 <= R^2",
                   cli_show(cli_str(c, "x0", "")), cli_show(cli_str(c, "y0", "")));
@@ -325,80 +124,77 @@ int cmd_orbit(int argc, char **argv)
     }
     if (cli_has(c, "certify"))
     {
-        status = certify_run(c, p, o->tmax);
+        status = orbit_certify_run(c, p, o->tmax);
         goto out;
     }
-    dyn_integrator_t I;
-    dyn_result_t res;
-    track_struct tr = { NULL, 0, 0, M, 0 };
-    if (dyn_integrator_init(I, M, o) != 0)
-    {
-        cli_error(c, "cannot allocate the integrator");
-        status = 1;
-        goto out;
-    }
-    dyn_integrator_run(res, I, s0, record, &tr);
-    dyn_integrator_clear(I);
+    foilx_status os = foilx_orbit_compute(res, p, s0, o, 1, msg, sizeof msg);
     status = 1;
-    if (tr.oom)
+    if (os == FOILX_ENOMEM || (os == FOILX_OK && track_of(&tr, res, p) != 0))
     {
         cli_error(c, "out of memory recording the trajectory");
-        free(tr.v);
+        goto out;
+    }
+    if (os == FOILX_ENUMERIC)
+    {
+        cli_error(c, "cannot allocate the integrator");
+        goto out;
+    }
+    if (os != FOILX_OK)
+    {
+        cli_error(c, "%s", msg);
+        status = 2;
         goto out;
     }
     static char params[32768];
-    snprintf(params, sizeof params, "a=%s q1=%s q2=%s R=%s rho=%s m=%s", cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"),
-             cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"));
-    foilx_outfile_t oc;
+    snprintf(params, sizeof params, "a=%s q1=%s q2=%s R=%s rho=%s m=%s", cli_param_given(c, p, "a"),
+             cli_param_given(c, p, "q1"), cli_param_given(c, p, "q2"), cli_param_given(c, p, "R"),
+             cli_param_given(c, p, "rho"), cli_param_given(c, p, "m"));
+    cli_out *oc = NULL;
     FILE *fc = NULL;
     /* The CSV and the figure land together or not at all. */
-    foilx_outfile_group_begin();
+    cli_out_group_begin();
     if (csv != NULL)
     {
-        fc = foilx_outfile_open(oc, csv);
+        fc = cli_out_open(&oc, csv);
         if (fc == NULL)
         {
             cli_error(c, "%s: cannot be written (%s)", cli_show(csv), strerror(errno));
-            foilx_outfile_group_end(0);
+            cli_out_group_end(0);
             status = 2;
-            free(tr.v);
             goto out;
         }
         write_csv(fc, &tr, res, params);
     }
-    if (fig != NULL && draw(fig, M, &tr, res, params, msg, sizeof msg) != 0)
+    if (fig != NULL
+        && orbit_draw(fig, p, tr.v, tr.n, foilx_outcome_name(res->outcome), res->t, params, msg, sizeof msg) != 0)
     {
         if (fc != NULL)
-            foilx_outfile_abort(oc);
-        foilx_outfile_group_end(0);
+            cli_out_abort(oc);
+        cli_out_group_end(0);
         cli_error(c, "%s", msg);
-        free(tr.v);
         goto out;
     }
-    if (fc != NULL && foilx_outfile_commit(oc) != 0)
+    if (fc != NULL && cli_out_commit(oc) != 0)
     {
-        foilx_outfile_group_end(0);
+        cli_out_group_end(0);
         cli_write_error(c, csv);
-        free(tr.v);
         goto out;
     }
-    if (foilx_outfile_group_end(1) != 0)
+    if (cli_out_group_end(1) != 0)
     {
         cli_write_error(c, fig != NULL ? fig : csv);
-        free(tr.v);
         goto out;
     }
-    free(tr.v);
     FILE *so = (csv != NULL && !strcmp(csv, "-")) ? stderr : stdout;
+    const char *why = res->reason;
     fprintf(so, "# foilx orbit: parameters (exact rationals, rounded to double) %s\n", params);
     fprintf(so, "# heuristic: GSL %s, epsabs %g, epsrel %g, contact at d = R(1 + %g), tmax %g\n",
-           o->stepper, o->epsabs, o->epsrel, o->contact_gap, o->tmax);
+           o->method, o->epsabs, o->epsrel, o->contact_gap, o->tmax);
     fprintf(so, "initial state: x = %.17g, y = %.17g, px = %.17g, py = %.17g\n", s0[0], s0[1], s0[2], s0[3]);
     fprintf(so, "energy H(0): %.17g\n", res->H0);
-    fprintf(so, "outcome: %s%s%s\n", dyn_outcome_name(res->outcome), res->reason ? " - " : "",
-           res->reason ? res->reason : "");
+    fprintf(so, "outcome: %s%s%s\n", foilx_outcome_name(res->outcome), why[0] ? " - " : "", why);
     fprintf(so, "event time: %.12g\n", res->t);
-    if (res->outcome == DYN_FALLS_LEFT || res->outcome == DYN_FALLS_RIGHT)
+    if (res->outcome == FOILX_OUTCOME_FALLS_LEFT || res->outcome == FOILX_OUTCOME_FALLS_RIGHT)
         fprintf(so, "contact (d = R) extrapolated at: %.12g\n", res->t_contact);
     fprintf(so, "final state: x = %.12g, y = %.12g, px = %.12g, py = %.12g\n", res->s[0], res->s[1],
            res->s[2], res->s[3]);
@@ -409,9 +205,11 @@ int cmd_orbit(int argc, char **argv)
     if (fig != NULL)
         fprintf(so, "figure: %s\n", fig);
     /* undecided (still running at tmax) or failed: not done */
-    status = (res->outcome == DYN_FAILED || res->outcome == DYN_UNDECIDED) ? 1 : 0;
+    status = (res->outcome == FOILX_OUTCOME_FAILED || res->outcome == FOILX_OUTCOME_UNDECIDED) ? 1 : 0;
 out:
-    foilx_params_clear(p);
+    free(tr.v);
+    foilx_orbit_clear(res);
+    foilx_params_free(p);
     return status;
 }
 

@@ -161,6 +161,24 @@ int dyn_cli_opts(dyn_opts_t o, const cli_t c, double tmax_def)
     return 1;
 }
 
+int dyn_cli_opts_public(foilx_dyn_opts_t o, const cli_t c, double tmax_def)
+{
+    dyn_opts_t d;
+    dyn_opts_init(d);
+    if (!dyn_cli_opts(d, c, tmax_def))
+        return 0;
+    foilx_dyn_opts_init(o);
+    o->method = d->stepper;
+    o->epsabs = d->epsabs;
+    o->epsrel = d->epsrel;
+    o->h0 = d->h0;
+    o->tmax = d->tmax;
+    o->contact_gap = d->contact_gap;
+    o->r_far = d->r_far;
+    o->max_steps = d->max_steps;
+    return 1;
+}
+
 int dyn_cli_run_logged(int (*cmd)(int, char **), int argc, char **argv, const char *logpath)
 {
     foilx_outfile_t o;

@@ -103,6 +103,8 @@ FOILX_API foilx_status foilx_orbit_compute(foilx_orbit_t orb, const foilx_params
 
 /* The energy H(s) = |p|^2 / (2 mu) + U(x, y) in double (NaN inside a disc). */
 FOILX_API double foilx_hamiltonian_d(const foilx_params *p, const double s[4]);
+/* H[k] = H(s[4k .. 4k+3]) for k < n (e.g. along orb->states). */
+FOILX_API void foilx_hamiltonian_d_array(double *H, const foilx_params *p, const double *s, long n);
 
 /* ---- basins (Figs. 5, 6) ---- */
 
