@@ -1,10 +1,11 @@
-/* foilx system: the exact critical-point system of U derived from (1.4). */
+/* foilx system: the exact critical-point system of U derived from (1.4),
+   through foilx_system_derive (a client of the public API). */
 #include <stdio.h>
 #include <string.h>
-#include "cli.h"
+#include <foilx/foilx.h>
+#include <foilx/foilx_system.h>
+#include "cli_client.h"
 #include "commands.h"
-#include "output.h"
-#include "poly_system.h"
 
 static const char usage_text[] =
     "Usage: foilx system [--a A --q1 Q --q2 Q --R R --rho RHO --m M] [--symbolic] [--format text|json]\n\n"
@@ -23,15 +24,15 @@ static const cli_opt opts[] = {
 };
 
 static void put_poly(FILE *fp, int json, const char *name, const char *what,
-                     const fmpq_mpoly_t f, const poly_system_t S, int last)
+                     const fmpq_mpoly_t f, const foilx_system_t S, int last)
 {
-    char *s = fmpq_mpoly_get_str_pretty(f, poly_system_var_names(), S->ctx);
-    slong d = poly_system_degree_xy(f, S);
+    char *s = fmpq_mpoly_get_str_pretty(f, foilx_system_var_names(), S->ctx);
+    slong d = foilx_system_degree_xy(f, S);
     if (json)
     {
         fprintf(fp, "  \"%s\": {\"degree\": %ld, \"terms\": %ld, \"poly\": ", name, d,
                 fmpq_mpoly_length(f, S->ctx));
-        foilx_json_string(fp, s);
+        cli_json_string(fp, s);
         fprintf(fp, "}%s\n", last ? "" : ",");
     }
     else
@@ -43,23 +44,31 @@ static void put_poly(FILE *fp, int json, const char *name, const char *what,
 int cmd_system(int argc, char **argv)
 {
     cli_t c;
-    foilx_params_t p;
-    poly_system_t S;
+    foilx_params *p = NULL;
+    foilx_system_t S;
     const char *fmt;
+    char msg[320];
     int st = cli_parse(c, "system", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
-    foilx_params_init(p);
-    if (!cli_params(p, c) || !cli_choice(&fmt, c, "format", "text", "text|json"))
+    foilx_system_init(S);
+    if ((p = cli_params_new(c)) == NULL || !cli_choice(&fmt, c, "format", "text", "text|json"))
         goto out;
     int json = !strcmp(fmt, "json"), sym = cli_has(c, "symbolic");
-    if (sym)
-        poly_system_init_symbolic(S);
-    else
-        poly_system_init_params(S, p);
+    foilx_status ss = foilx_system_derive(S, sym ? NULL : p, msg, sizeof msg);
+    if (ss != FOILX_OK)
+    {
+        cli_error(c, "%s", msg);
+        goto out;
+    }
 
-    foilx_outfile_t o;
-    FILE *fp = foilx_outfile_open(o, NULL);
+    cli_out *o;
+    FILE *fp = cli_out_open(&o, NULL);
+    if (fp == NULL)
+    {
+        status = cli_write_error(c, NULL);
+        goto out;
+    }
     char *cst = fmpq_get_str(NULL, 10, S->den_factors->constant);
     if (json)
     {
@@ -67,17 +76,17 @@ int cmd_system(int argc, char **argv)
         if (!sym)
         {
             fprintf(fp, "  \"parameters\": {\"a\": ");
-            foilx_json_string(fp, cli_param_text(c, p, "a"));
-            fprintf(fp, ", \"q1\": "); foilx_json_string(fp, cli_param_text(c, p, "q1"));
-            fprintf(fp, ", \"q2\": "); foilx_json_string(fp, cli_param_text(c, p, "q2"));
-            fprintf(fp, ", \"R\": "); foilx_json_string(fp, cli_param_text(c, p, "R"));
-            fprintf(fp, ", \"rho\": "); foilx_json_string(fp, cli_param_text(c, p, "rho"));
-            fprintf(fp, ", \"m\": "); foilx_json_string(fp, cli_param_text(c, p, "m"));
+            cli_json_string(fp, cli_param_given(c, p, "a"));
+            fprintf(fp, ", \"q1\": "); cli_json_string(fp, cli_param_given(c, p, "q1"));
+            fprintf(fp, ", \"q2\": "); cli_json_string(fp, cli_param_given(c, p, "q2"));
+            fprintf(fp, ", \"R\": "); cli_json_string(fp, cli_param_given(c, p, "R"));
+            fprintf(fp, ", \"rho\": "); cli_json_string(fp, cli_param_given(c, p, "rho"));
+            fprintf(fp, ", \"m\": "); cli_json_string(fp, cli_param_given(c, p, "m"));
             fprintf(fp, "},\n");
         }
         fprintf(fp, "  \"variables\": [");
-        for (slong i = 0; i < poly_system_nvars(S); i++)
-            fprintf(fp, "%s\"%s\"", i ? ", " : "", poly_system_var_names()[i]);
+        for (slong i = 0; i < S->nvars; i++)
+            fprintf(fp, "%s\"%s\"", i ? ", " : "", foilx_system_var_names()[i]);
         fprintf(fp, "],\n  \"meaning\": \"grad U = rho/(4 pi) (px, py)/den, py = y g, "
                     "dU/dx(x,0) = rho/(4 pi) line/line_den\",\n");
         put_poly(fp, 1, "px", "", S->px, S, 0);
@@ -87,11 +96,11 @@ int cmd_system(int argc, char **argv)
         fprintf(fp, "  \"den_constant\": \"%s\",\n  \"den_factors\": [", cst);
         for (slong i = 0; i < S->den_factors->num; i++)
         {
-            char *s = fmpq_mpoly_get_str_pretty(S->den_factors->poly + i, poly_system_var_names(), S->ctx);
+            char *s = fmpq_mpoly_get_str_pretty(S->den_factors->poly + i, foilx_system_var_names(), S->ctx);
             fprintf(fp, "%s\n    {\"degree\": %ld, \"multiplicity\": %ld, \"poly\": ", i ? "," : "",
-                    poly_system_degree_xy(S->den_factors->poly + i, S),
+                    foilx_system_degree_xy(S->den_factors->poly + i, S),
                     fmpz_get_si(S->den_factors->exp + i));
-            foilx_json_string(fp, s);
+            cli_json_string(fp, s);
             fprintf(fp, "}");
             flint_free(s);
         }
@@ -106,7 +115,7 @@ int cmd_system(int argc, char **argv)
             fprintf(fp, "# symbolic parameters: variables x, y, a, q1, q2, R (in this order)\n");
         else
             fprintf(fp, "# parameters (exact rationals): a=%s q1=%s q2=%s R=%s (rho=%s and m=%s do not enter)\n",
-                    cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"));
+                    cli_param_given(c, p, "a"), cli_param_given(c, p, "q1"), cli_param_given(c, p, "q2"), cli_param_given(c, p, "R"), cli_param_given(c, p, "rho"), cli_param_given(c, p, "m"));
         fprintf(fp, "# derived from the logarithms of (1.4) in exact arithmetic:\n"
                     "#   grad U = rho/(4 pi) (px, py) / den,  py = y g,\n"
                     "#   dU/dx(x, 0) = rho/(4 pi) line / line_den (lowest terms)\n");
@@ -117,18 +126,18 @@ int cmd_system(int argc, char **argv)
         fprintf(fp, "den = %s * product of %ld factors:\n", cst, S->den_factors->num);
         for (slong i = 0; i < S->den_factors->num; i++)
         {
-            char *s = fmpq_mpoly_get_str_pretty(S->den_factors->poly + i, poly_system_var_names(), S->ctx);
+            char *s = fmpq_mpoly_get_str_pretty(S->den_factors->poly + i, foilx_system_var_names(), S->ctx);
             fprintf(fp, "  (%s)^%ld   [degree %ld]\n", s, fmpz_get_si(S->den_factors->exp + i),
-                    poly_system_degree_xy(S->den_factors->poly + i, S));
+                    foilx_system_degree_xy(S->den_factors->poly + i, S));
             flint_free(s);
         }
         put_poly(fp, 0, "line", "invariant-line polynomial", S->line, S, 0);
         put_poly(fp, 0, "line_den", "its denominator", S->line_den, S, 0);
     }
     flint_free(cst);
-    status = foilx_outfile_commit(o) == 0 ? 0 : cli_write_error(c, NULL);
-    poly_system_clear(S);
+    status = cli_out_commit(o) == 0 ? 0 : cli_write_error(c, NULL);
 out:
-    foilx_params_clear(p);
+    foilx_system_clear(S);
+    foilx_params_free(p);
     return status;
 }

@@ -27,6 +27,9 @@
 #include "foilx_bifurcation.h"
 #include "foilx_potential.h"
 #include "foilx_ball.h"
+/* <foilx/foilx_system.h> (the exact polynomial system) is included on its
+   own: FLINT's multivariate headers name parameters I, which <complex.h>
+   defines as a macro. */
 
 /* The version of the headers; foilx_version() is the library's. */
 #define FOILX_VERSION_STRING "0.1.0"
