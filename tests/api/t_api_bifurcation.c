@@ -70,6 +70,30 @@ int main(void)
                    (long) r->n);
     }
     TEST_CHECK(T->claim_checked && T->claim_text[0] != '\0', "the axis claim checked for q1 = q2");
+    /* the fields the command line prints: the two enumerations agree on
+       certified cells, a value "changes" exactly when the counts or types
+       differ across it, the tail proof bounds every critical value */
+    TEST_CHECK(T->npolys >= T->ncrit && T->hi_inf && T->tail_proven && T->tail_text[0] != '\0',
+               "npolys %ld, tail %d", (long) T->npolys, T->tail_proven);
+    for (slong k = 0; k < T->ncell; k++)
+    {
+        const foilx_cell_struct *c = T->cell + k;
+        if (c->status == FOILX_OK)
+            TEST_CHECK((!c->own_certified || !c->core_certified || c->n_core == c->n)
+                       && (c->own_certified || c->core_certified) && c->n_off_x0 <= c->n_off,
+                       "cell %ld: own %d core %d (%ld vs %ld), x0 %ld", (long) k, c->own_certified,
+                       c->core_certified, (long) c->n_core, (long) c->n, (long) c->n_off_x0);
+    }
+    for (slong i = 0; i < T->ncrit; i++)
+    {
+        const foilx_cell_struct *l = T->cell + i, *u = T->cell + i + 1;
+        int differ = l->n_axis != u->n_axis || l->n_off != u->n_off || l->n_saddle != u->n_saddle
+                     || l->n_max != u->n_max || l->n_min != u->n_min || l->n_type_undecided != u->n_type_undecided
+                     || l->status != FOILX_OK || u->status != FOILX_OK;
+        TEST_CHECK(T->crit[i].changes == differ, "value %ld: changes %d, counts differ %d", (long) i,
+                   T->crit[i].changes, differ);
+        TEST_CHECK(fmpq_cmp(T->crit[i].hi, T->root_bound) <= 0, "value %ld beyond the root bound", (long) i);
+    }
     arb_clear(s2); arb_clear(y); arb_clear(half); arb_poly_clear(P);
 
     /* refused input */
