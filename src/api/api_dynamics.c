@@ -13,6 +13,7 @@
 #include "dyn_basins.h"
 #include "dyn_scatter.h"
 #include "api_internal.h"
+#include "api_bridge.h"
 
 _Static_assert((int) FOILX_OUTCOME_FALLS_LEFT == (int) DYN_FALLS_LEFT
                && (int) FOILX_OUTCOME_FALLS_RIGHT == (int) DYN_FALLS_RIGHT
@@ -61,6 +62,11 @@ void foilx_dyn_opts_init(foilx_dyn_opts_t o)
 {
     dyn_opts_t d;
     dyn_opts_init(d);
+    api_dyn_opts_public(o, d);
+}
+
+void api_dyn_opts_public(foilx_dyn_opts_t o, const dyn_opts_t d)
+{
     o->method = d->stepper;
     o->epsabs = d->epsabs;
     o->epsrel = d->epsrel;

@@ -7,6 +7,7 @@
 #include "fig.h"
 #include "figx_plot.h"
 #include "dyn_cli.h"
+#include "api_bridge.h"
 
 int dyn_cli_number(double *res, const cli_t c, const char *name, const char *def)
 {
@@ -167,15 +168,7 @@ int dyn_cli_opts_public(foilx_dyn_opts_t o, const cli_t c, double tmax_def)
     dyn_opts_init(d);
     if (!dyn_cli_opts(d, c, tmax_def))
         return 0;
-    foilx_dyn_opts_init(o);
-    o->method = d->stepper;
-    o->epsabs = d->epsabs;
-    o->epsrel = d->epsrel;
-    o->h0 = d->h0;
-    o->tmax = d->tmax;
-    o->contact_gap = d->contact_gap;
-    o->r_far = d->r_far;
-    o->max_steps = d->max_steps;
+    api_dyn_opts_public(o, d);
     return 1;
 }
 
