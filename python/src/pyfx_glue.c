@@ -115,11 +115,18 @@ static void ball_clear(pyfx_ball *b)
     free(b->rad);
 }
 
+/* a refusal of the library as the glue's code: out of memory or a failed
+   integrator setup, else bad input (msg already says why) */
+static int glue_code(foilx_status st)
+{
+    return st == FOILX_ENOMEM || st == FOILX_ENUMERIC ? PYFX_FAILED : PYFX_BAD_INPUT;
+}
+
 /* a refusal of the library: bad input, or out of memory */
 static int refused(foilx_status st, const char *why, char *msg, size_t len)
 {
     snprintf(msg, len, "%s", why[0] ? why : foilx_strerror(st));
-    return st == FOILX_ENOMEM ? PYFX_FAILED : PYFX_BAD_INPUT;
+    return glue_code(st);
 }
 
 /* ---- equilibria ---- */
@@ -371,7 +378,7 @@ int pyfx_trajectory_run(pyfx_trajectory *res, const pyfx_params *P, const double
     if (st != FOILX_OK)
     {
         foilx_orbit_clear(orb);
-        return st == FOILX_ENOMEM || st == FOILX_ENUMERIC ? PYFX_FAILED : PYFX_BAD_INPUT;
+        return glue_code(st);
     }
     long n = orb->n < max_points ? orb->n : max_points;
     int full = orb->n > max_points
@@ -452,7 +459,7 @@ int pyfx_basins_compute(pyfx_basins *res, const pyfx_params *P, const pyfx_dyn_o
     if (st != FOILX_OK)
     {
         pyfx_basins_clear(res);
-        return st == FOILX_ENOMEM || st == FOILX_ENUMERIC ? PYFX_FAILED : PYFX_BAD_INPUT;
+        return glue_code(st);
     }
     res->x = malloc((size_t) B->nx * sizeof(double));
     res->y = malloc((size_t) B->ny * sizeof(double));
@@ -513,7 +520,7 @@ int pyfx_scatter_compute(pyfx_scatter *res, const pyfx_params *P, const pyfx_dyn
     if (st != FOILX_OK)
     {
         pyfx_scatter_clear(res);
-        return st == FOILX_ENOMEM || st == FOILX_ENUMERIC ? PYFX_FAILED : PYFX_BAD_INPUT;
+        return glue_code(st);
     }
     res->n = S->n;
     res->b0 = S->b0; res->theta = S->theta; res->b1 = S->b1; res->t = S->t; res->drift = S->drift;
