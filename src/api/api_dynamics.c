@@ -13,6 +13,7 @@
 #include "dyn_basins.h"
 #include "dyn_scatter.h"
 #include "api_internal.h"
+#include "api_bridge.h"
 
 _Static_assert((int) FOILX_OUTCOME_FALLS_LEFT == (int) DYN_FALLS_LEFT
                && (int) FOILX_OUTCOME_FALLS_RIGHT == (int) DYN_FALLS_RIGHT
@@ -61,6 +62,11 @@ void foilx_dyn_opts_init(foilx_dyn_opts_t o)
 {
     dyn_opts_t d;
     dyn_opts_init(d);
+    api_dyn_opts_public(o, d);
+}
+
+void api_dyn_opts_public(foilx_dyn_opts_t o, const dyn_opts_t d)
+{
     o->method = d->stepper;
     o->epsabs = d->epsabs;
     o->epsrel = d->epsrel;
@@ -164,12 +170,20 @@ foilx_status foilx_orbit_compute(foilx_orbit_t orb, const foilx_params *p, const
         return st;
     if (record && d->max_steps > ORBIT_MAX_RECORD)
         return say(msg, msg_len, FOILX_ELIMIT, "recording allows at most 10^7 steps (max_steps)");
+    char buf[256];
     for (int k = 0; k < 4; k++)
         if (!isfinite(s0[k]))
-            return say(msg, msg_len, FOILX_EDOMAIN, "the initial state is not finite");
+        {
+            snprintf(buf, sizeof buf, "the initial state (%g, %g, %g, %g) is not finite", s0[0], s0[1], s0[2], s0[3]);
+            return say(msg, msg_len, FOILX_EDOMAIN, buf);
+        }
     model_d_init(M, p);
     if (!model_d_in_domain(M, s0[0], s0[1]))
-        return say(msg, msg_len, FOILX_EDOMAIN, "the initial position lies inside a contact disc");
+    {
+        snprintf(buf, sizeof buf, "the initial position (%.17g, %.17g) is inside a contact disc (x -+ a)^2 + y^2 <= R^2",
+                 s0[0], s0[1]);
+        return say(msg, msg_len, FOILX_EDOMAIN, buf);
+    }
     if (dyn_integrator_init(I, M, d) != 0)
         return say(msg, msg_len, FOILX_ENUMERIC, "GSL could not set up the integrator");
     dyn_integrator_run(r, I, s0, record ? record_state : NULL, record ? &rec : NULL);
@@ -200,6 +214,14 @@ double foilx_hamiltonian_d(const foilx_params *p, const double s[4])
     return model_d_hamiltonian(M, s);
 }
 
+void foilx_hamiltonian_d_array(double *H, const foilx_params *p, const double *s, long n)
+{
+    model_d_t M;
+    model_d_init(M, p);
+    for (long k = 0; k < n; k++)
+        H[k] = model_d_in_domain(M, s[4 * k], s[4 * k + 1]) ? model_d_hamiltonian(M, s + 4 * k) : NAN;
+}
+
 void foilx_basins_opts_init(foilx_basins_opts_t bo)
 {
     dyn_basins_opts_t d;
@@ -212,6 +234,17 @@ void foilx_basins_opts_init(foilx_basins_opts_t bo)
     bo->halo = d->halo;
     bo->symmetry = d->symmetry;
     bo->early = d->early;
+}
+
+/* the same expressions as dyn_basins_x, dyn_basins_y (bit for bit) */
+double foilx_basins_x(const foilx_basins_opts_t bo, int i)
+{
+    return bo->xlo + (i + 0.5) * (bo->xhi - bo->xlo) / bo->nx;
+}
+
+double foilx_basins_y(const foilx_basins_opts_t bo, int j)
+{
+    return bo->ylo + (j + 0.5) * (bo->yhi - bo->ylo) / bo->ny;
 }
 
 void foilx_basins_init(foilx_basins_t B)
@@ -245,7 +278,10 @@ foilx_status foilx_basins_compute(foilx_basins_t B, const foilx_params *p, const
         if (bo->start != FOILX_START_AT_REST && bo->start != FOILX_START_AIMED)
             return say(msg, msg_len, FOILX_EOPTION, "start must be FOILX_START_AT_REST or FOILX_START_AIMED");
         if (bo->halo != 0 && bo->halo != 1)
-            return say(msg, msg_len, FOILX_EOPTION, "halo must be 0 or 1");
+        {
+            snprintf(buf, sizeof buf, "halo = %d: must be 0 or 1", bo->halo);
+            return say(msg, msg_len, FOILX_EOPTION, buf);
+        }
         b->nx = bo->nx; b->ny = bo->ny;
         b->xlo = bo->xlo; b->xhi = bo->xhi; b->ylo = bo->ylo; b->yhi = bo->yhi;
         b->init = bo->start == FOILX_START_AIMED ? DYN_INIT_AIMED : DYN_INIT_REST;
@@ -256,7 +292,10 @@ foilx_status foilx_basins_compute(foilx_basins_t B, const foilx_params *p, const
         b->early = bo->early != 0;
     }
     if (!(isfinite(b->xlo) && isfinite(b->xhi) && isfinite(b->ylo) && isfinite(b->yhi)))
-        return say(msg, msg_len, FOILX_EOPTION, "the window must be finite");
+    {
+        snprintf(buf, sizeof buf, "the region [%g, %g] x [%g, %g] is not finite", b->xlo, b->xhi, b->ylo, b->yhi);
+        return say(msg, msg_len, FOILX_EOPTION, buf);
+    }
     if (b->nx >= 1 && b->ny >= 1 && (double) b->nx * b->ny > 1e8)
         return say(msg, msg_len, FOILX_ELIMIT, "at most 10^8 pixels");
     if (!dyn_basins_opts_validate(b, buf, sizeof buf))
@@ -277,6 +316,7 @@ foilx_status foilx_basins_compute(foilx_basins_t B, const foilx_params *p, const
         B->count[k] = R->count[k];
     B->ntraj = R->ntraj;
     B->nsteps = R->nsteps;
+    B->nearly = R->nearly;
     B->max_drift = R->max_drift;
     B->seconds = R->seconds;
     dyn_basins_clear(R);
@@ -338,8 +378,8 @@ foilx_status foilx_scatter_compute(foilx_scatter_t S, const foilx_params *p, con
         double s[4], b0 = c->n == 1 ? c->blo : c->blo + (c->bhi - c->blo) * k / (c->n - 1);
         if (dyn_scatter_initial(s, M, c->E, b0, c->y0) != 0)
         {
-            snprintf(buf, sizeof buf, "the start (%g, %g) of run %ld lies in a contact disc or has U >= E", b0,
-                     c->y0, k);
+            snprintf(buf, sizeof buf, "start (b0, y0) = (%.17g, %.17g) of run %ld is inside a contact disc or has U >= E = %.17g",
+                     b0, c->y0, k, c->E);
             return say(msg, msg_len, FOILX_EDOMAIN, buf);
         }
     }
@@ -357,6 +397,7 @@ foilx_status foilx_scatter_compute(foilx_scatter_t S, const foilx_params *p, con
     S->drift = R->drift; R->drift = NULL;
     S->outcome = R->outcome; R->outcome = NULL;
     S->nsteps = R->nsteps;
+    S->nearly = R->nearly;
     S->max_drift = R->max_drift;
     S->seconds = R->seconds;
     dyn_scatter_clear(R);

@@ -7,6 +7,7 @@
 #include "fig.h"
 #include "figx_plot.h"
 #include "dyn_cli.h"
+#include "api_bridge.h"
 
 int dyn_cli_number(double *res, const cli_t c, const char *name, const char *def)
 {
@@ -158,6 +159,16 @@ int dyn_cli_opts(dyn_opts_t o, const cli_t c, double tmax_def)
         cli_error(c, "%s", msg);
         return 0;
     }
+    return 1;
+}
+
+int dyn_cli_opts_public(foilx_dyn_opts_t o, const cli_t c, double tmax_def)
+{
+    dyn_opts_t d;
+    dyn_opts_init(d);
+    if (!dyn_cli_opts(d, c, tmax_def))
+        return 0;
+    api_dyn_opts_public(o, d);
     return 1;
 }
 

@@ -103,6 +103,8 @@ FOILX_API foilx_status foilx_orbit_compute(foilx_orbit_t orb, const foilx_params
 
 /* The energy H(s) = |p|^2 / (2 mu) + U(x, y) in double (NaN inside a disc). */
 FOILX_API double foilx_hamiltonian_d(const foilx_params *p, const double s[4]);
+/* H[k] = H(s[4k .. 4k+3]) for k < n (e.g. along orb->states). */
+FOILX_API void foilx_hamiltonian_d_array(double *H, const foilx_params *p, const double *s, long n);
 
 /* ---- basins (Figs. 5, 6) ---- */
 
@@ -131,6 +133,11 @@ typedef foilx_basins_opts_struct foilx_basins_opts_t[1];
 
 FOILX_API void foilx_basins_opts_init(foilx_basins_opts_t bo);
 
+/* The centre of pixel column i, xlo + (i + 1/2)(xhi - xlo)/nx, and of row
+   j, ylo + (j + 1/2)(yhi - ylo)/ny: the starting points of the basins. */
+FOILX_API double foilx_basins_x(const foilx_basins_opts_t bo, int i);
+FOILX_API double foilx_basins_y(const foilx_basins_opts_t bo, int j);
+
 typedef struct
 {
     int nx, ny;
@@ -140,6 +147,7 @@ typedef struct
     unsigned char *how;    /* 1 integrated, 2 decided early (proven annulus), 0 inferred */
     long count[6];         /* pixels per label */
     long ntraj, nsteps;
+    long nearly;           /* trajectories decided early (proven capture annulus) */
     double max_drift, seconds;
 }
 foilx_basins_struct;
@@ -179,6 +187,7 @@ typedef struct
     double *t, *drift;
     unsigned char *outcome;   /* a foilx_outcome */
     long nsteps;
+    long nearly;           /* falls decided early: their t is a proven upper bound of the contact time */
     double max_drift, seconds;
 }
 foilx_scatter_struct;
