@@ -243,10 +243,9 @@ static foilx_status solver_setup(foilx_solver_t s, const foilx_solver_opts_t o, 
     w->opts_ok = poly_equilibria_opts_check(w->opts_reason, sizeof w->opts_reason, w->o) == FOILX_PARAMS_OK;
     if (!w->opts_ok)
         return FOILX_EOPTION;
-    /* the process-wide symbolic system, built once (thread-safe): the
-       solves of every solver then only specialise it. A one-shot solve skips
-       this: its first solve in a process takes the derived constructor,
-       which is cheaper than building the symbolic system (notes/poly.md). */
+    /* the process-wide symbolic system (loaded once from the data embedded
+       at build time, thread-safe): every solve, the first included, only
+       specialises it; a solver loads it at once (notes/poly.md). */
     if (warm)
         poly_system_symbolic_shared();
     return FOILX_OK;

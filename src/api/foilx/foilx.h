@@ -10,9 +10,9 @@
    objects (parameters, solvers, results, options); an object is not shared
    between threads without the caller's locking (reading one object from
    several threads at once is fine). The one process-wide datum is the
-   symbolic polynomial system of the equilibria: the first solver made (or
-   the second solve of the process) builds it once, under a lock, and it is
-   then only read; it is freed at exit. Any thread may call flint_cleanup()
+   symbolic polynomial system of the equilibria (embedded at build time):
+   the first solver made (or the first solve) loads it once, under a lock,
+   and it is then only read; it is freed at exit. Any thread may call flint_cleanup()
    before it exits. The library never prints, never exits, installs no
    signal handler and never sets GSL's error handler (foilx_dynamics.h says
    how GSL errors come back). */

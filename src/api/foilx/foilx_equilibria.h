@@ -119,10 +119,10 @@ typedef foilx_solver_opts_struct foilx_solver_opts_t[1];
 FOILX_API void foilx_solver_opts_init(foilx_solver_opts_t o);
 
 /* A reusable solver for scans: its options are checked once and its
-   scratch results are kept between solves. The first solver of a process
-   (or the first solve, when no solver was made) builds the process-wide
-   symbolic system once (about 8 ms, under a lock, thread-safe); every later
-   solve of the process only specialises it. A solver is used by one thread
+   scratch results are kept between solves. The process-wide symbolic
+   system is derived at build time and embedded in the library; the first
+   solver (or solve) of a process loads it once (under a lock, thread-safe)
+   and every solve, the first included, only specialises it. A solver is used by one thread
    at a time; make one per thread. */
 typedef struct
 {
