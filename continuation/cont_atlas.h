@@ -35,6 +35,7 @@ typedef struct
     int status;                /* ATLAS_OK: complete and certified */
     slong n_axis, n_off;       /* on y = 0; off it (y and -y counted) */
     slong n_saddle, n_max, n_min, n_type_undecided;   /* types of U */
+    slong n_degenerate;        /* degenerate equilibria (on a section; in n_axis / n_off, not in the types) */
     char reason[200];
 }
 atlas_count_struct;
@@ -94,6 +95,30 @@ typedef struct
 }
 atlas_section_struct;
 
+/* The 1-cells of a fibre (cont_atlas_cell1.c): the events on a section,
+   by the kinds of the curves whose polynomial vanishes there. */
+enum
+{
+    ATLAS_EV_FOLD = 1,         /* fold: disc_x Q = 0 (two off-axis pairs merge) */
+    ATLAS_EV_PITCHFORK_Y = 2,  /* an off-axis pair arrives on y = 0 */
+    ATLAS_EV_FOLD_AXIS = 4,    /* disc_x L5 = 0 (two on-axis roots merge) */
+    ATLAS_EV_CONTACT_AXIS = 8, /* an on-axis root on a contact circle */
+    ATLAS_EV_SPURIOUS = 16,    /* a root of Q over a spurious abscissa of Res_Y(P, G) */
+    ATLAS_EV_SPURIOUS_AXIS = 32, /* an on-axis root at a source or a root of N3 (inside a disc) */
+    ATLAS_EV_OTHER = 64        /* a curve that has no section for 0 < |k| < 1 (W, infinity, off-axis contact) */
+};
+
+typedef struct
+{
+    atlas_count_struct count;  /* status ATLAS_OK: the count on the section (the whole 1-cell) is certified */
+    int events;                /* ATLAS_EV_* of the curves vanishing there */
+    slong mult;                /* largest multiplicity of the section's root in those curves */
+    int direct;                /* 1: recomputed at the algebraic point (a*, k) and equal to the rule; 0: rule only */
+    char kind[80];             /* the events by name */
+    char degenerate[120];      /* the degenerate equilibria and their type, "" if none */
+}
+atlas_section_count_struct;
+
 typedef struct
 {
     fmpq_t k;
@@ -105,6 +130,7 @@ typedef struct
     fmpq *witness;
     atlas_count_struct *count; /* computed on demand (count_done) */
     int *count_done;
+    atlas_section_count_struct *scount;   /* the sections' counts (atlas_fibre_count_sections), or NULL */
 }
 atlas_fibre_struct;
 
@@ -122,6 +148,25 @@ const atlas_count_struct *atlas_fibre_cell_count(atlas_fibre_t Fb, const atlas_t
    section j exactly (a root of its polynomial). */
 slong atlas_fibre_locate(const atlas_fibre_t Fb, const fmpq_t a0);
 
+/* The certified count and types on each section of the fibre (the 1-cells
+   a = a*(k) over the open k-interval of Fb->k, notes/atlas.md "The
+   lower-dimensional cells"): the events there (exact: which curves at k
+   the section's irreducible polynomial divides, with multiplicity), the
+   kind's rule applied to the certified counts of the two neighbouring
+   cells, and, independently, the equilibria recomputed at the algebraic
+   point in ball arithmetic (a* refined from its polynomial; the carriers
+   L5 and Q evaluated there; roots isolated; the degenerate point identified
+   exactly by its event). Undecided with the reason when two kinds of event
+   meet on the section, a root is multiple, or the two disagree. Fills
+   Fb->scount (nsec entries); returns the number of sections decided. */
+slong atlas_fibre_count_sections(atlas_fibre_t Fb, const atlas_t A);
+/* The count on section j with the events sc->events, sc->mult given (the
+   exact ones, or others for a test that a wrong kind is caught); contact_s[s]
+   (s = 0..3): the circle point +-a +-1 (s & 1: -a, s & 2: -1) is on a root,
+   or NULL. Returns sc->count.status. */
+int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, const atlas_t A, slong j,
+                              const int *contact_s);
+
 /* ---- the cylindrical decomposition of the strip (cont_atlas_cad.c) ---- */
 
 typedef struct
@@ -138,6 +183,15 @@ typedef struct
     slong ncells2;             /* 2-cells (open) */
     slong count_cells[16];     /* number of 2-cells with each count (0..15) */
     slong max_count;
+    /* the lower-dimensional cells */
+    slong ncells1, ncells1_decided;   /* sections over the open k-intervals (1-cells) */
+    slong count_cells1[16];    /* decided 1-cells with each count */
+    slong ncells1_kind[8];     /* 1-cells by single kind (bit index of ATLAS_EV_*); [7]: several kinds */
+    slong ncells1_kind_decided[8];
+    slong nfib_crit_decided;   /* fibres over critical k values decided (k = 0: the one-parameter table) */
+    slong ncells_crit_decided, ncells_crit_undecided;   /* their cells (1- and 0-cells) */
+    char crit_reason[320];     /* why the other fibres over critical k are undecided */
+    double seconds_cells1;
     double seconds;
 }
 atlas_cad_struct;

@@ -9,6 +9,7 @@
 #include <acb.h>
 #include "cont_atlas.h"
 #include "output.h"
+#include "cont_bif.h"
 
 typedef struct
 {
@@ -64,6 +65,95 @@ kroot;
 static int cmp_kroot(const void *x, const void *y)
 {
     return cmp_arb(&((const kroot *) x)->v, &((const kroot *) y)->v);
+}
+
+/* the sections over the interval witnesses: the 1-cells over the open k-intervals */
+static void cad_cells1(atlas_cad_t C, const atlas_t A)
+{
+    double t0 = foilx_wall_seconds();
+    for (slong i = 0; i < C->nint; i++)
+    {
+        atlas_fibre_struct *Fb = C->fib + i;
+        C->ncells1_decided += atlas_fibre_count_sections(Fb, A);
+        C->ncells1 += Fb->nsec;
+        for (slong j = 0; j < Fb->nsec; j++)
+        {
+            const atlas_section_count_struct *sc = Fb->scount + j;
+            int b = 7;
+            if (sc->events != 0 && (sc->events & (sc->events - 1)) == 0)
+                for (b = 0; (1 << b) != sc->events; b++)
+                    ;
+            b = FLINT_MIN(b, 7);
+            C->ncells1_kind[b]++;
+            if (sc->count.status == ATLAS_OK)
+            {
+                C->ncells1_kind_decided[b]++;
+                C->count_cells1[FLINT_MIN(15, sc->count.n_axis + sc->count.n_off)]++;
+            }
+        }
+    }
+    /* the fibres over the critical k values: rational ones are computed like
+       any fibre (k = 0: the one-parameter table); an irrational k is not */
+    slong nirr = 0, maxk = 0;
+    for (slong j = 0; j < C->ncrit; j++)
+    {
+        const fmpz_poly_struct *kp = C->kpoly + j;
+        if (fmpz_poly_degree(kp) != 1)
+        {
+            nirr++;
+            maxk = FLINT_MAX(maxk, fmpz_poly_degree(kp));
+            continue;
+        }
+        fmpq_t kc;
+        fmpq_init(kc);
+        fmpz_neg(fmpq_numref(kc), kp->coeffs);
+        fmpz_set(fmpq_denref(kc), kp->coeffs + 1);
+        fmpq_canonicalise(kc);
+        if (fmpq_is_zero(kc))
+        {
+            foilx_params_t p;
+            bif_opts_t o;
+            bif_table_t T;
+            foilx_params_init(p);
+            fmpq_one(p->q1);
+            fmpq_zero(p->q2);
+            bif_opts_init(o);
+            bif_table_init(T);
+            int ok = bif_table_compute(T, p, o) == BIF_OK;
+            for (slong i = 0; i < T->ncell && ok; i++)
+                ok = T->cell[i].count.status == BIF_OK;
+            if (ok)
+            {
+                C->nfib_crit_decided++;
+                C->ncells_crit_decided += T->ncell;
+                C->ncells_crit_undecided += T->ncrit;   /* the table counts no critical value itself */
+            }
+            bif_table_clear(T);
+            bif_opts_clear(o);
+            foilx_params_clear(p);
+        }
+        else
+        {
+            atlas_fibre_t F;
+            if (atlas_fibre_init(F, A, kc) == ATLAS_OK)
+            {
+                slong dec = 0;
+                for (slong i = 0; i < F->ncell; i++)
+                    dec += atlas_fibre_cell_count(F, A, i)->status == ATLAS_OK;
+                dec += atlas_fibre_count_sections(F, A);
+                C->ncells_crit_decided += dec;
+                C->ncells_crit_undecided += F->ncell + F->nsec - dec;
+                C->nfib_crit_decided += dec == F->ncell + F->nsec;
+            }
+            atlas_fibre_clear(F);
+        }
+        fmpq_clear(kc);
+    }
+    snprintf(C->crit_reason, sizeof C->crit_reason,
+             "%ld of the critical k values are irrational (degree 2 to %ld): their fibres are not computed "
+             "(the curves over Q(k) are not specialised), so their cells and points are undecided",
+             (long) nirr, (long) maxk);
+    C->seconds_cells1 = foilx_wall_seconds() - t0;
 }
 
 int atlas_cad_compute(atlas_cad_t C, const atlas_t A)
@@ -259,6 +349,8 @@ int atlas_cad_compute(atlas_cad_t C, const atlas_t A)
     C->status = all ? ATLAS_OK : ATLAS_UNDECIDED;
     if (!all)
         snprintf(C->reason, sizeof C->reason, "a fibre or a 2-cell count is undecided");
+    else
+        cad_cells1(C, A);
 out:
     for (slong i = 0; i < nr; i++)
         arb_clear(&R[i].v);

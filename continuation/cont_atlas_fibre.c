@@ -325,6 +325,7 @@ void atlas_fibre_clear(atlas_fibre_t Fb)
         _fmpq_vec_clear(Fb->witness, Fb->ncell);
     flint_free(Fb->count);
     flint_free(Fb->count_done);
+    flint_free(Fb->scount);
     fmpq_clear(Fb->k);
 }
 

@@ -1,0 +1,619 @@
+/* The 1-cells of a fibre: the certified count and types on each section
+   a = a* (an algebraic number, a root of an irreducible integer polynomial
+   p) of the event curves over a rational k (notes/atlas.md, "The
+   lower-dimensional cells"). Two independent decisions, which must agree:
+
+   - the kind's rule: the events at a* are read off exactly (the curves at k
+     that p divides, and to which power); with one kind of event and a
+     simple root, what the event does to the equilibria is known (a fold
+     merges one pair, a pitchfork takes a pair onto y = 0, a contact moves
+     one root across a circle, ...), and every other equilibrium is
+     nondegenerate at a* and persists on both sides; so the count on the
+     section follows from the certified counts of its two neighbour cells;
+   - the recomputation at the algebraic point: a* as a ball (refined from p),
+     the carriers L5 (on the axis) and Q (off it) evaluated there, their roots
+     isolated in ball arithmetic (a double root only where an event says so
+     exactly, and then in closed form), each equilibrium tested against the
+     discs and classified by the Hessian of U over its ball. */
+#include <string.h>
+#include <flint/fmpq_poly.h>
+#include <arb_fmpz_poly.h>
+#include <arb_poly.h>
+#include <acb_poly.h>
+#include "cont_atlas.h"
+#include "model.h"
+#include "poly_classify.h"
+
+static int curve_event(const char *name)
+{
+    if (strcmp(name, "fold") == 0)
+        return ATLAS_EV_FOLD;
+    if (strcmp(name, "pitchfork-y") == 0)
+        return ATLAS_EV_PITCHFORK_Y;
+    if (strcmp(name, "fold-axis") == 0)
+        return ATLAS_EV_FOLD_AXIS;
+    if (strcmp(name, "contact-axis") == 0)
+        return ATLAS_EV_CONTACT_AXIS;
+    if (strcmp(name, "meets-spurious") == 0)
+        return ATLAS_EV_SPURIOUS;
+    if (strcmp(name, "meets-spurious-axis") == 0)
+        return ATLAS_EV_SPURIOUS_AXIS;
+    return ATLAS_EV_OTHER;
+}
+
+static const char *event_name(int bit)
+{
+    switch (bit)
+    {
+        case ATLAS_EV_FOLD: return "fold";
+        case ATLAS_EV_PITCHFORK_Y: return "pitchfork-y";
+        case ATLAS_EV_FOLD_AXIS: return "fold-axis";
+        case ATLAS_EV_CONTACT_AXIS: return "contact-axis";
+        case ATLAS_EV_SPURIOUS: return "meets-spurious";
+        case ATLAS_EV_SPURIOUS_AXIS: return "meets-spurious-axis";
+        default: return "other";
+    }
+}
+
+/* f(a, k0) as an integer polynomial in a */
+static void spec_k(fmpz_poly_t r, const fmpz_mpoly_t f, const fmpq_t k0, const fmpz_mpoly_ctx_t ctx)
+{
+    fmpq_poly_t q;
+    fmpq_t t, u;
+    fmpz_t c;
+    ulong e[4];
+    fmpq_poly_init(q);
+    fmpq_init(t); fmpq_init(u);
+    fmpz_init(c);
+    for (slong i = 0; i < fmpz_mpoly_length(f, ctx); i++)
+    {
+        fmpz_mpoly_get_term_coeff_fmpz(c, f, i, ctx);
+        fmpz_mpoly_get_term_exp_ui(e, f, i, ctx);
+        fmpq_pow_si(t, k0, (slong) e[ATLAS_VAR_K]);
+        fmpq_mul_fmpz(t, t, c);
+        fmpq_poly_get_coeff_fmpq(u, q, (slong) e[ATLAS_VAR_A]);
+        fmpq_add(u, u, t);
+        fmpq_poly_set_coeff_fmpq(q, (slong) e[ATLAS_VAR_A], u);
+    }
+    fmpq_poly_get_numerator(r, q);
+    fmpq_poly_clear(q);
+    fmpq_clear(t); fmpq_clear(u);
+    fmpz_clear(c);
+}
+
+/* f(x, Y = 0, a, k0) at the ball a as a polynomial in x (balls) */
+static void eval_x(arb_poly_t r, const fmpz_mpoly_t f, const arb_t a, const fmpq_t k0, const fmpz_mpoly_ctx_struct *ctx,
+                   slong prec)
+{
+    ulong e[4];
+    fmpz_t c;
+    fmpq_t kq;
+    arb_t t, u;
+    fmpz_init(c);
+    fmpq_init(kq);
+    arb_init(t); arb_init(u);
+    arb_poly_zero(r);
+    for (slong i = 0; i < fmpz_mpoly_length(f, ctx); i++)
+    {
+        fmpz_mpoly_get_term_exp_ui(e, f, i, ctx);
+        if (e[ATLAS_VAR_Y] > 0)
+            continue;
+        fmpz_mpoly_get_term_coeff_fmpz(c, f, i, ctx);
+        fmpq_pow_si(kq, k0, (slong) e[ATLAS_VAR_K]);
+        arb_set_fmpq(t, kq, prec);
+        arb_mul_fmpz(t, t, c, prec);
+        arb_pow_ui(u, a, e[ATLAS_VAR_A], prec);
+        arb_mul(t, t, u, prec);
+        arb_poly_get_coeff_arb(u, r, (slong) e[ATLAS_VAR_X]);
+        arb_add(u, u, t, prec);
+        arb_poly_set_coeff_arb(r, (slong) e[ATLAS_VAR_X], u);
+    }
+    fmpz_clear(c);
+    fmpq_clear(kq);
+    arb_clear(t); arb_clear(u);
+}
+
+/* 1 if (x, Y = y^2) is certainly outside both closed discs, 0 certainly in
+   or on one, -1 undecided */
+static int outside_arb(const arb_t x, const arb_t Y, const arb_t a, slong prec)
+{
+    arb_t t;
+    int res = 1;
+    arb_init(t);
+    for (int s = -1; s <= 1; s += 2)
+    {
+        if (s < 0)
+            arb_sub(t, x, a, prec);
+        else
+            arb_add(t, x, a, prec);
+        arb_sqr(t, t, prec);
+        arb_add(t, t, Y, prec);
+        arb_sub_ui(t, t, 1, prec);
+        if (arb_is_nonpositive(t))
+            res = 0;
+        else if (!arb_is_positive(t) && res == 1)
+            res = -1;
+    }
+    arb_clear(t);
+    return res;
+}
+
+static int add_type(atlas_count_struct *c, const model_arb_t M, const arb_t x, const arb_t y, slong mult, slong prec)
+{
+    switch (poly_hessian_type(M, x, y, prec))
+    {
+        case POTENTIAL_SADDLE: c->n_saddle += mult; return 1;
+        case POTENTIAL_MAXIMUM: c->n_max += mult; return 1;
+        case POTENTIAL_MINIMUM: c->n_min += mult; return 1;
+        default: return 0;
+    }
+}
+
+/* the equilibria at (a*, k0) recomputed in ball arithmetic; 1 when decided */
+static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atlas_t A, const atlas_fibre_struct *Fb,
+                       slong j, int ev, const int *contact_s, slong prec)
+{
+    const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
+    const poly_atlas_elim_struct *E = A->E;
+    const atlas_section_struct *s = Fb->sec + j;
+    int ok = 0;
+    memset(c, 0, sizeof *c);
+    deg[0] = '\0';
+    slong d = fmpz_poly_degree(s->poly);
+    acb_ptr z = _acb_vec_init(d);
+    arb_t a, t, u, Y, y, x0;
+    arb_poly_t L, Qp, U0, V0, W;
+    acb_poly_t Lc;
+    acb_ptr r = NULL;
+    foilx_params_t p;
+    model_arb_t M;
+    arb_init(a); arb_init(t); arb_init(u); arb_init(Y); arb_init(y); arb_init(x0);
+    arb_poly_init(L); arb_poly_init(Qp); arb_poly_init(U0); arb_poly_init(V0); arb_poly_init(W);
+    acb_poly_init(Lc);
+    fmpq_t kk;
+    fmpq_init(kk);
+    fmpq_set(kk, Fb->k);
+    foilx_params_init(p);
+    fmpq_set(p->a, Fb->witness + j);
+    fmpq_one(p->q1);
+    fmpq_set(p->q2, Fb->k);
+    fmpq_one(p->R);
+    model_arb_init(M, p, prec);
+    /* a* refined: the one root of p overlapping the section's ball */
+    arb_fmpz_poly_complex_roots(z, s->poly, 0, prec);
+    int nover = 0;
+    for (slong m = 0; m < d; m++)
+        if (acb_is_real(z + m) && arb_overlaps(acb_realref(z + m), s->value))
+        {
+            arb_set(a, acb_realref(z + m));
+            nover++;
+        }
+    if (nover != 1 || !arb_is_positive(a))
+        goto done;
+    arb_set(M->a, a);
+    /* off the axis: Q(x, a*, k0), y^2 = (U0 + V0 x)/W */
+    eval_x(Qp, E->Q, a, kk, ctx, prec);
+    eval_x(U0, E->U0, a, kk, ctx, prec);
+    eval_x(V0, E->V0, a, kk, ctx, prec);
+    eval_x(W, E->W, a, kk, ctx, prec);
+    arb_srcptr q0 = Qp->coeffs, q1 = Qp->coeffs + 1, q2 = Qp->coeffs + 2;
+    if (arb_poly_length(Qp) != 3 || arb_contains_zero(q2) || arb_contains_zero(W->coeffs))
+        goto done;
+    arb_t xr[2];
+    int nxr = 0, dbl = 0;
+    arb_init(xr[0]); arb_init(xr[1]);
+    if (ev & ATLAS_EV_FOLD)
+    {
+        /* disc_x Q = 0 exactly: the double root -q1 / (2 q2) */
+        arb_mul_2exp_si(t, q2, 1);
+        arb_div(xr[0], q1, t, prec);
+        arb_neg(xr[0], xr[0]);
+        nxr = 1;
+        dbl = 1;
+    }
+    else
+    {
+        arb_mul(t, q1, q1, prec);
+        arb_mul(u, q0, q2, prec);
+        arb_mul_2exp_si(u, u, 2);
+        arb_sub(t, t, u, prec);
+        if (arb_contains_zero(t))
+            goto done_x;
+        if (arb_is_positive(t))
+        {
+            arb_sqrt(t, t, prec);
+            arb_mul_2exp_si(u, q2, 1);
+            for (int sg = 0; sg < 2; sg++)
+            {
+                if (sg)
+                    arb_sub(xr[sg], t, q1, prec);
+                else
+                {
+                    arb_add(xr[sg], t, q1, prec);
+                    arb_neg(xr[sg], xr[sg]);
+                }
+                arb_div(xr[sg], xr[sg], u, prec);
+            }
+            nxr = 2;
+        }
+    }
+    /* the pair arriving on y = 0 (pitchfork): exactly one root with y^2 = 0 */
+    int centre = -1;
+    for (int m = 0; m < nxr; m++)
+    {
+        arb_mul(Y, V0->coeffs, xr[m], prec);
+        arb_add(Y, Y, U0->coeffs, prec);
+        arb_div(Y, Y, W->coeffs, prec);
+        if ((ev & ATLAS_EV_PITCHFORK_Y) && arb_contains_zero(Y))
+        {
+            if (centre >= 0)
+                goto done_x;
+            centre = m;
+            continue;
+        }
+        if (arb_contains_zero(Y))
+            goto done_x;
+        if (arb_is_negative(Y))
+            continue;
+        int o = outside_arb(xr[m], Y, a, prec);
+        if (o < 0)
+            goto done_x;
+        if (o == 0)
+            continue;
+        arb_sqrt(y, Y, prec);
+        c->n_off += 2;
+        if (dbl)
+        {
+            /* a degenerate pair: det Hess U = 0 exactly there (a double root of the system) */
+            c->n_degenerate += 2;
+            snprintf(deg, degn, "2 off y = 0 (a pair y -> -y): fold of Q, each a degenerate saddle-node");
+        }
+        else if (!add_type(c, M, xr[m], y, 2, prec))
+            goto done_x;
+    }
+    if ((ev & ATLAS_EV_PITCHFORK_Y) && centre < 0)
+        goto done_x;
+    /* on the axis: L5(x, a*, k0), simple roots (no fold-axis event) */
+    eval_x(L, E->L5, a, kk, ctx, prec);
+    slong n = arb_poly_degree(L);
+    if (n < 1 || arb_contains_zero(L->coeffs + n))
+        goto done_x;
+    acb_poly_set_arb_poly(Lc, L);
+    r = _acb_vec_init(n);
+    if (acb_poly_find_roots(r, Lc, NULL, 0, prec) != n)
+        goto done_x;
+    for (slong m = 0; m < n; m++)
+        for (slong l = m + 1; l < n; l++)
+            if (acb_overlaps(r + m, r + l))
+                goto done_x;
+    /* real roots: those whose conjugate ball meets their own ball only */
+    int isreal[8];
+    for (slong m = 0; m < n; m++)
+    {
+        acb_t cj;
+        acb_init(cj);
+        acb_conj(cj, r + m);
+        int self = acb_overlaps(cj, r + m), other = 0;
+        for (slong l = 0; l < n; l++)
+            if (l != m && acb_overlaps(cj, r + l))
+                other = 1;
+        acb_clear(cj);
+        if (self && !other)
+            isreal[m] = 1;
+        else if (!self && !arb_contains_zero(acb_imagref(r + m)))
+            isreal[m] = 0;
+        else
+            goto done_x;
+    }
+    /* the exact circle points c_s = +-a* +-1 that the events put on a root */
+    int oncircle[8] = { 0 };
+    for (int sidx = 0; sidx < 4; sidx++)
+    {
+        if (contact_s == NULL || !contact_s[sidx])
+            continue;
+        arb_set(t, a);
+        if (sidx & 1)
+            arb_neg(t, t);
+        if (sidx & 2)
+            arb_sub_ui(t, t, 1, prec);
+        else
+            arb_add_ui(t, t, 1, prec);
+        int hit = -1, nhit = 0;
+        for (slong m = 0; m < n; m++)
+            if (isreal[m] && arb_overlaps(acb_realref(r + m), t))
+            {
+                hit = (int) m;
+                nhit++;
+            }
+        if (nhit != 1)
+            goto done_x;
+        oncircle[hit] = 1;   /* that root is c_s: on the circle, not in the domain */
+    }
+    arb_zero(Y);
+    arb_zero(y);
+    for (slong m = 0; m < n; m++)
+    {
+        if (!isreal[m] || oncircle[m])
+            continue;
+        arb_srcptr xm = acb_realref(r + m);
+        int o = outside_arb(xm, Y, a, prec);
+        if (o < 0)
+            goto done_x;
+        if (o == 0)
+            continue;
+        c->n_axis++;
+        if (centre >= 0 && arb_overlaps(xm, xr[centre]))
+        {
+            /* the pitchfork's centre: U_yy = 0 exactly, U_xx decides the kind */
+            arb_struct h[3];
+            for (int i = 0; i < 3; i++)
+                arb_init(h + i);
+            model_arb_eval(NULL, NULL, h, M, xm, y, prec);
+            int sx = arb_is_positive(h + 0) ? 1 : arb_is_negative(h + 0) ? -1 : 0;
+            for (int i = 0; i < 3; i++)
+                arb_clear(h + i);
+            if (sx == 0)
+                goto done_x;
+            c->n_degenerate++;
+            snprintf(deg, degn, "1 on y = 0: pitchfork centre (U_yy = 0, U_xx %s 0)", sx > 0 ? ">" : "<");
+            continue;
+        }
+        if (!add_type(c, M, xm, y, 1, prec))
+            goto done_x;
+    }
+    c->status = ATLAS_OK;
+    snprintf(c->reason, sizeof c->reason, "recomputed at the algebraic point");
+    ok = 1;
+done_x:
+    arb_clear(xr[0]); arb_clear(xr[1]);
+done:
+    if (r != NULL)
+        _acb_vec_clear(r, arb_poly_degree(L));
+    _acb_vec_clear(z, d);
+    arb_clear(a); arb_clear(t); arb_clear(u); arb_clear(Y); arb_clear(y); arb_clear(x0);
+    arb_poly_clear(L); arb_poly_clear(Qp); arb_poly_clear(U0); arb_poly_clear(V0); arb_poly_clear(W);
+    acb_poly_clear(Lc);
+    model_arb_clear(M);
+    foilx_params_clear(p);
+    fmpq_clear(kk);
+    return ok;
+}
+
+static int same_count(const atlas_count_struct *a, const atlas_count_struct *b, int types)
+{
+    if (a->n_axis != b->n_axis || a->n_off != b->n_off || a->n_degenerate != b->n_degenerate)
+        return 0;
+    return !types || (a->n_saddle == b->n_saddle && a->n_max == b->n_max && a->n_min == b->n_min
+                      && a->n_type_undecided == b->n_type_undecided);
+}
+
+/* hi - lo in types is m saddles and m maxima, or m saddles and m minima */
+static int pair_diff(const atlas_count_struct *hi, const atlas_count_struct *lo, slong m)
+{
+    slong ds = hi->n_saddle - lo->n_saddle, dx = hi->n_max - lo->n_max, dn = hi->n_min - lo->n_min;
+    return hi->n_type_undecided == lo->n_type_undecided && ds == m && ((dx == m && dn == 0) || (dn == m && dx == 0));
+}
+
+/* the kind's rule from the neighbours L, R; *types: whether the rule fixes the types */
+static int rule(atlas_count_struct *c, char *deg, size_t degn, int *types, int ev, const atlas_count_struct *L,
+                const atlas_count_struct *R)
+{
+    memset(c, 0, sizeof *c);
+    deg[0] = '\0';
+    *types = 1;
+    c->status = ATLAS_UNDECIDED;
+    if (L->status != ATLAS_OK || R->status != ATLAS_OK)
+    {
+        snprintf(c->reason, sizeof c->reason, "a neighbouring 2-cell is undecided");
+        return 0;
+    }
+    const atlas_count_struct *lo = L->n_axis + L->n_off <= R->n_axis + R->n_off ? L : R;
+    const atlas_count_struct *hi = lo == L ? R : L;
+    int eq = same_count(L, R, 1);
+    const char *bad = NULL;
+    switch (ev)
+    {
+        case ATLAS_EV_FOLD:
+            /* Q quadratic: its two roots merge; the pair is physical on both sides or on neither */
+            if (eq)
+                *c = *L;
+            else if (hi->n_axis == lo->n_axis && hi->n_off == lo->n_off + 4 && pair_diff(hi, lo, 2))
+            {
+                *c = *lo;
+                c->n_off += 2;
+                c->n_degenerate += 2;
+                snprintf(deg, degn, "2 off y = 0 (a pair y -> -y): fold of Q, each a degenerate saddle-node (saddle with a %s)",
+                         hi->n_max > lo->n_max ? "maximum" : "minimum");
+            }
+            else
+                bad = "the neighbours do not differ by one fold of Q";
+            break;
+        case ATLAS_EV_FOLD_AXIS:
+            if (eq)
+                *c = *L;   /* the double root lies in a disc */
+            else if (hi->n_off == lo->n_off && hi->n_axis == lo->n_axis + 2 && pair_diff(hi, lo, 1))
+            {
+                *c = *lo;
+                c->n_axis += 1;
+                c->n_degenerate += 1;
+                snprintf(deg, degn, "1 on y = 0: fold of L5, a degenerate saddle-node (saddle with a %s)",
+                         hi->n_max > lo->n_max ? "maximum" : "minimum");
+            }
+            else
+                bad = "the neighbours do not differ by one fold on the axis";
+            break;
+        case ATLAS_EV_PITCHFORK_Y:
+            if (eq)
+                *c = *L;   /* the centre lies in a disc */
+            else if (hi->n_axis == lo->n_axis && hi->n_off == lo->n_off + 2 && pair_diff(hi, lo, 1))
+            {
+                /* the centre is degenerate; which type it had is not in the neighbours' totals */
+                *c = *lo;
+                c->n_degenerate = 1;
+                *types = 0;
+                snprintf(deg, degn, "1 on y = 0: pitchfork centre (U_yy = 0)");
+            }
+            else
+                bad = "the neighbours do not differ by one pitchfork on y = 0";
+            break;
+        case ATLAS_EV_CONTACT_AXIS:
+            /* the root on the circle is not in the domain: the count of the side where it is inside */
+            if (eq)
+                *c = *L;
+            else if (hi->n_off == lo->n_off && hi->n_axis == lo->n_axis + 1
+                     && hi->n_saddle + hi->n_max + hi->n_min == lo->n_saddle + lo->n_max + lo->n_min + 1)
+                *c = *lo;
+            else
+                bad = "the neighbours do not differ by one root crossing a circle";
+            break;
+        case ATLAS_EV_SPURIOUS:
+        case ATLAS_EV_SPURIOUS_AXIS:
+            if (eq)
+                *c = *L;
+            else
+                bad = "the count changes across a spurious event";
+            break;
+        default:
+            bad = "no event of a known kind on the section";
+    }
+    if (bad != NULL)
+    {
+        snprintf(c->reason, sizeof c->reason, "%s", bad);
+        c->status = ATLAS_UNDECIDED;
+        return 0;
+    }
+    c->status = ATLAS_OK;
+    snprintf(c->reason, sizeof c->reason, "the %s rule from the neighbouring 2-cells", event_name(ev));
+    return 1;
+}
+
+/* the events on section j (exact: the curves at k that its polynomial divides) */
+static void section_events(atlas_section_count_struct *sc, int *contact_s, const atlas_fibre_struct *Fb, const atlas_t A,
+                           const fmpz_poly_struct *ck, slong j)
+{
+    const fmpz_poly_struct *p = Fb->sec[j].poly;
+    fmpz_poly_t qq, rr;
+    fmpz_poly_init(qq); fmpz_poly_init(rr);
+    int first_contact = -1;
+    for (slong i = 0; i < A->ncurves; i++)
+        if (first_contact < 0 && curve_event(A->curve[i].name) == ATLAS_EV_CONTACT_AXIS)
+            first_contact = (int) i;
+    sc->events = 0;
+    sc->mult = 0;
+    for (int s = 0; s < 4; s++)
+        contact_s[s] = 0;
+    for (slong i = 0; i < A->ncurves; i++)
+    {
+        slong m = 0;
+        fmpz_poly_set(qq, ck + i);
+        while (!fmpz_poly_is_zero(qq) && fmpz_poly_divides(rr, qq, p))
+        {
+            m++;
+            fmpz_poly_swap(qq, rr);
+        }
+        if (m == 0)
+            continue;
+        int ev = curve_event(A->curve[i].name);
+        sc->events |= ev;
+        sc->mult = FLINT_MAX(sc->mult, m);
+        if (ev == ATLAS_EV_CONTACT_AXIS && first_contact >= 0 && i - first_contact < 4)
+            contact_s[i - first_contact] = 1;
+    }
+    sc->kind[0] = '\0';
+    for (int b = 1; b <= ATLAS_EV_OTHER; b <<= 1)
+        if (sc->events & b)
+            snprintf(sc->kind + strlen(sc->kind), sizeof sc->kind - strlen(sc->kind), "%s%s", sc->kind[0] ? "+" : "",
+                     event_name(b));
+    fmpz_poly_clear(qq); fmpz_poly_clear(rr);
+}
+
+int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, const atlas_t A, slong j,
+                              const int *contact_s)
+{
+    atlas_count_struct *c = &sc->count;
+    memset(c, 0, sizeof *c);
+    sc->direct = 0;
+    sc->degenerate[0] = '\0';
+    c->status = ATLAS_UNDECIDED;
+    /* an on-axis root at a source or N3 is inside a disc, on the circle or not: the contact rule */
+    int ev = sc->events == (ATLAS_EV_CONTACT_AXIS | ATLAS_EV_SPURIOUS_AXIS) ? ATLAS_EV_CONTACT_AXIS : sc->events;
+    int single = ev != 0 && (ev & (ev - 1)) == 0;
+    if (!single)
+    {
+        snprintf(c->reason, sizeof c->reason, "%s on one section: several kinds of event at once", sc->kind);
+        return c->status;
+    }
+    if (sc->mult != 1)
+    {
+        snprintf(c->reason, sizeof c->reason, "a multiple root (multiplicity %ld) of the %s curve", (long) sc->mult,
+                 sc->kind);
+        return c->status;
+    }
+    const atlas_count_struct *L = atlas_fibre_cell_count(Fb, A, j), *R = atlas_fibre_cell_count(Fb, A, j + 1);
+    int types;
+    if (!rule(c, sc->degenerate, sizeof sc->degenerate, &types, ev, L, R))
+        return c->status;
+    /* the recomputation at the algebraic point (not for a double root of L5) */
+    atlas_count_struct dc;
+    char ddeg[120];
+    int got = 0;
+    memset(&dc, 0, sizeof dc);
+    if (!(ev & ATLAS_EV_FOLD_AXIS))
+        for (slong prec = 128; prec <= 2048 && !got; prec *= 2)
+            got = direct_prec(&dc, ddeg, sizeof ddeg, A, Fb, j, sc->events, contact_s, prec);
+    if (got)
+    {
+        if (!same_count(&dc, c, types))
+        {
+            snprintf(c->reason, sizeof c->reason, "the %s rule (%ld) and the recomputation at a* (%ld) disagree",
+                     sc->kind, (long) (c->n_axis + c->n_off), (long) (dc.n_axis + dc.n_off));
+            c->status = ATLAS_UNDECIDED;
+            return c->status;
+        }
+        if (!types)
+            snprintf(sc->degenerate, sizeof sc->degenerate, "%s", ddeg);
+        c->n_saddle = dc.n_saddle;
+        c->n_max = dc.n_max;
+        c->n_min = dc.n_min;
+        c->n_type_undecided = dc.n_type_undecided;
+        sc->direct = 1;
+        snprintf(c->reason, sizeof c->reason, "the %s rule, and recomputed at a*", sc->kind);
+    }
+    else if (!types)
+    {
+        /* the count is the rule's; the others' types are not separated from the centre's */
+        c->n_type_undecided = c->n_axis + c->n_off - c->n_degenerate;
+        c->n_saddle = c->n_max = c->n_min = 0;
+    }
+    return c->status;
+}
+
+slong atlas_fibre_count_sections(atlas_fibre_t Fb, const atlas_t A)
+{
+    if (Fb->status != ATLAS_OK)
+        return 0;
+    slong ndec = 0;
+    if (Fb->scount == NULL)
+    {
+        const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
+        Fb->scount = flint_calloc(FLINT_MAX(1, Fb->nsec), sizeof(atlas_section_count_struct));
+        fmpz_poly_struct *ck = flint_malloc(FLINT_MAX(1, A->ncurves) * sizeof(fmpz_poly_struct));
+        for (slong i = 0; i < A->ncurves; i++)
+        {
+            fmpz_poly_init(ck + i);
+            spec_k(ck + i, A->curve[i].f, Fb->k, ctx);
+        }
+        for (slong j = 0; j < Fb->nsec; j++)
+        {
+            int contact_s[4];
+            section_events(Fb->scount + j, contact_s, Fb, A, ck, j);
+            atlas_section_count_given(Fb->scount + j, Fb, A, j, contact_s);
+        }
+        for (slong i = 0; i < A->ncurves; i++)
+            fmpz_poly_clear(ck + i);
+        flint_free(ck);
+    }
+    for (slong j = 0; j < Fb->nsec; j++)
+        ndec += Fb->scount[j].count.status == ATLAS_OK;
+    return ndec;
+}
