@@ -53,9 +53,26 @@ slice_struct;
 static void count_text(char *buf, size_t n, const atlas_count_struct *c)
 {
     long t = (long) (c->n_axis + c->n_off);
-    snprintf(buf, n, "%ld equilibri%s (%ld on y = 0, %ld off it; %ld saddle, %ld maximum, %ld minimum)%s", t,
+    char extra[64] = "";
+    if (c->n_degenerate > 0 || c->n_type_undecided > 0)
+        snprintf(extra, sizeof extra, ", %ld degenerate, %ld type undecided", (long) c->n_degenerate,
+                 (long) c->n_type_undecided);
+    snprintf(buf, n, "%ld equilibri%s (%ld on y = 0, %ld off it; %ld saddle, %ld maximum, %ld minimum%s)%s", t,
              t == 1 ? "um" : "a", (long) c->n_axis, (long) c->n_off, (long) c->n_saddle, (long) c->n_max,
-             (long) c->n_min, c->status == ATLAS_OK ? " certified" : " UNDECIDED");
+             (long) c->n_min, extra, c->status == ATLAS_OK ? " certified" : " UNDECIDED");
+}
+
+/* the count on a section (a 1-cell): the count, its degenerate equilibria, or why undecided */
+static void section_text(char *buf, size_t n, const atlas_section_count_struct *sc)
+{
+    if (sc->count.status != ATLAS_OK)
+    {
+        snprintf(buf, n, "undecided: %.180s", sc->count.reason);
+        return;
+    }
+    char t[200];
+    count_text(t, sizeof t, &sc->count);
+    snprintf(buf, n, "%.200s; %.110s%s%.120s", t, sc->count.reason, sc->degenerate[0] ? "; degenerate: " : "", sc->degenerate);
 }
 
 static void bif_count_text(char *buf, size_t n, const bif_count_struct *c)
@@ -107,7 +124,7 @@ static void slice_clear(slice_struct *s)
 static int answer(FILE *fp, const char *as, const char *ks, const fmpq_t a, slice_struct *s, const atlas_t A,
                   const atlas_cad_t C, int json, int last)
 {
-    char cell[200], cnt[200];
+    char cell[200], cnt[512];
     slong ki;
     int ok = 0;
     cell[0] = cnt[0] = '\0';
@@ -167,8 +184,18 @@ static int answer(FILE *fp, const char *as, const char *ks, const fmpq_t a, slic
             snprintf(cell, sizeof cell, "undecided: %ld cells over k = %s, %ld over the interval's witness", (long) s->F->ncell,
                      ks, (long) W->ncell);
         else if (c < 0)
-            snprintf(cell, sizeof cell, "on the section %ld over k-interval %ld (curve %s; count not claimed)", (long) (-1 - c),
-                     (long) ki, A->curve[s->F->sec[-1 - c].curve].name);
+        {
+            /* the 1-cell: the section j over the interval, counted over the interval's witness */
+            slong j = -1 - c;
+            atlas_fibre_count_sections(W, A);
+            const atlas_section_count_struct *sc = W->scount + j;
+            char *kw = fmpq_get_str(NULL, 10, W->k);
+            snprintf(cell, sizeof cell, "1-cell (%ld, section %ld) of the decomposition (%s), counted over k = %s", (long) ki,
+                     (long) j, sc->kind, kw);
+            flint_free(kw);
+            section_text(cnt, sizeof cnt, sc);
+            ok = sc->count.status == ATLAS_OK;
+        }
         else
         {
             char *kw = fmpq_get_str(NULL, 10, W->k), *aw = fmpq_get_str(NULL, 10, W->witness + c);
@@ -183,8 +210,15 @@ static int answer(FILE *fp, const char *as, const char *ks, const fmpq_t a, slic
     {
         slong c = atlas_fibre_locate(s->F, a);
         if (c < 0)
-            snprintf(cell, sizeof cell, "on the section %ld over k = %s (curve %s; count not claimed)", (long) (-1 - c),
-                     ks, A->curve[s->F->sec[-1 - c].curve].name);
+        {
+            slong j = -1 - c;
+            atlas_fibre_count_sections(s->F, A);
+            const atlas_section_count_struct *sc = s->F->scount + j;
+            snprintf(cell, sizeof cell, "on the section %ld over k = %s (%s; a critical k: a point of the decomposition)",
+                     (long) j, ks, sc->kind);
+            section_text(cnt, sizeof cnt, sc);
+            ok = sc->count.status == ATLAS_OK;
+        }
         else
         {
             char *w = fmpq_get_str(NULL, 10, s->F->witness + c);
@@ -360,6 +394,16 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
     for (int n = 0; n < 16; n++)
         if (C->count_cells[n] && u < sizeof counts)
             u += snprintf(counts + u, sizeof counts - u, "%s%d: %ld", u ? ", " : "", n, (long) C->count_cells[n]);
+    char counts1[256];
+    long max1 = -1;
+    u = 0;
+    counts1[0] = '\0';
+    for (int n = 0; n < 16; n++)
+        if (C->count_cells1[n] && u < sizeof counts1)
+        {
+            u += snprintf(counts1 + u, sizeof counts1 - u, "%s%d: %ld", u ? ", " : "", n, (long) C->count_cells1[n]);
+            max1 = n;
+        }
     if (json)
     {
         fprintf(fp, "  ],\n  \"decomposition\": {\"status\": \"%s\", \"projection_polynomials\": %ld, \"max_degree\": %ld, "
@@ -388,10 +432,35 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
                         c->status == ATLAS_OK ? "true" : "false");
                 flint_free(aw);
             }
+            fprintf(fp, "],\n        \"sections\": [");
+            for (slong j = 0; j < Fb->nsec && Fb->scount != NULL; j++)
+            {
+                const atlas_section_count_struct *sc = Fb->scount + j;
+                const atlas_count_struct *c = &sc->count;
+                char *m = foilx_arb_mid_str(Fb->sec[j].value, 15), *pl = fmpz_poly_get_str_pretty(Fb->sec[j].poly, "a");
+                fprintf(fp, "%s{\"a_approx\": \"%s\", \"polynomial\": \"%s\", \"kind\": \"%s\", \"certified\": %s, \"count\": %ld, "
+                            "\"on_axis\": %ld, \"saddle\": %ld, \"maximum\": %ld, \"minimum\": %ld, \"degenerate\": %ld, "
+                            "\"type_undecided\": %ld, \"recomputed_at_point\": %s, \"degenerate_type\": ",
+                        j ? ", " : "", m, pl, sc->kind, c->status == ATLAS_OK ? "true" : "false", (long) (c->n_axis + c->n_off),
+                        (long) c->n_axis, (long) c->n_saddle, (long) c->n_max, (long) c->n_min, (long) c->n_degenerate,
+                        (long) c->n_type_undecided, sc->direct ? "true" : "false");
+                foilx_json_string(fp, sc->degenerate);
+                fprintf(fp, ", \"reason\": ");
+                foilx_json_string(fp, c->reason);
+                fprintf(fp, "}");
+                flint_free(m); flint_free(pl);
+            }
             fprintf(fp, "]}%s\n", i + 1 < C->nint ? "," : "");
         }
-        fprintf(fp, "    ],\n    \"two_cells\": %ld, \"counts\": \"%s\", \"max_count_open_cells\": %ld, \"seconds\": %.2f}\n}\n",
-                (long) C->ncells2, counts, (long) C->max_count, C->seconds);
+        fprintf(fp, "    ],\n    \"two_cells\": %ld, \"counts\": \"%s\", \"max_count_open_cells\": %ld,\n", (long) C->ncells2,
+                counts, (long) C->max_count);
+        fprintf(fp, "    \"one_cells\": %ld, \"one_cells_certified\": %ld, \"one_cell_counts\": \"%s\", \"max_count_one_cells\": %ld,\n",
+                (long) C->ncells1, (long) C->ncells1_decided, counts1, max1);
+        fprintf(fp, "    \"critical_fibres\": {\"total\": %ld, \"rational_decided\": %ld, \"cells_certified\": %ld, "
+                    "\"cells_undecided\": %ld, \"undecided\": ", (long) C->ncrit, (long) C->nfib_crit_decided,
+                (long) C->ncells_crit_decided, (long) C->ncells_crit_undecided);
+        foilx_json_string(fp, C->crit_reason);
+        fprintf(fp, "},\n    \"seconds\": %.2f, \"seconds_one_cells\": %.2f}\n}\n", C->seconds, C->seconds_cells1);
     }
     else
     {
@@ -401,8 +470,14 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
                     "%ld open k-intervals\n", (long) C->nproj, (long) C->maxdeg, (long) C->ncrit, (long) C->nint);
         fprintf(fp, "  %ld open 2-cells, each with a rational witness and a certified count; 2-cells by count: %s\n",
                 (long) C->ncells2, counts);
-        fprintf(fp, "  proven: on the open 2-cells the count is one of the above; the maximum there is %ld; the curves "
-                    "and points of the decomposition (lower-dimensional cells) are not counted\n", (long) C->max_count);
+        fprintf(fp, "  proven: on the open 2-cells the count is one of the above; the maximum there is %ld\n", (long) C->max_count);
+        fprintf(fp, "  %ld 1-cells over the open k-intervals (the sections): %ld certified (the kind's rule from the neighbouring "
+                    "2-cells, recomputed at the algebraic point where no double root of L5 is involved), %ld undecided; "
+                    "by count: %s; maximum %ld; %.2f s\n", (long) C->ncells1, (long) C->ncells1_decided,
+                (long) (C->ncells1 - C->ncells1_decided), counts1, max1, C->seconds_cells1);
+        fprintf(fp, "  fibres over the %ld critical k values: %ld rational ones fully certified (k = 0: the one-parameter table), "
+                    "%ld cells and points on rational ones certified, %ld undecided; %s\n", (long) C->ncrit,
+                (long) C->nfib_crit_decided, (long) C->ncells_crit_decided, (long) C->ncells_crit_undecided, C->crit_reason);
     }
 }
 

@@ -39,15 +39,14 @@ Q
 "$F" atlas --query "$T/q" >"$T/a"; st=$?
 [ $st -le 1 ] || { echo "FAIL: query status $st"; fail=1; }
 [ "$(wc -l <"$T/a")" -eq 9 ] || { echo "FAIL: 9 answers expected"; cat "$T/a"; fail=1; }
-grep -q '^a = 1, k = 1/5: on the section' "$T/a" || { echo "FAIL: a = 1 is on a section"; fail=1; }
+grep -q '^a = 1, k = 1/5: 1-cell .*(contact-axis).*certified' "$T/a" || { echo "FAIL: a = 1 is on a contact-axis section (a certified 1-cell)"; fail=1; }
 while read -r a k; do
     case "$a" in '#'*|'') continue;; esac
-    [ "$a" = 1 ] && continue
     n=$("$F" equilibria --a "$a" --q1 1 --q2 "$k" --format json | sed -n 's/.*"count": \([0-9]*\).*/\1/p' | head -1)
     grep "^a = $a, k = $k: " "$T/a" | grep -q ": $n equilibri" || { echo "FAIL: a=$a k=$k: core $n"; grep "^a = $a, k = $k:" "$T/a"; fail=1; }
 done <"$T/q"
 "$F" atlas --query "$T/q" --format json >"$T/aj"
-grep -c '"certified": true' "$T/aj" | grep -q '^8$' || { echo "FAIL: json answers"; cat "$T/aj"; fail=1; }
+grep -c '"certified": true' "$T/aj" | grep -q '^9$' || { echo "FAIL: json answers"; cat "$T/aj"; fail=1; }
 printf '2 3/2\n' >"$T/b1"; bad "$T/o" atlas --query "$T/b1" --out "$T/o"
 printf '0 1/2\n' >"$T/b2"; bad "$T/o" atlas --query "$T/b2" --out "$T/o"
 printf '2\n' >"$T/b3"; bad "$T/o" atlas --query "$T/b3" --out "$T/o"
