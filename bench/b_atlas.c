@@ -102,6 +102,8 @@ int main(int argc, char **argv)
                "%ld k-intervals, %ld open 2-cells counted): %s, %.2f s wall (budget 60 s)\n", (long) C->nproj, (long) C->maxdeg,
                (long) C->ncrit, (long) C->nint, (long) C->ncells2, C->status == ATLAS_OK ? "certified" : "UNDECIDED",
                foilx_wall_seconds() - s);
+        printf("b_atlas lower-dimensional cells: %ld of %ld 1-cells certified, fibres over the critical k (rational ones) "
+               "included: %.2f s wall of the above\n", (long) C->ncells1_decided, (long) C->ncells1, C->seconds_cells1);
         atlas_cad_clear(C);
         atlas_clear(At);
     }

@@ -185,6 +185,7 @@ typedef struct
     slong max_count;
     /* the lower-dimensional cells */
     slong ncells1, ncells1_decided;   /* sections over the open k-intervals (1-cells) */
+    slong ncells1_direct;      /* decided ones also recomputed at the algebraic point */
     slong count_cells1[16];    /* decided 1-cells with each count */
     slong ncells1_kind[8];     /* 1-cells by single kind (bit index of ATLAS_EV_*); [7]: several kinds */
     slong ncells1_kind_decided[8];

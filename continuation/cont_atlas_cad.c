@@ -88,6 +88,7 @@ static void cad_cells1(atlas_cad_t C, const atlas_t A)
             if (sc->count.status == ATLAS_OK)
             {
                 C->ncells1_kind_decided[b]++;
+                C->ncells1_direct += sc->direct;
                 C->count_cells1[FLINT_MIN(15, sc->count.n_axis + sc->count.n_off)]++;
             }
         }
@@ -124,7 +125,7 @@ static void cad_cells1(atlas_cad_t C, const atlas_t A)
                 ok = T->cell[i].count.status == BIF_OK;
             if (ok)
             {
-                C->nfib_crit_decided++;
+                C->nfib_crit_decided += T->ncrit == 0;
                 C->ncells_crit_decided += T->ncell;
                 C->ncells_crit_undecided += T->ncrit;   /* the table counts no critical value itself */
             }

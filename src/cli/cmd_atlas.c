@@ -454,8 +454,9 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
         }
         fprintf(fp, "    ],\n    \"two_cells\": %ld, \"counts\": \"%s\", \"max_count_open_cells\": %ld,\n", (long) C->ncells2,
                 counts, (long) C->max_count);
-        fprintf(fp, "    \"one_cells\": %ld, \"one_cells_certified\": %ld, \"one_cell_counts\": \"%s\", \"max_count_one_cells\": %ld,\n",
-                (long) C->ncells1, (long) C->ncells1_decided, counts1, max1);
+        fprintf(fp, "    \"one_cells\": %ld, \"one_cells_certified\": %ld, \"one_cells_recomputed_at_point\": %ld, "
+                    "\"one_cell_counts\": \"%s\", \"max_count_one_cells\": %ld,\n",
+                (long) C->ncells1, (long) C->ncells1_decided, (long) C->ncells1_direct, counts1, max1);
         fprintf(fp, "    \"critical_fibres\": {\"total\": %ld, \"rational_decided\": %ld, \"cells_certified\": %ld, "
                     "\"cells_undecided\": %ld, \"undecided\": ", (long) C->ncrit, (long) C->nfib_crit_decided,
                 (long) C->ncells_crit_decided, (long) C->ncells_crit_undecided);
@@ -471,12 +472,13 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
         fprintf(fp, "  %ld open 2-cells, each with a rational witness and a certified count; 2-cells by count: %s\n",
                 (long) C->ncells2, counts);
         fprintf(fp, "  proven: on the open 2-cells the count is one of the above; the maximum there is %ld\n", (long) C->max_count);
-        fprintf(fp, "  %ld 1-cells over the open k-intervals (the sections): %ld certified (the kind's rule from the neighbouring "
-                    "2-cells, recomputed at the algebraic point where no double root of L5 is involved), %ld undecided; "
-                    "by count: %s; maximum %ld; %.2f s\n", (long) C->ncells1, (long) C->ncells1_decided,
-                (long) (C->ncells1 - C->ncells1_decided), counts1, max1, C->seconds_cells1);
-        fprintf(fp, "  fibres over the %ld critical k values: %ld rational ones fully certified (k = 0: the one-parameter table), "
-                    "%ld cells and points on rational ones certified, %ld undecided; %s\n", (long) C->ncrit,
+        fprintf(fp, "  %ld 1-cells over the open k-intervals (the sections): %ld certified by the kind's rule from the "
+                    "neighbouring 2-cells, %ld of them also recomputed at the algebraic point (not at a double root of L5), "
+                    "%ld undecided; by count: %s; maximum %ld; %.2f s\n", (long) C->ncells1, (long) C->ncells1_decided,
+                (long) C->ncells1_direct, (long) (C->ncells1 - C->ncells1_decided), counts1, max1, C->seconds_cells1);
+        fprintf(fp, "  fibres over the %ld critical k values: %ld rational ones certified in full; on the rational ones (k = 0: "
+                    "the one-parameter table, which does not count at its critical values) %ld cells and points certified, "
+                    "%ld undecided; %s\n", (long) C->ncrit,
                 (long) C->nfib_crit_decided, (long) C->ncells_crit_decided, (long) C->ncells_crit_undecided, C->crit_reason);
     }
 }
