@@ -329,6 +329,16 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
             goto done_x;
         oncircle[hit] = 1;   /* that root is c_s: on the circle, not in the domain */
     }
+    /* the pitchfork's centre is a root of P(x, 0) = c (x + a)(x - a)(x^2 - a^2 - 1) L5: one root of L5
+       at most may overlap it (else more precision) */
+    if (centre >= 0)
+    {
+        int nov = 0;
+        for (slong m = 0; m < n; m++)
+            nov += isreal[m] && arb_overlaps(acb_realref(r + m), xr[centre]);
+        if (nov > 1)
+            goto done_x;
+    }
     arb_zero(Y);
     arb_zero(y);
     for (slong m = 0; m < n; m++)
