@@ -273,28 +273,68 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
     }
     if ((ev & ATLAS_EV_PITCHFORK_Y) && centre < 0)
         goto done_x;
-    /* on the axis: L5(x, a*, k0), simple roots (no fold-axis event) */
+    /* on the axis: L5(x, a*, k0), simple roots but at a fold-axis event */
     eval_x(L, E->L5, a, kk, ctx, prec);
-    slong n = arb_poly_degree(L);
-    if (n < 1 || arb_contains_zero(L->coeffs + n))
+    slong n = arb_poly_degree(L), nr = n, dbl_axis = -1;
+    if (n < 2 || arb_contains_zero(L->coeffs + n))
         goto done_x;
     acb_poly_set_arb_poly(Lc, L);
     r = _acb_vec_init(n);
-    if (acb_poly_find_roots(r, Lc, NULL, 0, prec) != n)
+    if (ev & ATLAS_EV_FOLD_AXIS)
+    {
+        /* exactly one double root x0, real (a simple zero of disc_x L5, notes/atlas.md), and not
+           triple: a simple root of L5'. The n - 2 isolated discs of L5 (moved to the front) and
+           the one root disc of L5' where L5 may vanish, disjoint from them, hold every root. */
+        slong iso = acb_poly_find_roots(r, Lc, NULL, 0, prec);
+        acb_poly_t D;
+        acb_ptr w = _acb_vec_init(n - 1);
+        acb_t v;
+        acb_poly_init(D);
+        acb_init(v);
+        acb_poly_derivative(D, Lc, prec);
+        int okd = iso == n - 2 && acb_poly_find_roots(w, D, NULL, 0, prec) == n - 1;
+        slong hit = -1, nh = 0;
+        for (slong m = 0; m < n - 1 && okd; m++)
+        {
+            for (slong l = m + 1; l < n - 1; l++)
+                okd = okd && !acb_overlaps(w + m, w + l);
+            acb_poly_evaluate(v, Lc, w + m, prec);
+            if (acb_contains_zero(v))
+            {
+                hit = m;
+                nh++;
+            }
+        }
+        okd = okd && nh == 1;
+        if (okd)
+        {
+            acb_set(r + n - 2, w + hit);
+            arb_zero(acb_imagref(r + n - 2));   /* x0 is real */
+            okd = arb_contains_zero(acb_imagref(w + hit));
+        }
+        acb_poly_clear(D);
+        acb_clear(v);
+        _acb_vec_clear(w, n - 1);
+        if (!okd)
+            goto done_x;
+        nr = n - 1;
+        dbl_axis = n - 2;
+    }
+    else if (acb_poly_find_roots(r, Lc, NULL, 0, prec) != n)
         goto done_x;
-    for (slong m = 0; m < n; m++)
-        for (slong l = m + 1; l < n; l++)
+    for (slong m = 0; m < nr; m++)
+        for (slong l = m + 1; l < nr; l++)
             if (acb_overlaps(r + m, r + l))
                 goto done_x;
     /* real roots: those whose conjugate ball meets their own ball only */
     int isreal[8];
-    for (slong m = 0; m < n; m++)
+    for (slong m = 0; m < nr; m++)
     {
         acb_t cj;
         acb_init(cj);
         acb_conj(cj, r + m);
         int self = acb_overlaps(cj, r + m), other = 0;
-        for (slong l = 0; l < n; l++)
+        for (slong l = 0; l < nr; l++)
             if (l != m && acb_overlaps(cj, r + l))
                 other = 1;
         acb_clear(cj);
@@ -319,7 +359,7 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
         else
             arb_add_ui(t, t, 1, prec);
         int hit = -1, nhit = 0;
-        for (slong m = 0; m < n; m++)
+        for (slong m = 0; m < nr; m++)
             if (isreal[m] && arb_overlaps(acb_realref(r + m), t))
             {
                 hit = (int) m;
@@ -334,14 +374,14 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
     if (centre >= 0)
     {
         int nov = 0;
-        for (slong m = 0; m < n; m++)
+        for (slong m = 0; m < nr; m++)
             nov += isreal[m] && arb_overlaps(acb_realref(r + m), xr[centre]);
         if (nov > 1)
             goto done_x;
     }
     arb_zero(Y);
     arb_zero(y);
-    for (slong m = 0; m < n; m++)
+    for (slong m = 0; m < nr; m++)
     {
         if (!isreal[m] || oncircle[m])
             continue;
@@ -352,6 +392,13 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
         if (o == 0)
             continue;
         c->n_axis++;
+        if (m == dbl_axis)
+        {
+            /* the fold on the axis: U_xx = 0 exactly there */
+            c->n_degenerate++;
+            snprintf(deg, degn, "1 on y = 0: fold of L5 (U_xx = 0), a degenerate saddle-node");
+            continue;
+        }
         if (centre >= 0 && arb_overlaps(xm, xr[centre]))
         {
             /* the pitchfork's centre: U_yy = 0 exactly, U_xx decides the kind */
@@ -563,14 +610,13 @@ int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, 
     int types;
     if (!rule(c, sc->degenerate, sizeof sc->degenerate, &types, ev, L, R))
         return c->status;
-    /* the recomputation at the algebraic point (not for a double root of L5) */
+    /* the recomputation at the algebraic point */
     atlas_count_struct dc;
     char ddeg[120];
     int got = 0;
     memset(&dc, 0, sizeof dc);
-    if (!(ev & ATLAS_EV_FOLD_AXIS))
-        for (slong prec = 128; prec <= 2048 && !got; prec *= 2)
-            got = direct_prec(&dc, ddeg, sizeof ddeg, A, Fb, j, sc->events, contact_s, prec);
+    for (slong prec = 128; prec <= 2048 && !got; prec *= 2)
+        got = direct_prec(&dc, ddeg, sizeof ddeg, A, Fb, j, sc->events, contact_s, prec);
     if (got)
     {
         if (!same_count(&dc, c, types))

@@ -473,7 +473,7 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
                 (long) C->ncells2, counts);
         fprintf(fp, "  proven: on the open 2-cells the count is one of the above; the maximum there is %ld\n", (long) C->max_count);
         fprintf(fp, "  %ld 1-cells over the open k-intervals (the sections): %ld certified by the kind's rule from the "
-                    "neighbouring 2-cells, %ld of them also recomputed at the algebraic point (not at a double root of L5), "
+                    "neighbouring 2-cells, %ld of them also recomputed at the algebraic point, "
                     "%ld undecided; by count: %s; maximum %ld; %.2f s\n", (long) C->ncells1, (long) C->ncells1_decided,
                 (long) C->ncells1_direct, (long) (C->ncells1 - C->ncells1_decided), counts1, max1, C->seconds_cells1);
         fprintf(fp, "  fibres over the %ld critical k values: %ld rational ones certified in full; on the rational ones (k = 0: "

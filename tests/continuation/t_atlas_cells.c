@@ -13,9 +13,10 @@
      where a section is rational the core's enumeration exactly at (a*, k)
      (no degenerate equilibrium there) gives the same count and types;
    - a wrong kind forced on a section where the count changes is refused, a
-     neighbour's count tampered with is refused, and a fold whose
-     neighbours are tampered into a consistent-looking pattern is caught by
-     the recomputation at the algebraic point. */
+     neighbour's count tampered with is refused, and a fold (of Q or on the
+     axis) whose neighbours are tampered into a consistent-looking pattern is
+     caught by the recomputation at the algebraic point;
+   - every section is recomputed at its algebraic point. */
 #include <string.h>
 #include <arb_fmpz_poly.h>
 #include <acb.h>
@@ -197,6 +198,8 @@ int main(void)
     TEST_CHECK(nsec == C->ncells1 && ndec == C->ncells1_decided, "1-cells: %ld / %ld, summary %ld / %ld", (long) ndec,
                (long) nsec, (long) C->ncells1_decided, (long) C->ncells1);
     TEST_CHECK(ndec >= nsec * 9 / 10, "only %ld of %ld sections decided", (long) ndec, (long) nsec);
+    TEST_CHECK(C->ncells1_direct == ndec, "only %ld of %ld decided sections recomputed at the algebraic point",
+               (long) C->ncells1_direct, (long) ndec);
     /* 2. the core just either side, and the kind's rule */
     int n2 = TEST_ITERS(60), cmp2 = 0;
     fmpq_t am, ap;
@@ -335,6 +338,19 @@ int main(void)
                 cp = *sc;
                 TEST_CHECK(atlas_section_count_given(&cp, Fb, A, j, NULL) != ATLAS_OK,
                            "k = %s section %ld: a fake fold was not caught at the algebraic point", qs(Fb->k), (long) j);
+                caught_direct++;
+                Fb->count[j + 1] = save;
+            }
+            if (ev == ATLAS_EV_FOLD_AXIS && sc->direct && same_neighbours(Fb, j))
+            {
+                /* a consistent-looking fold on the axis (2 more on y = 0: a saddle and a maximum) */
+                Fb->count[j + 1].n_axis += 2;
+                Fb->count[j + 1].n_saddle += 1;
+                Fb->count[j + 1].n_max += 1;
+                cp = *sc;
+                TEST_CHECK(atlas_section_count_given(&cp, Fb, A, j, NULL) != ATLAS_OK,
+                           "k = %s section %ld: a fake fold on the axis was not caught at the algebraic point", qs(Fb->k),
+                           (long) j);
                 caught_direct++;
                 Fb->count[j + 1] = save;
             }
