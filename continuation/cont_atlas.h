@@ -144,6 +144,10 @@ void atlas_fibre_clear(atlas_fibre_t Fb);
 /* The certified count of cell i (at its witness; closed forms, else the
    core's enumeration), cached. */
 const atlas_count_struct *atlas_fibre_cell_count(atlas_fibre_t Fb, const atlas_t A, slong i);
+/* The core's certified enumeration (poly_equilibria_solve) at the rational
+   point (a, k) as an atlas count; the status ATLAS_OK when certified. The
+   count of a point cell with a rational witness (the point itself). */
+int atlas_core_count(atlas_count_struct *c, const fmpq_t a, const fmpq_t k);
 /* Locates a0 in the fibre: the cell index (>= 0), or -1 - j when a0 is the
    section j exactly (a root of its polynomial). */
 slong atlas_fibre_locate(const atlas_fibre_t Fb, const fmpq_t a0);
@@ -191,6 +195,7 @@ typedef struct
     slong ncells1_kind_decided[8];
     slong nfib_crit_decided;   /* fibres over critical k values decided (k = 0: the one-parameter table) */
     slong ncells_crit_decided, ncells_crit_undecided;   /* their cells (1- and 0-cells) */
+    slong ncells_edge_decided, ncells_edge_undecided;   /* the edges k = 1, k = -1 (one-parameter tables) */
     char crit_reason[320];     /* why the other fibres over critical k are undecided */
     double seconds_cells1;
     double seconds;

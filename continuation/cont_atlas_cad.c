@@ -67,6 +67,53 @@ static int cmp_kroot(const void *x, const void *y)
     return cmp_arb(&((const kroot *) x)->v, &((const kroot *) y)->v);
 }
 
+/* the fibre over a special line k = kc (0, 1, -1) from the certified
+   one-parameter table: its open a-intervals, and its critical values where
+   they are rational (the point is its own witness: the core's enumeration
+   there), the irrational ones undecided */
+static void table_cells(slong *dec, slong *und, const fmpq_t kc)
+{
+    foilx_params_t p;
+    bif_opts_t o;
+    bif_table_t T;
+    *dec = *und = 0;
+    foilx_params_init(p);
+    fmpq_one(p->q1);
+    fmpq_set(p->q2, kc);
+    bif_opts_init(o);
+    bif_table_init(T);
+    int ok = bif_table_compute(T, p, o) == BIF_OK;
+    for (slong i = 0; i < T->ncell; i++)
+    {
+        if (ok && T->cell[i].count.status == BIF_OK)
+            (*dec)++;
+        else
+            (*und)++;
+    }
+    for (slong i = 0; i < T->ncrit; i++)
+    {
+        atlas_count_struct c;
+        fmpq_t a;
+        fmpq_init(a);
+        int r = ok && fmpz_poly_degree(T->crit[i].poly) == 1;
+        if (r)
+        {
+            fmpz_neg(fmpq_numref(a), T->crit[i].poly->coeffs);
+            fmpz_set(fmpq_denref(a), T->crit[i].poly->coeffs + 1);
+            fmpq_canonicalise(a);
+            r = fmpq_sgn(a) > 0 && atlas_core_count(&c, a, kc) == ATLAS_OK;
+        }
+        if (r)
+            (*dec)++;
+        else
+            (*und)++;
+        fmpq_clear(a);
+    }
+    bif_table_clear(T);
+    bif_opts_clear(o);
+    foilx_params_clear(p);
+}
+
 /* the sections over the interval witnesses: the 1-cells over the open k-intervals */
 static void cad_cells1(atlas_cad_t C, const atlas_t A)
 {
@@ -112,26 +159,11 @@ static void cad_cells1(atlas_cad_t C, const atlas_t A)
         fmpq_canonicalise(kc);
         if (fmpq_is_zero(kc))
         {
-            foilx_params_t p;
-            bif_opts_t o;
-            bif_table_t T;
-            foilx_params_init(p);
-            fmpq_one(p->q1);
-            fmpq_zero(p->q2);
-            bif_opts_init(o);
-            bif_table_init(T);
-            int ok = bif_table_compute(T, p, o) == BIF_OK;
-            for (slong i = 0; i < T->ncell && ok; i++)
-                ok = T->cell[i].count.status == BIF_OK;
-            if (ok)
-            {
-                C->nfib_crit_decided += T->ncrit == 0;
-                C->ncells_crit_decided += T->ncell;
-                C->ncells_crit_undecided += T->ncrit;   /* the table counts no critical value itself */
-            }
-            bif_table_clear(T);
-            bif_opts_clear(o);
-            foilx_params_clear(p);
+            slong dec, und;
+            table_cells(&dec, &und, kc);
+            C->nfib_crit_decided += und == 0;
+            C->ncells_crit_decided += dec;
+            C->ncells_crit_undecided += und;
         }
         else
         {
@@ -149,6 +181,18 @@ static void cad_cells1(atlas_cad_t C, const atlas_t A)
             atlas_fibre_clear(F);
         }
         fmpq_clear(kc);
+    }
+    /* the edges of the strip */
+    for (int e = -1; e <= 1; e += 2)
+    {
+        fmpq_t ke;
+        fmpq_init(ke);
+        fmpq_set_si(ke, e, 1);
+        slong dec, und;
+        table_cells(&dec, &und, ke);
+        C->ncells_edge_decided += dec;
+        C->ncells_edge_undecided += und;
+        fmpq_clear(ke);
     }
     snprintf(C->crit_reason, sizeof C->crit_reason,
              "%ld of the critical k values are irrational (degree 2 to %ld): their fibres are not computed "

@@ -330,7 +330,7 @@ void atlas_fibre_clear(atlas_fibre_t Fb)
 }
 
 /* the core's certified enumeration at (a, k) as an atlas count */
-static void core_count(atlas_count_struct *c, const fmpq_t a, const fmpq_t k)
+int atlas_core_count(atlas_count_struct *c, const fmpq_t a, const fmpq_t k)
 {
     foilx_params_t p;
     poly_equilibria_t R;
@@ -360,6 +360,7 @@ static void core_count(atlas_count_struct *c, const fmpq_t a, const fmpq_t k)
     snprintf(c->reason, sizeof c->reason, "%.190s", R->status == POLY_CERTIFIED ? "core enumeration" : R->reason);
     poly_equilibria_clear(R);
     foilx_params_clear(p);
+    return c->status;
 }
 
 const atlas_count_struct *atlas_fibre_cell_count(atlas_fibre_t Fb, const atlas_t A, slong i)
@@ -367,7 +368,7 @@ const atlas_count_struct *atlas_fibre_cell_count(atlas_fibre_t Fb, const atlas_t
     if (!Fb->count_done[i])
     {
         if (atlas_count_closed(Fb->count + i, A->S, A->E, Fb->witness + i, Fb->k) != ATLAS_OK)
-            core_count(Fb->count + i, Fb->witness + i, Fb->k);
+            atlas_core_count(Fb->count + i, Fb->witness + i, Fb->k);
         Fb->count_done[i] = 1;
     }
     return Fb->count + i;

@@ -158,8 +158,21 @@ static int answer(FILE *fp, const char *as, const char *ks, const fmpq_t a, slic
                 }
                 i = j + 1;
             }
-            if (on)
-                snprintf(cell, sizeof cell, "on the critical value c%ld of the table at k = %s (count not claimed)",
+            if (on && fmpz_poly_degree(T->crit[i].poly) == 1)
+            {
+                /* a rational critical value: a point cell, its own witness */
+                atlas_count_struct pc;
+                atlas_core_count(&pc, a, s->k);
+                snprintf(cell, sizeof cell, "the critical value c%ld of the table at k = %s (a point cell, its own witness: "
+                         "the core's enumeration there)", (long) i + 1, ks);
+                if (pc.status == ATLAS_OK)
+                    count_text(cnt, sizeof cnt, &pc);
+                else
+                    snprintf(cnt, sizeof cnt, "undecided: %.180s", pc.reason);
+                ok = pc.status == ATLAS_OK;
+            }
+            else if (on)
+                snprintf(cell, sizeof cell, "on the critical value c%ld of the table at k = %s (irrational: count not claimed)",
                          (long) i + 1, ks);
             else if (amb)
                 snprintf(cell, sizeof cell, "undecided: inside the isolating interval of c%ld", (long) i + 1);
@@ -461,7 +474,9 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
                     "\"cells_undecided\": %ld, \"undecided\": ", (long) C->ncrit, (long) C->nfib_crit_decided,
                 (long) C->ncells_crit_decided, (long) C->ncells_crit_undecided);
         foilx_json_string(fp, C->crit_reason);
-        fprintf(fp, "},\n    \"seconds\": %.2f, \"seconds_one_cells\": %.2f}\n}\n", C->seconds, C->seconds_cells1);
+        fprintf(fp, "},\n    \"edges\": {\"cells_certified\": %ld, \"cells_undecided\": %ld},\n", (long) C->ncells_edge_decided,
+                (long) C->ncells_edge_undecided);
+        fprintf(fp, "    \"seconds\": %.2f, \"seconds_one_cells\": %.2f}\n}\n", C->seconds, C->seconds_cells1);
     }
     else
     {
@@ -477,9 +492,12 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
                     "%ld undecided; by count: %s; maximum %ld; %.2f s\n", (long) C->ncells1, (long) C->ncells1_decided,
                 (long) C->ncells1_direct, (long) (C->ncells1 - C->ncells1_decided), counts1, max1, C->seconds_cells1);
         fprintf(fp, "  fibres over the %ld critical k values: %ld rational ones certified in full; on the rational ones (k = 0: "
-                    "the one-parameter table, which does not count at its critical values) %ld cells and points certified, "
+                    "the one-parameter table, its rational critical values by the core's enumeration at the point) %ld cells and points certified, "
                     "%ld undecided; %s\n", (long) C->ncrit,
                 (long) C->nfib_crit_decided, (long) C->ncells_crit_decided, (long) C->ncells_crit_undecided, C->crit_reason);
+        fprintf(fp, "  the edges k = 1 and k = -1 (one-parameter tables; rational critical values by the core's enumeration "
+                    "at the point): %ld cells and points certified, %ld undecided (irrational critical values)\n",
+                (long) C->ncells_edge_decided, (long) C->ncells_edge_undecided);
     }
 }
 
