@@ -1,4 +1,5 @@
-/* Certified brake orbits by a 2-D Krawczyk test on the reversor equations:
+/* Certified brake orbits by a Krawczyk test on the reversor equations (2-D on
+   a line y = y0, 3-D at a given energy, one routine for both):
    see dyn_valid_periodic.h and notes/validated.md. */
 #include <math.h>
 #include <string.h>
@@ -41,11 +42,12 @@ void dyn_valid_periodic_result_init(dyn_valid_periodic_result_t r)
     r->kind = DYN_VALID_BRAKE;
     arb_init(r->y0); arb_init(r->x0); arb_init(r->tau); arb_init(r->T); arb_init(r->E);
     for (int i = 0; i < 4; i++)
-    {
         arb_init(r->ret + i);
+    for (int i = 0; i < 9; i++)
         arb_init(r->dg + i);
-    }
-    arb_init(r->box + 0); arb_init(r->box + 1);
+    for (int i = 0; i < 3; i++)
+        arb_init(r->box + i);
+    r->dim = 2;
     r->shift = 0;
     r->r = 0;
     r->tube_rad = 0;
@@ -56,11 +58,11 @@ void dyn_valid_periodic_result_clear(dyn_valid_periodic_result_t r)
 {
     arb_clear(r->y0); arb_clear(r->x0); arb_clear(r->tau); arb_clear(r->T); arb_clear(r->E);
     for (int i = 0; i < 4; i++)
-    {
         arb_clear(r->ret + i);
+    for (int i = 0; i < 9; i++)
         arb_clear(r->dg + i);
-    }
-    arb_clear(r->box + 0); arb_clear(r->box + 1);
+    for (int i = 0; i < 3; i++)
+        arb_clear(r->box + i);
 }
 
 /* the two state components that vanish on the target fixed set */
@@ -70,55 +72,96 @@ static void kind_rows(int *i1, int *i2, dyn_valid_periodic_kind kind)
     *i2 = kind == DYN_VALID_BRAKE_MIRROR ? 2 : 3;
 }
 
-/* From the rest starts (x0 in the ball, y0, 0, 0): G and DG at the exact time
-   T (dT = NULL) or over [T, T + dT] (then G is over the window too), S the
-   state enclosure used (4 balls). */
-static int eval_g(arb_ptr G, arb_ptr DG, arb_ptr S, const foilx_params_t p, const arb_t x0, const arb_t y0,
-                  const arf_t T, const arf_t dT, dyn_valid_periodic_kind kind, const dyn_valid_opts_t o,
-                  dyn_valid_observer obs, void *arg, long *nsteps, double *tube, const char **reason)
+/* The system of one proof: n = 2, unknowns (x0, t) on the line y0; n = 3,
+   unknowns (x0, y0, t) with the energy equation U(x0, y0) - E = 0. */
+typedef struct
 {
-    const slong prec = o->prec;
-    arb_struct s0[4], v0[4], X1[4], V1[4], Nw[4], Vw[4], f[4];
+    const foilx_params_struct *p;
+    dyn_valid_periodic_kind kind;
+    int n;
+    arb_srcptr y0;   /* n = 2 */
+    arb_srcptr E;    /* n = 3 */
+    const dyn_valid_opts_struct *o;
+}
+sys_struct;
+
+/* From the rest starts (X[0], y0 or X[1], 0, 0) (balls): G (n balls) and DG
+   (n x n, row-major) at the exact time T (dT = NULL) or over [T, T + dT]
+   (then G is over the window too), S the state enclosure used (4 balls). One
+   tangent run per space unknown (v0 = e_x, e_y); obs gets the first run. */
+static int eval_sys(arb_ptr G, arb_ptr DG, arb_ptr S, const sys_struct *sy, arb_srcptr X, const arf_t T,
+                    const arf_t dT, dyn_valid_observer obs, void *arg, long *nsteps, double *tube,
+                    const char **reason)
+{
+    const slong prec = sy->o->prec;
+    const int n = sy->n, ns = DG != NULL ? n - 1 : 1;
+    arb_struct s0[4], v0[4], X1[4], V1[4], Nw[4], Vw[4], f[4], gr[2];
+    arb_t U;
     model_arb_t M;
-    int i1, i2, ok;
-    kind_rows(&i1, &i2, kind);
+    int i1, i2, ok = 1;
+    kind_rows(&i1, &i2, sy->kind);
     for (int i = 0; i < 4; i++)
     {
         arb_init(s0 + i); arb_init(v0 + i); arb_init(X1 + i); arb_init(V1 + i);
         arb_init(Nw + i); arb_init(Vw + i); arb_init(f + i);
     }
-    arb_set(s0 + 0, x0);
-    arb_set(s0 + 1, y0);
-    arb_one(v0 + 0);
+    arb_init(gr + 0); arb_init(gr + 1); arb_init(U);
+    model_arb_init(M, sy->p, prec);
+    arb_set(s0 + 0, X + 0);
+    arb_set(s0 + 1, n == 3 ? X + 1 : sy->y0);
     const int win = dT != NULL && !arf_is_zero(dT);
-    ok = dyn_valid_flow_tangent(X1, V1, Nw, Vw, p, s0, v0, T, dT, o, obs, arg, nsteps, tube, reason);
-    if (ok)
+    for (int j = 0; j < ns && ok; j++)
     {
+        for (int i = 0; i < 4; i++)
+            arb_set_ui(v0 + i, i == j);
+        ok = dyn_valid_flow_tangent(X1, V1, Nw, Vw, sy->p, s0, v0, T, dT, sy->o, j == 0 ? obs : NULL, arg, nsteps,
+                                    j == 0 ? tube : NULL, reason);
+        if (!ok)
+            break;
         arb_srcptr Sx = win ? Nw : X1, Vx = win ? Vw : V1;
-        model_arb_init(M, p, prec);
-        model_arb_rhs(f, M, Sx, prec);
-        model_arb_clear(M);
-        if (G != NULL)
+        if (j == 0)
         {
-            arb_set(G + 0, Sx + i1);
-            arb_set(G + 1, Sx + i2);
+            model_arb_rhs(f, M, Sx, prec);
+            if (G != NULL)
+            {
+                arb_set(G + 0, Sx + i1);
+                arb_set(G + 1, Sx + i2);
+            }
+            if (DG != NULL)
+            {
+                arb_set(DG + n - 1, f + i1);
+                arb_set(DG + 2 * n - 1, f + i2);
+            }
+            if (S != NULL)
+                for (int i = 0; i < 4; i++)
+                    arb_set(S + i, Sx + i);
         }
         if (DG != NULL)
         {
-            arb_set(DG + 0, Vx + i1);
-            arb_set(DG + 1, f + i1);
-            arb_set(DG + 2, Vx + i2);
-            arb_set(DG + 3, f + i2);
+            arb_set(DG + j, Vx + i1);
+            arb_set(DG + n + j, Vx + i2);
         }
-        if (S != NULL)
-            for (int i = 0; i < 4; i++)
-                arb_set(S + i, Sx + i);
+    }
+    if (ok && n == 3 && (G != NULL || DG != NULL))
+    {
+        /* the energy row: U(x0, y0) - E, gradient (U_x, U_y, 0) */
+        model_arb_eval(U, gr, NULL, M, X + 0, X + 1, prec);
+        if (G != NULL)
+            arb_sub(G + 2, U, sy->E, prec);
+        if (DG != NULL)
+        {
+            arb_set(DG + 6, gr + 0);
+            arb_set(DG + 7, gr + 1);
+            arb_zero(DG + 8);
+        }
     }
     for (int i = 0; i < 4; i++)
     {
         arb_clear(s0 + i); arb_clear(v0 + i); arb_clear(X1 + i); arb_clear(V1 + i);
         arb_clear(Nw + i); arb_clear(Vw + i); arb_clear(f + i);
     }
+    arb_clear(gr + 0); arb_clear(gr + 1); arb_clear(U);
+    model_arb_clear(M);
     return ok;
 }
 
@@ -126,7 +169,19 @@ int dyn_valid_periodic_eval(arb_ptr G, arb_ptr DG, const foilx_params_t p, const
                             const arf_t t, dyn_valid_periodic_kind kind, const dyn_valid_opts_t o,
                             const char **reason)
 {
-    return eval_g(G, DG, NULL, p, x0, y0, t, NULL, kind, o, NULL, NULL, NULL, NULL, reason);
+    sys_struct sy = { p, kind, 2, y0, NULL, o };
+    return eval_sys(G, DG, NULL, &sy, x0, t, NULL, NULL, NULL, NULL, NULL, reason);
+}
+
+int dyn_valid_periodic_eval_energy(arb_ptr G, arb_ptr DG, const foilx_params_t p, const arb_t x0, const arb_t y0,
+                                   const arb_t E, const arf_t t, dyn_valid_periodic_kind kind,
+                                   const dyn_valid_opts_t o, const char **reason)
+{
+    sys_struct sy = { p, kind, 3, NULL, E, o };
+    arb_struct X[2];
+    X[0] = *x0;   /* shallow copies, read only */
+    X[1] = *y0;
+    return eval_sys(G, DG, NULL, &sy, X, t, NULL, NULL, NULL, NULL, NULL, reason);
 }
 
 static double ubd(const arb_t x)
@@ -147,75 +202,76 @@ static double pow2_up(double r)
     return f == 0.5 ? r : ldexp(1.0, e);
 }
 
-int dyn_valid_periodic_prove(dyn_valid_periodic_result_t res, const foilx_params_t p, const arb_t y0,
-                             double x_guess, double t_guess, dyn_valid_periodic_kind kind,
-                             const dyn_valid_periodic_opts_t o, dyn_valid_observer obs, void *arg)
+/* The n-dimensional proof (n = 2 or 3; the last unknown is the time), from
+   the guess g[n]: Newton refinement, then Krawczyk on growing boxes, then
+   the tube run. */
+static int prove_n(dyn_valid_periodic_result_t res, const sys_struct *sy, const double *g,
+                   const dyn_valid_periodic_opts_t o, dyn_valid_observer obs, void *arg)
 {
     const slong prec = o->v.prec;
-    const dyn_valid_opts_struct *vo = &o->v;
-    arb_struct G[2], DGm[4], DG[4], d[2], Kb[2], Z[2];
+    const int n = sy->n, nt = n - 1;
+    arb_struct G[3], DG[9], d[3], Kb[3], Z[3], Xm[3];
     arb_mat_t A, C, Mm;
-    arf_t m[2], T0, dT;
-    arb_t xb, t;
+    arf_t m[3], T0, dT;
     model_arb_t M;
     int ok = 0;
-    double g[2] = { x_guess, t_guess };
     res->proven = 0;
     res->reason = NULL;
-    res->kind = kind;
+    res->kind = sy->kind;
+    res->dim = n;
     res->shift = 0;
     res->nsteps = 0;
     res->tube_rad = 0;
-    arb_set(res->y0, y0);
-    for (int i = 0; i < 2; i++)
+    for (int i = 0; i < 3; i++)
     {
-        arb_init(G + i); arb_init(d + i); arb_init(Kb + i); arb_init(Z + i);
+        arb_init(G + i); arb_init(d + i); arb_init(Kb + i); arb_init(Z + i); arb_init(Xm + i);
         arf_init(m[i]);
     }
-    for (int i = 0; i < 4; i++)
-    {
-        arb_init(DGm + i); arb_init(DG + i);
-    }
-    arb_mat_init(A, 2, 2); arb_mat_init(C, 2, 2); arb_mat_init(Mm, 2, 2);
+    for (int i = 0; i < 9; i++)
+        arb_init(DG + i);
+    arb_mat_init(A, n, n); arb_mat_init(C, n, n); arb_mat_init(Mm, n, n);
     arf_init(T0); arf_init(dT);
-    arb_init(xb); arb_init(t);
-    model_arb_init(M, p, prec);
-    if (!isfinite(x_guess) || !isfinite(t_guess) || !(t_guess > 0) || !arb_is_finite(y0)
-        || (kind != DYN_VALID_BRAKE && kind != DYN_VALID_BRAKE_MIRROR))
+    model_arb_init(M, sy->p, prec);
+    for (int i = 0; i < n; i++)
+        if (!isfinite(g[i]))
+        {
+            res->reason = "invalid input (the guess must be finite with t > 0)";
+            goto done;
+        }
+    if (!(g[nt] > 0) || (sy->kind != DYN_VALID_BRAKE && sy->kind != DYN_VALID_BRAKE_MIRROR)
+        || (n == 2 ? !arb_is_finite(sy->y0) : !arb_is_finite(sy->E)))
     {
         res->reason = "invalid input (the guess must be finite with t > 0)";
         goto done;
     }
-    arf_set_d(m[0], x_guess);
-    arf_set_d(m[1], t_guess);
+    for (int i = 0; i < n; i++)
+        arf_set_d(m[i], g[i]);
     /* Newton from the guess (a refinement, not part of the proof) */
     for (int it = 0;; it++)
     {
-        arb_set_arf(xb, m[0]);
-        if (!model_arb_box_in_domain(M, xb, y0, prec))
+        for (int i = 0; i < nt; i++)
+            arb_set_arf(Xm + i, m[i]);
+        if (!model_arb_box_in_domain(M, Xm + 0, n == 3 ? Xm + 1 : sy->y0, prec))
         {
             res->reason = "the start is not proven to lie outside the contact discs";
             goto done;
         }
-        if (!eval_g(G, DGm, NULL, p, xb, y0, m[1], NULL, kind, vo, NULL, NULL, &res->nsteps, NULL, &res->reason))
+        if (!eval_sys(G, DG, NULL, sy, Xm, m[nt], NULL, NULL, NULL, &res->nsteps, NULL, &res->reason))
             goto done;
-        for (int i = 0; i < 4; i++)
-            arb_set_arf(arb_mat_entry(A, i / 2, i % 2), arb_midref(DGm + i));
+        for (int i = 0; i < n * n; i++)
+            arb_set_arf(arb_mat_entry(A, i / n, i % n), arb_midref(DG + i));
         if (!arb_mat_inv(C, A, prec))
         {
             res->reason = "singular derivative of the return equations at the guess";
             goto done;
         }
-        for (int i = 0; i < 4; i++)
-        {
-            arb_ptr e = arb_mat_entry(C, i / 2, i % 2);
-            mag_zero(arb_radref(e));   /* C is any exact matrix: its midpoint */
-        }
+        for (int i = 0; i < n * n; i++)
+            mag_zero(arb_radref(arb_mat_entry(C, i / n, i % n)));   /* C is any exact matrix: its midpoint */
         double dn = 0;
         int noise = 1;   /* the correction is below the width of G(m): Newton is done */
-        for (int i = 0; i < 2; i++)
+        for (int i = 0; i < n; i++)
         {
-            arb_dot(d + i, NULL, 0, arb_mat_entry(C, i, 0), 1, G, 1, 2, prec);
+            arb_dot(d + i, NULL, 0, arb_mat_entry(C, i, 0), 1, G, 1, n, prec);
             dn = fmax(dn, ubd(d + i) / (1 + fabs(arf_get_d(m[i], ARF_RND_NEAR))));
             if (arf_cmpabs_mag(arb_midref(d + i), arb_radref(d + i)) > 0)
                 noise = 0;
@@ -227,7 +283,7 @@ int dyn_valid_periodic_prove(dyn_valid_periodic_result_t res, const foilx_params
         }
         if (it >= o->newton_iters || noise || dn < ldexp(1.0, -(int) prec + 12))
             break;
-        for (int i = 0; i < 2; i++)
+        for (int i = 0; i < n; i++)
         {
             arf_sub(m[i], m[i], arb_midref(d + i), prec, ARF_RND_NEAR);
             double sh = fabs(arf_get_d(m[i], ARF_RND_NEAR) - g[i]) / (1 + fabs(g[i]));
@@ -238,104 +294,118 @@ int dyn_valid_periodic_prove(dyn_valid_periodic_result_t res, const foilx_params
             res->reason = "Newton moved the guess by more than shift_tol: no orbit of this kind near the guess";
             goto done;
         }
-        if (arf_sgn(m[1]) <= 0)
+        if (arf_sgn(m[nt]) <= 0)
         {
             res->reason = "Newton reached a non-positive return time";
             goto done;
         }
     }
     /* Krawczyk on boxes m +- r, r a power of two above 4 |C G(m)| */
-    double r[2];
-    for (int i = 0; i < 2; i++)
+    double r[3];
+    for (int i = 0; i < n; i++)
     {
         double sc = 1 + fabs(arf_get_d(m[i], ARF_RND_NEAR));
         r[i] = pow2_up(fmax(4 * ubd(d + i), ldexp(sc, -(int) prec + 16)));
     }
     for (;;)
     {
-        double rel = fmax(r[0] / (1 + fabs(arf_get_d(m[0], ARF_RND_NEAR))),
-                          r[1] / (1 + fabs(arf_get_d(m[1], ARF_RND_NEAR))));
+        double rel = 0;
+        for (int i = 0; i < n; i++)
+            rel = fmax(rel, r[i] / (1 + fabs(arf_get_d(m[i], ARF_RND_NEAR))));
         res->r = rel;
         if (rel > o->r_max)
         {
             res->reason = "Krawczyk inclusion failed for every box radius up to r_max";
             goto done;
         }
-        for (int i = 0; i < 2; i++)
+        for (int i = 0; i < n; i++)
         {
             arb_set_arf(res->box + i, m[i]);
             mag_set_d(arb_radref(res->box + i), r[i]);   /* exact: a power of two */
             arb_zero(Z + i);
             mag_set_d(arb_radref(Z + i), r[i]);
         }
-        arf_set_d(dT, r[1]);
-        arf_sub(T0, m[1], dT, ARF_PREC_EXACT, ARF_RND_DOWN);
+        arf_set_d(dT, r[nt]);
+        arf_sub(T0, m[nt], dT, ARF_PREC_EXACT, ARF_RND_DOWN);
         arf_mul_2exp_si(dT, dT, 1);
         if (arf_sgn(T0) <= 0)
         {
             res->reason = "the time box reaches t <= 0";
             goto done;
         }
-        if (!model_arb_box_in_domain(M, res->box + 0, y0, prec))
+        if (!model_arb_box_in_domain(M, res->box + 0, n == 3 ? res->box + 1 : sy->y0, prec))
         {
             res->reason = "the start box is not proven to lie outside the contact discs";
             goto done;
         }
-        if (!eval_g(NULL, DG, NULL, p, res->box + 0, y0, T0, dT, kind, vo, NULL, NULL, &res->nsteps, NULL,
-                    &res->reason))
+        if (!eval_sys(NULL, DG, NULL, sy, res->box, T0, dT, NULL, NULL, &res->nsteps, NULL, &res->reason))
             goto done;
         if (o->mutate == 1)
         {
             /* TEST HOOK: a wrongly signed derivative */
             arb_neg(DG + 0, DG + 0);
-            arb_neg(DG + 2, DG + 2);
+            arb_neg(DG + n, DG + n);
         }
-        for (int i = 0; i < 4; i++)
+        for (int i = 0; i < n * n; i++)
             arb_set(res->dg + i, DG + i);
         /* Mm = I - C DG */
-        for (int i = 0; i < 2; i++)
-            for (int j = 0; j < 2; j++)
+        for (int i = 0; i < n; i++)
+            for (int j = 0; j < n; j++)
             {
                 arb_ptr e = arb_mat_entry(Mm, i, j);
-                arb_mul(e, arb_mat_entry(C, i, 0), DG + j, prec);
-                arb_addmul(e, arb_mat_entry(C, i, 1), DG + 2 + j, prec);
+                arb_zero(e);
+                for (int k = 0; k < n; k++)
+                    arb_addmul(e, arb_mat_entry(C, i, k), DG + k * n + j, prec);
                 arb_neg(e, e);
                 if (i == j)
                     arb_add_ui(e, e, 1, prec);
             }
         int inside = 1;
-        for (int i = 0; i < 2; i++)
+        for (int i = 0; i < n; i++)
         {
             arb_set_arf(Kb + i, m[i]);
             arb_sub(Kb + i, Kb + i, d + i, prec);
-            arb_addmul(Kb + i, arb_mat_entry(Mm, i, 0), Z + 0, prec);
-            arb_addmul(Kb + i, arb_mat_entry(Mm, i, 1), Z + 1, prec);
+            for (int j = 0; j < n; j++)
+                arb_addmul(Kb + i, arb_mat_entry(Mm, i, j), Z + j, prec);
             if (!arb_contains_interior(res->box + i, Kb + i))
                 inside = 0;
         }
         if (inside)
             break;
-        r[0] *= 16;
-        r[1] *= 16;
+        for (int i = 0; i < n; i++)
+            r[i] *= 16;
     }
     /* proven: the unique zero of G in the box lies in K */
     arb_intersection(res->x0, Kb + 0, res->box + 0, prec);
-    arb_intersection(res->tau, Kb + 1, res->box + 1, prec);
-    arb_mul_ui(res->T, res->tau, kind == DYN_VALID_BRAKE_MIRROR ? 4 : 2, prec);
-    model_arb_eval(res->E, NULL, NULL, M, res->x0, y0, prec);
-    /* the tube run: every start in x0, [0, sup tau], the window over tau */
+    if (n == 3)
+        arb_intersection(res->y0, Kb + 1, res->box + 1, prec);
+    arb_intersection(res->tau, Kb + nt, res->box + nt, prec);
+    arb_mul_ui(res->T, res->tau, sy->kind == DYN_VALID_BRAKE_MIRROR ? 4 : 2, prec);
+    model_arb_eval(res->E, NULL, NULL, M, res->x0, res->y0, prec);
+    if (n == 3)
+    {
+        /* the energy is the given one; U over the start box must contain it */
+        if (!arb_contains(res->E, sy->E))
+        {
+            res->reason = "internal inconsistency: U over the start box misses the given energy";
+            goto done;
+        }
+        arb_set(res->E, sy->E);
+    }
+    /* the tube run: every start in the (x0, y0) box, [0, sup tau], the window over tau */
     arb_get_lbound_arf(T0, res->tau, prec);
     arb_get_ubound_arf(dT, res->tau, prec);
     arf_sub(dT, dT, T0, prec, ARF_RND_UP);
-    if (!eval_g(NULL, NULL, res->ret, p, res->x0, y0, T0, dT, kind, vo, obs, arg, &res->nsteps, &res->tube_rad,
-                &res->reason))
+    arb_set(Xm + 0, res->x0);
+    arb_set(Xm + 1, res->y0);
+    if (!eval_sys(NULL, NULL, res->ret, sy, Xm, T0, dT, obs, arg, &res->nsteps, &res->tube_rad, &res->reason))
     {
         res->reason = "the tube run failed after the proof (the proof stands; no tube)";
         goto done;
     }
     {
         int i1, i2;
-        kind_rows(&i1, &i2, kind);
+        kind_rows(&i1, &i2, sy->kind);
         if (!arb_contains_zero(res->ret + i1) || !arb_contains_zero(res->ret + i2))
         {
             res->reason = "internal inconsistency: the return state box misses the fixed set";
@@ -345,18 +415,35 @@ int dyn_valid_periodic_prove(dyn_valid_periodic_result_t res, const foilx_params
     res->proven = 1;
     ok = 1;
 done:
-    for (int i = 0; i < 2; i++)
+    for (int i = 0; i < 3; i++)
     {
-        arb_clear(G + i); arb_clear(d + i); arb_clear(Kb + i); arb_clear(Z + i);
+        arb_clear(G + i); arb_clear(d + i); arb_clear(Kb + i); arb_clear(Z + i); arb_clear(Xm + i);
         arf_clear(m[i]);
     }
-    for (int i = 0; i < 4; i++)
-    {
-        arb_clear(DGm + i); arb_clear(DG + i);
-    }
+    for (int i = 0; i < 9; i++)
+        arb_clear(DG + i);
     arb_mat_clear(A); arb_mat_clear(C); arb_mat_clear(Mm);
     arf_clear(T0); arf_clear(dT);
-    arb_clear(xb); arb_clear(t);
     model_arb_clear(M);
     return ok;
+}
+
+int dyn_valid_periodic_prove(dyn_valid_periodic_result_t res, const foilx_params_t p, const arb_t y0,
+                             double x_guess, double t_guess, dyn_valid_periodic_kind kind,
+                             const dyn_valid_periodic_opts_t o, dyn_valid_observer obs, void *arg)
+{
+    sys_struct sy = { p, kind, 2, y0, NULL, &o->v };
+    const double g[2] = { x_guess, t_guess };
+    arb_set(res->y0, y0);
+    return prove_n(res, &sy, g, o, obs, arg);
+}
+
+int dyn_valid_periodic_prove_energy(dyn_valid_periodic_result_t res, const foilx_params_t p, const arb_t E,
+                                    double x_guess, double y_guess, double t_guess, dyn_valid_periodic_kind kind,
+                                    const dyn_valid_periodic_opts_t o, dyn_valid_observer obs, void *arg)
+{
+    sys_struct sy = { p, kind, 3, NULL, E, &o->v };
+    const double g[3] = { x_guess, y_guess, t_guess };
+    arb_indeterminate(res->y0);
+    return prove_n(res, &sy, g, o, obs, arg);
 }

@@ -27,6 +27,13 @@
    t~ + r_t. y0 may be a ball (a rational such as 1.8): everything is proven
    for every y0 in it.
 
+   At a given energy E (dyn_valid_periodic_prove_energy, 3-D Krawczyk, the
+   same routine): unknowns (x0, y0, tau), equations the two components of the
+   kind and U(x0, y0) - E = 0 (the start (x0, y0, 0, 0) then has energy E).
+   DG(X) = [dPhi/dx0 | dPhi/dy0 | f(Phi)] for the two rows (two tangent runs,
+   v0 = e_x and e_y, over the start box X_x x X_y and the time window) and
+   (U_x, U_y, 0) over X_x x X_y (model_arb_eval) for the energy row.
+
    Gives up (proven = 0, res->reason) when: the guess is invalid; a validated
    integration fails (a step, a disc, max_rad); Newton moves the guess by more
    than shift_tol (1 + |.|) (no orbit of this kind near the guess) or is
@@ -74,15 +81,17 @@ typedef struct
     int proven;              /* 1: the theorem below holds; 0: could not decide (reason) */
     const char *reason;      /* static string when proven = 0, else NULL */
     dyn_valid_periodic_kind kind;
-    arb_t y0;                /* the line (as given) */
+    int dim;                 /* 2: on the line y0 (unknowns x0, tau); 3: at the energy E (x0, y0, tau) */
+    arb_t y0;                /* dim 2: the line (as given); dim 3, proven: contains y0* */
     arb_t x0;                /* proven: contains x0* (the turning point (x0*, y0)) */
     arb_t tau;               /* proven: contains tau* (the half period, or the quarter for mirror) */
     arb_t T;                 /* proven: contains the period 2 tau* (4 tau* for mirror) */
-    arb_t E;                 /* proven: contains the energy U(x0*, y0) */
+    arb_t E;                 /* proven: dim 2, contains the energy U(x0*, y0); dim 3, the given E */
     arb_struct ret[4];       /* proven: contains the state at tau* (brake: the other turning
                                 point, p = 0 there; mirror: the axis crossing) */
-    arb_struct box[2];       /* the Krawczyk box X (x0, tau), unique zero of G in it */
-    arb_struct dg[4];        /* DG(X) row-major (dG_1/dx0, dG_1/dt, dG_2/dx0, dG_2/dt), for tests */
+    arb_struct box[3];       /* the Krawczyk box X ((x0, tau) or (x0, y0, tau)), unique zero of G in it */
+    arb_struct dg[9];        /* DG(X) row-major, dim x dim (dim 2: dG_1/dx0, dG_1/dt, dG_2/dx0,
+                                dG_2/dt; dim 3: columns x0, y0, t, rows G_1, G_2, U - E), for tests */
     double shift;            /* largest relative Newton correction of the guess */
     double r;                /* the relative box radius that succeeded (or the last tried) */
     double tube_rad;         /* largest radius of a state box or step enclosure along the tube run */
@@ -105,12 +114,27 @@ int dyn_valid_periodic_prove(dyn_valid_periodic_result_t res, const foilx_params
                              double x_guess, double t_guess, dyn_valid_periodic_kind kind,
                              const dyn_valid_periodic_opts_t o, dyn_valid_observer obs, void *arg);
 
+/* The proof at the given energy E (a ball, e.g. an exact rational) from the
+   guess (x_guess, y_guess, t_guess) (floating point; heuristic, e.g. a member
+   of the Lyapunov family corrected to the energy E, dyn_periodic_d_correct).
+   Proven: a unique zero (x0*, y0*, tau*) in res->box; res->x0, res->y0,
+   res->tau contain it; the tube run is from the start box res->x0 x res->y0.
+   Returns res->proven (1 or 0). */
+int dyn_valid_periodic_prove_energy(dyn_valid_periodic_result_t res, const foilx_params_t p, const arb_t E,
+                                    double x_guess, double y_guess, double t_guess, dyn_valid_periodic_kind kind,
+                                    const dyn_valid_periodic_opts_t o, dyn_valid_observer obs, void *arg);
+
 /* G(x0, t) and DG at the point x0 (exact) and exact time t from the same
    validated integration (2 + 4 balls, DG row-major); for the tests'
    mean-value check. Returns 1, or 0 with *reason. */
 int dyn_valid_periodic_eval(arb_ptr G, arb_ptr DG, const foilx_params_t p, const arb_t x0, const arb_t y0,
                             const arf_t t, dyn_valid_periodic_kind kind, const dyn_valid_opts_t o,
                             const char **reason);
+
+/* The same for the energy system: G(x0, y0, t) (3 balls) and DG (9, row-major). */
+int dyn_valid_periodic_eval_energy(arb_ptr G, arb_ptr DG, const foilx_params_t p, const arb_t x0, const arb_t y0,
+                                   const arb_t E, const arf_t t, dyn_valid_periodic_kind kind,
+                                   const dyn_valid_opts_t o, const char **reason);
 
 #ifdef __cplusplus
 }

@@ -100,6 +100,50 @@ static int mvt_check(const dyn_valid_periodic_result_t r, const foilx_params_t p
     return ok;
 }
 
+/* the 3-D (energy) system: the difference quotients of G along x0, y0 (at the
+   box's time midpoint) and t must lie in the columns of DG over the box */
+static int mvt_check3(const dyn_valid_periodic_result_t r, const foilx_params_t p, const dyn_valid_opts_t vo,
+                      int *fail)
+{
+    arb_struct Ga[3], Gb[3], q[3], Xa[3], Xb[3];
+    arf_t h;
+    const char *why = NULL;
+    int ok = 1;
+    for (int i = 0; i < 3; i++)
+    {
+        arb_init(Ga + i); arb_init(Gb + i); arb_init(q + i); arb_init(Xa + i); arb_init(Xb + i);
+    }
+    arf_init(h);
+    *fail = 0;
+    for (int j = 0; j < 3 && ok; j++)
+    {
+        for (int i = 0; i < 3; i++)
+        {
+            arb_set_arf(Xa + i, arb_midref(r->box + i));
+            arb_set_arf(Xb + i, arb_midref(r->box + i));
+        }
+        arf_set_mag(h, arb_radref(r->box + j));
+        arb_sub_arf(Xa + j, Xa + j, h, ARF_PREC_EXACT);
+        arb_add_arf(Xb + j, Xb + j, h, ARF_PREC_EXACT);
+        ok &= dyn_valid_periodic_eval_energy(Ga, NULL, p, Xa + 0, Xa + 1, r->E, arb_midref(Xa + 2), r->kind, vo, &why);
+        ok &= dyn_valid_periodic_eval_energy(Gb, NULL, p, Xb + 0, Xb + 1, r->E, arb_midref(Xb + 2), r->kind, vo, &why);
+        for (int i = 0; i < 3 && ok; i++)
+        {
+            arb_sub(q + i, Gb + i, Ga + i, vo->prec);
+            arb_div_arf(q + i, q + i, h, vo->prec);
+            arb_mul_2exp_si(q + i, q + i, -1);
+            if (!arb_overlaps(q + i, r->dg + 3 * i + j))
+                (*fail)++;
+        }
+    }
+    for (int i = 0; i < 3; i++)
+    {
+        arb_clear(Ga + i); arb_clear(Gb + i); arb_clear(q + i); arb_clear(Xa + i); arb_clear(Xb + i);
+    }
+    arf_clear(h);
+    return ok;
+}
+
 /* reference flow: order-30 Taylor at 256 bits on midpoints, steps <= 1/32 */
 static void ref_flow(arb_ptr s, const model_arb_t M, const arb_t t0, const arb_t t1)
 {
@@ -299,6 +343,27 @@ int main(void)
                 arb_sub(w, r->T, T0, 128);
                 TEST_CHECK(fabs(mid(w)) + rad(w) <= 1e-5 * mid(T0) && fabs(mid(w)) > 1e-9 * mid(T0),
                            "small amplitude: T %.17g vs 2 pi/omega %.17g", mid(r->T), mid(T0));
+                /* the same at the given energy E = 1/2^40-rounded member energy (exact dyadic) */
+                arb_t Eg;
+                arb_init(Eg);
+                arb_set_d(Eg, ldexp(round(ldexp(ob->E, 40)), -40));
+                dyn_valid_periodic_result_t re;
+                dyn_valid_periodic_result_init(re);
+                int pe = dyn_valid_periodic_prove_energy(re, p, Eg, ob->rest[0][0], ob->rest[0][1], 0.5 * ob->T,
+                                                         DYN_VALID_BRAKE, o, NULL, NULL);
+                TEST_CHECK(pe == 1, "small amplitude at E %.17g: %s", mid(Eg), re->reason ? re->reason : "?");
+                if (pe)
+                {
+                    arb_sub(w, re->T, T0, 128);
+                    TEST_CHECK(fabs(mid(w)) + rad(w) <= 1e-5 * mid(T0),
+                               "small amplitude at E: T %.17g vs 2 pi/omega %.17g", mid(re->T), mid(T0));
+                    TEST_CHECK(near(re->T, ob->T, 1e-6 * ob->T), "small amplitude at E: T %.17g, float member %.17g",
+                               mid(re->T), ob->T);
+                    printf("small amplitude at E = %.17g: T = %.17g +/- %.3e (2 pi/omega %.17g)\n", mid(Eg), mid(re->T),
+                           rad(re->T), mid(T0));
+                }
+                dyn_valid_periodic_result_clear(re);
+                arb_clear(Eg);
             }
         }
         arb_clear(T0);
@@ -350,6 +415,57 @@ int main(void)
             printf("mutation (sign of dG/dx0): Krawczyk %s, mean-value check missed %d of 2\n",
                    pm ? "accepted" : "refused", fx);
             dyn_valid_periodic_result_clear(rm);
+
+            /* (f) at a given energy: E an exact dyadic inside the 128-bit line energy ball, 3-D Krawczyk from
+               the line's float guess; the same orbit (x0 balls overlap, y0 ball contains 9/5, periods overlap) */
+            arb_t Eg;
+            arb_init(Eg);
+            arb_set_arf(Eg, arb_midref(r2->E));
+            dyn_valid_periodic_result_t re;
+            dyn_valid_periodic_result_init(re);
+            TEST_CHECK(dyn_valid_periodic_prove_energy(re, p, Eg, x, 1.8, t, DYN_VALID_BRAKE, o, NULL, NULL) == 1,
+                       "energy %.17g, 64 bits: %s", mid(Eg), re->reason ? re->reason : "?");
+            if (re->proven)
+            {
+                TEST_CHECK(re->dim == 3 && arb_overlaps(re->x0, r->x0) && arb_overlaps(re->x0, r2->x0)
+                           && arb_contains(re->y0, y0) && arb_overlaps(re->T, r->T) && arb_overlaps(re->T, r2->T),
+                           "energy mode: x0 %.17g +/- %.3e, y0 %.17g +/- %.3e, T %.17g +/- %.3e against the line proof",
+                           mid(re->x0), rad(re->x0), mid(re->y0), rad(re->y0), mid(re->T), rad(re->T));
+                TEST_CHECK(arb_equal(re->E, Eg), "the energy is not the given one");
+                TEST_CHECK(rad(re->y0) < 1e-9 && rad(re->T) < 1e-6, "wide: y0 +/- %.3e, T +/- %.3e", rad(re->y0),
+                           rad(re->T));
+                /* U over the start box contains E; the other turning point has p = 0 */
+                arb_t U;
+                arb_init(U);
+                model_arb_t Ma;
+                model_arb_init(Ma, p, 128);
+                model_arb_eval(U, NULL, NULL, Ma, re->x0, re->y0, 128);
+                TEST_CHECK(arb_contains(U, Eg), "U(x0, y0) misses E");
+                model_arb_clear(Ma);
+                arb_clear(U);
+                for (int i = 0; i < 4; i++)
+                    TEST_CHECK(arb_overlaps(re->ret + i, r->ret + i), "energy mode: other turning point %d", i);
+                int f3;
+                TEST_CHECK(mvt_check3(re, p, &o->v, &f3) && f3 == 0, "3-D mean-value check: %d entries missed", f3);
+                printf("energy %.17g: x0 = %.17g +/- %.3e, y0 = %.17g +/- %.3e, T = %.17g +/- %.3e, steps %ld\n",
+                       mid(Eg), mid(re->x0), rad(re->x0), mid(re->y0), rad(re->y0), mid(re->T), rad(re->T), re->nsteps);
+                /* mutation in 3-D: the wrongly signed dG/dx0 column is caught by the mean-value check */
+                dyn_valid_periodic_opts_t om3;
+                dyn_valid_periodic_opts_init(om3);
+                om3->mutate = 1;
+                int pm3 = dyn_valid_periodic_prove_energy(re, p, Eg, x, 1.8, t, DYN_VALID_BRAKE, om3, NULL, NULL);
+                TEST_CHECK(mvt_check3(re, p, &o->v, &f3) && f3 >= 2, "3-D mutation not caught (%d missed)", f3);
+                printf("3-D mutation: Krawczyk %s, mean-value check missed %d of 9\n", pm3 ? "accepted" : "refused", f3);
+            }
+            /* a far guess and a guess at the wrong time are refused */
+            TEST_CHECK(dyn_valid_periodic_prove_energy(re, p, Eg, 1.7, 1.8, t, DYN_VALID_BRAKE, o, NULL, NULL) == 0
+                       && re->reason, "energy mode: a far start certified");
+            TEST_CHECK(dyn_valid_periodic_prove_energy(re, p, Eg, x, 1.8, 18, DYN_VALID_BRAKE, o, NULL, NULL) == 0,
+                       "energy mode: a wrong time certified");
+            TEST_CHECK(dyn_valid_periodic_prove_energy(re, p, Eg, x, NAN, t, DYN_VALID_BRAKE, o, NULL, NULL) == 0,
+                       "energy mode: NaN accepted");
+            dyn_valid_periodic_result_clear(re);
+            arb_clear(Eg);
         }
     }
 
