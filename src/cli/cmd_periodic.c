@@ -42,7 +42,15 @@ static const char usage_text[] =
     "--x window) and the brake orbit found by Newton from it; the printed boundary point is\n"
     "compared with the certified turning point. Prints the x0 ball, the period ball, the\n"
     "energy, the turning points' boxes; --csv writes the tube (every validated step's\n"
-    "enclosure). Exit 0 proven, 1 not proven (the reason is printed), 2 bad input.";
+    "enclosure). Exit 0 proven, 1 not proven (the reason is printed), 2 bad input.\n\n"
+    "--certify --E E [--eq K] [--members N] [--x0 X --y0 Y] [--kind ...]: CERTIFIED at the GIVEN\n"
+    "energy E (an exact rational): unknowns (x0, y0, tau), the two equations of the kind and\n"
+    "U(x0, y0) = E, a 3-D Krawczyk test (two tangent vectors). The guess is floating point\n"
+    "(heuristic): the member of the Lyapunov family of equilibrium K (as above, N members) nearest\n"
+    "in energy, corrected by Newton at the fixed energy E, at its turning point with the larger\n"
+    "y; or --x0 X --y0 Y (then --kind auto decides as on a line). Prints the x0 and y0 balls,\n"
+    "the period ball and E exactly. E not above the equilibrium's energy: exit 2; above the\n"
+    "energies the family reaches: exit 1 (not proven, with the reason).";
 
 static const cli_opt opts[] = {
     CLI_PARAM_OPTS,
@@ -58,8 +66,9 @@ static const cli_opt opts[] = {
     { "csv", "FILE", "CSV of the members (- for standard output)" },
     { "out", "FIG", "figure of the orbits in the plane (.png/.svg/.pdf); CSV beside it" },
     { "out-period", "FIG", "figure of the period against the energy" },
-    { "certify", NULL, "certified brake orbit through the line --y0 (see above)" },
-    { "y0", "Y", "with --certify: the line y = Y of rest starts (exact rational)" },
+    { "certify", NULL, "certified brake orbit through the line --y0 or at the energy --E (see above)" },
+    { "y0", "Y", "with --certify: the line y = Y of rest starts (exact rational); with --E: guess of y0" },
+    { "E", "E", "with --certify: the energy of the orbit (exact rational; instead of the line --y0)" },
     { "x0", "X", "with --certify: guess of the turning point on the line (default: the Fig. 5 boundary)" },
     { "x", "LO:HI", "with --certify and no --x0: the window scanned for the boundary (default -5:5)" },
     { "kind", "K", "with --certify: auto (default), brake (period 2 tau) or mirror (4 tau)" },
@@ -237,6 +246,63 @@ static void print_json(FILE *fp, const cli_t c, const foilx_params_t p, const dy
     fprintf(fp, "  ]}\n");
 }
 
+/* The equilibrium K (1-based; 0: the first saddle x centre with y >= 0):
+   its index, or -1 with the message printed and *status set (2 bad --eq,
+   1 none). */
+static int pick_equilibrium(cli_t c, const poly_equilibria_t eq, long K, int *status)
+{
+    int k = -1;
+    if (K > 0)
+    {
+        if (K > eq->n)
+        {
+            cli_error(c, "--eq %ld: there are %ld equilibria", K, (long) eq->n);
+            *status = 2;
+            return -1;
+        }
+        k = (int) K - 1;
+        if (eq->eq[k].phase_type != PHASE_SADDLE_CENTER)
+        {
+            cli_error(c, "--eq %ld: equilibrium %ld is of flow type %s, not saddle-center (no centre direction)", K, K,
+                      poly_phase_type_name(eq->eq[k].phase_type));
+            *status = 2;
+            return -1;
+        }
+    }
+    else
+        for (slong i = 0; i < eq->n && k < 0; i++)
+            if (eq->eq[i].phase_type == PHASE_SADDLE_CENTER && mid(eq->eq[i].y) >= 0)
+                k = (int) i;
+    if (k < 0)
+    {
+        cli_error(c, "no equilibrium of flow type saddle-center%s for these parameters", K > 0 ? "" : " with y >= 0");
+        *status = 1;
+    }
+    return k;
+}
+
+/* dyn_periodic_family_compute's inputs for equilibrium k: its position, Hess U,
+   omega (the certified midpoint) and the other equilibria (returns their number). */
+static int family_inputs(double *ex, double *ey, double *hess, double *omega, double *others, const model_d_t M,
+                         const poly_equilibria_t eq, int k)
+{
+    int no = 0;
+    *ex = mid(eq->eq[k].x);
+    *ey = mid(eq->eq[k].y);
+    for (slong i = 0; i < eq->n && no < 32; i++)
+        if (i != k)
+        {
+            others[2 * no] = mid(eq->eq[i].x);
+            others[2 * no + 1] = mid(eq->eq[i].y);
+            no++;
+        }
+    model_d_eval(NULL, NULL, hess, M, *ex, *ey);
+    /* the centre direction: the lambda that is imaginary */
+    int li = arb_is_zero(acb_realref(eq->eq[k].lambda[1])) ? 1 : 0;
+    *omega = mid(acb_imagref(eq->eq[k].lambda[li]));
+    return no;
+}
+
 /* dyn_cli_write_group's writers: the CSV, the orbits and the period figures */
 typedef struct
 {
@@ -328,7 +394,7 @@ static void tube_write_csv(FILE *fp, void *data)
 {
     const tube_out_struct *w = data;
     fputs(w->hdr, fp);
-    fprintf(fp, "# the solutions from every start of the x0 ball over [t0, t1] lie in the box (x, y, px, py);\n"
+    fprintf(fp, "# the solutions from every start of the x0 ball (times the y0 ball at a given energy) over [t0, t1] lie in the box (x, y, px, py);\n"
                 "# the union covers the first half (brake) or quarter (mirror) of the orbit, the rest is its mirror image\n");
     fprintf(fp, "step,t0,t1,x,x_rad,y,y_rad,px,px_rad,py,py_rad\n");
     for (long k = 0; k < w->T->n; k++)
@@ -349,10 +415,13 @@ static void tube_write_csv(FILE *fp, void *data)
 
 static int certify_run(cli_t c, const foilx_params_t p)
 {
-    fmpq_t qy;
-    arb_t y0;
-    double yd, xg = 0, tg = 0, w[2] = { -5, 5 };
-    long prec;
+    fmpq_t qy, qE;
+    arb_t y0, Eb;
+    double yd = 0, xg = 0, tg = 0, w[2] = { -5, 5 }, Ed = 0;
+    long prec, K = 0, members = 200;
+    const int emode = cli_has(c, "E");
+    int fam = 0, fam_k = -1, fam_member = -1;   /* the guess from the Lyapunov family (E mode) */
+    double fam_E = 0;   /* the nearest member's energy (floating point) */
     const char *kind_s;
     int status = 2, json = cli_has(c, "json");
     tube_struct tube = { NULL, 0, 0, 0, 0 };
@@ -360,22 +429,43 @@ static int certify_run(cli_t c, const foilx_params_t p)
     dyn_manifold_point_struct pt;
     memset(&pt, 0, sizeof pt);
     fmpq_init(qy);
+    fmpq_init(qE);
     arb_init(y0);
+    arb_init(Eb);
     dyn_valid_periodic_result_init(res);
+    poly_equilibria_t eq;
+    poly_equilibria_init(eq);
+    dyn_periodic_family_t F;
+    dyn_periodic_family_init(F);
     if (cli_has(c, "out") || cli_has(c, "out-period"))
     {
         cli_error(c, "--out and --out-period are not available with --certify (use --csv for the tube)");
         goto out;
     }
-    if (!cli_has(c, "y0"))
+    if (!emode && !cli_has(c, "y0"))
     {
-        cli_error(c, "--certify needs --y0 (the line of rest starts)");
+        cli_error(c, "--certify needs --y0 (the line of rest starts) or --E (the energy)");
         goto out;
     }
-    if (!cli_rational(qy, c, "y0", NULL) || !cli_q_double(&yd, c, "y0", cli_str(c, "y0", ""), qy)
-        || (cli_has(c, "x0") && !dyn_cli_number(&xg, c, "x0", NULL)) || !cli_range_d(w, w + 1, c, "x", "-5:5")
+    if (emode && cli_has(c, "x0") != cli_has(c, "y0"))
+    {
+        cli_error(c, "--certify --E: the guess needs both --x0 and --y0 (or neither: the Lyapunov family)");
+        goto out;
+    }
+    if (emode ? (!cli_rational(qE, c, "E", NULL) || !cli_q_double(&Ed, c, "E", cli_str(c, "E", ""), qE)
+                 || (cli_has(c, "y0") && !dyn_cli_number(&yd, c, "y0", NULL)) || !cli_long(&K, c, "eq", 0, 0, 1000)
+                 || !cli_long(&members, c, "members", 200, 1, 5000))
+              : (!cli_rational(qy, c, "y0", NULL) || !cli_q_double(&yd, c, "y0", cli_str(c, "y0", ""), qy)))
+        goto out;
+    if ((cli_has(c, "x0") && !dyn_cli_number(&xg, c, "x0", NULL)) || !cli_range_d(w, w + 1, c, "x", "-5:5")
         || !cli_choice(&kind_s, c, "kind", "auto", "auto|brake|mirror") || !cli_long(&prec, c, "prec", 64, 64, 256))
         goto out;
+    fam = emode && !cli_has(c, "x0");
+    if (fam && !strcmp(kind_s, "mirror"))
+    {
+        cli_error(c, "--kind mirror with --E needs a guess --x0 --y0 (the Lyapunov family gives brake orbits)");
+        goto out;
+    }
     const char *csv = cli_has(c, "csv") ? cli_str(c, "csv", NULL) : NULL;
     if (csv != NULL && strcmp(csv, "-"))
     {
@@ -385,18 +475,93 @@ static int certify_run(cli_t c, const foilx_params_t p)
             goto out;
     }
     arb_set_fmpq(y0, qy, 2 * prec + 64);
-    ball_digits = prec > 64 ? (slong) (prec * 0.30103) - 2 : 17;
-    status = 1;
+    arb_set_fmpq(Eb, qE, 2 * prec + 64);
     model_d_t M;
     model_d_init(M, p);
     dyn_periodic_opts_t po;
     dyn_periodic_opts_init(po);
     double t0 = foilx_wall_seconds();
-    /* the floating-point guess (heuristic; the proof does not depend on it) */
-    int kind = !strcmp(kind_s, "brake") ? 1 : (!strcmp(kind_s, "mirror") ? 2 : 0), have_bd = 0;
     const char *guess_fail = NULL;
-    double res_f = 0;
-    if (!cli_has(c, "x0"))
+    double res_f = 0, x = xg, t = 0;
+    int kind = !strcmp(kind_s, "brake") ? 1 : (!strcmp(kind_s, "mirror") ? 2 : 0), have_bd = 0;
+    if (fam)
+    {
+        /* the guess (heuristic): the member of the floating-point Lyapunov family nearest in energy, then
+           Newton at the fixed energy E; its turning point with the larger y */
+        poly_equilibria_opts_t eo;
+        poly_equilibria_opts_init(eo);
+        poly_equilibria_solve(eq, p, eo);
+        status = 1;
+        if (!eq->count_certified)
+        {
+            cli_error(c, "the equilibria are not certified (%s): no family for the guess", eq->reason);
+            goto out;
+        }
+        status = 2;
+        fam_k = pick_equilibrium(c, eq, K, &status);
+        if (fam_k < 0)
+            goto out;
+        model_arb_t Ma;
+        arb_t U0;
+        model_arb_init(Ma, p, 128);
+        arb_init(U0);
+        model_arb_eval(U0, NULL, NULL, Ma, eq->eq[fam_k].x, eq->eq[fam_k].y, 128);
+        int above = arb_gt(Eb, U0);
+        char *um = NULL, *ur = NULL;
+        foilx_arb_get_strs(&um, &ur, U0, 17);
+        if (!above)
+            cli_error(c, "--E %s: not above the energy U = %s +/- %s of equilibrium %d (its Lyapunov family has E > U)",
+                      cli_str(c, "E", ""), um, ur, fam_k + 1);
+        flint_free(um);
+        flint_free(ur);
+        arb_clear(U0);
+        model_arb_clear(Ma);
+        if (!above)
+            goto out;
+        status = 1;
+        double ex, ey, hess[3], others[64], omega;
+        int no = family_inputs(&ex, &ey, hess, &omega, others, M, eq, fam_k);
+        dyn_periodic_family_opts_t fo;
+        dyn_periodic_family_opts_init(fo);
+        fo->members = (int) members;
+        kind = 1;
+        if (dyn_periodic_family_compute(F, M, ex, ey, hess, omega, others, no, fo) != 0)
+            guess_fail = "the floating-point Lyapunov family did not start: no guess";
+        else
+        {
+            double emax = -INFINITY, best = INFINITY;
+            for (int j = 0; j < F->n; j++)
+            {
+                emax = fmax(emax, F->orb[j].E);
+                if (fabs(F->orb[j].E - Ed) < best)
+                {
+                    best = fabs(F->orb[j].E - Ed);
+                    fam_member = j;
+                }
+            }
+            fam_E = F->orb[fam_member].E;
+            dyn_periodic_orbit_t ob;
+            if (Ed > emax && F->end == DYN_PERIODIC_END_MEMBERS)
+                guess_fail = "--E is above the energies of the computed members of the Lyapunov family (raise --members)";
+            else if (Ed > emax + 1e-3 * fabs(emax))
+                guess_fail = "--E is above the energies where the floating-point Lyapunov family is known (it ends there)";
+            else if (dyn_periodic_d_correct(ob, M, F->orb[fam_member].s, F->orb[fam_member].T, Ed, NULL, po) != 0
+                     || ob->nrest < 1)
+                guess_fail = "the floating-point Newton at fixed energy did not converge from the nearest member: no guess";
+            else
+            {
+                int j = ob->nrest > 1 && ob->rest[1][1] > ob->rest[0][1] ? 1 : 0;
+                x = ob->rest[j][0];
+                yd = ob->rest[j][1];
+                t = 0.5 * ob->T;
+                res_f = ob->closure;
+            }
+        }
+    }
+    ball_digits = prec > 64 ? (slong) (prec * 0.30103) - 2 : 17;
+    status = 1;
+    /* the floating-point guess (heuristic; the proof does not depend on it) */
+    if (!fam && !cli_has(c, "x0"))
     {
         dyn_opts_t io;
         dyn_opts_init(io);
@@ -409,12 +574,12 @@ static int certify_run(cli_t c, const foilx_params_t p)
             xg = pt.x_boundary;
         }
     }
-    double tn = 0, pm = 1, x = xg, t = 0;
-    if (guess_fail == NULL && dyn_periodic_d_next_rest(&tn, &pm, M, xg, yd, 1.0, 400, po) != 0)
+    double tn = 0, pm = 1;
+    if (!fam && guess_fail == NULL && dyn_periodic_d_next_rest(&tn, &pm, M, xg, yd, 1.0, 400, po) != 0)
         guess_fail = "the rest start has no minimum of |p| before t = 400 (no return to rest, e.g. an equilibrium or a fall): no guess";
     /* the manifold's rule: p returns to ~0 -> brake, else the first minimum is the axis crossing */
     int found = 0;
-    if (guess_fail != NULL)
+    if (fam || guess_fail != NULL)
         found = 1;   /* nothing to refine */
     else if (kind != 2 && (kind == 1 || pm < 1e-2))
     {
@@ -451,15 +616,25 @@ static int certify_run(cli_t c, const foilx_params_t p)
     int proven = 0;
     if (guess_fail != NULL)
         res->reason = guess_fail;
+    else if (emode)
+        proven = dyn_valid_periodic_prove_energy(res, p, Eb, x, yd, tg, vk, o, tube_obs, &tube);
     else
         proven = dyn_valid_periodic_prove(res, p, y0, x, tg, vk, o, tube_obs, &tube);
     double secs = foilx_wall_seconds() - t0;
     char hdr[1024];
     snprintf(hdr, sizeof hdr,
-             "# foilx periodic --certify: %s; Krawczyk on the reversor equations, validated Lohner integration of the\n"
-             "# state and one tangent vector (order %ld, %ld bits); a=%s q1=%s q2=%s R=%s rho=%s m=%s, line y0 = %s (exact)\n",
-             proven ? "CERTIFIED" : "NOT PROVEN", (long) o->v.order, prec, p->a_text, p->q1_text, p->q2_text, p->R_text,
-             p->rho_text, p->m_text, cli_str(c, "y0", ""));
+             "# foilx periodic --certify: %s; %s Krawczyk on the reversor equations%s, validated Lohner integration of the\n"
+             "# state and %s (order %ld, %ld bits); a=%s q1=%s q2=%s R=%s rho=%s m=%s, %s = %s (exact)\n",
+             proven ? "CERTIFIED" : "NOT PROVEN", emode ? "3-D" : "2-D", emode ? " and U(x0, y0) = E" : "",
+             emode ? "two tangent vectors" : "one tangent vector", (long) o->v.order, prec, p->a_text, p->q1_text,
+             p->q2_text, p->R_text, p->rho_text, p->m_text, emode ? "energy E" : "line y0",
+             cli_str(c, emode ? "E" : "y0", ""));
+    char gsrc[256];
+    if (fam && fam_member >= 0)
+        snprintf(gsrc, sizeof gsrc, "Lyapunov family of equilibrium %d, member %d (E = %.17g), Newton at fixed E", fam_k + 1,
+                 fam_member, fam_E);
+    else
+        snprintf(gsrc, sizeof gsrc, "%s", cli_has(c, "x0") ? "--x0/--y0, Newton on the line" : "Fig. 5 boundary, Newton on the line");
     if (proven && csv != NULL)
     {
         tube_out_struct tw = { &tube, hdr };
@@ -497,8 +672,19 @@ static int certify_run(cli_t c, const foilx_params_t p)
         fprintf(fp, ",\n  \"parameters\": {\"a\": \"%s\", \"q1\": \"%s\", \"q2\": \"%s\", \"R\": \"%s\", "
                     "\"rho\": \"%s\", \"m\": \"%s\"}, \"y0\": ", p->a_text, p->q1_text, p->q2_text, p->R_text,
                 p->rho_text, p->m_text);
-        foilx_json_string(fp, cli_str(c, "y0", ""));
-        fprintf(fp, ", \"guess\": {\"x0\": %.17g, \"tau\": %.17g, \"float_residual\": %.3e},\n  ", x, tg, res_f);
+        if (emode)
+        {
+            fprintf(fp, "null, \"mode\": \"energy\", \"E\": ");
+            foilx_json_string(fp, cli_str(c, "E", ""));
+        }
+        else
+        {
+            foilx_json_string(fp, cli_str(c, "y0", ""));
+            fprintf(fp, ", \"mode\": \"line\"");
+        }
+        fprintf(fp, ", \"guess\": {\"heuristic\": true, \"source\": ");
+        foilx_json_string(fp, gsrc);
+        fprintf(fp, ", \"x0\": %.17g, \"y0\": %.17g, \"tau\": %.17g, \"float_residual\": %.3e},\n  ", x, yd, tg, res_f);
         if (proven)
         {
             put_ball(fp, "x0", res->x0, 1);
@@ -507,7 +693,15 @@ static int certify_run(cli_t c, const foilx_params_t p)
             fprintf(fp, ", ");
             put_ball(fp, "period", res->T, 1);
             fprintf(fp, ", ");
-            put_ball(fp, "energy", res->E, 1);
+            if (emode)
+            {
+                put_ball(fp, "y0_ball", res->y0, 1);
+                fprintf(fp, ", \"energy\": ");
+                foilx_json_string(fp, cli_str(c, "E", ""));
+                fprintf(fp, ", \"energy_radius\": \"0\"");
+            }
+            else
+                put_ball(fp, "energy", res->E, 1);
             fprintf(fp, ",\n  \"start_box\": {");
             put_ball(fp, "x", res->x0, 1);
             fprintf(fp, ", ");
@@ -535,22 +729,35 @@ static int certify_run(cli_t c, const foilx_params_t p)
     else
     {
         fputs(hdr, fp);
-        fprintf(fp, "guess (floating point): x0 = %.17g, %s = %.17g (Newton residual %.3e)\n", x,
-                vk == DYN_VALID_BRAKE ? "half period" : "quarter period", tg, res_f);
+        if (emode)
+            fprintf(fp, "guess (floating point, heuristic: %s): x0 = %.17g, y0 = %.17g, %s = %.17g (residual %.3e)\n",
+                    gsrc, x, yd, vk == DYN_VALID_BRAKE ? "half period" : "quarter period", tg, res_f);
+        else
+            fprintf(fp, "guess (floating point): x0 = %.17g, %s = %.17g (Newton residual %.3e)\n", x,
+                    vk == DYN_VALID_BRAKE ? "half period" : "quarter period", tg, res_f);
         if (!proven)
             fprintf(fp, "NOT PROVEN: %s\n", res->reason ? res->reason : "?");
         else
         {
-            fprintf(fp, "proven: a unique %s orbit with the rest start (x0, y0) for x0 in the box below, period %s\n",
-                    kn, vk == DYN_VALID_BRAKE ? "2 tau (p = 0 at t = 0 and tau)" : "4 tau (y = p_x = 0 at tau, symmetric under y -> -y)");
+            fprintf(fp, "proven: a unique %s orbit with the rest start (x0, y0) for %s in the box below, period %s\n",
+                    kn, emode ? "(x0, y0, tau) of energy E" : "x0", vk == DYN_VALID_BRAKE ? "2 tau (p = 0 at t = 0 and tau)"
+                                                                    : "4 tau (y = p_x = 0 at tau, symmetric under y -> -y)");
             fprintf(fp, "  ");
             put_ball(fp, "x0", res->x0, 0);
             fprintf(fp, "\n  ");
+            if (emode)
+            {
+                put_ball(fp, "y0", res->y0, 0);
+                fprintf(fp, "\n  ");
+            }
             put_ball(fp, "tau", res->tau, 0);
             fprintf(fp, "\n  ");
             put_ball(fp, "period", res->T, 0);
             fprintf(fp, "\n  ");
-            put_ball(fp, "energy", res->E, 0);
+            if (emode)
+                fprintf(fp, "energy = %s (exact, given)", cli_str(c, "E", ""));
+            else
+                put_ball(fp, "energy", res->E, 0);
             fprintf(fp, "\n%s\n", vk == DYN_VALID_BRAKE ? "turning points: (x0, y0) and, at tau, the state box"
                                                       : "turning points: (x0, +-y0); at tau, the axis crossing, state box");
             static const char *sn[4] = { "x", "y", "px", "py" };
@@ -586,8 +793,12 @@ out:
     if (tube.v)
         _arb_vec_clear(tube.v, 6 * tube.cap);
     dyn_valid_periodic_result_clear(res);
+    dyn_periodic_family_clear(F);
+    poly_equilibria_clear(eq);
     arb_clear(y0);
+    arb_clear(Eb);
     fmpq_clear(qy);
+    fmpq_clear(qE);
     return status;
 }
 
@@ -652,55 +863,19 @@ int cmd_periodic(int argc, char **argv)
         cli_error(c, "the equilibria are not certified (%s): no family started", eq->reason);
         goto out;
     }
-    int k = -1;
-    if (K > 0)
-    {
-        if (K > eq->n)
-        {
-            cli_error(c, "--eq %ld: there are %ld equilibria", K, (long) eq->n);
-            status = 2;
-            goto out;
-        }
-        k = (int) K - 1;
-        if (eq->eq[k].phase_type != PHASE_SADDLE_CENTER)
-        {
-            cli_error(c, "--eq %ld: equilibrium %ld is of flow type %s, not saddle-center (no centre direction)", K, K,
-                      poly_phase_type_name(eq->eq[k].phase_type));
-            status = 2;
-            goto out;
-        }
-    }
-    else
-        for (slong i = 0; i < eq->n && k < 0; i++)
-            if (eq->eq[i].phase_type == PHASE_SADDLE_CENTER && mid(eq->eq[i].y) >= 0)
-                k = (int) i;
+    int k = pick_equilibrium(c, eq, K, &status);
     if (k < 0)
-    {
-        cli_error(c, "no equilibrium of flow type saddle-center%s for these parameters", K > 0 ? "" : " with y >= 0");
-        status = 1;
         goto out;
-    }
     model_d_t M;
     model_d_init(M, p);
-    double ex = mid(eq->eq[k].x), ey = mid(eq->eq[k].y), hess[3], others[64];
-    int no = 0;
-    for (slong i = 0; i < eq->n && no < 32; i++)
-        if (i != k)
-        {
-            others[2 * no] = mid(eq->eq[i].x);
-            others[2 * no + 1] = mid(eq->eq[i].y);
-            no++;
-        }
-    model_d_eval(NULL, NULL, hess, M, ex, ey);
-    /* the centre direction: the lambda that is imaginary */
-    int li = arb_is_zero(acb_realref(eq->eq[k].lambda[1])) ? 1 : 0;
-    double omega = mid(acb_imagref(eq->eq[k].lambda[li]));
+    double ex, ey, hess[3], others[64], omega;
+    int no = family_inputs(&ex, &ey, hess, &omega, others, M, eq, k);
     char omega_ball[128];
     {
         char *m = NULL, *r = NULL;
         arb_t om;
         arb_init(om);
-        arb_set(om, acb_imagref(eq->eq[k].lambda[li]));
+        arb_set(om, acb_imagref(eq->eq[k].lambda[arb_is_zero(acb_realref(eq->eq[k].lambda[1])) ? 1 : 0]));
         foilx_arb_get_strs(&m, &r, om, 17);
         arb_clear(om);
         snprintf(omega_ball, sizeof omega_ball, "%s +/- %s", m ? m : "?", r ? r : "?");
