@@ -3,7 +3,9 @@
    one through y = 0.6 (T ~ 70, closer to the maximum) and the mirror-symmetric
    orbit through y = 3 (T = 116.1), each at 64 and 128 bits. The float guess
    (dyn_periodic, Newton) is computed once and not timed. CPU time of one
-   thread (clock()), the median over the repetitions.
+   thread (clock()), the median over the repetitions. Rows "E": the same
+   orbit proven at the given energy (the midpoint of the 64-bit line proof's
+   energy ball; 3-D Krawczyk; the rad column is then the y0 ball's).
    Usage: b_valid_periodic [REPS] (default 3). */
 #include <math.h>
 #include <stdio.h>
@@ -73,6 +75,27 @@ int main(int argc, char **argv)
             printf("%-5g %-6s %4ld %10.3f %24.17g %10.2e %10.2e %7ld%s\n", cases[c].y, cases[c].mirror ? "mirror" : "brake",
                    (long) o->v.prec, ts[reps / 2], arf_get_d(arb_midref(r->T), ARF_RND_NEAR), mag_get_d(arb_radref(r->T)),
                    mag_get_d(arb_radref(r->x0)), r->nsteps, ok ? "" : "  NOT PROVEN");
+            if (b == 0 && ok)
+            {
+                /* the same orbit at the given energy E = the midpoint of its energy ball (3-D Krawczyk) */
+                arb_t E;
+                arb_init(E);
+                arb_set_arf(E, arb_midref(r->E));
+                int oke = 1;
+                for (int k = 0; k < reps; k++)
+                {
+                    clock_t c0 = clock();
+                    oke &= dyn_valid_periodic_prove_energy(r, p, E, x, cases[c].y, t,
+                                                           cases[c].mirror ? DYN_VALID_BRAKE_MIRROR : DYN_VALID_BRAKE, o,
+                                                           NULL, NULL);
+                    ts[k] = (double) (clock() - c0) / CLOCKS_PER_SEC;
+                }
+                qsort(ts, reps, sizeof *ts, cmp);
+                printf("%-5s %-6s %4ld %10.3f %24.17g %10.2e %10.2e %7ld%s\n", "E", cases[c].mirror ? "mirror" : "brake",
+                       (long) o->v.prec, ts[reps / 2], arf_get_d(arb_midref(r->T), ARF_RND_NEAR),
+                       mag_get_d(arb_radref(r->T)), mag_get_d(arb_radref(r->y0)), r->nsteps, oke ? "" : "  NOT PROVEN");
+                arb_clear(E);
+            }
             free(ts);
             arb_clear(y0);
             dyn_valid_periodic_result_clear(r);

@@ -69,7 +69,7 @@ static const cli_opt opts[] = {
     { "certify", NULL, "certified brake orbit through the line --y0 or at the energy --E (see above)" },
     { "y0", "Y", "with --certify: the line y = Y of rest starts (exact rational); with --E: guess of y0" },
     { "E", "E", "with --certify: the energy of the orbit (exact rational; instead of the line --y0)" },
-    { "x0", "X", "with --certify: guess of the turning point on the line (default: the Fig. 5 boundary)" },
+    { "x0", "X", "with --certify: guess of the turning point on the line (default: the Fig. 5 boundary); with --E: guess of x0" },
     { "x", "LO:HI", "with --certify and no --x0: the window scanned for the boundary (default -5:5)" },
     { "kind", "K", "with --certify: auto (default), brake (period 2 tau) or mirror (4 tau)" },
     { "prec", "P", "with --certify: working precision in bits, 64..256 (default 64)" },
