@@ -10,7 +10,10 @@
    (d) starts far from any orbit are not certified; (e) mutations: a wrongly
    signed dG/dx0 fails the mean-value check, and a remainder made 1e-6 times too
    small makes the tangent flow's step enclosures miss a 256-bit reference
-   that they contain otherwise. */
+   that they contain otherwise; (f) at a given energy (3-D Krawczyk): at the
+   midpoint of the y = 9/5 energy ball the same orbit (x0, T overlap, the y0
+   ball contains 9/5), the 3-D mean-value check of DG, the sign mutation
+   caught, refusals; member 0 at its energy: T near 2 pi/omega. */
 #include <math.h>
 #include <gsl/gsl_errno.h>
 #include "harness.h"
