@@ -28,6 +28,17 @@ check "periods overlap" overlap "$(field period "$tmp/e.json")" "$(field period_
     "$(field period "$tmp/l.json")" "$(field period_radius "$tmp/l.json")"
 check "tube CSV" grep -q "^step,t0,t1,x,x_rad,y,y_rad,px,px_rad,py,py_rad$" "$tmp/t.csv"
 
+# an exact rational energy at 64 and 128 bits: the balls overlap, 128 bits much narrower
+"$foilx" periodic --certify --E -7/40 --json > "$tmp/q64.json"
+check "E = -7/40, 64 bits exit 0" [ $? = 0 ]
+"$foilx" periodic --certify --E -7/40 --prec 128 --json > "$tmp/q128.json"
+check "E = -7/40, 128 bits exit 0" [ $? = 0 ]
+for f in x0 y0_ball period; do
+    check "-7/40: $f at 64 and 128 bits overlap" overlap "$(field $f "$tmp/q64.json")" "$(field ${f}_radius "$tmp/q64.json")" \
+        "$(field $f "$tmp/q128.json")" "$(field ${f}_radius "$tmp/q128.json")"
+done
+check "-7/40: 128-bit period radius below 1e-18" awk -v r="$(field period_radius "$tmp/q128.json")" 'BEGIN { exit !(r != "" && r + 0 < 1e-18) }'
+
 # the mirror-symmetric orbit through y = 3, at its energy, from a rough guess
 "$foilx" periodic --certify --y0 3 --json > "$tmp/l3.json"
 E3=$(field energy "$tmp/l3.json")
