@@ -1,20 +1,16 @@
 /* foilx equilibria: the certified table of equilibria, in text, JSON, CSV or
-   LaTeX; also the "equilibria" part of foilx reproduce. */
+   LaTeX; also the "equilibria" part of foilx reproduce. A client of the
+   public API (notes/api.md): one set through foilx_equilibria_solve,
+   --batch through a foilx_solver_t per thread (or per item under mpirun). */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "cli.h"
+#include <foilx/foilx.h>
+#include "cli_client.h"
 #include "commands.h"
 #include "cmd_reproduce.h"
-#include "output.h"
-#include <foilx/foilx.h>
 #include "par_run.h"
-#include "poly_equilibria.h"
-#include "api_bridge.h"
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 static const char usage_text[] =
     "Usage: foilx equilibria [--a A --q1 Q --q2 Q --R R --rho RHO --m M] [--digits N]\n"
@@ -47,33 +43,35 @@ typedef enum { FMT_TEXT, FMT_JSON, FMT_CSV, FMT_LATEX } eq_format;
 
 static const char *param_names[6] = { "a", "q1", "q2", "R", "rho", "m" };
 
-/* The command's options while it writes: the parameters as given, uncut. */
-static const cli_struct *given;
-
-static const char *param_text(const foilx_params_t p, int i)
+/* The printed midpoint of x, and with rad its radius (foilx_ball_get_strs:
+   malloc'ed). Out of memory aborts, as FLINT's own allocations do. */
+static char *ball_strs(char **rad, const arb_t x, slong digits)
 {
-    const char *t[6] = { p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text };
-    return given != NULL ? cli_param_text(given, p, param_names[i]) : t[i];
+    char *m = NULL;
+    if (foilx_ball_get_strs(&m, rad, x, digits) == FOILX_ENOMEM)
+        flint_abort();
+    return m;
 }
 
-static const fmpq *param_value(const foilx_params_t p, int i)
+static char *mid_str(const arb_t x, slong digits)
 {
-    const fmpq *v[6] = { p->a, p->q1, p->q2, p->R, p->rho, p->m };
-    return v[i];
+    return ball_strs(NULL, x, digits);
 }
 
 /* Eigenvalue lambda (and -lambda) as "re", "im" midpoint strings. */
 static void lambda_strings(char **re, char **im, const acb_t l, slong digits)
 {
-    *re = foilx_arb_mid_str(acb_realref(l), digits);
-    *im = foilx_arb_mid_str(acb_imagref(l), digits);
+    *re = mid_str(acb_realref(l), digits);
+    *im = mid_str(acb_imagref(l), digits);
 }
 
-/* the midpoint string of -v from that of v (flint_malloc'ed): "0" stays */
+/* the midpoint string of -v from that of v (malloc'ed): "0" stays */
 static char *negated_str(const char *s)
 {
     size_t n = strlen(s);
-    char *r = flint_malloc(n + 2);
+    char *r = malloc(n + 2);
+    if (r == NULL)
+        flint_abort();
     if (s[0] == '-')
         memcpy(r, s + 1, n);
     else if (strcmp(s, "0") == 0)
@@ -86,23 +84,34 @@ static char *negated_str(const char *s)
     return r;
 }
 
-static void write_params_line(FILE *fp, const foilx_params_t p, const char *prefix)
+/* The exact value of parameter i, "n" or "n/d" (malloc'ed). */
+static char *param_exact(const foilx_params *p, int i)
+{
+    char *s = foilx_params_get_string(p, param_names[i]);
+    if (s == NULL)
+        flint_abort();
+    return s;
+}
+
+/* texts: the six parameters as given (uncut), in every writer. */
+static void write_params_line(FILE *fp, const foilx_params *p, const char *const *texts, const char *prefix)
 {
     fprintf(fp, "%sparameters (read as exact rationals):", prefix);
     for (int i = 0; i < 6; i++)
     {
-        char *s = fmpq_get_str(NULL, 10, param_value(p, i));
-        fprintf(fp, " %s=%s", param_names[i], param_text(p, i));
-        if (strcmp(s, param_text(p, i)))
+        char *s = param_exact(p, i);
+        fprintf(fp, " %s=%s", param_names[i], texts[i]);
+        if (strcmp(s, texts[i]))
             fprintf(fp, " (=%s)", s);
-        flint_free(s);
+        free(s);
     }
     fputc('\n', fp);
 }
 
-static void write_text(FILE *fp, const foilx_params_t p, const foilx_equilibria_t res, slong digits, int all)
+static void write_text(FILE *fp, const foilx_params *p, const char *const *texts, const foilx_equilibria_t res,
+                       slong digits, int all)
 {
-    write_params_line(fp, p, "# ");
+    write_params_line(fp, p, texts, "# ");
     if (res->status == FOILX_OK)
         fprintf(fp, "# status: certified (the list is provably complete; each box contains exactly one equilibrium)\n");
     else if (res->count_certified)
@@ -113,16 +122,15 @@ static void write_text(FILE *fp, const foilx_params_t p, const foilx_equilibria_
     for (slong i = 0; i < res->n; i++)
     {
         const foilx_equilibrium_struct *e = res->eq + i;
-        char *x = foilx_arb_mid_str(e->x, digits), *y = foilx_arb_mid_str(e->y, digits);
-        char *xr = foilx_arb_rad_str(e->x, digits), *yr = foilx_arb_rad_str(e->y, digits);
-        char *U = foilx_arb_mid_str(e->U, digits);
+        char *xr, *yr, *x = ball_strs(&xr, e->x, digits), *y = ball_strs(&yr, e->y, digits);
+        char *U = mid_str(e->U, digits);
         fprintf(fp, "\nequilibrium %ld%s\n", (long) i + 1, e->on_axis ? " (on the axis y = 0)" : "");
         fprintf(fp, "  x = %s +/- %s\n  y = %s +/- %s\n  U = %s\n", x, xr, y, yr, U);
         fprintf(fp, "  potential: %s; flow: %s\n", foilx_potential_type_name(e->potential_type),
                 foilx_phase_type_name(e->phase_type));
         for (int k = 0; k < 2; k++)
         {
-            char *h = foilx_arb_mid_str(e->h[k], digits), *re, *im;
+            char *h = mid_str(e->h[k], digits), *re, *im;
             lambda_strings(&re, &im, e->lambda[k], digits);
             if (!strcmp(im, "0"))
                 fprintf(fp, "  h%d = %s  ->  lambda = +-%s (real: a saddle direction)\n", k + 1, h, re);
@@ -130,51 +138,50 @@ static void write_text(FILE *fp, const foilx_params_t p, const foilx_equilibria_
                 fprintf(fp, "  h%d = %s  ->  lambda = +-%s i (imaginary: a centre direction)\n", k + 1, h, im);
             else
                 fprintf(fp, "  h%d = %s  ->  lambda = +-(%s + %s i)\n", k + 1, h, re, im);
-            flint_free(h); flint_free(re); flint_free(im);
+            free(h); free(re); free(im);
         }
-        flint_free(x); flint_free(y); flint_free(xr); flint_free(yr); flint_free(U);
+        free(x); free(y); free(xr); free(yr); free(U);
     }
     if (all)
     {
         fprintf(fp, "\n# excluded roots of the cleared system: %ld\n", (long) res->nexcluded);
         for (slong i = 0; i < res->nexcluded; i++)
         {
-            char *x = foilx_arb_mid_str(res->excluded[i].x, digits);
-            char *y = foilx_arb_mid_str(res->excluded[i].y, digits);
+            char *x = mid_str(res->excluded[i].x, digits);
+            char *y = mid_str(res->excluded[i].y, digits);
             fprintf(fp, "  (%s, %s): %s\n", x, y, foilx_excluded_reason_text(res->excluded[i].reason));
-            flint_free(x); flint_free(y);
+            free(x); free(y);
         }
     }
 }
 
-/* texts: the six parameters as given (NULL: param_text). */
-static void write_json(FILE *fp, const foilx_params_t p, const char *const *texts, const foilx_equilibria_t res,
+static void write_json(FILE *fp, const foilx_params *p, const char *const *texts, const foilx_equilibria_t res,
                        slong digits, int all)
 {
     fprintf(fp, "{\n  \"status\": \"%s\",\n  \"reason\": ", res->status == FOILX_OK ? "certified" : "undecided");
-    foilx_json_string(fp, res->status == FOILX_OK ? "" : res->reason);
+    cli_json_string(fp, res->status == FOILX_OK ? "" : res->reason);
     fprintf(fp, ",\n  \"count\": %ld,\n  \"count_certified\": %s,\n  \"digits\": %ld,\n  \"parameters\": {",
             (long) res->n, (res->status == FOILX_OK || res->count_certified) ? "true" : "false", (long) digits);
     for (int i = 0; i < 6; i++)
     {
         fprintf(fp, "%s\"%s\": ", i ? ", " : "", param_names[i]);
-        foilx_json_string(fp, texts != NULL ? texts[i] : param_text(p, i));
+        cli_json_string(fp, texts[i]);
     }
     fprintf(fp, "},\n  \"parameters_exact\": {");
     for (int i = 0; i < 6; i++)
     {
-        char *s = fmpq_get_str(NULL, 10, param_value(p, i));
+        char *s = param_exact(p, i);
         fprintf(fp, "%s\"%s\": \"%s\"", i ? ", " : "", param_names[i], s);
-        flint_free(s);
+        free(s);
     }
     fprintf(fp, "},\n  \"equilibria\": [");
     for (slong i = 0; i < res->n; i++)
     {
         const foilx_equilibrium_struct *e = res->eq + i;
         char *x, *y, *xr, *yr, *U, *Ur;   /* each midpoint converted once (arb_get_str is the cost) */
-        foilx_arb_get_strs(&x, &xr, e->x, digits);
-        foilx_arb_get_strs(&y, &yr, e->y, digits);
-        foilx_arb_get_strs(&U, &Ur, e->U, digits);
+        x = ball_strs(&xr, e->x, digits);
+        y = ball_strs(&yr, e->y, digits);
+        U = ball_strs(&Ur, e->U, digits);
         fprintf(fp, "%s\n    {\"x\": \"%s\", \"y\": \"%s\", \"x_radius\": \"%s\", \"y_radius\": \"%s\", "
                     "\"U\": \"%s\", \"U_radius\": \"%s\", \"on_axis\": %s,\n     \"potential_type\": \"%s\", "
                     "\"phase_type\": \"%s\",\n     \"hessian_eigenvalues\": [",
@@ -182,9 +189,9 @@ static void write_json(FILE *fp, const foilx_params_t p, const char *const *text
                 foilx_potential_type_name(e->potential_type), foilx_phase_type_name(e->phase_type));
         for (int k = 0; k < 2; k++)
         {
-            char *h = foilx_arb_mid_str(e->h[k], digits);
+            char *h = mid_str(e->h[k], digits);
             fprintf(fp, "%s\"%s\"", k ? ", " : "", h);
-            flint_free(h);
+            free(h);
         }
         fprintf(fp, "],\n     \"eigenvalues\": [");
         for (int k = 0; k < 2; k++)
@@ -197,10 +204,10 @@ static void write_json(FILE *fp, const foilx_params_t p, const char *const *text
             nim = negated_str(im);
             fprintf(fp, "%s{\"re\": \"%s\", \"im\": \"%s\"}, {\"re\": \"%s\", \"im\": \"%s\"}",
                     k ? ", " : "", re, im, nre, nim);
-            flint_free(re); flint_free(im); flint_free(nre); flint_free(nim);
+            free(re); free(im); free(nre); free(nim);
         }
         fprintf(fp, "]}");
-        flint_free(x); flint_free(y); flint_free(xr); flint_free(yr); flint_free(U); flint_free(Ur);
+        free(x); free(y); free(xr); free(yr); free(U); free(Ur);
     }
     fprintf(fp, "%s]", res->n ? "\n  " : "");
     if (all)
@@ -208,12 +215,12 @@ static void write_json(FILE *fp, const foilx_params_t p, const char *const *text
         fprintf(fp, ",\n  \"excluded\": [");
         for (slong i = 0; i < res->nexcluded; i++)
         {
-            char *x = foilx_arb_mid_str(res->excluded[i].x, digits);
-            char *y = foilx_arb_mid_str(res->excluded[i].y, digits);
+            char *x = mid_str(res->excluded[i].x, digits);
+            char *y = mid_str(res->excluded[i].y, digits);
             fprintf(fp, "%s\n    {\"x\": \"%s\", \"y\": \"%s\", \"reason\": ", i ? "," : "", x, y);
-            foilx_json_string(fp, foilx_excluded_reason_text(res->excluded[i].reason));
+            cli_json_string(fp, foilx_excluded_reason_text(res->excluded[i].reason));
             fputc('}', fp);
-            flint_free(x); flint_free(y);
+            free(x); free(y);
         }
         fprintf(fp, "%s]", res->nexcluded ? "\n  " : "");
     }
@@ -229,40 +236,40 @@ static void write_csv(FILE *fp, const foilx_equilibria_t res, slong digits, int 
     {
         const foilx_equilibrium_struct *e = res->eq + i;
         char *v[13];
-        v[0] = foilx_arb_mid_str(e->x, digits); v[1] = foilx_arb_mid_str(e->y, digits);
-        v[2] = foilx_arb_rad_str(e->x, digits); v[3] = foilx_arb_rad_str(e->y, digits);
-        v[4] = foilx_arb_mid_str(e->U, digits);
-        v[5] = foilx_arb_mid_str(e->h[0], digits); v[6] = foilx_arb_mid_str(e->h[1], digits);
+        v[0] = ball_strs(&v[2], e->x, digits); v[1] = ball_strs(&v[3], e->y, digits);
+        v[4] = mid_str(e->U, digits);
+        v[5] = mid_str(e->h[0], digits); v[6] = mid_str(e->h[1], digits);
         lambda_strings(&v[7], &v[8], e->lambda[0], digits);
         lambda_strings(&v[9], &v[10], e->lambda[1], digits);
         fprintf(fp, "equilibrium,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,\n", v[0], v[1], v[2], v[3], v[4],
                 foilx_potential_type_name(e->potential_type), foilx_phase_type_name(e->phase_type),
                 v[5], v[6], v[7], v[8], v[9], v[10], status);
         for (int k = 0; k < 11; k++)
-            flint_free(v[k]);
+            free(v[k]);
     }
     if (all)
         for (slong i = 0; i < res->nexcluded; i++)
         {
-            char *x = foilx_arb_mid_str(res->excluded[i].x, digits);
-            char *y = foilx_arb_mid_str(res->excluded[i].y, digits);
+            char *x = mid_str(res->excluded[i].x, digits);
+            char *y = mid_str(res->excluded[i].y, digits);
             fprintf(fp, "excluded,%s,%s,,,,,,,,,,,,%s,\"%s\"\n", x, y, status, foilx_excluded_reason_text(res->excluded[i].reason));
-            flint_free(x); flint_free(y);
+            free(x); free(y);
         }
 }
 
 /* Midpoint in LaTeX: mantissa and \times 10^{e}. */
 static void latex_num(FILE *fp, const arb_t v, slong digits)
 {
-    char *s = foilx_arb_mid_str(v, digits), *e = strchr(s, 'e');
-    if (e != NULL)
+    char *s = mid_str(v, digits);
+    size_t e = strcspn(s, "e");   /* an index, not a pointer: GCC took one for a dangling one */
+    if (s[e] != '\0')
     {
-        *e = '\0';
-        fprintf(fp, "%s \\times 10^{%d}", s, atoi(e + 1));
+        s[e] = '\0';
+        fprintf(fp, "%s \\times 10^{%d}", s, atoi(s + e + 1));
     }
     else
         fputs(s, fp);
-    flint_free(s);
+    free(s);
 }
 
 static void latex_lambda(FILE *fp, const acb_t l, slong digits)
@@ -283,10 +290,11 @@ static void latex_lambda(FILE *fp, const acb_t l, slong digits)
     }
 }
 
-static void write_latex(FILE *fp, const foilx_params_t p, const foilx_equilibria_t res, slong digits)
+static void write_latex(FILE *fp, const foilx_params *p, const char *const *texts, const foilx_equilibria_t res,
+                        slong digits)
 {
     fprintf(fp, "%% foilx equilibria, ");
-    write_params_line(fp, p, "");
+    write_params_line(fp, p, texts, "");
     fprintf(fp, "%% status: %s%s%s\n", res->status == FOILX_OK ? "certified" : "undecided: ",
             res->status == FOILX_OK ? "" : res->reason, "");
     fprintf(fp, "\\begin{tabular}{rrrll}\n\\hline\n"
@@ -307,10 +315,9 @@ static void write_latex(FILE *fp, const foilx_params_t p, const foilx_equilibria
     fprintf(fp, "\\hline\n\\end{tabular}\n");
 }
 
-static int solve_and_write(FILE *fp, const foilx_params_t p, eq_format fmt, slong digits, int all,
-                           int *status)
+static int solve_and_write(FILE *fp, const foilx_params *p, const char *const *texts, eq_format fmt,
+                           slong digits, int all, int *status)
 {
-    /* the public interface: the command line is its client */
     foilx_equilibria_t res;
     foilx_solver_opts_t o;
     foilx_solver_opts_init(o);
@@ -319,10 +326,10 @@ static int solve_and_write(FILE *fp, const foilx_params_t p, eq_format fmt, slon
     *status = foilx_equilibria_solve(res, p, o);
     switch (fmt)
     {
-        case FMT_TEXT: write_text(fp, p, res, digits, all); break;
-        case FMT_JSON: write_json(fp, p, NULL, res, digits, all); break;
+        case FMT_TEXT: write_text(fp, p, texts, res, digits, all); break;
+        case FMT_JSON: write_json(fp, p, texts, res, digits, all); break;
         case FMT_CSV: write_csv(fp, res, digits, all); break;
-        case FMT_LATEX: write_latex(fp, p, res, digits); break;
+        case FMT_LATEX: write_latex(fp, p, texts, res, digits); break;
     }
     slong n = res->n;
     foilx_equilibria_clear(res);
@@ -649,17 +656,21 @@ static batch_set *batch_read(long *n, const cli_t c, const char *path, const cha
     int stdin_in = !strcmp(path, "-");
     FILE *fp = stdin_in ? stdin : fopen(path, "r");
     char *buf = malloc(BATCH_MAX_LINE + 1);
+    foilx_params *p = foilx_params_new();   /* each line's values, checked */
     batch_set *sets = NULL;
     long nsets = 0, cap = 0, line = 0, total = 0;
     int ok = 0;
     *n = -1;
-    if (fp == NULL || buf == NULL)
+    if (fp == NULL || buf == NULL || p == NULL)
     {
         if (fp == NULL)
             cli_error(c, "--batch '%s': cannot be read (%s)", cli_show(path), strerror(errno));
         else
             cli_error(c, "out of memory");
+        if (fp != NULL && !stdin_in)
+            fclose(fp);
         free(buf);
+        foilx_params_free(p);
         return NULL;
     }
     for (;;)
@@ -748,10 +759,8 @@ static batch_set *batch_read(long *n, const cli_t c, const char *path, const cha
             off += v[i].len + 1;
         }
         /* each value an exact rational, the set in the domain */
-        foilx_params_t p;
         char msg[320];
         int good = 1;
-        foilx_params_init(p);
         for (int i = 0; i < 6 && good; i++)
         {
             const char *t = b->text[i];
@@ -761,14 +770,14 @@ static batch_set *batch_read(long *n, const cli_t c, const char *path, const cha
                           param_names[i], cli_show(t), BATCH_MAX_VALUE);
                 good = 0;
             }
-            else if (!foilx_params_set_str(p, param_names[i], t))
+            else if (foilx_params_set_string(p, param_names[i], t) != FOILX_OK)
             {
                 cli_error(c, "line %ld: %s '%s' is not a rational number (examples: 2, -1.5, 2.5e-3, 143/100)",
                           line, param_names[i], cli_show(t));
                 good = 0;
             }
         }
-        if (good && foilx_params_check(msg, sizeof msg, p) != FOILX_PARAMS_OK)
+        if (good && foilx_params_verify(msg, sizeof msg, p) != FOILX_OK)
         {
             /* "NAME = VALUE: why" or "NAME is too large: ...": show the value as given */
             int k = -1;
@@ -785,13 +794,13 @@ static batch_set *batch_read(long *n, const cli_t c, const char *path, const cha
                           msg);
             good = 0;
         }
-        foilx_params_clear(p);
         if (!good)
             break;
     }
     if (!stdin_in)
         fclose(fp);
     free(buf);
+    foilx_params_free(p);
     if (!ok)
     {
         batch_free(sets, nsets);
@@ -842,33 +851,57 @@ static char *batch_one_line(const char *json, long line)
     return out;
 }
 
-/* One set solved and written as its JSON line (malloc'ed), or NULL (out of
-   memory). *status: poly_equilibria_solve's. */
-static char *batch_solve(poly_equilibria_t res, const batch_set *b, slong digits, int all, int *status)
+/* What one thread (or one item under mpirun) solves with: a public solver,
+   its result and a parameter set, each reused from set to set. */
+typedef struct
 {
-    foilx_params_t p;
-    poly_equilibria_opts_t o;
+    foilx_solver_t s;
+    foilx_equilibria_t res;
+    foilx_params *p;
+    int ready;
+}
+batch_worker;
+
+static void batch_worker_init(batch_worker *w, slong digits)
+{
+    foilx_solver_opts_t o;
+    foilx_solver_opts_init(o);
+    o->digits = digits;
+    w->ready = foilx_solver_init(w->s, o) == FOILX_OK;   /* cleared in any case */
+    foilx_equilibria_init(w->res);
+    w->p = foilx_params_new();
+    w->ready = w->ready && w->p != NULL;
+}
+
+static void batch_worker_clear(batch_worker *w)
+{
+    foilx_solver_clear(w->s);
+    foilx_equilibria_clear(w->res);
+    foilx_params_free(w->p);
+}
+
+/* One set solved and written as its JSON line (malloc'ed), or NULL (out of
+   memory). *status: foilx_solver_solve's. */
+static char *batch_solve(batch_worker *w, const batch_set *b, slong digits, int all, int *status)
+{
     char *json = NULL, *line = NULL;
     size_t len = 0;
     FILE *mem;
-    foilx_params_init(p);
+    *status = FOILX_ENOMEM;
+    if (!w->ready)
+        return NULL;
+    /* the texts were checked when read (batch_read) */
     for (int i = 0; i < 6; i++)
-        foilx_params_set_str(p, param_names[i], b->text[i]);
-    poly_equilibria_opts_init(o);
-    o->digits = digits;
-    *status = poly_equilibria_solve(res, p, o);
-    foilx_equilibria_t pub;
-    foilx_equilibria_init(pub);
-    api_equilibria_take(pub, res);
+        if (foilx_params_set_string(w->p, param_names[i], b->text[i]) != FOILX_OK)
+            return NULL;
+    *status = foilx_solver_solve(w->res, w->s, w->p);
     if ((mem = open_memstream(&json, &len)) != NULL)
     {
-        write_json(mem, p, b->text, pub, digits, all);
+        write_json(mem, w->p, b->text, w->res, digits, all);
         if (fclose(mem) == 0 && json != NULL)
             line = batch_one_line(json, b->line);
     }
     free(json);
-    foilx_equilibria_clear(pub);
-    foilx_params_clear(p);
     return line;
 }
 
@@ -925,10 +958,10 @@ static int batch_compute(void *ctx, const void *in, size_t inlen, void **out, si
     int st = 0;
     if (ok)
     {
-        poly_equilibria_t res;
-        poly_equilibria_init(res);
-        line = batch_solve(res, &b, digits, (int) all, &st);
-        poly_equilibria_clear(res);
+        batch_worker w;
+        batch_worker_init(&w, digits);
+        line = batch_solve(&w, &b, digits, (int) all, &st);
+        batch_worker_clear(&w);
     }
     free(p);
     if (line == NULL)
@@ -940,7 +973,7 @@ static int batch_compute(void *ctx, const void *in, size_t inlen, void **out, si
         free(line);
         return -1;
     }
-    r[0] = st == POLY_CERTIFIED ? 'c' : 'u';
+    r[0] = st == FOILX_OK ? 'c' : 'u';
     memcpy(r + 1, line, n);
     free(line);
     *out = r;
@@ -964,11 +997,11 @@ static int batch_store(void *ctx, long k, const void *res, size_t len, int remot
     return 0;
 }
 
-static int run_batch_here(const cli_t c, const foilx_params_t defaults_p, slong digits, int all);
+static int run_batch_here(const cli_t c, const foilx_params *defaults_p, slong digits, int all);
 
 /* Under mpirun (FOILX_MPI) the sets are shared among the ranks, rank 0
    reading and writing; the output is the same bytes. */
-static int run_batch(const cli_t c, const foilx_params_t defaults_p, slong digits, int all)
+static int run_batch(const cli_t c, const foilx_params *defaults_p, slong digits, int all)
 {
     par_mpi_start(NULL, NULL);
     int st;
@@ -980,22 +1013,22 @@ static int run_batch(const cli_t c, const foilx_params_t defaults_p, slong digit
     return st;
 }
 
-static int run_batch_here(const cli_t c, const foilx_params_t defaults_p, slong digits, int all)
+static int run_batch_here(const cli_t c, const foilx_params *defaults_p, slong digits, int all)
 {
     const char *in = cli_str(c, "batch", NULL), *out = cli_str(c, "out", NULL), *what = "--out";
     const char *defaults[6];
     batch_set *sets;
     long n;
-    foilx_outfile_t o;
+    cli_out *o;
     FILE *fp;
     int undecided = 0, failed = 0;
     for (int i = 0; i < 6; i++)
-        defaults[i] = cli_param_text(c, defaults_p, param_names[i]);
+        defaults[i] = cli_param_given(c, defaults_p, param_names[i]);
     if (!cli_outputs(c, 1, &out, &what))
         return 2;
     if ((sets = batch_read(&n, c, in, defaults)) == NULL && n < 0)
         return 2;
-    if ((fp = foilx_outfile_open(o, out)) == NULL)
+    if ((fp = cli_out_open(&o, out)) == NULL)
     {
         batch_free(sets, n);
         return cli_error(c, "--out '%s': cannot be written (%s)", cli_show(out), strerror(errno));
@@ -1019,19 +1052,19 @@ static int run_batch_here(const cli_t c, const foilx_params_t defaults_p, slong 
         {
 #pragma omp parallel reduction(|:undecided, failed)
         {
-            poly_equilibria_t res;
-            poly_equilibria_init(res);
+            batch_worker w;
+            batch_worker_init(&w, digits);
 #pragma omp for schedule(dynamic)
             for (long i = 0; i < m; i++)
             {
                 int st;
-                lines[i] = batch_solve(res, sets + start + i, digits, all, &st);
+                lines[i] = batch_solve(&w, sets + start + i, digits, all, &st);
                 if (lines[i] == NULL)
                     failed = 1;
-                if (st != POLY_CERTIFIED)
+                if (st != FOILX_OK)
                     undecided = 1;
             }
-            poly_equilibria_clear(res);
+            batch_worker_clear(&w);
         }
         }
         for (long i = 0; i < m; i++)
@@ -1045,18 +1078,24 @@ static int run_batch_here(const cli_t c, const foilx_params_t defaults_p, slong 
     free(lines);
     batch_free(sets, n);
 #ifdef _OPENMP
-    /* the worker threads' FLINT caches (the main thread's go in main) */
+    /* the worker threads' FLINT caches (the main thread's go in main); the
+       master construct, not omp.h, which a client does not include */
 #pragma omp parallel
-    if (omp_get_thread_num() != 0)
-        flint_cleanup();
+    {
+        int main_thread = 0;
+#pragma omp master
+        main_thread = 1;
+        if (!main_thread)
+            flint_cleanup();
+    }
 #endif
     if (failed)
     {
-        foilx_outfile_abort(o);
+        cli_out_abort(o);
         cli_error(c, "out of memory while writing the results");
         return 1;
     }
-    if (foilx_outfile_commit(o) != 0)
+    if (cli_out_commit(o) != 0)
         return cli_write_error(c, out);
     return undecided ? 1 : 0;
 }
@@ -1064,15 +1103,15 @@ static int run_batch_here(const cli_t c, const foilx_params_t defaults_p, slong 
 int cmd_equilibria(int argc, char **argv)
 {
     cli_t c;
-    foilx_params_t p;
+    foilx_params *p;
     long digits;
     const char *fmts;
     int st = cli_parse(c, "equilibria", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
-    foilx_params_init(p);
-    if (cli_params(p, c) && cli_long(&digits, c, "digits", 15, 1, 300)
-        && cli_choice(&fmts, c, "format", "text", "text|json|csv|latex"))
+    if ((p = cli_params_new(c)) == NULL)
+        return 2;
+    if (cli_long(&digits, c, "digits", 15, 1, 300) && cli_choice(&fmts, c, "format", "text", "text|json|csv|latex"))
     {
         if (cli_has(c, "batch"))
         {
@@ -1081,36 +1120,38 @@ int cmd_equilibria(int argc, char **argv)
                                    cli_show(fmts));
             else
                 status = run_batch(c, p, digits, cli_has(c, "all"));
-            foilx_params_clear(p);
+            foilx_params_free(p);
             return status;
         }
         eq_format fmt = !strcmp(fmts, "json") ? FMT_JSON : !strcmp(fmts, "csv") ? FMT_CSV
                       : !strcmp(fmts, "latex") ? FMT_LATEX : FMT_TEXT;
         const char *out = cli_str(c, "out", NULL), *what = "--out";
-        foilx_outfile_t o;
+        cli_out *o;
         FILE *fp;
         if (!cli_outputs(c, 1, &out, &what))
             status = 2;
-        else if ((fp = foilx_outfile_open(o, out)) == NULL)
+        else if ((fp = cli_out_open(&o, out)) == NULL)
             status = cli_error(c, "--out '%s': cannot be written (%s)", cli_show(out), strerror(errno));
         else
         {
+            /* the parameters as given on the command line, uncut */
+            const char *texts[6];
             int solved;
-            given = c;
-            solve_and_write(fp, p, fmt, digits, cli_has(c, "all"), &solved);
-            given = NULL;
-            if (foilx_outfile_commit(o) != 0)
+            for (int i = 0; i < 6; i++)
+                texts[i] = cli_param_given(c, p, param_names[i]);
+            solve_and_write(fp, p, texts, fmt, digits, cli_has(c, "all"), &solved);
+            if (cli_out_commit(o) != 0)
                 status = cli_write_error(c, out);
             else
                 status = solved == FOILX_OK ? 0 : 1;
         }
     }
-    foilx_params_clear(p);
+    foilx_params_free(p);
     return status;
 }
 
 /* The paper's cases: (2.1); q1 = q2 at a = 2 and a = sqrt(2) + 0.01 ~ 1.4242;
-   q1 = -q2 at a = 2. */
+   q1 = -q2 at a = 2. R = rho = m = 1, the defaults. */
 int reproduce_equilibria(reproduce_t r)
 {
     static const struct { const char *name, *a, *q1, *q2, *what; } cases[] = {
@@ -1125,27 +1166,28 @@ int reproduce_equilibria(reproduce_t r)
     int failed = 0;
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
     {
-        foilx_params_t p;
-        foilx_params_init(p);
-        foilx_params_set_str(p, "a", cases[i].a);
-        foilx_params_set_str(p, "q1", cases[i].q1);
-        foilx_params_set_str(p, "q2", cases[i].q2);
+        const char *texts[6] = { cases[i].a, cases[i].q1, cases[i].q2, "1", "1", "1" };
+        foilx_params *p = foilx_params_new();
+        if (p == NULL)
+            return 1;
+        for (int k = 0; k < 6; k++)
+            foilx_params_set_string(p, param_names[k], texts[k]);
         reproduce_add_text(r, "**%s**:", cases[i].what);
         for (size_t k = 0; k < 4; k++)
         {
             char name[128], path[4096], desc[256];
             int solved, n;
-            foilx_outfile_t o;
+            cli_out *o;
             snprintf(name, sizeof name, "%s.%s", cases[i].name, formats[k].ext);
             reproduce_path(path, sizeof path, r, name);
-            FILE *fp = foilx_outfile_open(o, path);
+            FILE *fp = cli_out_open(&o, path);
             if (fp == NULL)
             {
                 failed = 1;
                 continue;
             }
-            n = solve_and_write(fp, p, formats[k].fmt, 15, 1, &solved);
-            if (foilx_outfile_commit(o) != 0)
+            n = solve_and_write(fp, p, texts, formats[k].fmt, 15, 1, &solved);
+            if (cli_out_commit(o) != 0)
             {
                 failed = 1;
                 continue;
@@ -1156,7 +1198,7 @@ int reproduce_equilibria(reproduce_t r)
             if (solved != FOILX_OK)
                 failed = 1;
         }
-        foilx_params_clear(p);
+        foilx_params_free(p);
     }
     return failed;
 }
