@@ -7,7 +7,9 @@
    An item is a byte string (its payload) turned into a byte string (its
    result) by the command's compute function; a result depends on the
    payload only, so files do not depend on the ranks or on the order of
-   completion. One queue per process (MPI is process-wide). */
+   completion. One queue per process (MPI is process-wide). In C types
+   only, so that a client of the public API can use it (the clients block of
+   notes/architecture.md); MPI stays in par_run.c. */
 #ifndef FOILX_PAR_RUN_H
 #define FOILX_PAR_RUN_H
 
