@@ -1,7 +1,8 @@
-/* INTERNAL (not installed): for the command line, which links the library
-   statically and keeps internal solvers where it needs them (--batch): the
+/* INTERNAL (not installed): the bridges between the library's internal
+   types and the public ones, for the façade (src/api) and the command-line
+   files that are not yet clients of the public API (notes/api.md): the
    library's own result of poly_equilibria_solve moved into the public type,
-   so that one set of writers serves both. */
+   the public integrator options from the internal ones. */
 #ifndef FOILX_API_BRIDGE_H
 #define FOILX_API_BRIDGE_H
 
