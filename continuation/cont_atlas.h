@@ -55,6 +55,10 @@ atlas_count_struct;
 int atlas_count_closed(atlas_count_struct *res, const poly_atlas_system_t S, const poly_atlas_elim_t E,
                        const fmpq_t a0, const fmpq_t k0);
 
+/* 1 if (x, y^2 = Y) is certainly outside both closed discs of radius 1
+   around (-+a, 0), 0 if certainly inside or on one, -1 undecided. */
+int atlas_outside_arb(const arb_t x, const arb_t Y, const arb_t a, slong prec);
+
 /* ---- the event curves in (a, k) and the fibre over a rational k (cont_atlas_fibre.c) ---- */
 
 #define ATLAS_MAX_CURVES 32
@@ -144,6 +148,9 @@ void atlas_fibre_clear(atlas_fibre_t Fb);
 /* The certified count of cell i (at its witness; closed forms, else the
    core's enumeration), cached. */
 const atlas_count_struct *atlas_fibre_cell_count(atlas_fibre_t Fb, const atlas_t A, slong i);
+/* f(a, k0) (f in the atlas context, free of x and Y) as an integer
+   polynomial in a: the numerator of the specialisation (content kept). */
+void atlas_poly_at_k(fmpz_poly_t r, const fmpz_mpoly_t f, const fmpq_t k0, const fmpz_mpoly_ctx_t ctx);
 /* The core's certified enumeration (poly_equilibria_solve) at the rational
    point (a, k) as an atlas count; the status ATLAS_OK when certified. The
    count of a point cell with a rational witness (the point itself). */

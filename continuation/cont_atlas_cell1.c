@@ -55,32 +55,6 @@ static const char *event_name(int bit)
     }
 }
 
-/* f(a, k0) as an integer polynomial in a */
-static void spec_k(fmpz_poly_t r, const fmpz_mpoly_t f, const fmpq_t k0, const fmpz_mpoly_ctx_t ctx)
-{
-    fmpq_poly_t q;
-    fmpq_t t, u;
-    fmpz_t c;
-    ulong e[4];
-    fmpq_poly_init(q);
-    fmpq_init(t); fmpq_init(u);
-    fmpz_init(c);
-    for (slong i = 0; i < fmpz_mpoly_length(f, ctx); i++)
-    {
-        fmpz_mpoly_get_term_coeff_fmpz(c, f, i, ctx);
-        fmpz_mpoly_get_term_exp_ui(e, f, i, ctx);
-        fmpq_pow_si(t, k0, (slong) e[ATLAS_VAR_K]);
-        fmpq_mul_fmpz(t, t, c);
-        fmpq_poly_get_coeff_fmpq(u, q, (slong) e[ATLAS_VAR_A]);
-        fmpq_add(u, u, t);
-        fmpq_poly_set_coeff_fmpq(q, (slong) e[ATLAS_VAR_A], u);
-    }
-    fmpq_poly_get_numerator(r, q);
-    fmpq_poly_clear(q);
-    fmpq_clear(t); fmpq_clear(u);
-    fmpz_clear(c);
-}
-
 /* f(x, Y = 0, a, k0) at the ball a as a polynomial in x (balls) */
 static void eval_x(arb_poly_t r, const fmpz_mpoly_t f, const arb_t a, const fmpq_t k0, const fmpz_mpoly_ctx_struct *ctx,
                    slong prec)
@@ -111,31 +85,6 @@ static void eval_x(arb_poly_t r, const fmpz_mpoly_t f, const arb_t a, const fmpq
     fmpz_clear(c);
     fmpq_clear(kq);
     arb_clear(t); arb_clear(u);
-}
-
-/* 1 if (x, Y = y^2) is certainly outside both closed discs, 0 certainly in
-   or on one, -1 undecided */
-static int outside_arb(const arb_t x, const arb_t Y, const arb_t a, slong prec)
-{
-    arb_t t;
-    int res = 1;
-    arb_init(t);
-    for (int s = -1; s <= 1; s += 2)
-    {
-        if (s < 0)
-            arb_sub(t, x, a, prec);
-        else
-            arb_add(t, x, a, prec);
-        arb_sqr(t, t, prec);
-        arb_add(t, t, Y, prec);
-        arb_sub_ui(t, t, 1, prec);
-        if (arb_is_nonpositive(t))
-            res = 0;
-        else if (!arb_is_positive(t) && res == 1)
-            res = -1;
-    }
-    arb_clear(t);
-    return res;
 }
 
 static int add_type(atlas_count_struct *c, const model_arb_t M, const arb_t x, const arb_t y, slong mult, slong prec)
@@ -255,7 +204,7 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
             goto done_x;
         if (arb_is_negative(Y))
             continue;
-        int o = outside_arb(xr[m], Y, a, prec);
+        int o = atlas_outside_arb(xr[m], Y, a, prec);
         if (o < 0)
             goto done_x;
         if (o == 0)
@@ -386,7 +335,7 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
         if (!isreal[m] || oncircle[m])
             continue;
         arb_srcptr xm = acb_realref(r + m);
-        int o = outside_arb(xm, Y, a, prec);
+        int o = atlas_outside_arb(xm, Y, a, prec);
         if (o < 0)
             goto done_x;
         if (o == 0)
@@ -657,7 +606,7 @@ slong atlas_fibre_count_sections(atlas_fibre_t Fb, const atlas_t A)
         for (slong i = 0; i < A->ncurves; i++)
         {
             fmpz_poly_init(ck + i);
-            spec_k(ck + i, A->curve[i].f, Fb->k, ctx);
+            atlas_poly_at_k(ck + i, A->curve[i].f, Fb->k, ctx);
         }
         for (slong j = 0; j < Fb->nsec; j++)
         {

@@ -75,14 +75,11 @@ static void spec_ak(fmpq_t v, const fmpz_mpoly_t A, const fmpq_t a0, const fmpq_
     fmpq_poly_clear(r);
 }
 
-/* 1 if (x, y^2 = Y) is certainly outside both closed discs, 0 certainly
-   inside or on one, -1 undecided */
-static int outside(const arb_t x, const arb_t Y, const fmpq_t a0, slong prec)
+int atlas_outside_arb(const arb_t x, const arb_t Y, const arb_t a, slong prec)
 {
-    arb_t t, a;
+    arb_t t;
     int res = 1;
-    arb_init(t); arb_init(a);
-    arb_set_fmpq(a, a0, prec);
+    arb_init(t);
     for (int s = -1; s <= 1; s += 2)
     {
         if (s < 0)
@@ -97,7 +94,18 @@ static int outside(const arb_t x, const arb_t Y, const fmpq_t a0, slong prec)
         else if (!arb_is_positive(t) && res == 1)
             res = -1;
     }
-    arb_clear(t); arb_clear(a);
+    arb_clear(t);
+    return res;
+}
+
+/* atlas_outside_arb at the rational a0 */
+static int outside(const arb_t x, const arb_t Y, const fmpq_t a0, slong prec)
+{
+    arb_t a;
+    arb_init(a);
+    arb_set_fmpq(a, a0, prec);
+    int res = atlas_outside_arb(x, Y, a, prec);
+    arb_clear(a);
     return res;
 }
 

@@ -129,7 +129,7 @@ void atlas_clear(atlas_t A)
 }
 
 /* f(a, k0) as an integer polynomial in a */
-static void at_k(fmpz_poly_t r, const fmpz_mpoly_t f, const fmpq_t k0, const fmpz_mpoly_ctx_t ctx)
+void atlas_poly_at_k(fmpz_poly_t r, const fmpz_mpoly_t f, const fmpq_t k0, const fmpz_mpoly_ctx_t ctx)
 {
     fmpq_poly_t q;
     fmpq_t t, u;
@@ -187,7 +187,7 @@ int atlas_fibre_init(atlas_fibre_t Fb, const atlas_t A, const fmpq_t k0)
     fmpz_poly_factor_init(F);
     for (slong i = 0; i < A->ncurves; i++)
     {
-        at_k(f, A->curve[i].f, k0, ctx);
+        atlas_poly_at_k(f, A->curve[i].f, k0, ctx);
         if (fmpz_poly_is_zero(f))
         {
             snprintf(Fb->reason, sizeof Fb->reason, "curve %s contains the line k = k0", A->curve[i].name);

@@ -37,28 +37,12 @@ static slong tot(const atlas_count_struct *c)
 /* the core's certified enumeration at (a, k): 1 when certified */
 static int core(slong *n, slong *nsad, slong *nmax, slong *nmin, const fmpq *a, const fmpq *k)
 {
-    foilx_params_t p;
-    poly_equilibria_t R;
-    poly_equilibria_opts_t o;
-    foilx_params_init(p);
-    fmpq_set(p->a, a);
-    fmpq_one(p->q1);
-    fmpq_set(p->q2, k);
-    poly_equilibria_opts_init(o);
-    o->digits = 8;
-    poly_equilibria_init(R);
-    poly_equilibria_solve(R, p, o);
-    int ok = R->status == POLY_CERTIFIED;
-    *n = R->n;
-    *nsad = *nmax = *nmin = 0;
-    for (slong i = 0; i < R->n; i++)
-    {
-        *nsad += R->eq[i].potential_type == POTENTIAL_SADDLE;
-        *nmax += R->eq[i].potential_type == POTENTIAL_MAXIMUM;
-        *nmin += R->eq[i].potential_type == POTENTIAL_MINIMUM;
-    }
-    poly_equilibria_clear(R);
-    foilx_params_clear(p);
+    atlas_count_struct c;
+    int ok = atlas_core_count(&c, a, k) == ATLAS_OK;
+    *n = c.n_axis + c.n_off;
+    *nsad = c.n_saddle;
+    *nmax = c.n_max;
+    *nmin = c.n_min;
     return ok;
 }
 
