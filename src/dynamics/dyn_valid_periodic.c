@@ -52,6 +52,9 @@ void dyn_valid_periodic_result_init(dyn_valid_periodic_result_t r)
     r->r = 0;
     r->tube_rad = 0;
     r->nsteps = 0;
+    r->least = 0;
+    r->least_reason = NULL;
+    r->least_t0 = r->least_t1 = 0;
 }
 
 void dyn_valid_periodic_result_clear(dyn_valid_periodic_result_t r)
@@ -202,6 +205,214 @@ static double pow2_up(double r)
     return f == 0.5 ? r : ldexp(1.0, e);
 }
 
+/* ---- the least period (notes/validated.md, "Least period") ---------------- */
+
+/* The tube's steps in order: the enclosure N (4 balls) of every solution from
+   the start box over [t0, t1], and P (2 balls), the momentum over [t0, t1]
+   tightened by the mean value form at both ends: for t in [t0, t1],
+   p(t) = p(t0) + (t - t0) p'(xi) = p(t1) - (t1 - t) p'(xi'), p' in F(N), so
+   P = N_p ∩ (p(t0) + [0, h] F) ∩ (p(t1) - [0, h] F) (p(t0) = 0 at the rest
+   start, else the previous step's end state). Forwarded to the caller's
+   observer. */
+typedef struct
+{
+    arb_ptr N;        /* 4 * len balls */
+    arb_ptr P;        /* 2 * len balls */
+    double *t1;       /* the steps' end times (for output only) */
+    long len, cap;
+    arb_struct p0[2]; /* the momentum at the current step's start */
+    const model_arb_struct *M;
+    slong prec;
+    dyn_valid_observer obs;
+    void *arg;
+}
+tube_rec_struct;
+
+static void tube_rec_init(tube_rec_struct *tr, const model_arb_struct *M, slong prec, dyn_valid_observer obs,
+                          void *arg)
+{
+    tr->N = tr->P = NULL;
+    tr->t1 = NULL;
+    tr->len = tr->cap = 0;
+    arb_init(tr->p0 + 0);   /* 0: the rest start */
+    arb_init(tr->p0 + 1);
+    tr->M = M;
+    tr->prec = prec;
+    tr->obs = obs;
+    tr->arg = arg;
+}
+
+static int tube_rec_obs(void *arg, const arb_t t0, const arb_t t1, arb_srcptr B, arb_srcptr s1)
+{
+    tube_rec_struct *tr = arg;
+    const slong prec = tr->prec;
+    if (tr->len == tr->cap)
+    {
+        long nc = tr->cap ? 2 * tr->cap : 64;
+        /* flint_realloc aborts on failure */
+        tr->N = flint_realloc(tr->N, 4 * nc * sizeof(arb_struct));
+        tr->P = flint_realloc(tr->P, 2 * nc * sizeof(arb_struct));
+        tr->t1 = flint_realloc(tr->t1, nc * sizeof(double));
+        for (long i = 4 * tr->cap; i < 4 * nc; i++)
+            arb_init(tr->N + i);
+        for (long i = 2 * tr->cap; i < 2 * nc; i++)
+            arb_init(tr->P + i);
+        tr->cap = nc;
+    }
+    arb_ptr N = tr->N + 4 * tr->len, P = tr->P + 2 * tr->len;
+    arb_struct f[4];
+    arb_t h, a, b;
+    for (int i = 0; i < 4; i++)
+        arb_init(f + i);
+    arb_init(h); arb_init(a); arb_init(b);
+    for (int i = 0; i < 4; i++)
+        arb_set(N + i, B + i);
+    model_arb_rhs(f, tr->M, B, prec);
+    arb_sub(h, t1, t0, prec);
+    arb_union(h, h, a, prec);   /* [0, h] (a = 0) */
+    for (int i = 0; i < 2; i++)
+    {
+        arb_mul(a, h, f + 2 + i, prec);
+        arb_add(b, tr->p0 + i, a, prec);
+        arb_sub(a, s1 + 2 + i, a, prec);
+        arb_set(P + i, B + 2 + i);
+        /* each is an enclosure of p over the step; keep the narrower intersection */
+        if (arb_is_finite(a) && arb_overlaps(P + i, a))
+            arb_intersection(P + i, P + i, a, prec);
+        if (arb_is_finite(b) && arb_overlaps(P + i, b))
+            arb_intersection(P + i, P + i, b, prec);
+        arb_set(tr->p0 + i, s1 + 2 + i);
+    }
+    for (int i = 0; i < 4; i++)
+        arb_clear(f + i);
+    arb_clear(h); arb_clear(a); arb_clear(b);
+    tr->t1[tr->len] = arf_get_d(arb_midref(t1), ARF_RND_NEAR);
+    tr->len++;
+    return tr->obs != NULL ? tr->obs(tr->arg, t0, t1, B, s1) : 0;
+}
+
+static void tube_rec_clear(tube_rec_struct *tr)
+{
+    for (long i = 0; i < 4 * tr->cap; i++)
+        arb_clear(tr->N + i);
+    for (long i = 0; i < 2 * tr->cap; i++)
+        arb_clear(tr->P + i);
+    flint_free(tr->N);
+    flint_free(tr->P);
+    flint_free(tr->t1);
+    arb_clear(tr->p0 + 0);
+    arb_clear(tr->p0 + 1);
+}
+
+/* some of the two balls excludes 0 */
+static int some_excludes_zero(arb_srcptr b)
+{
+    return !arb_contains_zero(b + 0) || !arb_contains_zero(b + 1);
+}
+
+/* some component of p' = -grad U over the box excludes 0 (the mean value
+   form: p_i(t) - p_i(s) = (t - s) p_i'(xi) with xi between s and t) */
+static int dp_excludes_zero(const model_arb_t M, arb_srcptr box, slong prec)
+{
+    arb_struct f[4];
+    for (int i = 0; i < 4; i++)
+        arb_init(f + i);
+    model_arb_rhs(f, M, box, prec);
+    int ok = arb_is_finite(f + 2) && arb_is_finite(f + 3) && some_excludes_zero(f + 2);
+    for (int i = 0; i < 4; i++)
+        arb_clear(f + i);
+    return ok;
+}
+
+/* res->least from the recorded tube on [0, sup tau] (steps contiguous from
+   t = 0; tau* in res->tau, its window is the tube's last steps). The proof
+   obligation: p(t) != 0 for t in (0, tau*) (brake; p(tau*) = 0) or in
+   (0, tau*] (mirror), for the solution from every start in the box:
+   - prefix steps 0..a: p(0) = 0 and p' over their union excludes 0 in one
+     component, so p(t) = t p'(xi) != 0 on (0, t1_a];
+   - brake, suffix steps b..last: p(tau*) = 0 and p' over their union
+     excludes 0 in one component, so p(t) = (t - tau*) p'(xi) != 0 on
+     [t0_b, tau*) (tau* <= t1_last = sup tau);
+   - every other step: some component of p's step enclosure P excludes 0.
+   Then least is 1 by the reversor argument (and y0 != 0 for mirror). */
+static void least_check(dyn_valid_periodic_result_t res, const tube_rec_struct *tr, const model_arb_t M,
+                        dyn_valid_periodic_kind kind, int mutate, slong prec)
+{
+    const long n = tr->len;
+    arb_struct U[4];
+    long a = -1, b = n;
+    res->least = 0;
+    res->least_reason = NULL;
+    if (n < 1)
+    {
+        res->least_reason = "the tube has no steps";
+        return;
+    }
+    if (kind == DYN_VALID_BRAKE_MIRROR && arb_contains_zero(res->y0))
+    {
+        res->least_reason = "y0 is not proven non-zero (the mirror image of the start may be the start)";
+        return;
+    }
+    if (mutate == 2 && n >= 3)
+    {
+        /* TEST HOOK: a fake extra zero of p in the middle of the tube */
+        arb_ptr m = tr->P + 2 * (n / 2);
+        for (int i = 0; i < 2; i++)
+            arb_add_error_arf(m + i, arb_midref(m + i));   /* radius >= |mid|: contains 0 */
+    }
+    for (int i = 0; i < 4; i++)
+        arb_init(U + i);
+    /* the prefix: the longest run of steps from t = 0 whose union passes */
+    for (long k = 0; k < n; k++)
+    {
+        for (int i = 0; i < 4; i++)
+            if (k == 0)
+                arb_set(U + i, tr->N + i);
+            else
+                arb_union(U + i, U + i, tr->N + 4 * k + i, prec);
+        if (!dp_excludes_zero(M, U, prec))
+            break;
+        a = k;
+    }
+    if (a < 0)
+    {
+        res->least_reason = "p' over the first step's enclosure does not exclude 0 (no mean value bound at t = 0)";
+        goto done;
+    }
+    /* the suffix (brake: p(tau*) = 0), from the last step backwards */
+    if (kind == DYN_VALID_BRAKE)
+        for (long k = n - 1; k > a; k--)
+        {
+            for (int i = 0; i < 4; i++)
+                if (k == n - 1)
+                    arb_set(U + i, tr->N + 4 * k + i);
+                else
+                    arb_union(U + i, U + i, tr->N + 4 * k + i, prec);
+            if (!dp_excludes_zero(M, U, prec))
+                break;
+            b = k;
+        }
+    if (kind == DYN_VALID_BRAKE && b == n)
+    {
+        res->least_reason = "p' over the last step's enclosure does not exclude 0 (no mean value bound at tau)";
+        goto done;
+    }
+    for (long k = a + 1; k < b; k++)
+        if (!some_excludes_zero(tr->P + 2 * k))
+        {
+            res->least_reason = kind == DYN_VALID_BRAKE
+                ? "a step enclosure of p contains 0 inside (0, tau): p != 0 not proven (a shorter period not excluded)"
+                : "a step enclosure of p contains 0 inside (0, tau]: p != 0 not proven (a shorter period not excluded)";
+            goto done;
+        }
+    res->least = 1;
+    res->least_t0 = tr->t1[a];
+    res->least_t1 = b < n ? (b > 0 ? tr->t1[b - 1] : 0) : tr->t1[n - 1];
+done:
+    for (int i = 0; i < 4; i++)
+        arb_clear(U + i);
+}
+
 /* The n-dimensional proof (n = 2 or 3; the last unknown is the time), from
    the guess g[n]: Newton refinement, then Krawczyk on growing boxes, then
    the tube run. */
@@ -222,6 +433,10 @@ static int prove_n(dyn_valid_periodic_result_t res, const sys_struct *sy, const 
     res->shift = 0;
     res->nsteps = 0;
     res->tube_rad = 0;
+    res->least = 0;
+    res->least_reason = "the period is not proven";
+    res->least_t0 = res->least_t1 = 0;
+    tube_rec_struct tr;
     for (int i = 0; i < 3; i++)
     {
         arb_init(G + i); arb_init(d + i); arb_init(Kb + i); arb_init(Z + i); arb_init(Xm + i);
@@ -232,6 +447,7 @@ static int prove_n(dyn_valid_periodic_result_t res, const sys_struct *sy, const 
     arb_mat_init(A, n, n); arb_mat_init(C, n, n); arb_mat_init(Mm, n, n);
     arf_init(T0); arf_init(dT);
     model_arb_init(M, sy->p, prec);
+    tube_rec_init(&tr, M, prec, obs, arg);
     for (int i = 0; i < n; i++)
         if (!isfinite(g[i]))
         {
@@ -398,7 +614,8 @@ static int prove_n(dyn_valid_periodic_result_t res, const sys_struct *sy, const 
     arf_sub(dT, dT, T0, prec, ARF_RND_UP);
     arb_set(Xm + 0, res->x0);
     arb_set(Xm + 1, res->y0);
-    if (!eval_sys(NULL, NULL, res->ret, sy, Xm, T0, dT, obs, arg, &res->nsteps, &res->tube_rad, &res->reason))
+    if (!eval_sys(NULL, NULL, res->ret, sy, Xm, T0, dT, tube_rec_obs, &tr, &res->nsteps, &res->tube_rad,
+                  &res->reason))
     {
         res->reason = "the tube run failed after the proof (the proof stands; no tube)";
         goto done;
@@ -414,7 +631,9 @@ static int prove_n(dyn_valid_periodic_result_t res, const sys_struct *sy, const 
     }
     res->proven = 1;
     ok = 1;
+    least_check(res, &tr, M, sy->kind, o->mutate, prec);
 done:
+    tube_rec_clear(&tr);
     for (int i = 0; i < 3; i++)
     {
         arb_clear(G + i); arb_clear(d + i); arb_clear(Kb + i); arb_clear(Z + i); arb_clear(Xm + i);

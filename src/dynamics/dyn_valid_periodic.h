@@ -68,7 +68,9 @@ typedef struct
     double shift_tol;        /* largest total Newton correction, relative to 1 + |.| (default 1e-4) */
     double r_max;            /* largest Krawczyk box radius, relative to 1 + |m_i| (default 1e-6) */
     int mutate;              /* TEST HOOK (mutation test only, default 0): 1 flips the sign of
-                                dG/dx0 in DG(X). Anything but 0 voids the proof. */
+                                dG/dx0 in DG(X); 2 widens the momentum enclosure of the middle
+                                tube step to contain 0 (a fake extra zero of p: the least-period
+                                check must give up). Anything but 0 voids the proof. */
 }
 dyn_valid_periodic_opts_struct;
 
@@ -94,6 +96,13 @@ typedef struct
                                 dG_2/dt; dim 3: columns x0, y0, t, rows G_1, G_2, U - E), for tests */
     double shift;            /* largest relative Newton correction of the guess */
     double r;                /* the relative box radius that succeeded (or the last tried) */
+    int least;               /* 1: T is proven the LEAST period (p != 0 on (0, tau*) for brake,
+                                on (0, tau*] for mirror, from the tube; see the notes);
+                                0: not decided (least_reason) */
+    const char *least_reason;/* static string when least = 0, else NULL */
+    double least_t0, least_t1; /* least = 1: p != 0 on (0, least_t0] by the mean value form at
+                                t = 0, on the steps up to least_t1 by the enclosures, and after
+                                (brake) by the mean value form at tau* (floating point, for output) */
     double tube_rad;         /* largest radius of a state box or step enclosure along the tube run */
     long nsteps;             /* validated steps of all runs */
 }
@@ -109,6 +118,8 @@ void dyn_valid_periodic_result_clear(dyn_valid_periodic_result_t r);
    NULL) has received every step of the tube run: the solutions from every
    start in res->x0 on [0, sup tau] (the step enclosures cover the orbit's
    first half (quarter); the rest is its image under R2 (and R1)).
+   When proven, res->least says whether 2 tau* (4 tau*) is also proven to be
+   the least period (from the tube's step enclosures; else least_reason).
    Returns res->proven (1 or 0). */
 int dyn_valid_periodic_prove(dyn_valid_periodic_result_t res, const foilx_params_t p, const arb_t y0,
                              double x_guess, double t_guess, dyn_valid_periodic_kind kind,

@@ -407,6 +407,43 @@ int main(void)
             printf("y = 1.8: x0 = %.17g +/- %.3e, T = %.17g +/- %.3e (64 bits); T +/- %.3e (128 bits); steps %ld, %ld\n",
                    mid(r->x0), rad(r->x0), mid(r->T), rad(r->T), rad(r2->T), r->nsteps, r2->nsteps);
 
+            /* (g) the least period: 2 tau* at both precisions; the double cover (the same equations
+               p = 0 hold at 2 tau*) is proven as an orbit, but not least (p(tau*) = 0 inside); a fake
+               zero of p (a widened enclosure) is not least either */
+            TEST_CHECK(r->least == 1 && r2->least == 1, "y = 1.8: least period not proven: %s / %s",
+                       r->least_reason ? r->least_reason : "-", r2->least_reason ? r2->least_reason : "-");
+            TEST_CHECK(r->least_t0 > 0 && r->least_t0 <= r->least_t1 && r->least_t1 < mid(r->tau),
+                       "least regions: (0, %.6g] mean value, to %.6g enclosures, tau %.6g", r->least_t0, r->least_t1,
+                       mid(r->tau));
+            printf("y = 1.8 least: mean value on (0, %.6g], enclosures to %.6g, mean value to tau = %.6g\n", r->least_t0,
+                   r->least_t1, mid(r->tau));
+            {
+                dyn_valid_periodic_result_t rd;
+                dyn_valid_periodic_result_init(rd);
+                int pd = dyn_valid_periodic_prove(rd, p, y0, x, 2 * t, DYN_VALID_BRAKE, o, NULL, NULL);
+                TEST_CHECK(pd == 1, "double cover (tau = 2 tau*) not proven: %s", rd->reason ? rd->reason : "?");
+                if (pd)
+                {
+                    arb_t T2;
+                    arb_init(T2);
+                    arb_mul_2exp_si(T2, r->T, 1);
+                    TEST_CHECK(arb_overlaps(rd->T, T2) && arb_overlaps(rd->x0, r->x0), "double cover: T %.17g vs 2 T %.17g",
+                               mid(rd->T), mid(T2));
+                    arb_clear(T2);
+                    TEST_CHECK(rd->least == 0 && rd->least_reason, "double cover T = %.17g claimed least", mid(rd->T));
+                    printf("double cover: T = %.17g, least %d (%s)\n", mid(rd->T), rd->least,
+                           rd->least_reason ? rd->least_reason : "-");
+                }
+                dyn_valid_periodic_opts_t of;
+                dyn_valid_periodic_opts_init(of);
+                of->mutate = 2;
+                int pf = dyn_valid_periodic_prove(rd, p, y0, x, t, DYN_VALID_BRAKE, of, NULL, NULL);
+                TEST_CHECK(pf == 1 && rd->least == 0 && rd->least_reason, "fake zero of p: proven %d, least %d", pf,
+                           rd->least);
+                printf("fake zero of p: least %d (%s)\n", rd->least, rd->least_reason ? rd->least_reason : "-");
+                dyn_valid_periodic_result_clear(rd);
+            }
+
             /* (e1) mutation: wrongly signed dG/dx0 */
             dyn_valid_periodic_opts_t om;
             opts128(om);
@@ -448,6 +485,8 @@ int main(void)
                 arb_clear(U);
                 for (int i = 0; i < 4; i++)
                     TEST_CHECK(arb_overlaps(re->ret + i, r->ret + i), "energy mode: other turning point %d", i);
+                TEST_CHECK(re->least == 1, "energy mode: least period not proven: %s",
+                           re->least_reason ? re->least_reason : "-");
                 int f3;
                 TEST_CHECK(mvt_check3(re, p, &o->v, &f3) && f3 == 0, "3-D mean-value check: %d entries missed", f3);
                 printf("energy %.17g: x0 = %.17g +/- %.3e, y0 = %.17g +/- %.3e, T = %.17g +/- %.3e, steps %ld\n",
@@ -484,6 +523,16 @@ int main(void)
             TEST_CHECK(near(r->T, 4 * t, 4e-8 * t) && near(r->x0, x, 1e-10), "mirror: T %.17g vs %.17g", mid(r->T), 4 * t);
             TEST_CHECK(arb_contains_zero(r->ret + 1) && arb_contains_zero(r->ret + 2) && mid(r->ret + 0) > 0.79
                        && mid(r->ret + 0) < 0.85, "axis crossing at %.10g", mid(r->ret + 0));
+            TEST_CHECK(r->least == 1, "y = 3: least period not proven: %s", r->least_reason ? r->least_reason : "-");
+            /* the triple cover: y = p_x = 0 also at 3 tau* (z(3 tau) = S z(tau)); p(2 tau*) = 0 inside */
+            dyn_valid_periodic_result_t rd;
+            dyn_valid_periodic_result_init(rd);
+            int pd = dyn_valid_periodic_prove(rd, p, y0, x, 3 * t, DYN_VALID_BRAKE_MIRROR, o, NULL, NULL);
+            if (pd)
+                TEST_CHECK(rd->least == 0 && rd->least_reason, "mirror triple cover T = %.17g claimed least", mid(rd->T));
+            printf("mirror triple cover: proven %d (%s), least %d (%s)\n", pd, rd->reason ? rd->reason : "-", rd->least,
+                   rd->least_reason ? rd->least_reason : "-");
+            dyn_valid_periodic_result_clear(rd);
             printf("y = 3 (mirror): x0 = %.17g +/- %.3e, T = %.17g +/- %.3e, axis crossing x = %.12g\n", mid(r->x0),
                    rad(r->x0), mid(r->T), rad(r->T), mid(r->ret + 0));
         }
