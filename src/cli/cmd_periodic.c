@@ -40,9 +40,11 @@ static const char usage_text[] =
     "period 4 tau (the orbits symmetric under y -> -y). The guess is floating point: without\n"
     "--x0 the left/right boundary of Fig. 5 on the line (bisected, as foilx manifold, on the\n"
     "--x window) and the brake orbit found by Newton from it; the printed boundary point is\n"
-    "compared with the certified turning point. Prints the x0 ball, the period ball, the\n"
-    "energy, the turning points' boxes; --csv writes the tube (every validated step's\n"
-    "enclosure). Exit 0 proven, 1 not proven (the reason is printed), 2 bad input.\n\n"
+    "compared with the certified turning point. Prints the x0 ball, the period ball, whether\n"
+    "it is proven the LEAST period (p != 0 between the turning points; else not decided, with\n"
+    "the reason, exit still 0), the energy, the turning points' boxes; --csv writes the tube\n"
+    "(every validated step's enclosure). Exit 0 proven, 1 not proven (the reason is printed),\n"
+    "2 bad input.\n\n"
     "--certify --E E [--eq K] [--members N] [--x0 X --y0 Y] [--kind ...]: CERTIFIED at the GIVEN\n"
     "energy E (an exact rational): unknowns (x0, y0, tau), the two equations of the kind and\n"
     "U(x0, y0) = E, a 3-D Krawczyk test (two tangent vectors). The guess is floating point\n"
@@ -692,6 +694,11 @@ static int certify_run(cli_t c, const foilx_params_t p)
             put_ball(fp, "tau", res->tau, 1);
             fprintf(fp, ", ");
             put_ball(fp, "period", res->T, 1);
+            fprintf(fp, ", \"least_period\": %s, \"least_reason\": ", res->least ? "true" : "false");
+            if (res->least_reason)
+                foilx_json_string(fp, res->least_reason);
+            else
+                fprintf(fp, "null");
             fprintf(fp, ", ");
             if (emode)
             {
@@ -753,7 +760,12 @@ static int certify_run(cli_t c, const foilx_params_t p)
             put_ball(fp, "tau", res->tau, 0);
             fprintf(fp, "\n  ");
             put_ball(fp, "period", res->T, 0);
-            fprintf(fp, "\n  ");
+            if (res->least)
+                fprintf(fp, "\nleast period: proven (p != 0 on (0, tau%s: mean value form on (0, %.6g], step enclosures to %.6g%s)\n  ",
+                        vk == DYN_VALID_BRAKE ? ")" : "]", res->least_t0, res->least_t1,
+                        vk == DYN_VALID_BRAKE ? ", mean value form to tau" : "");
+            else
+                fprintf(fp, "\nleast period: NOT DECIDED (%s)\n  ", res->least_reason ? res->least_reason : "?");
             if (emode)
                 fprintf(fp, "energy = %s (exact, given)", cli_str(c, "E", ""));
             else

@@ -1,6 +1,6 @@
 #!/bin/sh
 # foilx periodic --certify: the Lyapunov orbit through y = 1.8 and the
-# mirror-symmetric orbit through y = 3 proven (exit 0), their turning points
+# mirror-symmetric orbit through y = 3 proven (exit 0) with their least periods, their turning points
 # inside the brackets traced independently by foilx boundary, the tube CSV,
 # JSON, a refused proof (exit 1, no CSV) and bad input (exit 2, no output).
 foilx=$1
@@ -9,6 +9,7 @@ foilx=$1
 "$foilx" periodic --certify --y0 1.8 --csv "$tmp/t.csv" > "$tmp/a.txt"
 check "y = 1.8 exit 0" [ $? = 0 ]
 check "y = 1.8 proven" grep -q "^proven: a unique brake orbit" "$tmp/a.txt"
+check "y = 1.8 least period" grep -q "^least period: proven (p != 0 on (0, tau): " "$tmp/a.txt"
 check "y = 1.8 own bracket" grep -q "the bracket contains the certified x0" "$tmp/a.txt"
 check "tube header" grep -q "^step,t0,t1,x,x_rad,y,y_rad,px,px_rad,py,py_rad$" "$tmp/t.csv"
 n=$(grep -c '^[0-9]' "$tmp/t.csv")
@@ -31,6 +32,7 @@ check "second turning point ($x2, $y2) within 1e-9 of the boundary" awk -F, -v m
 "$foilx" periodic --certify --y0 3 --json > "$tmp/m.json"
 check "y = 3 exit 0" [ $? = 0 ]
 check "y = 3 mirror certified" grep -q '"certified": true, "kind": "mirror"' "$tmp/m.json"
+check "y = 3 least period" grep -q '"least_period": true, "least_reason": null' "$tmp/m.json"
 check "y = 3 axis crossing" grep -q '"axis_crossing": {"x": "0.822' "$tmp/m.json"
 check "y = 3 boundary" grep -q '"contains_turning_point": true' "$tmp/m.json"
 
