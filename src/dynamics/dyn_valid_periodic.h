@@ -34,6 +34,11 @@
    v0 = e_x and e_y, over the start box X_x x X_y and the time window) and
    (U_x, U_y, 0) over X_x x X_y (model_arb_eval) for the energy row.
 
+   Least period (res->least): p != 0 on (0, tau*) (brake) or (0, tau*] (mirror,
+   y0 != 0) proves 2 tau* (4 tau*) least by the same reversors; p != 0 comes
+   from the tube's step enclosures (mean value form at t = 0 and, brake, at
+   tau*; tightened momentum enclosures between). Else least = 0, least_reason.
+
    Gives up (proven = 0, res->reason) when: the guess is invalid; a validated
    integration fails (a step, a disc, max_rad); Newton moves the guess by more
    than shift_tol (1 + |.|) (no orbit of this kind near the guess) or is
