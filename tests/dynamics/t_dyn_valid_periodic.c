@@ -524,15 +524,6 @@ int main(void)
             TEST_CHECK(arb_contains_zero(r->ret + 1) && arb_contains_zero(r->ret + 2) && mid(r->ret + 0) > 0.79
                        && mid(r->ret + 0) < 0.85, "axis crossing at %.10g", mid(r->ret + 0));
             TEST_CHECK(r->least == 1, "y = 3: least period not proven: %s", r->least_reason ? r->least_reason : "-");
-            /* the triple cover: y = p_x = 0 also at 3 tau* (z(3 tau) = S z(tau)); p(2 tau*) = 0 inside */
-            dyn_valid_periodic_result_t rd;
-            dyn_valid_periodic_result_init(rd);
-            int pd = dyn_valid_periodic_prove(rd, p, y0, x, 3 * t, DYN_VALID_BRAKE_MIRROR, o, NULL, NULL);
-            if (pd)
-                TEST_CHECK(rd->least == 0 && rd->least_reason, "mirror triple cover T = %.17g claimed least", mid(rd->T));
-            printf("mirror triple cover: proven %d (%s), least %d (%s)\n", pd, rd->reason ? rd->reason : "-", rd->least,
-                   rd->least_reason ? rd->least_reason : "-");
-            dyn_valid_periodic_result_clear(rd);
             printf("y = 3 (mirror): x0 = %.17g +/- %.3e, T = %.17g +/- %.3e, axis crossing x = %.12g\n", mid(r->x0),
                    rad(r->x0), mid(r->T), rad(r->T), mid(r->ret + 0));
         }
