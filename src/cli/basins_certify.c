@@ -90,22 +90,7 @@ static int draw(const char *path, const model_d_t M, const foilx_params_t p, con
     fig_t f;
     if (figx_basins_open(f, path, B->label, B->nx, B->ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi, msg, len) != 0)
         return -1;
-    plcol0(1);
-    plbox("bcnst", 0, 0, "bcnstv", 0, 0);
-    figx_contact_circles(M, 5, 1, 2, 0);
-    dyn_crit_point pts[64];
-    int cert, np = dyn_crit_find(pts, 64, &cert, NULL, 0, p), nin = 0;
-    double ex[64], ey[64];
-    for (int k = 0; k < np; k++)
-        if (pts[k].x >= bo->xlo && pts[k].x <= bo->xhi && pts[k].y >= bo->ylo && pts[k].y <= bo->yhi)
-        {
-            ex[nin] = pts[k].x;
-            ey[nin++] = pts[k].y;
-        }
-    figx_points(nin, ex, ey, 7, 1.0);
-    plcol0(1);
-    pllab("x#dc#u(0) [L]", "y#dc#u(0) [L]", "");
-    plmtex("t", 1.0, 0.5, 0.5, title);
+    int cert, nin = figx_basins_overlay(&cert, M, p, bo->xlo, bo->xhi, bo->ylo, bo->yhi, title);
     char tu[160], tf[96];
     snprintf(tu, sizeof tu, "undecided: %ld (%.2f%% cert.)",
              B->count[DYN_VALID_UNDECIDED], B->ndomain ? 100.0 * B->ncert / B->ndomain : 100.0);

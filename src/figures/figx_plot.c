@@ -2,6 +2,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "figx_plot.h"
+#include "dyn_crit.h"
 
 int figx_field_init(figx_field_t F, int nx, int ny, double xlo, double xhi, double ylo, double yhi)
 {
@@ -307,4 +308,26 @@ void figx_basins_legend(int n, const char *const *text, const char *kind, const 
     plscol0(8, 230, 140, 0);
     plscol0(9, 200, 0, 0);
     figx_legend_below(n2, t2, k2, c2, NULL, 2);
+}
+
+int figx_basins_overlay(int *cert, const model_d_t M, const foilx_params_t p, double xlo, double xhi, double ylo,
+                        double yhi, const char *title)
+{
+    plcol0(1);
+    plbox("bcnst", 0, 0, "bcnstv", 0, 0);
+    figx_contact_circles(M, 5, 1, 2, 0);
+    dyn_crit_point pts[64];
+    int np = dyn_crit_find(pts, 64, cert, NULL, 0, p), nin = 0;
+    double ex[64], ey[64];
+    for (int k = 0; k < np; k++)
+        if (pts[k].x >= xlo && pts[k].x <= xhi && pts[k].y >= ylo && pts[k].y <= yhi)
+        {
+            ex[nin] = pts[k].x;
+            ey[nin++] = pts[k].y;
+        }
+    figx_points(nin, ex, ey, 7, 1.0);
+    plcol0(1);
+    pllab("x#dc#u(0) [L]", "y#dc#u(0) [L]", "");
+    plmtex("t", 1.0, 0.5, 0.5, title);
+    return nin;
 }

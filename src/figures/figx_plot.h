@@ -85,6 +85,13 @@ void figx_legend_below(int n, const char *const *text, const char *kind, const i
 int figx_basins_open(fig_t f, const char *path, const unsigned char *label, int nx, int ny, double xlo,
                      double xhi, double ylo, double yhi, char *msg, size_t len);
 
+/* Over a basins image: the frame's box, the contact circles, the equilibria
+   inside the window (dyn_crit_find: the certified list, floating point if
+   undecided; *cert says which), the axis labels of the rest starts and the
+   title. Returns the number of equilibria drawn. */
+int figx_basins_overlay(int *cert, const model_d_t M, const foilx_params_t p, double xlo, double xhi, double ylo,
+                        double yhi, const char *title);
+
 /* The legend below a basins figure: the entries e with show[e] != 0, the
    label colours in cmap0 2 (left), 4 (right), 8 (undecided), 9 (failed). */
 void figx_basins_legend(int n, const char *const *text, const char *kind, const int *col0, const int *show);
