@@ -14,6 +14,7 @@
 #include "dyn_scatter.h"
 #include "api_internal.h"
 #include "api_bridge.h"
+#include "api_runs.h"
 
 _Static_assert((int) FOILX_OUTCOME_FALLS_LEFT == (int) DYN_FALLS_LEFT
                && (int) FOILX_OUTCOME_FALLS_RIGHT == (int) DYN_FALLS_RIGHT
@@ -234,6 +235,20 @@ void foilx_basins_opts_init(foilx_basins_opts_t bo)
     bo->halo = d->halo;
     bo->symmetry = d->symmetry;
     bo->early = d->early;
+    bo->progress = NULL;
+    bo->progress_arg = NULL;
+    bo->runs = NULL;
+    bo->runs_arg = NULL;
+}
+
+/* A failed internal run loop (-1 / -2 with the hooks H) as a status. */
+static foilx_status run_failure(const api_hooks *H, int code, char *msg, size_t len)
+{
+    if (code == -2 || H->cancelled)
+        return say(msg, len, FOILX_ECANCELED, "cancelled by the caller (progress or runs hook)");
+    if (H->incomplete)
+        return say(msg, len, FOILX_EBADVALUE, "the runs hook returned 0 without storing every run of a batch");
+    return say(msg, len, FOILX_ENOMEM, "out of memory");
 }
 
 /* the same expressions as dyn_basins_x, dyn_basins_y (bit for bit) */
@@ -260,18 +275,10 @@ void foilx_basins_clear(foilx_basins_t B)
     memset(B, 0, sizeof *B);
 }
 
-foilx_status foilx_basins_compute(foilx_basins_t B, const foilx_params *p, const foilx_dyn_opts_t o,
-                                  const foilx_basins_opts_t bo, char *msg, size_t msg_len)
+/* The internal grid options from bo (NULL: defaults), checked (no hooks). */
+foilx_status api_basins_opts_from(dyn_basins_opts_t b, const foilx_basins_opts_struct *bo, char *msg, size_t msg_len)
 {
-    dyn_opts_t d;
-    dyn_basins_opts_t b;
-    dyn_basins_t R;
-    model_d_t M;
     char buf[256];
-    foilx_status st;
-    foilx_basins_clear(B);
-    if ((st = params_ok(p, msg, msg_len)) != FOILX_OK || (st = dyn_opts_from(d, o, msg, msg_len)) != FOILX_OK)
-        return st;
     dyn_basins_opts_init(b);
     if (bo != NULL)
     {
@@ -297,15 +304,55 @@ foilx_status foilx_basins_compute(foilx_basins_t B, const foilx_params *p, const
         return say(msg, msg_len, FOILX_EOPTION, buf);
     }
     if (b->nx >= 1 && b->ny >= 1 && (double) b->nx * b->ny > 1e8)
-        return say(msg, msg_len, FOILX_ELIMIT, "at most 10^8 pixels");
+    {
+        snprintf(buf, sizeof buf, "grid %d x %d is too large (at most 10^8 pixels)", b->nx, b->ny);
+        return say(msg, msg_len, FOILX_ELIMIT, buf);
+    }
     if (!dyn_basins_opts_validate(b, buf, sizeof buf))
         return say(msg, msg_len, FOILX_EOPTION, buf);
+    return FOILX_OK;
+}
+
+foilx_status foilx_basins_opts_verify(char *msg, size_t msg_len, const foilx_basins_opts_t bo)
+{
+    dyn_basins_opts_t b;
+    foilx_status st = api_basins_opts_from(b, bo, msg, msg_len);
+    return st != FOILX_OK ? st : say(msg, msg_len, FOILX_OK, "");
+}
+
+foilx_status foilx_basins_compute(foilx_basins_t B, const foilx_params *p, const foilx_dyn_opts_t o,
+                                  const foilx_basins_opts_t bo, char *msg, size_t msg_len)
+{
+    dyn_opts_t d;
+    dyn_basins_opts_t b;
+    dyn_basins_t R;
+    model_d_t M;
+    foilx_status st;
+    foilx_basins_clear(B);
+    if ((st = params_ok(p, msg, msg_len)) != FOILX_OK || (st = dyn_opts_from(d, o, msg, msg_len)) != FOILX_OK)
+        return st;
+    if ((st = api_basins_opts_from(b, bo, msg, msg_len)) != FOILX_OK)
+        return st;
+    api_hooks H;
+    api_hooks_init(&H, bo != NULL ? bo->progress : NULL, bo != NULL ? bo->progress_arg : NULL,
+                   bo != NULL ? bo->runs : NULL, bo != NULL ? bo->runs_arg : NULL);
+    if (H.progress != NULL || H.runs != NULL)
+    {
+        b->progress = api_hooks_progress;
+        b->progress_data = &H;
+    }
+    if (H.runs != NULL)
+    {
+        b->runs = api_hooks_runs;
+        b->runs_data = &H;
+    }
     model_d_init(M, p);
     dyn_basins_init(R);
-    if (dyn_basins_compute(R, M, d, b) != 0)
+    int code = dyn_basins_compute(R, M, d, b);
+    if (code != 0)
     {
         dyn_basins_clear(R);
-        return say(msg, msg_len, FOILX_ENOMEM, "out of memory");
+        return run_failure(&H, code, msg, msg_len);
     }
     B->nx = R->nx;
     B->ny = R->ny;
@@ -319,6 +366,12 @@ foilx_status foilx_basins_compute(foilx_basins_t B, const foilx_params *p, const
     B->nearly = R->nearly;
     B->max_drift = R->max_drift;
     B->seconds = R->seconds;
+    B->early_E_max = R->early.E_max;
+    for (int k = 0; k < 2; k++)
+    {
+        B->early_ok[k] = R->early.ok[k];
+        B->early_w[k] = R->early.w[k];
+    }
     dyn_basins_clear(R);
     return say(msg, msg_len, FOILX_OK, "");
 }
@@ -333,6 +386,10 @@ void foilx_scatter_opts_init(foilx_scatter_opts_t so)
     so->bhi = d->bhi;
     so->n = d->n;
     so->early = d->early;
+    so->progress = NULL;
+    so->progress_arg = NULL;
+    so->runs = NULL;
+    so->runs_arg = NULL;
 }
 
 void foilx_scatter_init(foilx_scatter_t S)
@@ -344,6 +401,46 @@ void foilx_scatter_clear(foilx_scatter_t S)
 {
     free(S->b0); free(S->theta); free(S->b1); free(S->t); free(S->drift); free(S->outcome);
     memset(S, 0, sizeof *S);
+}
+
+/* The internal scattering options of so (NULL: defaults), checked. */
+static foilx_status scatter_opts_from(dyn_scatter_opts_t c, const foilx_scatter_opts_struct *so, char *msg, size_t len)
+{
+    char buf[256];
+    dyn_scatter_opts_init(c);
+    if (so != NULL)
+    {
+        c->E = so->E;
+        c->y0 = so->y0;
+        c->blo = so->blo;
+        c->bhi = so->bhi;
+        c->n = so->n;
+        c->early = so->early != 0;
+    }
+    if (c->n > 100000000)
+        return say(msg, len, FOILX_ELIMIT, "at most 10^8 runs");
+    if (!dyn_scatter_opts_validate(c, buf, sizeof buf))
+        return say(msg, len, FOILX_EOPTION, buf);
+    return say(msg, len, FOILX_OK, "");
+}
+
+foilx_status foilx_scatter_opts_verify(char *msg, size_t msg_len, const foilx_scatter_opts_t so)
+{
+    dyn_scatter_opts_t c;
+    return scatter_opts_from(c, so, msg, msg_len);
+}
+
+foilx_status foilx_scatter_start(double s[4], const foilx_params *p, double E, double b0, double y0)
+{
+    model_d_t M;
+    double t[4];
+    if (params_ok(p, NULL, 0) != FOILX_OK)
+        return FOILX_EDOMAIN;
+    model_d_init(M, p);
+    if (!(isfinite(E) && isfinite(b0) && isfinite(y0)) || dyn_scatter_initial(t, M, E, b0, y0) != 0)
+        return FOILX_EDOMAIN;
+    memcpy(s, t, sizeof t);
+    return FOILX_OK;
 }
 
 foilx_status foilx_scatter_compute(foilx_scatter_t S, const foilx_params *p, const foilx_dyn_opts_t o,
@@ -358,20 +455,8 @@ foilx_status foilx_scatter_compute(foilx_scatter_t S, const foilx_params *p, con
     foilx_scatter_clear(S);
     if ((st = params_ok(p, msg, msg_len)) != FOILX_OK || (st = dyn_opts_from(d, o, msg, msg_len)) != FOILX_OK)
         return st;
-    dyn_scatter_opts_init(c);
-    if (so != NULL)
-    {
-        c->E = so->E;
-        c->y0 = so->y0;
-        c->blo = so->blo;
-        c->bhi = so->bhi;
-        c->n = so->n;
-        c->early = so->early != 0;
-    }
-    if (c->n > 100000000)
-        return say(msg, msg_len, FOILX_ELIMIT, "at most 10^8 runs");
-    if (!dyn_scatter_opts_validate(c, buf, sizeof buf))
-        return say(msg, msg_len, FOILX_EOPTION, buf);
+    if ((st = scatter_opts_from(c, so, msg, msg_len)) != FOILX_OK)
+        return st;
     model_d_init(M, p);
     for (long k = 0; k < c->n; k++)
     {
@@ -383,11 +468,25 @@ foilx_status foilx_scatter_compute(foilx_scatter_t S, const foilx_params *p, con
             return say(msg, msg_len, FOILX_EDOMAIN, buf);
         }
     }
+    api_hooks H;
+    api_hooks_init(&H, so != NULL ? so->progress : NULL, so != NULL ? so->progress_arg : NULL,
+                   so != NULL ? so->runs : NULL, so != NULL ? so->runs_arg : NULL);
+    if (H.progress != NULL || H.runs != NULL)
+    {
+        c->progress = api_hooks_progress;
+        c->progress_data = &H;
+    }
+    if (H.runs != NULL)
+    {
+        c->runs = api_hooks_runs;
+        c->runs_data = &H;
+    }
     dyn_scatter_init(R);
-    if (dyn_scatter_compute(R, M, d, c) != 0)
+    int code = dyn_scatter_compute(R, M, d, c);
+    if (code != 0)
     {
         dyn_scatter_clear(R);
-        return say(msg, msg_len, FOILX_ENOMEM, "out of memory");
+        return run_failure(&H, code, msg, msg_len);
     }
     S->n = R->n;
     S->b0 = R->b0; R->b0 = NULL;
@@ -402,4 +501,13 @@ foilx_status foilx_scatter_compute(foilx_scatter_t S, const foilx_params *p, con
     S->seconds = R->seconds;
     dyn_scatter_clear(R);
     return say(msg, msg_len, FOILX_OK, "");
+}
+
+long foilx_scatter_fall_ranges(long *ranges, long max, const foilx_scatter_t S)
+{
+    dyn_scatter_t R;
+    memset(R, 0, sizeof R);
+    R->n = S->n;
+    R->outcome = S->outcome;
+    return dyn_scatter_fall_ranges(ranges, max < 0 ? 0 : max, R);
 }

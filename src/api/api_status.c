@@ -14,6 +14,7 @@ const char *foilx_strerror(foilx_status status)
         case FOILX_EOPTION: return "an option is out of its range";
         case FOILX_ENOMEM: return "out of memory";
         case FOILX_ENUMERIC: return "the floating-point integration failed";
+        case FOILX_ECANCELED: return "cancelled by the caller";
     }
     return "unknown status";
 }

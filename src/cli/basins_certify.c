@@ -1,21 +1,20 @@
-/* foilx basins --certify: the certified basins (dyn_valid_basins.h), their
-   figure (undecided pixels in their own colour), CSV, grid and report. */
+/* foilx basins --certify: the certified basins (foilx_basins_certify), their
+   figure (undecided pixels in their own colour), CSV, grid and report. A
+   client of the public API. */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <foilx/foilx.h>
 #include "basins_certify.h"
-#include "dyn_cli.h"
-#include "dyn_crit.h"
-#include "dyn_valid_basins.h"
-#include "fig.h"
-#include "figx_plot.h"
-#include "output.h"
+#include "basins_figure.h"
+#include "cli_client.h"
+#include "dyn_cli_client.h"
 
 static const char *label_name(int l)
 {
-    return l == DYN_LABEL_FORBIDDEN ? "in-disc" : dyn_valid_status_name((dyn_valid_status) l);
+    return l == FOILX_OUTCOME_FORBIDDEN ? "in-disc" : foilx_outcome_name((foilx_outcome) l);
 }
 
 /* The printed decimals enclose the doubles' interval (17 digits of the next
@@ -34,7 +33,7 @@ static void print_hi(FILE *fp, double x)
     fprintf(fp, "%.17g", nextafter(x, INFINITY));
 }
 
-static void write_csv(FILE *fp, const dyn_valid_basins_t B, const dyn_basins_opts_t bo, const dyn_basins_t H,
+static void write_csv(FILE *fp, const foilx_basins_cert_t B, const foilx_basins_opts_t bo, const foilx_basins_t H,
                       const char *hdr)
 {
     fprintf(fp, "%s", hdr);
@@ -43,19 +42,19 @@ static void write_csv(FILE *fp, const dyn_valid_basins_t B, const dyn_basins_opt
         for (int i = 0; i < B->nx; i++)
         {
             long k = (long) j * B->nx + i;
-            int l = B->label[k], cert = l <= DYN_VALID_ESCAPES;
-            fprintf(fp, "%d,%d,%.10g,%.10g,%s,%d,", i, j, dyn_basins_x(bo, i), dyn_basins_y(bo, j),
+            int l = B->label[k], cert = l <= FOILX_OUTCOME_ESCAPES;
+            fprintf(fp, "%d,%d,%.10g,%.10g,%s,%d,", i, j, foilx_basins_x(bo, i), foilx_basins_y(bo, j),
                     label_name(l), cert);
-            if (l == DYN_VALID_FALLS_LEFT || l == DYN_VALID_FALLS_RIGHT)
+            if (l == FOILX_OUTCOME_FALLS_LEFT || l == FOILX_OUTCOME_FALLS_RIGHT)
             {
                 print_lo(fp, B->t_lo[k]);
                 fputc(',', fp);
                 print_hi(fp, B->t_hi[k]);
                 fprintf(fp, ",%.6g,,", B->gap[k]);
             }
-            else if (l == DYN_VALID_ESCAPES)
+            else if (l == FOILX_OUTCOME_ESCAPES)
                 fprintf(fp, "%.17g,%.17g,,%.6g,", B->t_lo[k], B->t_hi[k], B->r_esc[k]);
-            else if (l == DYN_LABEL_FORBIDDEN)
+            else if (l == FOILX_OUTCOME_FORBIDDEN)
                 fprintf(fp, ",,,,");
             else
             {
@@ -64,14 +63,14 @@ static void write_csv(FILE *fp, const dyn_valid_basins_t B, const dyn_basins_opt
                 fprintf(fp, ",,,");
             }
             fprintf(fp, "%d,%d,%s,", B->pass[k], B->nsteps[k],
-                    H->label[k] == DYN_LABEL_FORBIDDEN ? "in-disc" : dyn_outcome_name((dyn_outcome) H->label[k]));
+                    H->label[k] == FOILX_OUTCOME_FORBIDDEN ? "in-disc" : foilx_outcome_name((foilx_outcome) H->label[k]));
             if (B->reason[k] != NULL)
                 fprintf(fp, "\"%s\"", B->reason[k]);
             fputc('\n', fp);
         }
 }
 
-static void write_grid(FILE *fp, const dyn_valid_basins_t B, const dyn_basins_opts_t bo)
+static void write_grid(FILE *fp, const foilx_basins_cert_t B, const foilx_basins_opts_t bo)
 {
     fprintf(fp, "FOILX-BASINS 1\n%d %d %.17g %.17g %.17g %.17g\n", B->nx, B->ny, bo->xlo, bo->xhi,
             bo->ylo, bo->yhi);
@@ -79,37 +78,15 @@ static void write_grid(FILE *fp, const dyn_valid_basins_t B, const dyn_basins_op
     fwrite(B->label, 1, N, fp);
     for (long k = 0; k < N; k++)
     {
-        float t = B->label[k] <= DYN_VALID_ESCAPES ? (float) B->t_hi[k] : NAN;
+        float t = B->label[k] <= FOILX_OUTCOME_ESCAPES ? (float) B->t_hi[k] : NAN;
         fwrite(&t, sizeof t, 1, fp);
     }
-}
-
-static int draw(const char *path, const model_d_t M, const foilx_params_t p, const dyn_valid_basins_t B,
-                const dyn_basins_opts_t bo, const char *title, char *msg, size_t len)
-{
-    fig_t f;
-    if (figx_basins_open(f, path, B->label, B->nx, B->ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi, msg, len) != 0)
-        return -1;
-    int cert, nin = figx_basins_overlay(&cert, M, p, bo->xlo, bo->xhi, bo->ylo, bo->yhi, title);
-    char tu[160], tf[96];
-    snprintf(tu, sizeof tu, "undecided: %ld (%.2f%% cert.)",
-             B->count[DYN_VALID_UNDECIDED], B->ndomain ? 100.0 * B->ncert / B->ndomain : 100.0);
-    snprintf(tf, sizeof tf, "failed: %ld px", B->count[DYN_VALID_FAILED]);
-    const char *text[7] = { "left source (certified)", "right source (certified)",
-                            "escapes (certified, white)", tu, tf, "contact circles (2.2)",
-                            cert ? "equilibria (certified)" : "equilibria (floating point)" };
-    const char kind[7] = { 'b', 'b', 'b', 'b', 'b', 'l', 's' };
-    const int col[7] = { 2, 4, 0, 8, 9, 5, 7 };
-    const int show[7] = { B->count[0] != 0, B->count[1] != 0, B->count[2] != 0, 1,
-                          B->count[DYN_VALID_FAILED] != 0, 1, nin != 0 };
-    figx_basins_legend(7, text, kind, col, show);
-    return figx_close(f, path, msg, len);
 }
 
 /* distinct reasons of the undecided/failed pixels */
 typedef struct { const char *s[16]; long n[16]; int k; long other; } reasons_struct;
 
-static void reasons_count(reasons_struct *R, const dyn_valid_basins_t B)
+static void reasons_count(reasons_struct *R, const foilx_basins_cert_t B)
 {
     memset(R, 0, sizeof *R);
     for (long q = 0; q < (long) B->nx * B->ny; q++)
@@ -133,22 +110,22 @@ static void reasons_count(reasons_struct *R, const dyn_valid_basins_t B)
     }
 }
 
-static void report_text(FILE *so, const dyn_valid_basins_t B, const dyn_valid_basins_opts_t vo,
+static void report_text(FILE *so, const foilx_basins_cert_t B, const foilx_basins_cert_opts_t vo,
                         const reasons_struct *R, const char *hdr)
 {
     fputs(hdr, so);
     fprintf(so, "certified: %ld of %ld pixels in the domain (%.2f%%); undecided %ld, failed %ld\n", B->ncert,
-            B->ndomain, B->ndomain ? 100.0 * B->ncert / B->ndomain : 100.0, B->count[DYN_VALID_UNDECIDED],
-            B->count[DYN_VALID_FAILED]);
+            B->ndomain, B->ndomain ? 100.0 * B->ncert / B->ndomain : 100.0, B->count[FOILX_OUTCOME_UNDECIDED],
+            B->count[FOILX_OUTCOME_FAILED]);
     fprintf(so, "labels: falls-left %ld, falls-right %ld, escapes %ld, undecided %ld, failed %ld, in-disc %ld (proven)\n",
             B->count[0], B->count[1], B->count[2], B->count[3], B->count[4], B->count[5]);
     fprintf(so, "validated runs per pass:");
     for (int q = 1; q <= vo->passes; q++)
     {
-        dyn_valid_opts_struct o;
-        dyn_valid_basins_pass_opts(&o, vo, q);
-        fprintf(so, "%s %ld (%s, %ld bits, order %ld)", q > 1 ? "," : "", B->nrun[q - 1],
-                dyn_valid_method_name(o.method), (long) o.prec, (long) o.order);
+        const char *meth = "";
+        long prec = 0, order = 0;
+        foilx_basins_cert_pass(&meth, &prec, &order, vo, q);
+        fprintf(so, "%s %ld (%s, %ld bits, order %ld)", q > 1 ? "," : "", B->nrun[q - 1], meth, prec, order);
     }
     fputc('\n', so);
     for (int f = 0; f < R->k; f++)
@@ -159,23 +136,25 @@ static void report_text(FILE *so, const dyn_valid_basins_t B, const dyn_valid_ba
     fprintf(so, "time: %.1f s wall, %.1f s CPU, %d threads\n", B->seconds, B->cpu_seconds, B->threads);
 }
 
-static void report_json(FILE *so, const foilx_params_t p, const dyn_valid_basins_t B,
-                        const dyn_valid_basins_opts_t vo, const dyn_basins_opts_t bo, const reasons_struct *R,
+static void report_json(FILE *so, const cli_t c, const foilx_params *p, const foilx_basins_cert_t B,
+                        const foilx_basins_cert_opts_t vo, const foilx_basins_opts_t bo, const reasons_struct *R,
                         const char *fig, const char *csv, const char *grid)
 {
     fprintf(so, "{\"command\": \"basins --certify\", \"certified\": %s,\n", B->ncert == B->ndomain ? "true" : "false");
     fprintf(so, "  \"parameters\": {\"a\": \"%s\", \"q1\": \"%s\", \"q2\": \"%s\", \"R\": \"%s\", \"rho\": \"%s\", "
-                "\"m\": \"%s\"},\n", p->a_text, p->q1_text, p->q2_text, p->R_text, p->rho_text, p->m_text);
+                "\"m\": \"%s\"},\n", cli_param_given(c, p, "a"), cli_param_given(c, p, "q1"), cli_param_given(c, p, "q2"),
+            cli_param_given(c, p, "R"), cli_param_given(c, p, "rho"), cli_param_given(c, p, "m"));
     fprintf(so, "  \"grid\": {\"nx\": %d, \"ny\": %d, \"x\": [%.17g, %.17g], \"y\": [%.17g, %.17g], \"init\": \"%s\", "
                 "\"V\": %.17g},\n", bo->nx, bo->ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi,
-            bo->init == DYN_INIT_AIMED ? "aimed" : "rest", bo->V);
+            bo->start == FOILX_START_AIMED ? "aimed" : "rest", bo->V);
     fprintf(so, "  \"passes\": [");
     for (int q = 1; q <= vo->passes; q++)
     {
-        dyn_valid_opts_struct o;
-        dyn_valid_basins_pass_opts(&o, vo, q);
+        const char *meth = "";
+        long prec = 0, order = 0;
+        foilx_basins_cert_pass(&meth, &prec, &order, vo, q);
         fprintf(so, "%s{\"method\": \"%s\", \"prec\": %ld, \"order\": %ld, \"runs\": %ld}", q > 1 ? ", " : "",
-                dyn_valid_method_name(o.method), (long) o.prec, (long) o.order, B->nrun[q - 1]);
+                meth, prec, order, B->nrun[q - 1]);
     }
     fprintf(so, "],\n  \"pixels_in_domain\": %ld, \"certified_pixels\": %ld, \"certified_fraction\": %.6f,\n",
             B->ndomain, B->ncert, B->ndomain ? (double) B->ncert / B->ndomain : 1.0);
@@ -186,7 +165,7 @@ static void report_json(FILE *so, const foilx_params_t p, const dyn_valid_basins
     for (int f = 0; f < R->k; f++)
     {
         fprintf(so, f ? ", {\"reason\": " : "{\"reason\": ");
-        foilx_json_string(so, R->s[f]);
+        cli_json_string(so, R->s[f]);
         fprintf(so, ", \"pixels\": %ld}", R->n[f]);
     }
     fprintf(so, "],\n  \"floating_point\": {\"agree\": %ld, \"disagree\": %ld, \"certified_where_undecided\": %ld},\n",
@@ -197,7 +176,7 @@ static void report_json(FILE *so, const foilx_params_t p, const dyn_valid_basins
     for (int q = 0; q < 3; q++)
     {
         if (paths[q] && (q != 1 || strcmp(paths[q], "-")))
-            foilx_json_string(so, paths[q]);
+            cli_json_string(so, paths[q]);
         else
             fprintf(so, "null");
         fprintf(so, q == 0 ? ", \"csv\": " : q == 1 ? ", \"grid\": " : "}\n");
@@ -207,11 +186,10 @@ static void report_json(FILE *so, const foilx_params_t p, const dyn_valid_basins
 /* dyn_cli_write_group's writers */
 typedef struct
 {
-    const model_d_struct *M;
-    const foilx_params_struct *p;
-    const dyn_valid_basins_struct *B;
-    const dyn_basins_opts_struct *bo;
-    const dyn_basins_struct *H;
+    const foilx_params *p;
+    const foilx_basins_cert_struct *B;
+    const foilx_basins_opts_struct *bo;
+    const foilx_basins_struct *H;
     const char *hdr, *title;
 }
 certify_out_struct;
@@ -231,25 +209,32 @@ static void certify_write_grid(FILE *fp, void *data)
 static int certify_draw(const char *path, void *data, char *msg, size_t len)
 {
     certify_out_struct *w = data;
-    return draw(path, w->M, w->p, w->B, w->bo, w->title, msg, len);
+    return basins_figure_draw_certified(path, w->p, w->B, w->bo, w->title, msg, len);
 }
 
-int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M, const dyn_basins_t H,
-                       const dyn_basins_opts_t bo, double tmax, const char *fig, const char *csv, const char *grid,
+/* the progress bar (never cancels) */
+static int progress_bar(void *arg, const char *stage, long done, long total)
+{
+    dyn_cli_progress(arg, stage, done, total);
+    return 0;
+}
+
+int basins_certify_run(const cli_t c, const foilx_params *p, const foilx_basins_t H,
+                       const foilx_basins_opts_t bo, double tmax, const char *fig, const char *csv, const char *grid,
                        const char *title)
 {
-    dyn_valid_basins_opts_t vo;
+    foilx_basins_cert_opts_t vo;
     long passes;
-    const char *meth;
-    dyn_valid_basins_opts_init(vo);
+    const char *meth, *meth_def = "";
+    char msg[512];
+    foilx_basins_cert_opts_init(vo);
+    foilx_basins_cert_pass(&meth_def, NULL, NULL, vo, 1);
     if (!cli_long(&passes, c, "passes", vo->passes, 1, 4)
-        || !cli_choice(&meth, c, "valid-method", dyn_valid_method_name(vo->v.method), "direct|lohner"))
+        || !cli_choice(&meth, c, "valid-method", meth_def, "direct|lohner"))
         return 2;
     vo->passes = (int) passes;
-    vo->v.tmax = tmax;
-    dyn_valid_method_from_name(&vo->v.method, meth);  /* one of the choices */
-    if (vo->v.method == DYN_VALID_LOHNER)
-        vo->escalate = DYN_VALID_LOHNER;
+    vo->tmax = tmax;
+    vo->method = !strcmp(meth, "lohner") ? FOILX_VALID_LOHNER : FOILX_VALID_DIRECT;  /* one of the choices */
     if ((double) bo->nx * bo->ny > 4e5)
     {
         cli_error(c, "--certify on %d x %d pixels is too large (at most 400000 pixels: about 5 ms each per core)",
@@ -258,32 +243,37 @@ int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M,
     }
     dyn_cli_progress_struct prog;
     dyn_cli_progress_init(&prog);
-    dyn_basins_opts_struct bc = *bo;
-    bc.progress = cli_has(c, "no-progress") ? NULL : dyn_cli_progress;
-    bc.progress_data = &prog;
-    dyn_valid_basins_t B;
-    dyn_valid_basins_init(B);
-    int computed = dyn_valid_basins_compute(B, p, &bc, vo, H->label);
+    vo->progress = cli_has(c, "no-progress") ? NULL : progress_bar;
+    vo->progress_arg = &prog;
+    foilx_basins_cert_t B;
+    foilx_basins_cert_init(B);
+    foilx_status computed = foilx_basins_certify(B, p, bo, vo, H->label, msg, sizeof msg);
     dyn_cli_progress_end(&prog);
-    if (computed != 0)
+    if (computed != FOILX_OK && computed != FOILX_UNDECIDED)
     {
-        cli_error(c, "the certified computation failed (out of memory?)");
-        return 1;
+        if (computed == FOILX_ENOMEM)
+            cli_error(c, "the certified computation failed (out of memory?)");
+        else
+            cli_error(c, "the certified computation failed: %s", msg);
+        return computed == FOILX_EOPTION ? 2 : 1;
     }
     reasons_struct R;
     reasons_count(&R, B);
     char hdr[2048], ftitle[700];
+    const char *meth1 = "";
+    long prec1 = 0, order1 = 0;
+    foilx_basins_cert_pass(&meth1, &prec1, &order1, vo, 1);
     snprintf(hdr, sizeof hdr,
              "# foilx basins --certify: validated Taylor integration in Arb balls (pass 1: method %s, order %ld, %ld bits; "
              "%d passes); CERTIFIED labels unless undecided/failed\n"
              "# %s; grid %d x %d pixel centres over [%g, %g] x [%g, %g] (each the exact rational centre)\n"
              "# falls: contact time in [t_lo, t_hi]; escapes: t_lo = t_hi = time of the proven escape criterion "
              "(radius r_esc); undecided: t_hi = time reached; fp_label: floating-point (heuristic) label\n",
-             dyn_valid_method_name(vo->v.method), (long) vo->v.order, (long) vo->v.prec, vo->passes, title,
+             meth1, order1, prec1, vo->passes, title,
              bo->nx, bo->ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi);
     snprintf(ftitle, sizeof ftitle, "%s", title);
     int status = 1;
-    certify_out_struct bw = { M, p, B, bo, H, hdr, ftitle };
+    certify_out_struct bw = { p, B, bo, H, hdr, ftitle };
     const dyn_cli_writers w = { certify_write_csv, certify_write_grid, certify_draw, &bw };
     int ws = dyn_cli_write_group(c, fig, csv, grid, &w);
     if (ws != 0)
@@ -293,7 +283,7 @@ int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M,
     }
     FILE *so = (csv != NULL && !strcmp(csv, "-")) ? stderr : stdout;
     if (cli_has(c, "json"))
-        report_json(so, p, B, vo, bo, &R, fig, csv, grid);
+        report_json(so, c, p, B, vo, bo, &R, fig, csv, grid);
     else
     {
         report_text(so, B, vo, &R, hdr);
@@ -303,6 +293,6 @@ int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M,
     }
     status = B->ncert == B->ndomain ? 0 : 1;
 done:
-    dyn_valid_basins_clear(B);
+    foilx_basins_cert_clear(B);
     return status;
 }

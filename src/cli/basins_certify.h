@@ -1,11 +1,12 @@
-/* foilx basins --certify (the certified basins, dyn_valid_basins.h): its
+/* foilx basins --certify (the certified basins, foilx_basins_certify): its
    options (one line in cmd_basins' table) and its run, called by cmd_basins
-   after the floating-point grid, which it uses as the hint. */
+   after the floating-point grid, which it uses as the hint. Public types
+   only (a client of the public API). */
 #ifndef FOILX_BASINS_CERTIFY_H
 #define FOILX_BASINS_CERTIFY_H
 
-#include "cli.h"
-#include "dyn_basins.h"
+#include <foilx/foilx.h>
+#include "cli_opts.h"
 
 #define BASINS_CERTIFY_OPTS \
     { "certify", NULL, "certify every pixel by validated integration (notes/validated.md)" }, \
@@ -17,8 +18,8 @@
    undecided (outputs written) or a failure, 2 bad input. fig, csv, grid are
    the checked output paths (or NULL); title the figure's parameter line;
    tmax the time limit of every run (--tmax). */
-int basins_certify_run(const cli_t c, const foilx_params_t p, const model_d_t M, const dyn_basins_t H,
-                       const dyn_basins_opts_t bo, double tmax, const char *fig, const char *csv, const char *grid,
+int basins_certify_run(const cli_t c, const foilx_params *p, const foilx_basins_t H,
+                       const foilx_basins_opts_t bo, double tmax, const char *fig, const char *csv, const char *grid,
                        const char *title);
 
 #endif

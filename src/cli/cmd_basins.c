@@ -1,19 +1,19 @@
 /* foilx basins: basins of the sources on the plane of initial positions
-   (Figs. 5, 6): image, CSV and binary label grids with event times. */
+   (Figs. 5, 6): image, CSV and binary label grids with event times. A client
+   of the public API (foilx_basins_compute with its progress and runs hooks;
+   under mpirun and with --resume the runs go through par_runs). */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <foilx/foilx.h>
 #include "basins_certify.h"
-#include "cli.h"
+#include "basins_figure.h"
+#include "cli_client.h"
+#include "cli_opts.h"
 #include "commands.h"
-#include "dyn_basins.h"
-#include "dyn_cli.h"
-#include "dyn_crit.h"
-#include "fig.h"
-#include "figx_plot.h"
-#include "output.h"
+#include "dyn_cli_client.h"
 #include "par_run.h"
 #include "par_runs.h"
 
@@ -58,10 +58,10 @@ static const cli_opt opts[] = {
 
 static const char *label_name(int l)
 {
-    return l == DYN_LABEL_FORBIDDEN ? "in-disc" : dyn_outcome_name((dyn_outcome) l);
+    return l == FOILX_OUTCOME_FORBIDDEN ? "in-disc" : foilx_outcome_name((foilx_outcome) l);
 }
 
-static void write_csv(FILE *fp, const dyn_basins_t B, const dyn_basins_opts_t bo, const char *hdr)
+static void write_csv(FILE *fp, const foilx_basins_t B, const foilx_basins_opts_t bo, const char *hdr)
 {
     fprintf(fp, "%s", hdr);
     fprintf(fp, "i,j,x,y,label,t,integrated\n");
@@ -69,16 +69,16 @@ static void write_csv(FILE *fp, const dyn_basins_t B, const dyn_basins_opts_t bo
         for (int i = 0; i < B->nx; i++)
         {
             long k = (long) j * B->nx + i;
-            fprintf(fp, "%d,%d,%.10g,%.10g,%s,", i, j, dyn_basins_x(bo, i), dyn_basins_y(bo, j),
+            fprintf(fp, "%d,%d,%.10g,%.10g,%s,", i, j, foilx_basins_x(bo, i), foilx_basins_y(bo, j),
                     label_name(B->label[k]));
             if (isnan(B->time[k]))
-                fprintf(fp, ",%d\n", B->integrated[k]);
+                fprintf(fp, ",%d\n", B->how[k]);
             else
-                fprintf(fp, "%.9g,%d\n", B->time[k], B->integrated[k]);
+                fprintf(fp, "%.9g,%d\n", B->time[k], B->how[k]);
         }
 }
 
-static void write_grid(FILE *fp, const dyn_basins_t B, const dyn_basins_opts_t bo)
+static void write_grid(FILE *fp, const foilx_basins_t B, const foilx_basins_opts_t bo)
 {
     fprintf(fp, "FOILX-BASINS 1\n%d %d %.17g %.17g %.17g %.17g\n", B->nx, B->ny, bo->xlo, bo->xhi,
             bo->ylo, bo->yhi);
@@ -87,54 +87,12 @@ static void write_grid(FILE *fp, const dyn_basins_t B, const dyn_basins_opts_t b
     fwrite(B->time, sizeof(float), N, fp);
 }
 
-static int draw(const char *path, const model_d_t M, const foilx_params_t p, const dyn_basins_t B,
-                const dyn_basins_opts_t bo, const char *title, char *msg, size_t len)
-{
-    fig_t f;
-    int nx = B->nx, ny = B->ny;
-    if (figx_basins_open(f, path, B->label, nx, ny, bo->xlo, bo->xhi, bo->ylo, bo->yhi, msg, len) != 0)
-        return -1;
-    /* The curve separating the left and right basins (only without escapes,
-       as in Fig. 5): the 1/2-level of 0 (left) / 1 (right), discs taking the
-       label of their own source. */
-    if (B->count[DYN_ESCAPES] == 0 && nx >= 2 && ny >= 2)
-    {
-        figx_field_t F;
-        if (figx_field_init(F, nx, ny, dyn_basins_x(bo, 0), dyn_basins_x(bo, nx - 1),
-                            dyn_basins_y(bo, 0), dyn_basins_y(bo, ny - 1)) == 0)
-        {
-            for (int i = 0; i < nx; i++)
-                for (int j = 0; j < ny; j++)
-                {
-                    int l = B->label[(long) j * nx + i];
-                    F->z[i][j] = l == DYN_FALLS_LEFT ? 0 : l == DYN_FALLS_RIGHT ? 1
-                               : l == DYN_LABEL_FORBIDDEN ? (F->xg[i] < 0 ? 0 : 1) : 0.5;
-                }
-            PLFLT half = 0.5;
-            figx_contour(F, &half, 1, 1, 1, 2);
-            figx_field_clear(F);
-        }
-    }
-    int cert, nin = figx_basins_overlay(&cert, M, p, bo->xlo, bo->xhi, bo->ylo, bo->yhi, title);
-    const char *text[7] = { "falls onto the left source", "falls onto the right source", "escapes to infinity (white)",
-                            "undecided (time limit)", "contact circles (2.2)", "left/right boundary",
-                            cert ? "equilibria (certified)" : "equilibria (floating point)" };
-    const char kind[7] = { 'b', 'b', 'b', 'b', 'l', 'l', 's' };
-    const int col[7] = { 2, 4, 0, 8, 5, 1, 7 };
-    /* Only the entries that occur. */
-    const int show[7] = { B->count[0] != 0, B->count[1] != 0, B->count[2] != 0, B->count[3] != 0, 1,
-                          B->count[DYN_ESCAPES] == 0, nin != 0 };
-    figx_basins_legend(7, text, kind, col, show);
-    return figx_close(f, path, msg, len);
-}
-
 /* dyn_cli_write_group's writers */
 typedef struct
 {
-    const model_d_struct *M;
-    const foilx_params_struct *p;
-    const dyn_basins_struct *B;
-    const dyn_basins_opts_struct *bo;
+    const foilx_params *p;
+    const foilx_basins_struct *B;
+    const foilx_basins_opts_struct *bo;
     const char *hdr, *title;
 }
 basins_out_struct;
@@ -154,24 +112,29 @@ static void basins_write_grid(FILE *fp, void *data)
 static int basins_draw(const char *path, void *data, char *msg, size_t len)
 {
     basins_out_struct *w = data;
-    return draw(path, w->M, w->p, w->B, w->bo, w->title, msg, len);
+    return basins_figure_draw(path, w->p, w->B, w->bo, w->title, msg, len);
+}
+
+/* the progress bar (never cancels) */
+static int progress_bar(void *arg, const char *stage, long done, long total)
+{
+    dyn_cli_progress(arg, stage, done, total);
+    return 0;
 }
 
 static int basins_main(int argc, char **argv)
 {
     cli_t c;
-    foilx_params_t p;
-    dyn_opts_t o;
-    dyn_basins_opts_t bo;
+    foilx_params *p = NULL;
+    foilx_dyn_opts_t o;
+    foilx_basins_opts_t bo;
     long n, nx, ny, stride, halo;
     const char *init;
     int st = cli_parse(c, "basins", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
-    foilx_params_init(p);
-    dyn_opts_init(o);
-    dyn_basins_opts_init(bo);
-    if (!cli_params(p, c) || !dyn_cli_opts(o, c, 200)
+    foilx_basins_opts_init(bo);
+    if ((p = cli_params_new(c)) == NULL || !dyn_cli_opts_public(o, c, 200)
         || !cli_long(&n, c, "n", 200, 0, 100000)
         || !cli_long(&nx, c, "nx", n, 0, 100000) || !cli_long(&ny, c, "ny", n, 0, 100000)
         || !cli_long(&stride, c, "stride", 8, 1, 1024) || !cli_long(&halo, c, "halo", 1, 0, 1)
@@ -186,19 +149,19 @@ static int basins_main(int argc, char **argv)
     bo->ny = (int) ny;
     bo->stride = (int) stride;
     bo->halo = (int) halo;
-    bo->init = !strcmp(init, "aimed") ? DYN_INIT_AIMED : DYN_INIT_REST;
+    bo->start = !strcmp(init, "aimed") ? FOILX_START_AIMED : FOILX_START_AT_REST;
     if (cli_has(c, "no-symmetry"))
         bo->symmetry = 0;
     dyn_cli_progress_struct prog;
     dyn_cli_progress_init(&prog);
-    bo->progress = dyn_cli_progress;
-    bo->progress_data = &prog;
+    bo->progress = progress_bar;
+    bo->progress_arg = &prog;
     if (cli_has(c, "no-progress"))
         bo->progress = NULL;
     if (cli_has(c, "no-early"))
         bo->early = 0;
     char msg[512];
-    if (!dyn_basins_opts_validate(bo, msg, sizeof msg))
+    if (foilx_basins_opts_verify(msg, sizeof msg, bo) != FOILX_OK)
     {
         cli_error(c, "%s", msg);
         goto out;
@@ -214,13 +177,11 @@ static int basins_main(int argc, char **argv)
         if (!cli_outputs(c, 3, paths, what))
             goto out;
     }
-    model_d_t M;
-    model_d_init(M, p);
-    dyn_basins_t B;
-    dyn_basins_init(B);
+    foilx_basins_t B;
+    foilx_basins_init(B);
     /* mpirun: the trajectories of each level across the ranks (par_runs.h). */
     par_runs_struct pr;
-    par_runs_init(&pr, bo->progress, bo->progress_data, "basins");
+    par_runs_init(&pr);
     const char *resume = cli_str(c, "resume", NULL);
     if (par_size() > 1 && par_rank() != 0)
     {
@@ -236,26 +197,29 @@ static int basins_main(int argc, char **argv)
     if (par_size() > 1 || resume != NULL)
     {
         bo->runs = par_runs;
-        bo->runs_data = &pr;
+        bo->runs_arg = &pr;
     }
     status = 1;
-    int computed = dyn_basins_compute(B, M, o, bo);
+    foilx_status computed = foilx_basins_compute(B, p, o, bo, msg, sizeof msg);
     dyn_cli_progress_end(&prog);
-    if (computed != 0)
+    if (computed != FOILX_OK)
     {
-        cli_error(c, "the computation failed (out of memory?)");
-        goto out;
+        if (computed == FOILX_ENOMEM)
+            cli_error(c, "the computation failed (out of memory?)");
+        else
+            cli_error(c, "the computation failed: %s", msg);
+        goto done;
     }
     char hdr[2048], title[512];
-    if (bo->init == DYN_INIT_REST)
-        snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; p(0) = 0", cli_param_text(c, p, "a"),
-                 cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"));
+    if (bo->start == FOILX_START_AT_REST)
+        snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; p(0) = 0", cli_param_given(c, p, "a"),
+                 cli_param_given(c, p, "q1"), cli_param_given(c, p, "q2"), cli_param_given(c, p, "R"), cli_param_given(c, p, "rho"), cli_param_given(c, p, "m"));
     else
         snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; speed V=%g at the origin (2.5)",
-                 cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"), cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"), bo->V);
+                 cli_param_given(c, p, "a"), cli_param_given(c, p, "q1"), cli_param_given(c, p, "q2"), cli_param_given(c, p, "R"), cli_param_given(c, p, "rho"), cli_param_given(c, p, "m"), bo->V);
     if (cli_has(c, "certify"))
     {
-        status = basins_certify_run(c, p, M, B, bo, o->tmax, fig, csv, grid, title);
+        status = basins_certify_run(c, p, B, bo, o->tmax, fig, csv, grid, title);
         goto done;
     }
     snprintf(hdr, sizeof hdr,
@@ -264,10 +228,10 @@ static int basins_main(int argc, char **argv)
              "# t: event time where integrated (integrated = 1: contact at d = R(1+gap), escape, or tmax);\n"
              "# integrated = 2: the fall was decided on entering a proven capture annulus and t is a proven\n"
              "# upper bound of the contact time; empty t where the label was inferred by refinement (integrated = 0)\n",
-             o->stepper, o->epsabs, o->epsrel, o->tmax, o->contact_gap, title, bo->nx, bo->ny,
+             o->method, o->epsabs, o->epsrel, o->tmax, o->contact_gap, title, bo->nx, bo->ny,
              bo->xlo, bo->xhi, bo->ylo, bo->yhi, bo->stride, bo->halo);
     /* The figure, the CSV and the grid land together or not at all. */
-    basins_out_struct bw = { M, p, B, bo, hdr, title };
+    basins_out_struct bw = { p, B, bo, hdr, title };
     const dyn_cli_writers wr = { basins_write_csv, basins_write_grid, basins_draw, &bw };
     int ws = dyn_cli_write_group(c, fig, csv, grid, &wr);
     if (ws != 0)
@@ -285,10 +249,10 @@ static int basins_main(int argc, char **argv)
     fprintf(so, "largest relative energy drift: %.3e (runs decided early: up to the decision)\n", B->max_drift);
     if (bo->early)
     {
-        fprintf(so, "capture annuli (proven in ball arithmetic for E <= %.6g): ", B->early.E_max);
+        fprintf(so, "capture annuli (proven in ball arithmetic for E <= %.6g): ", B->early_E_max);
         for (int k = 0; k < 2; k++)
-            if (B->early.ok[k])
-                fprintf(so, "%s source R(1+gap) <= d <= R + %g; ", k ? "right" : "left", B->early.w[k]);
+            if (B->early_ok[k])
+                fprintf(so, "%s source R(1+gap) <= d <= R + %g; ", k ? "right" : "left", B->early_w[k]);
             else
                 fprintf(so, "%s source none; ", k ? "right" : "left");
         fprintf(so, "%ld trajectories decided early\n", B->nearly);
@@ -301,9 +265,9 @@ static int basins_main(int argc, char **argv)
     status = 0;
 done:
     par_runs_clear(&pr);
-    dyn_basins_clear(B);
+    foilx_basins_clear(B);
 out:
-    foilx_params_clear(p);
+    foilx_params_free(p);
     return status;
 }
 

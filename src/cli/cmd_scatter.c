@@ -1,20 +1,21 @@
-/* foilx scatter: scattering angle theta(b0) and deviation b1(b0) (Figs. 7, 8). */
+/* foilx scatter: scattering angle theta(b0) and deviation b1(b0) (Figs. 7, 8).
+   A client of the public API (foilx_scatter_compute with its progress and
+   runs hooks; under mpirun and with --resume the runs go through par_runs). */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "cli.h"
+#include <foilx/foilx.h>
+#include "cli_client.h"
+#include "cli_opts.h"
 #include "commands.h"
-#include "dyn_cli.h"
-#include "dyn_scatter.h"
-#include "fig.h"
-#include "figx_plot.h"
-#include "output.h"
+#include "dyn_cli_client.h"
 #include "par_run.h"
 #include "par_runs.h"
+#include "scatter_figure.h"
 
-#define MAX_E 8
+#define MAX_E SCATTER_MAX_E
 
 static const char usage_text[] =
     "Usage: foilx scatter [--E E1,E2,...] [--b0 LO:HI] [--n N] [--y0 Y0] [--out FIG] [--out-b1 FIG]\n"
@@ -45,132 +46,38 @@ static const cli_opt opts[] = {
     { NULL, NULL, NULL }
 };
 
-static const int line_col[MAX_E] = { 1, 6, 5, 7, 8, 2, 3, 1 };
-static const int line_sty[MAX_E] = { 1, 2, 3, 4, 5, 6, 7, 8 };
-
-static int draw(const char *path, int which, int nE, const double *E, dyn_scatter_struct *S,
-                const dyn_scatter_opts_t so, const char *title, char *msg, size_t len)
+/* the progress bar (never cancels) */
+static int progress_bar(void *arg, const char *stage, long done, long total)
 {
-    fig_t f;
-    double lo = INFINITY, hi = -INFINITY;
-    for (int e = 0; e < nE; e++)
-        for (long k = 0; k < S[e].n; k++)
-        {
-            double v = which == 0 ? S[e].theta[k] : S[e].b1[k];
-            if (isfinite(v))
-            {
-                lo = fmin(lo, v);
-                hi = fmax(hi, v);
-            }
-        }
-    if (!(hi > lo))
-    {
-        lo = -1;
-        hi = 1;
-    }
-    double pad = 0.05 * (hi - lo);
-    lo -= pad;
-    hi += pad;
-    if (fig_open(f, path, FIG_COLUMN_WIDTH, FIG_COLUMN_HEIGHT, msg, len) != 0)
-        return -1;
-    plschr(0, 0.8);
-    figx_frame(so->blo, so->bhi, lo, hi, 0, 0.30);  /* the legend below: no curve hidden */
-    pllab("impact parameter b#d0#u [L]", which == 0 ? "scattering angle #gh [rad]" : "deviation b#d1#u [L]", "");
-    plmtex("t", 1.0, 0.5, 0.5, title);
-    char lab[MAX_E][64];
-    const char *text[MAX_E + 1];
-    char kind[MAX_E + 1];
-    int col[MAX_E + 1], sty[MAX_E + 1];
-    PLFLT *x = malloc(S[0].n * sizeof(PLFLT)), *y = malloc(S[0].n * sizeof(PLFLT));
-    for (int e = 0; e < nE && x && y; e++)
-    {
-        /* Draw each run of escaping b0 as one polyline: the curve breaks
-           where the trajectories fall. */
-        plcol0(line_col[e]);
-        pllsty(line_sty[e] > 8 ? 1 : line_sty[e]);
-        plwidth(1.5);
-        long m = 0;
-        for (long k = 0; k <= S[e].n; k++)
-        {
-            double v = k < S[e].n ? (which == 0 ? S[e].theta[k] : S[e].b1[k]) : NAN;
-            /* theta jumps by 2 pi through back-scattering: break there too. */
-            if (isfinite(v) && m > 0 && which == 0 && fabs(v - y[m - 1]) > M_PI)
-            {
-                plline(m, x, y);
-                m = 0;
-            }
-            if (isfinite(v))
-            {
-                x[m] = S[e].b0[k];
-                y[m] = v;
-                m++;
-            }
-            else
-            {
-                if (m > 1)
-                    plline(m, x, y);
-                m = 0;
-            }
-        }
-        pllsty(1);
-        /* Dotted lines bounding the b0 ranges that fall onto a singularity. */
-        long rg[256];
-        long nr = dyn_scatter_fall_ranges(rg, 128, S + e);
-        pllsty(3);
-        plwidth(0.8);
-        for (long r = 0; r < nr && r < 128; r++)
-            for (int side = 0; side < 2; side++)
-            {
-                long k = rg[2 * r + side];
-                long kn = side == 0 ? k - 1 : k + 1;
-                double b = (kn >= 0 && kn < S[e].n) ? 0.5 * (S[e].b0[k] + S[e].b0[kn]) : S[e].b0[k];
-                PLFLT bx[2] = { b, b }, by[2] = { lo, hi };
-                plline(2, bx, by);
-            }
-        pllsty(1);
-        plwidth(1);
-        snprintf(lab[e], sizeof lab[e], "E = %g", E[e]);
-        text[e] = lab[e];
-        kind[e] = 'l';
-        col[e] = line_col[e];
-        sty[e] = line_sty[e];
-    }
-    free(x);
-    free(y);
-    text[nE] = "bounds of falling b#d0#u ranges (colour of E)";
-    kind[nE] = 'l';
-    col[nE] = 3;
-    sty[nE] = 3;
-    /* Below the axis label: placed from a viewport reaching lower. */
-    plvpor(0.11, 0.96, 0.24, 0.92);
-    figx_legend_below(nE + 1, text, kind, col, sty, 2);
-    return figx_close(f, path, msg, len);
+    dyn_cli_progress(arg, stage, done, total);
+    return 0;
 }
 
 static int scatter_main(int argc, char **argv)
 {
     cli_t c;
-    foilx_params_t p;
-    dyn_opts_t o;
-    dyn_scatter_opts_t so;
+    foilx_params *p = NULL;
+    foilx_dyn_opts_t o;
+    foilx_scatter_opts_t so;
     fmpq_t lo, hi, q;
     long n;
     double E[MAX_E];
     int nE = 0;
-    dyn_scatter_struct S[MAX_E];
+    foilx_scatter_struct S[MAX_E];
     dyn_cli_progress_struct prog;
     par_runs_struct pr;
     int st = cli_parse(c, "scatter", usage_text, opts, argc, argv), status = 2;
     if (st)
         return st == 1 ? 0 : st;
-    par_runs_init(&pr, NULL, NULL, "scatter");
+    par_runs_init(&pr);
     memset(S, 0, sizeof S);
-    foilx_params_init(p);
     fmpq_init(lo); fmpq_init(hi); fmpq_init(q);
-    dyn_opts_init(o);
-    o->r_far = 300;
-    dyn_scatter_opts_init(so);
-    if (!cli_params(p, c) || !dyn_cli_opts(o, c, 2000) || !cli_long(&n, c, "n", 1201, 0, 100000000)
+    foilx_scatter_opts_init(so);
+    if ((p = cli_params_new(c)) == NULL || !dyn_cli_opts_public(o, c, 2000))
+        goto out;
+    if (!cli_has(c, "r-far"))
+        o->r_far = 300;   /* scatter's default escape radius */
+    if (!cli_long(&n, c, "n", 1201, 0, 100000000)
         || !cli_range(lo, hi, c, "b0", "-6:6") || !dyn_cli_number(&so->y0, c, "y0", "-30"))
         goto out;
     if (!cli_q_double(&so->blo, c, "b0", cli_str(c, "b0", "-6:6"), lo)
@@ -178,8 +85,8 @@ static int scatter_main(int argc, char **argv)
         goto out;
     so->n = n;
     dyn_cli_progress_init(&prog);
-    so->progress = dyn_cli_progress;
-    so->progress_data = &prog;
+    so->progress = progress_bar;
+    so->progress_arg = &prog;
     if (cli_has(c, "no-progress"))
         so->progress = NULL;
     if (cli_has(c, "no-early"))
@@ -212,17 +119,17 @@ static int scatter_main(int argc, char **argv)
     }
     char msg[512];
     so->E = E[0];
-    if (!dyn_scatter_opts_validate(so, msg, sizeof msg))
+    if (foilx_scatter_opts_verify(msg, sizeof msg, so) != FOILX_OK)
     {
         cli_error(c, "%s", msg);
         goto out;
     }
     const char *fig = cli_str(c, "out", NULL), *fig1 = cli_str(c, "out-b1", NULL);
     char csvbuf[4096];
-    if ((fig && !fig_device_for_path(fig)) || (fig1 && !fig_device_for_path(fig1)))
+    if ((fig && !scatter_figure_format_ok(fig)) || (fig1 && !scatter_figure_format_ok(fig1)))
     {
         cli_error(c, "'%s': unsupported figure format (use .png, .svg or .pdf)",
-                  cli_show(fig && !fig_device_for_path(fig) ? fig : fig1));
+                  cli_show(fig && !scatter_figure_format_ok(fig) ? fig : fig1));
         goto out;
     }
     const char *csv = dyn_cli_csv(csvbuf, sizeof csvbuf, c, fig ? fig : fig1);
@@ -232,21 +139,17 @@ static int scatter_main(int argc, char **argv)
         if (!cli_outputs(c, 3, paths, what))
             goto out;
     }
-    model_d_t M;
-    model_d_init(M, p);
     for (long k = 0; k < so->n; k++)
     {
         double b = so->n == 1 ? so->blo : so->blo + (so->bhi - so->blo) * k / (so->n - 1), s0[4];
         for (int e = 0; e < nE; e++)
-            if (dyn_scatter_initial(s0, M, E[e], b, so->y0) != 0)
+            if (foilx_scatter_start(s0, p, E[e], b, so->y0) != FOILX_OK)
             {
                 cli_error(c, "start (b0, y0) = (%g, %g) is inside a contact disc or has U >= E = %g", b, so->y0, E[e]);
                 goto out;
             }
     }
     /* mpirun: the runs across the ranks (par_runs.h). */
-    pr.progress = so->progress;
-    pr.progress_data = so->progress_data;
     const char *resume = cli_str(c, "resume", NULL);
     if (par_size() > 1 && par_rank() != 0)
     {
@@ -262,7 +165,7 @@ static int scatter_main(int argc, char **argv)
     if (par_size() > 1 || resume != NULL)
     {
         so->runs = par_runs;
-        so->runs_data = &pr;
+        so->runs_arg = &pr;
     }
     status = 1;
     double total = 0;
@@ -270,28 +173,28 @@ static int scatter_main(int argc, char **argv)
     for (int e = 0; e < nE; e++)
     {
         so->E = E[e];
-        dyn_scatter_init(S + e);
-        int computed = dyn_scatter_compute(S + e, M, o, so);
+        foilx_scatter_init(S + e);
+        foilx_status computed = foilx_scatter_compute(S + e, p, o, so, msg, sizeof msg);
         dyn_cli_progress_end(&prog);
-        if (computed != 0)
+        if (computed != FOILX_OK)
         {
-            cli_error(c, "the computation failed for E = %g", E[e]);
+            cli_error(c, "the computation failed for E = %g: %s", E[e], msg);
             goto out;
         }
         total += S[e].seconds;
         steps += S[e].nsteps;
     }
     char title[512];
-    snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; y0=%g", cli_param_text(c, p, "a"), cli_param_text(c, p, "q1"),
-             cli_param_text(c, p, "q2"), cli_param_text(c, p, "R"), cli_param_text(c, p, "rho"), cli_param_text(c, p, "m"), so->y0);
-    foilx_outfile_t oc;
+    snprintf(title, sizeof title, "a=%s q1=%s q2=%s R=%s rho=%s m=%s; y0=%g", cli_param_given(c, p, "a"), cli_param_given(c, p, "q1"),
+             cli_param_given(c, p, "q2"), cli_param_given(c, p, "R"), cli_param_given(c, p, "rho"), cli_param_given(c, p, "m"), so->y0);
+    cli_out *oc = NULL;
     FILE *fc = NULL;
     /* The figures and the CSV land together or not at all. */
-    foilx_outfile_group_begin();
-    if (csv && (fc = foilx_outfile_open(oc, csv)) == NULL)
+    cli_out_group_begin();
+    if (csv && (fc = cli_out_open(&oc, csv)) == NULL)
     {
         cli_error(c, "%s: cannot be written (%s)", cli_show(csv), strerror(errno));
-        foilx_outfile_group_end(0);
+        cli_out_group_end(0);
         status = 2;
         goto out;
     }
@@ -300,12 +203,12 @@ static int scatter_main(int argc, char **argv)
         fprintf(fc, "# foilx scatter (heuristic integration: GSL %s, epsabs %g, epsrel %g, tmax %g, r_far %g); %s\n"
                     "# theta = atan2(-xdot, ydot) at escape; b1 = (x ydot - y xdot)/|v| (signed); empty when the run falls\n"
                     "# t: escape or contact time; for falls decided early by a proven capture annulus, a proven upper bound\n",
-                o->stepper, o->epsabs, o->epsrel, o->tmax, o->r_far, title);
+                o->method, o->epsabs, o->epsrel, o->tmax, o->r_far, title);
         fprintf(fc, "E,b0,outcome,theta,b1,t,drift\n");
         for (int e = 0; e < nE; e++)
             for (long k = 0; k < S[e].n; k++)
             {
-                fprintf(fc, "%.10g,%.12g,%s,", E[e], S[e].b0[k], dyn_outcome_name((dyn_outcome) S[e].outcome[k]));
+                fprintf(fc, "%.10g,%.12g,%s,", E[e], S[e].b0[k], foilx_outcome_name((foilx_outcome) S[e].outcome[k]));
                 if (isfinite(S[e].theta[k]))
                     fprintf(fc, "%.12g,%.12g,", S[e].theta[k], S[e].b1[k]);
                 else
@@ -313,35 +216,35 @@ static int scatter_main(int argc, char **argv)
                 fprintf(fc, "%.10g,%.3e\n", S[e].t[k], S[e].drift[k]);
             }
     }
-    if ((fig && draw(fig, 0, nE, E, S, so, title, msg, sizeof msg) != 0)
-        || (fig1 && draw(fig1, 1, nE, E, S, so, title, msg, sizeof msg) != 0))
+    if ((fig && scatter_figure_draw(fig, 0, nE, E, S, so->blo, so->bhi, title, msg, sizeof msg) != 0)
+        || (fig1 && scatter_figure_draw(fig1, 1, nE, E, S, so->blo, so->bhi, title, msg, sizeof msg) != 0))
     {
-        if (fc) foilx_outfile_abort(oc);
-        foilx_outfile_group_end(0);
+        if (fc) cli_out_abort(oc);
+        cli_out_group_end(0);
         cli_error(c, "%s", msg);
         goto out;
     }
-    if (fc && foilx_outfile_commit(oc) != 0)
+    if (fc && cli_out_commit(oc) != 0)
     {
-        foilx_outfile_group_end(0);
+        cli_out_group_end(0);
         cli_write_error(c, csv);
         goto out;
     }
-    if (foilx_outfile_group_end(1) != 0)
+    if (cli_out_group_end(1) != 0)
     {
         cli_write_error(c, fig ? fig : fig1 ? fig1 : csv);
         goto out;
     }
     FILE *out = (csv && !strcmp(csv, "-")) ? stderr : stdout;
     fprintf(out, "# foilx scatter: %s (exact rationals, rounded to double); heuristic GSL %s, epsabs %g, epsrel %g\n",
-            title, o->stepper, o->epsabs, o->epsrel);
+            title, o->method, o->epsabs, o->epsrel);
     for (int e = 0; e < nE; e++)
     {
-        long rg[64], nr = dyn_scatter_fall_ranges(rg, 32, S + e), nf = 0, nu = 0;
+        long rg[64], nr = foilx_scatter_fall_ranges(rg, 32, S + e), nf = 0, nu = 0;
         for (long k = 0; k < S[e].n; k++)
         {
-            nf += S[e].outcome[k] == DYN_FALLS_LEFT || S[e].outcome[k] == DYN_FALLS_RIGHT;
-            nu += S[e].outcome[k] >= DYN_UNDECIDED;
+            nf += S[e].outcome[k] == FOILX_OUTCOME_FALLS_LEFT || S[e].outcome[k] == FOILX_OUTCOME_FALLS_RIGHT;
+            nu += S[e].outcome[k] >= FOILX_OUTCOME_UNDECIDED;
         }
         fprintf(out, "E = %g: %ld runs, %ld fall (%ld decided early), %ld undecided/failed, max drift %.2e; b0 ranges that fall:",
                 E[e], S[e].n, nf, S[e].nearly, nu, S[e].max_drift);
@@ -350,8 +253,8 @@ static int scatter_main(int argc, char **argv)
             int l = 0, rr = 0;
             for (long k = rg[2 * r]; k <= rg[2 * r + 1]; k++)
             {
-                l |= S[e].outcome[k] == DYN_FALLS_LEFT;
-                rr |= S[e].outcome[k] == DYN_FALLS_RIGHT;
+                l |= S[e].outcome[k] == FOILX_OUTCOME_FALLS_LEFT;
+                rr |= S[e].outcome[k] == FOILX_OUTCOME_FALLS_RIGHT;
             }
             fprintf(out, " [%.6g, %.6g] (%s)", S[e].b0[rg[2 * r]], S[e].b0[rg[2 * r + 1]],
                     l && rr ? "left and right" : l ? "falls-left" : "falls-right");
@@ -371,8 +274,8 @@ static int scatter_main(int argc, char **argv)
 out:
     par_runs_clear(&pr);
     for (int e = 0; e < nE; e++)
-        dyn_scatter_clear(S + e);
-    foilx_params_clear(p);
+        foilx_scatter_clear(S + e);
+    foilx_params_free(p);
     fmpq_clear(lo); fmpq_clear(hi); fmpq_clear(q);
     return status;
 }

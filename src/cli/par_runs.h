@@ -1,22 +1,21 @@
-/* Trajectories across MPI ranks: a dyn_runs_fn (dyn_runs.h) that cuts a
-   batch of runs into small chunks and hands them out through the work queue
-   of par_run.h (dynamic load balancing: runs near basin boundaries cost
-   100x the others). A chunk's payload carries everything a rank needs (the
-   model, the integrator options, the proven capture annuli and the initial
-   states), so the other ranks only serve (par_runs_serve). The results are
-   copied bit for bit: the labels, times and sums are those of one process. */
+/* Trajectories across MPI ranks: a foilx_runs_fn (the runs hook of the
+   public basins and scattering computations, <foilx/foilx_dynamics.h>) that
+   cuts each batch into small index slices and hands them out through the
+   work queue of par_run.h (dynamic load balancing: runs near basin
+   boundaries cost 100x the others). A slice's payload
+   (foilx_runs_batch_pack) carries everything a rank needs, so the other
+   ranks only serve (par_runs_serve, through foilx_runs_compute_packed). The
+   results are stored bit for bit: the labels, times and sums are those of
+   one process. In public types only (a client of the public API). */
 #ifndef FOILX_PAR_RUNS_H
 #define FOILX_PAR_RUNS_H
 
 #include <stdio.h>
-#include "dyn_runs.h"
+#include <foilx/foilx.h>
 
 typedef struct
 {
-    dyn_progress_fn progress;   /* called with the runs done (may be NULL) */
-    void *progress_data;
-    const char *stage;
-    long chunk;                 /* runs per chunk; 0: from the batch size and the ranks */
+    long chunk;                 /* runs per chunk; 0: from the batch size */
     /* Checkpoint (par_runs_resume): completed chunks are appended to ck and
        chunks found in the table are not recomputed. */
     FILE *ck;
@@ -27,7 +26,7 @@ typedef struct
 }
 par_runs_struct;
 
-void par_runs_init(par_runs_struct *P, dyn_progress_fn progress, void *progress_data, const char *stage);
+void par_runs_init(par_runs_struct *P);
 void par_runs_clear(par_runs_struct *P);
 
 /* --resume FILE: reads the chunks of FILE (a new file is created with its
@@ -39,9 +38,9 @@ int par_runs_resume(par_runs_struct *P, const char *path, char *msg, size_t len)
 /* With a checkpoint, one line on fp: the chunks taken from it. */
 void par_runs_report(FILE *fp, const par_runs_struct *P, const char *path);
 
-/* The dyn_runs_fn; data is a par_runs_struct. */
-int par_runs(void *data, dyn_result_struct *res, const model_d_struct *M, const dyn_opts_struct *o,
-             const double *s, long n);
+/* The foilx_runs_fn; arg is a par_runs_struct. 0, or -1 (a chunk failed,
+   the checkpoint could not be written, or progress cancelled). */
+int par_runs(void *arg, foilx_runs_batch *batch);
 /* Ranks other than 0: serve chunks until rank 0 stops. */
 int par_runs_serve(void);
 

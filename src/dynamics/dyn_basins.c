@@ -111,16 +111,17 @@ static int nodelist_push(nodelist *L, int i, int j)
     return 0;
 }
 
-static void progress(const dyn_basins_opts_struct *bo, long done, long total, int level)
+/* nonzero: stop */
+static int progress(const dyn_basins_opts_struct *bo, long done, long total, int level)
 {
     char stage[40];
     snprintf(stage, sizeof stage, "basins, stride %d", level);
-    bo->progress(bo->progress_data, stage, done, total);
+    return bo->progress(bo->progress_data, stage, done, total);
 }
 
 /* The nodes of one level through bo->runs: the same labels, times and sums
    as the loop of dyn_basins_compute (each from dyn_integrator_run alone). */
-static int runs_level(dyn_basins_t B, const nodelist *L, const model_d_t M, const dyn_opts_struct *ow,
+static int runs_level(dyn_basins_t B, const nodelist *L, int level, const model_d_t M, const dyn_opts_struct *ow,
                       const dyn_basins_opts_struct *bo, long *ntraj, long *nsteps, long *nearly,
                       double *max_drift)
 {
@@ -132,8 +133,13 @@ static int runs_level(dyn_basins_t B, const nodelist *L, const model_d_t M, cons
     int st = s == NULL || res == NULL ? -1 : 0;
     for (long q = 0; q < n && st == 0; q++)
         dyn_basins_initial(s + 4 * q, M, bo, L->i[q], L->j[q]);
+    /* the level starts (progress gets its stage; then it is runs' job) */
+    if (st == 0 && bo->progress && progress(bo, 0, n, level) != 0)
+        st = -2;
     if (st == 0)
         st = bo->runs(bo->runs_data, res, M, ow, s, n);
+    if (st != 0 && st != -2)
+        st = -1;
     for (long q = 0; q < n && st == 0; q++)
     {
         long k = (long) L->j[q] * bo->nx + L->i[q];
@@ -295,10 +301,10 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
         long n = L.n;
         if (bo->runs != NULL)
         {
-            if (runs_level(B, &L, M, &ow, bo, &ntraj, &nsteps, &nearly, &max_drift) != 0)
-                status = -1;
+            status = runs_level(B, &L, s, M, &ow, bo, &ntraj, &nsteps, &nearly, &max_drift);
             continue;
         }
+        int stop = 0;
 #pragma omp parallel for schedule(dynamic, 8) reduction(+:ntraj, nsteps, nearly) reduction(max:max_drift)
         for (long q = 0; q < n; q++)
         {
@@ -308,6 +314,11 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
 #endif
             double s0[4];
             dyn_result_t r;
+            int stopped;
+#pragma omp atomic read
+            stopped = stop;
+            if (stopped)
+                continue;
             int i = L.i[q], j = L.j[q];
             long k = (long) j * nx + i;
             dyn_basins_initial(s0, M, bo, i, j);
@@ -325,12 +336,15 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
                 long d;
 #pragma omp atomic capture
                 d = ++done;
-                if (tid == 0 && (d & 63) == 0)
-                    progress(bo, q, n, s);
+                if (tid == 0 && (d & 63) == 0 && progress(bo, d, n, s) != 0)
+                {
+#pragma omp atomic write
+                    stop = 1;
+                }
             }
         }
-        if (bo->progress)
-            progress(bo, n, n, s);
+        if (stop || (bo->progress && progress(bo, n, n, s) != 0))
+            status = -2;
     }
     for (int t = 0; t < nthreads; t++)
         dyn_integrator_clear(I + t);
@@ -340,7 +354,7 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
     if (status != 0)
     {
         dyn_basins_clear(B);
-        return -1;
+        return status == -2 ? -2 : -1;
     }
     /* Mirror the computed columns (x -> -x, left <-> right), then the rows. */
     if (xsym)

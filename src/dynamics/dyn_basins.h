@@ -39,6 +39,11 @@ enum { DYN_LABEL_FORBIDDEN = 5, DYN_LABEL_UNKNOWN = 255 };
 
 typedef enum { DYN_INIT_REST = 0, DYN_INIT_AIMED = 1 } dyn_init_kind;
 
+/* A progress report from the calling thread (done increasing within a
+   stage); a nonzero return stops the computation (dyn_basins_compute then
+   returns -2 after the runs in flight, with B cleared). */
+typedef int (*dyn_basins_progress_fn)(void *data, const char *stage, long done, long total);
+
 typedef struct
 {
     int nx, ny;
@@ -49,7 +54,7 @@ typedef struct
     int halo;             /* 0 or 1 (default 1), see above */
     int symmetry;         /* use y -> -y when the grid is symmetric (default 1) */
     int early;            /* early classification by capture annuli (default 1) */
-    dyn_progress_fn progress;   /* progress report (default NULL: none) */
+    dyn_basins_progress_fn progress;   /* progress report (default NULL: none); nonzero stops */
     void *progress_data;
     dyn_runs_fn runs;     /* where each level's trajectories run (default NULL: here, OpenMP;
                              the labels are the same, dyn_runs.h; progress is then runs' job) */
@@ -92,8 +97,9 @@ void dyn_basins_initial(double *s, const model_d_t M, const dyn_basins_opts_t bo
 void dyn_basins_init(dyn_basins_t B);
 void dyn_basins_clear(dyn_basins_t B);
 
-/* Returns 0, or -1 for invalid options / allocation failure. Parallel over
-   initial conditions with OpenMP. */
+/* Returns 0, -1 for invalid options / allocation failure (or runs failed),
+   -2 when progress (or runs, returning -2) stopped it; B is cleared unless 0.
+   Parallel over initial conditions with OpenMP. */
 int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
                        const dyn_basins_opts_t bo);
 

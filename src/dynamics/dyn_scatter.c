@@ -92,8 +92,12 @@ static int runs_elsewhere(dyn_scatter_t S, const model_d_t M, const dyn_opts_str
     int st = s == NULL || res == NULL ? -1 : 0;
     for (long k = 0; k < n && st == 0; k++)
         dyn_scatter_initial(s + 4 * k, M, so->E, S->b0[k], so->y0);
+    if (st == 0 && so->progress && so->progress(so->progress_data, "scatter", 0, n) != 0)
+        st = -2;
     if (st == 0)
         st = so->runs(so->runs_data, res, M, ow, s, n);
+    if (st != 0 && st != -2)
+        st = -1;
     for (long k = 0; k < n && st == 0; k++)
     {
         store_run(S, k, res + k);
@@ -154,13 +158,14 @@ int dyn_scatter_compute(dyn_scatter_t S, const model_d_t M, const dyn_opts_t o,
     }
     long nsteps = 0, done = 0, nearly = 0;
     double max_drift = 0;
-    int bad = 0;
+    int bad = 0, stop = 0;
     if (so->runs != NULL)
     {
-        if (runs_elsewhere(S, M, &ow, so) != 0)
+        int st = runs_elsewhere(S, M, &ow, so);
+        if (st != 0)
         {
             dyn_scatter_clear(S);
-            return -1;
+            return st;
         }
         S->seconds = foilx_wall_seconds() - t0;
         return 0;
@@ -179,7 +184,10 @@ int dyn_scatter_compute(dyn_scatter_t S, const model_d_t M, const dyn_opts_t o,
         {
             double s[4];
             dyn_result_t r;
-            if (bad)
+            int stopped;
+#pragma omp atomic read
+            stopped = stop;
+            if (bad || stopped)
                 continue;
             dyn_scatter_initial(s, M, so->E, S->b0[k], so->y0);
             dyn_integrator_run(r, I, s, NULL, NULL);
@@ -203,19 +211,22 @@ int dyn_scatter_compute(dyn_scatter_t S, const model_d_t M, const dyn_opts_t o,
                 long d;
 #pragma omp atomic capture
                 d = ++done;
-                if (tid == 0 && (d & 255) == 0)
-                    so->progress(so->progress_data, "scatter", d, n);
+                if (tid == 0 && (d & 255) == 0 && so->progress(so->progress_data, "scatter", d, n) != 0)
+                {
+#pragma omp atomic write
+                    stop = 1;
+                }
             }
         }
         if (I->drv != NULL)
             dyn_integrator_clear(I);
     }
-    if (so->progress)
-        so->progress(so->progress_data, "scatter", n, n);
-    if (bad)
+    if (!bad && !stop && so->progress && so->progress(so->progress_data, "scatter", n, n) != 0)
+        stop = 1;
+    if (bad || stop)
     {
         dyn_scatter_clear(S);
-        return -1;
+        return bad ? -1 : -2;
     }
     S->nsteps = nsteps;
     S->nearly = nearly;

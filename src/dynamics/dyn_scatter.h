@@ -20,13 +20,16 @@
 extern "C" {
 #endif
 
+/* As dyn_basins_progress_fn: a nonzero return stops (-2). */
+typedef int (*dyn_scatter_progress_fn)(void *data, const char *stage, long done, long total);
+
 typedef struct
 {
     double E;          /* energy (> U(b0, y0) for every b0) */
     double y0;         /* start line (default -30) */
     double blo, bhi;   /* impact parameters b0_k = blo + k (bhi - blo)/(n - 1) */
     long n;
-    dyn_progress_fn progress;   /* progress report (default NULL: none) */
+    dyn_scatter_progress_fn progress;   /* progress report (default NULL: none); nonzero stops */
     void *progress_data;
     int early;         /* decide falls early by proven capture annuli (default 1) */
     dyn_runs_fn runs;  /* where the runs are computed (default NULL: here, OpenMP; the
@@ -61,7 +64,8 @@ void dyn_scatter_clear(dyn_scatter_t S);
    E <= U(b0, y0) or (b0, y0) is not in the domain. */
 int dyn_scatter_initial(double *s, const model_d_t M, double E, double b0, double y0);
 
-/* Returns 0, or -1 (invalid options, E too low, allocation). OpenMP. */
+/* Returns 0, -1 (invalid options, E too low, allocation, runs failed) or
+   -2 (stopped by progress, or by runs returning -2); S cleared unless 0. OpenMP. */
 int dyn_scatter_compute(dyn_scatter_t S, const model_d_t M, const dyn_opts_t o,
                         const dyn_scatter_opts_t so);
 

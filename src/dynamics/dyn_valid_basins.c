@@ -265,7 +265,8 @@ int dyn_valid_basins_compute(dyn_valid_basins_t B, const foilx_params_t p, const
         for (int i = i0; i < nx; i++)
             todo[ntodo++] = (long) j * nx + i;
     long done = 0;
-    for (int pass = 1; pass <= vo->passes && ntodo > 0; pass++)
+    int stop = 0;   /* progress returned nonzero: -2, B cleared */
+    for (int pass = 1; pass <= vo->passes && ntodo > 0 && !stop; pass++)
     {
         dyn_valid_opts_struct o;
         dyn_valid_basins_pass_opts(&o, vo, pass);
@@ -276,6 +277,11 @@ int dyn_valid_basins_compute(dyn_valid_basins_t B, const foilx_params_t p, const
 #pragma omp parallel for schedule(dynamic, 2)
         for (long q = 0; q < ntodo; q++)
         {
+            int stopped;
+#pragma omp atomic read
+            stopped = stop;
+            if (stopped)
+                continue;
             long k = todo[q];
             int i = (int) (k % nx), j = (int) (k / nx);
             arb_struct s[4];
@@ -321,12 +327,15 @@ int dyn_valid_basins_compute(dyn_valid_basins_t B, const foilx_params_t p, const
 #ifdef _OPENMP
                 tid = omp_get_thread_num();
 #endif
-                if (tid == 0 && (d & 15) == 0)
-                    bo->progress(bo->progress_data, stage, d, ntodo);
+                if (tid == 0 && (d & 15) == 0 && bo->progress(bo->progress_data, stage, d, ntodo) != 0)
+                {
+#pragma omp atomic write
+                    stop = 1;
+                }
             }
         }
-        if (bo->progress)
-            bo->progress(bo->progress_data, stage, ntodo, ntodo);
+        if (!stop && bo->progress && bo->progress(bo->progress_data, stage, ntodo, ntodo) != 0)
+            stop = 1;
         B->pass_cpu[pass - 1] = (double) (clock() - cp) / CLOCKS_PER_SEC;
         /* count the runs of this pass, keep the undecided for the next */
         long nn = 0;
@@ -346,6 +355,11 @@ int dyn_valid_basins_compute(dyn_valid_basins_t B, const foilx_params_t p, const
     free(todo);
     dyn_valid_events_clear(ev);
     model_arb_clear(M);
+    if (stop)
+    {
+        dyn_valid_basins_clear(B);
+        return -2;
+    }
 
     /* mirror the computed columns (x -> -x, left <-> right), then the rows */
     for (int pass = 0; pass < 2; pass++)

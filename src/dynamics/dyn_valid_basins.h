@@ -94,7 +94,8 @@ void dyn_valid_basins_initial(arb_ptr s, const foilx_params_t p, const dyn_basin
 
 /* Computes the grid of bo (its stride/halo/early fields are ignored: every
    pixel is certified by itself). hint: the floating-point labels (nx*ny,
-   dyn_basins), or NULL. Returns 0, or -1 for invalid options / out of memory. */
+   dyn_basins), or NULL. Returns 0, -1 for invalid options / out of memory,
+   or -2 when bo->progress returned nonzero (B cleared). */
 int dyn_valid_basins_compute(dyn_valid_basins_t B, const foilx_params_t p, const dyn_basins_opts_t bo,
                              const dyn_valid_basins_opts_t vo, const unsigned char *hint);
 

@@ -22,7 +22,8 @@ typedef enum foilx_status
     FOILX_ELIMIT = 5,      /* larger than the library accepts (digits of a number, size of a grid) */
     FOILX_EOPTION = 6,     /* an option out of its range */
     FOILX_ENOMEM = 7,      /* out of memory */
-    FOILX_ENUMERIC = 8     /* a floating-point integration failed (reported by GSL) */
+    FOILX_ENUMERIC = 8,    /* a floating-point integration failed (reported by GSL) */
+    FOILX_ECANCELED = 9    /* the caller's progress or runs hook asked to stop; no result */
 }
 foilx_status;
 
