@@ -59,6 +59,7 @@ for f in $clients; do
         case $h in
             foilx/*|flint/*|arb.h|acb.h|arf.h|mag.h|arb_*.h|acb_*.h) continue ;;
             Python.h) case $f in python/*) continue ;; esac ;;
+            unistd.h) case $f in src/cli/*) continue ;; esac ;;   # POSIX files (checkpoints)
         esac
         case $std in *" $h "*) continue ;; esac
         echo "$f: a client of the public API includes <$h>, which is not a public header"; bad=1

@@ -107,6 +107,8 @@ foilx_status foilx_basins_certify(foilx_basins_cert_t C, const foilx_params *p, 
     dyn_valid_basins_opts_t vo;
     foilx_status st;
     foilx_basins_cert_clear(C);
+    if (p == NULL)
+        return say(msg, msg_len, FOILX_EBADVALUE, "no parameter set (NULL)");
     int code = foilx_params_check(buf, sizeof buf, p);
     if (code != FOILX_PARAMS_OK)
         return say(msg, msg_len, api_params_status(code), buf);

@@ -104,6 +104,8 @@ static foilx_status dyn_opts_from(dyn_opts_t d, const foilx_dyn_opts_struct *o, 
 static foilx_status params_ok(const foilx_params *p, char *msg, size_t len)
 {
     char buf[320];
+    if (p == NULL)
+        return say(msg, len, FOILX_EBADVALUE, "no parameter set (NULL)");
     int code = foilx_params_check(buf, sizeof buf, p);
     if (code != FOILX_PARAMS_OK)
         return say(msg, len, api_params_status(code), buf);

@@ -305,6 +305,7 @@ int dyn_basins_compute(dyn_basins_t B, const model_d_t M, const dyn_opts_t o,
             continue;
         }
         int stop = 0;
+        done = 0;   /* progress counts the runs of this level */
 #pragma omp parallel for schedule(dynamic, 8) reduction(+:ntraj, nsteps, nearly) reduction(max:max_drift)
         for (long q = 0; q < n; q++)
         {

@@ -126,7 +126,7 @@ int main(void)
     foilx_params_free(NULL);
 
     /* strerror: distinct plain-word lines, no command-line syntax */
-    for (int a = FOILX_OK; a <= FOILX_ENUMERIC; a++)
+    for (int a = FOILX_OK; a <= FOILX_ECANCELED; a++)
     {
         const char *s = foilx_strerror((foilx_status) a);
         TEST_CHECK(s != NULL && s[0] != '\0' && strstr(s, "--") == NULL && strchr(s, '\n') == NULL, "strerror %d", a);
