@@ -13,7 +13,9 @@
    symbolic polynomial system of the equilibria (embedded at build time):
    the first solver made (or the first solve) loads it once, under a lock,
    and it is then only read; it is freed at exit. Any thread may call flint_cleanup()
-   before it exits. The library never prints, never exits, installs no
+   before it exits. The progress callbacks and runs hooks of the long
+   computations (foilx_dynamics.h) are called from the calling thread only;
+   foilx_runs_compute_packed may run on any thread. The library never prints, never exits, installs no
    signal handler and never sets GSL's error handler (foilx_dynamics.h says
    how GSL errors come back). */
 #ifndef FOILX_FOILX_H
