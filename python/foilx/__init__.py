@@ -39,10 +39,13 @@ __all__ = [
     "Ball", "Params", "Equilibrium", "Excluded", "Equilibria", "CriticalValue", "Cell",
     "BifurcationTable", "Trajectory", "Basins", "Scatter",
     "equilibria", "bifurcation", "trajectory", "basins", "scatter", "steppers",
-    "LABELS", "__version__",
+    "LABELS", "Cancelled", "__version__",
 ]
 
 __version__, _steppers = _foilx.info()
+
+# raised when a basins or scattering run is stopped by its progress callback
+Cancelled = _foilx.Cancelled
 
 # basins labels and scattering outcomes (numpy uint8 codes)
 LABELS = ("falls-left", "falls-right", "escapes", "undecided", "failed", "in-disc")
@@ -367,13 +370,22 @@ def _range(name, v) -> Tuple[float, float]:
     return _float(name + " low end", lo), _float(name + " high end", hi)
 
 
+def _check_progress(progress):
+    if progress is not None and not callable(progress):
+        raise TypeError(f"progress = {progress!r}: not callable (stage, done, total)")
+
+
 def basins(n: int = 200, *, nx=None, ny=None, x=(-5, 5), y=(-4, 4), init: str = "rest", V=1.5,
            stride: int = 8, halo: int = 1, symmetry: bool = True, early: bool = True,
            a=None, q1=None, q2=None, R=None, rho=None, m=None, tmax=200.0, stepper=None,
-           epsabs=None, epsrel=None, contact_gap=None, r_far=None, max_steps=None) -> Basins:
+           epsabs=None, epsrel=None, contact_gap=None, r_far=None, max_steps=None, progress=None) -> Basins:
     """The outcome of the trajectory from every pixel centre of an nx x ny
     grid of initial positions (as `foilx basins`): init "rest" (p = 0, Fig. 5)
-    or "aimed" (speed V at the origin, Fig. 6). HEURISTIC."""
+    or "aimed" (speed V at the origin, Fig. 6). HEURISTIC.
+    progress: called as progress(stage, done, total) now and then (stages
+    "basins, stride 8" .. "basins, stride 1"); a true return raises
+    Cancelled, an exception it raises propagates; Ctrl-C stops the run
+    (KeyboardInterrupt). Nothing partial is returned."""
     if init not in ("rest", "aimed"):
         raise ValueError(f"init = {init!r}: must be 'rest' or 'aimed'")
     nx = _int("nx", n if nx is None else nx)
@@ -383,7 +395,8 @@ def basins(n: int = 200, *, nx=None, ny=None, x=(-5, 5), y=(-4, 4), init: str = 
     bo = (nx, ny, xlo, xhi, ylo, yhi, 1 if init == "aimed" else 0, _float("V", V), _int("stride", stride),
           _int("halo", halo), 1 if symmetry else 0, 1 if early else 0)
     o = _dyn_opts(200.0, tmax, stepper, epsabs, epsrel, contact_gap, r_far, max_steps)
-    r = _foilx.basins(_params_arg(a, q1, q2, R, rho, m), o, bo)
+    _check_progress(progress)
+    r = _foilx.basins(_params_arg(a, q1, q2, R, rho, m), o, bo, progress)
     p, nx, ny, lab, tim, integ, xs, ys, counts, ntraj, nearly, max_drift, seconds = r[:13]
     shape = (ny, nx)
     return Basins(_params(p), np.frombuffer(lab, dtype=np.uint8).reshape(shape),
@@ -395,17 +408,19 @@ def basins(n: int = 200, *, nx=None, ny=None, x=(-5, 5), y=(-4, 4), init: str = 
 
 def scatter(E, *, b0=(-6, 6), n: int = 1201, y0=-30, early: bool = True,
             a=None, q1=None, q2=None, R=None, rho=None, m=None, tmax=2000.0, stepper=None,
-            epsabs=None, epsrel=None, contact_gap=None, r_far=None, max_steps=None) -> Scatter:
+            epsabs=None, epsrel=None, contact_gap=None, r_far=None, max_steps=None, progress=None) -> Scatter:
     """Scattering runs from (b0_k, y0) upwards at energy E for n impact
     parameters b0_k evenly over the range b0 (as `foilx scatter`): the angle
     theta and the final impact parameter b1 of each escaping run. HEURISTIC.
-    r_far defaults to 300, as in the command."""
+    r_far defaults to 300, as in the command. progress: as for basins
+    (stage "scatter")."""
     blo, bhi = _range("b0", b0)
     if r_far is None:
         r_far = 300.0   # the command's escape radius for scattering (y0 = -30 is far out)
     so = (_float("E", E), _float("y0", y0), blo, bhi, _int("n", n), 1 if early else 0)
     o = _dyn_opts(2000.0, tmax, stepper, epsabs, epsrel, contact_gap, r_far, max_steps)
-    r = _foilx.scatter(_params_arg(a, q1, q2, R, rho, m), o, so)
+    _check_progress(progress)
+    r = _foilx.scatter(_params_arg(a, q1, q2, R, rho, m), o, so, progress)
     p, n, b0s, th, b1, t, drift, outc, nearly, max_drift, seconds = r
     f = lambda b: np.frombuffer(b, dtype=np.float64)
     return Scatter(_params(p), f(b0s), f(th), f(b1), f(t), f(drift), np.frombuffer(outc, dtype=np.uint8),

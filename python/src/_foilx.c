@@ -45,10 +45,43 @@ static PyObject *ball(const pyfx_ball *b)
     return Py_BuildValue("(ss)", b->mid, b->rad);
 }
 
+static PyObject *Cancelled;   /* foilx.Cancelled */
+
 static PyObject *fail(int st, const char *msg)
 {
+    if (st == PYFX_CANCELLED)
+    {
+        /* Ctrl-C (KeyboardInterrupt) or the callback's own exception is set
+           already; else the callback returned true */
+        if (!PyErr_Occurred())
+            PyErr_SetString(Cancelled, "cancelled by the progress callback");
+        return NULL;
+    }
     PyErr_SetString(st == PYFX_BAD_INPUT ? PyExc_ValueError : PyExc_MemoryError, msg);
     return NULL;
+}
+
+/* The progress of basins and scattering runs, called by the library from
+   this thread while the GIL is released: takes the GIL, stops on a signal
+   (Ctrl-C: KeyboardInterrupt), calls the user's callable (stage, done,
+   total) if any; an exception or a true return cancels. */
+typedef struct { PyObject *callable; } progress_arg;
+
+static int progress(void *arg, const char *stage, long done, long total)
+{
+    progress_arg *P = arg;
+    int stop = 0;
+    PyGILState_STATE g = PyGILState_Ensure();
+    if (PyErr_CheckSignals() != 0)
+        stop = 1;
+    else if (P->callable != NULL && P->callable != Py_None)
+    {
+        PyObject *r = PyObject_CallFunction(P->callable, "sll", stage, done, total);
+        stop = r == NULL ? 1 : PyObject_IsTrue(r) != 0;
+        Py_XDECREF(r);
+    }
+    PyGILState_Release(g);
+    return stop;
 }
 
 /* a list built by f(i) for i < n, or NULL */
@@ -226,13 +259,17 @@ static PyObject *py_basins(PyObject *self, PyObject *args)
     pyfx_dyn_opts o;
     pyfx_basins_opts b;
     pyfx_basins B;
+    progress_arg pa = { NULL };
     char msg[PYFX_MSG];
     int st;
     (void) self;
-    if (!PyArg_ParseTuple(args, "O!O!(iiddddidiiii)", &PyTuple_Type, &pt, &PyTuple_Type, &ot, &b.nx, &b.ny,
+    pyfx_basins_opts_init(&b);
+    if (!PyArg_ParseTuple(args, "O!O!(iiddddidiiii)|O", &PyTuple_Type, &pt, &PyTuple_Type, &ot, &b.nx, &b.ny,
                           &b.xlo, &b.xhi, &b.ylo, &b.yhi, &b.aimed, &b.V, &b.stride, &b.halo, &b.symmetry,
-                          &b.early))
+                          &b.early, &pa.callable))
         return NULL;
+    b.progress = progress;
+    b.progress_arg = &pa;
     pyfx_params *p = dyn_args(&o, ot, pt);
     if (p == NULL) return NULL;
     Py_BEGIN_ALLOW_THREADS
@@ -272,12 +309,16 @@ static PyObject *py_scatter(PyObject *self, PyObject *args)
     pyfx_dyn_opts o;
     pyfx_scatter_opts so;
     pyfx_scatter S;
+    progress_arg pa = { NULL };
     char msg[PYFX_MSG];
     int st;
     (void) self;
-    if (!PyArg_ParseTuple(args, "O!O!(ddddli)", &PyTuple_Type, &pt, &PyTuple_Type, &ot, &so.E, &so.y0, &so.blo,
-                          &so.bhi, &so.n, &so.early))
+    pyfx_scatter_opts_init(&so);
+    if (!PyArg_ParseTuple(args, "O!O!(ddddli)|O", &PyTuple_Type, &pt, &PyTuple_Type, &ot, &so.E, &so.y0, &so.blo,
+                          &so.bhi, &so.n, &so.early, &pa.callable))
         return NULL;
+    so.progress = progress;
+    so.progress_arg = &pa;
     pyfx_params *p = dyn_args(&o, ot, pt);
     if (p == NULL) return NULL;
     Py_BEGIN_ALLOW_THREADS
@@ -325,9 +366,9 @@ static PyMethodDef methods[] = {
     { "dyn_defaults", py_dyn_defaults, METH_VARARGS, "(tmax): the integrator's default options" },
     { "trajectory", py_trajectory, METH_VARARGS, "(params, s0, opts, max_points): raw trajectory" },
     { "basins_defaults", py_basins_defaults, METH_NOARGS, "the basins' default options" },
-    { "basins", py_basins, METH_VARARGS, "(params, opts, basins_opts): raw basins" },
+    { "basins", py_basins, METH_VARARGS, "(params, opts, basins_opts[, progress]): raw basins" },
     { "scatter_defaults", py_scatter_defaults, METH_NOARGS, "the scattering runs' default options" },
-    { "scatter", py_scatter, METH_VARARGS, "(params, opts, scatter_opts): raw scattering runs" },
+    { "scatter", py_scatter, METH_VARARGS, "(params, opts, scatter_opts[, progress]): raw scattering runs" },
     { "rational", py_rational, METH_VARARGS, "(text): the exact rational as 'p/q', or None" },
     { "info", py_info, METH_NOARGS, "(version, stepper names)" },
     { NULL, NULL, 0, NULL }
@@ -340,5 +381,18 @@ static struct PyModuleDef module = {
 
 PyMODINIT_FUNC PyInit__foilx(void)
 {
-    return PyModule_Create(&module);
+    PyObject *m = PyModule_Create(&module);
+    if (m == NULL)
+        return NULL;
+    Cancelled = PyErr_NewExceptionWithDoc("_foilx.Cancelled",
+                                          "a computation stopped by its progress callback (it returned true)",
+                                          NULL, NULL);
+    if (Cancelled == NULL || PyModule_AddObject(m, "Cancelled", Cancelled) != 0)
+    {
+        Py_XDECREF(Cancelled);
+        Py_DECREF(m);
+        return NULL;
+    }
+    Py_INCREF(Cancelled);   /* the module's reference was stolen; keep ours */
+    return m;
 }

@@ -119,7 +119,8 @@ static void ball_clear(pyfx_ball *b)
    integrator setup, else bad input (msg already says why) */
 static int glue_code(foilx_status st)
 {
-    return st == FOILX_ENOMEM || st == FOILX_ENUMERIC ? PYFX_FAILED : PYFX_BAD_INPUT;
+    return st == FOILX_ECANCELED ? PYFX_CANCELLED
+         : st == FOILX_ENOMEM || st == FOILX_ENUMERIC ? PYFX_FAILED : PYFX_BAD_INPUT;
 }
 
 /* a refusal of the library: bad input, or out of memory */
@@ -425,6 +426,8 @@ void pyfx_basins_opts_init(pyfx_basins_opts *b)
     b->aimed = bo->start == FOILX_START_AIMED;
     b->V = bo->V;
     b->stride = bo->stride; b->halo = bo->halo; b->symmetry = bo->symmetry; b->early = bo->early;
+    b->progress = NULL;
+    b->progress_arg = NULL;
 }
 
 const char *pyfx_label_name(int l)
@@ -447,6 +450,8 @@ int pyfx_basins_compute(pyfx_basins *res, const pyfx_params *P, const pyfx_dyn_o
     bo->start = b->aimed ? FOILX_START_AIMED : FOILX_START_AT_REST;
     bo->V = b->V;
     bo->stride = b->stride; bo->halo = b->halo; bo->symmetry = b->symmetry; bo->early = b->early;
+    bo->progress = b->progress;
+    bo->progress_arg = b->progress_arg;
     foilx_basins_struct *B = malloc(sizeof *B);
     if (B == NULL)
     {
@@ -496,6 +501,8 @@ void pyfx_scatter_opts_init(pyfx_scatter_opts *s)
     foilx_scatter_opts_t so;
     foilx_scatter_opts_init(so);
     s->E = so->E; s->y0 = so->y0; s->blo = so->blo; s->bhi = so->bhi; s->n = so->n; s->early = so->early;
+    s->progress = NULL;
+    s->progress_arg = NULL;
 }
 
 int pyfx_scatter_compute(pyfx_scatter *res, const pyfx_params *P, const pyfx_dyn_opts *o,
@@ -508,6 +515,8 @@ int pyfx_scatter_compute(pyfx_scatter *res, const pyfx_params *P, const pyfx_dyn
         return PYFX_BAD_INPUT;
     foilx_scatter_opts_init(so);
     so->E = s->E; so->y0 = s->y0; so->blo = s->blo; so->bhi = s->bhi; so->n = s->n; so->early = s->early;
+    so->progress = s->progress;
+    so->progress_arg = s->progress_arg;
     foilx_scatter_struct *S = malloc(sizeof *S);
     if (S == NULL)
     {

@@ -13,7 +13,11 @@
 
 #include <stddef.h>
 
-enum { PYFX_OK = 0, PYFX_FAILED = 1, PYFX_BAD_INPUT = 2 };
+enum { PYFX_OK = 0, PYFX_FAILED = 1, PYFX_BAD_INPUT = 2, PYFX_CANCELLED = 3 };
+
+/* The progress callback of basins and scattering runs (foilx_progress_fn):
+   called from the calling thread; nonzero cancels (PYFX_CANCELLED). */
+typedef int (*pyfx_progress_fn)(void *arg, const char *stage, long done, long total);
 #define PYFX_MSG 1024
 
 const char *pyfx_version(void);
@@ -137,6 +141,8 @@ typedef struct
     int aimed;                  /* 0: p = 0 (Fig. 5); 1: speed V at the origin (Fig. 6) */
     double V;
     int stride, halo, symmetry, early;
+    pyfx_progress_fn progress;  /* NULL: none */
+    void *progress_arg;
 }
 pyfx_basins_opts;
 
@@ -165,6 +171,8 @@ typedef struct
     double E, y0, blo, bhi;
     long n;
     int early;
+    pyfx_progress_fn progress;  /* NULL: none */
+    void *progress_arg;
 }
 pyfx_scatter_opts;
 

@@ -93,4 +93,34 @@ for k, (E, b0, outc, th, b1, t, drift) in enumerate(rows):
     check(same, f"scatter run {k}: CLI {rows[k]} vs python {s.b0[k]} {s.outcome[k]} {s.theta[k]} {s.b1[k]} {s.t[k]}")
 # mirror symmetry of (2.1)? no: q1 != q2; but b0 -> the outgoing b1 = b0 far away (free motion)
 check(abs(s.b1[0] - s.b0[0]) < 0.5, f"b1 of the farthest run {s.b1[0]} near b0 {s.b0[0]}")
+
+# ---- progress and cancellation (the library's hooks) ----
+calls = []
+ref = foilx.basins(nx=40, ny=30, x=(-4, 4), y=(-3, 3))
+b = foilx.basins(nx=40, ny=30, x=(-4, 4), y=(-3, 3), progress=lambda st, d, n: calls.append((st, d, n)))
+check(np.array_equal(b.labels, ref.labels) and np.array_equal(b.integrated, ref.integrated), "progress changes nothing")
+stages = [c[0] for c in calls]
+check(len(calls) >= 4 and stages[0] == "basins, stride 8" and stages[-1] == "basins, stride 1", f"stages {sorted(set(stages))}")
+ok = all(calls[k][1] <= calls[k + 1][1] for k in range(len(calls) - 1) if calls[k][0] == calls[k + 1][0])
+ends = all(calls[k][1] == calls[k][2] for k in range(len(calls)) if k + 1 == len(calls) or calls[k + 1][0] != calls[k][0])
+check(ok and ends, f"counts non-decreasing within a stage and ending at the total: {calls[:6]}")
+n = []
+try:
+    foilx.basins(nx=40, ny=30, x=(-4, 4), y=(-3, 3), progress=lambda st, d, t: n.append(d) or len(n) >= 2)
+    check(False, "a true return of progress did not cancel")
+except foilx.Cancelled:
+    check(len(n) == 2, f"cancelled at the 2nd call, {len(n)} calls")
+try:
+    foilx.scatter(1, n=600, progress=lambda st, d, t: 1 / 0 if d > 0 else None)
+    check(False, "an exception in progress did not propagate")
+except ZeroDivisionError:
+    pass
+try:
+    foilx.scatter(1, n=7, progress=3)
+    check(False, "a progress that is not callable was taken")
+except TypeError as e:
+    check("progress = 3" in str(e), str(e))
+sc = []
+s2 = foilx.scatter(1, n=7, b0=(-6, "6"), progress=lambda st, d, t: sc.append((st, d, t)))
+check(np.array_equal(s2.outcome, s.outcome) and sc and sc[-1] == ("scatter", 7, 7), f"scatter progress {sc}")
 done("py_test_dynamics")
