@@ -224,7 +224,9 @@ FOILX_API void foilx_basins_clear(foilx_basins_t B);
 
 /* Parallel over the pixels (OpenMP, the caller's OMP_NUM_THREADS). Statuses
    as foilx_orbit_compute (no FOILX_ELIMIT but for more than 10^8 pixels),
-   and FOILX_ECANCELED (progress or runs asked to stop: B is empty). */
+   FOILX_ECANCELED (progress or runs asked to stop) and FOILX_EBADVALUE (p
+   NULL, or runs returned 0 without storing every run); B is empty unless
+   FOILX_OK. */
 FOILX_API foilx_status foilx_basins_compute(foilx_basins_t B, const foilx_params *p, const foilx_dyn_opts_t o,
                                             const foilx_basins_opts_t bo, char *msg, size_t msg_len);
 
@@ -278,7 +280,8 @@ FOILX_API void foilx_scatter_clear(foilx_scatter_t S);
 
 /* Parallel over the runs (OpenMP). Statuses as foilx_orbit_compute;
    FOILX_EDOMAIN also when E <= U somewhere on the start line;
-   FOILX_ECANCELED (progress or runs asked to stop: S is empty). */
+   FOILX_ECANCELED and FOILX_EBADVALUE as for basins; S is empty unless
+   FOILX_OK. */
 FOILX_API foilx_status foilx_scatter_compute(foilx_scatter_t S, const foilx_params *p, const foilx_dyn_opts_t o,
                                              const foilx_scatter_opts_t so, char *msg, size_t msg_len);
 
