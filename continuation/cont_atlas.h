@@ -180,6 +180,38 @@ int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, 
 
 /* ---- the cylindrical decomposition of the strip (cont_atlas_cad.c) ---- */
 
+#define ATLAS_MAX_FAC 64
+
+/* The fibre over an irrational critical value k = k_c (cont_atlas_irr.c,
+   notes/atlas.md "The fibres over the irrational critical k"): its points
+   (the positive real a where an event curve vanishes at k_c, algebraic),
+   the open a-intervals between them with rational witnesses counted by the
+   segment argument, and the points counted by the kind's rule. */
+typedef struct
+{
+    fmpz_poly_t m;             /* irreducible, k_c one of its real roots */
+    arb_t kval;                /* k_c's isolating ball (the decomposition's) */
+    arb_t kball;               /* k_c at the precision of the points */
+    slong prec;
+    int status;                /* ATLAS_OK: the points isolated and every open interval counted */
+    char reason[240];
+    slong *ord_lc, *ord_disc, *ord_res;   /* orders of m in lc_a, disc_a of each factor, Res_a of each pair (i < j: [i nfac + j]) */
+    slong npt;                 /* points of the fibre (0-cells), sorted */
+    arb_struct *pt;            /* a* */
+    arf_struct *pt_lo, *pt_hi; /* bounds of all the root balls that make the point */
+    ulong *pt_fac;             /* bit i: factor i vanishes there */
+    ulong *pt_dbl;             /* bit i: a double root of factor i */
+    int *pt_group;
+    slong ncell;               /* npt + 1 open a-intervals (1-cells); the last one reaches a -> infinity */
+    fmpq *witness;             /* a_w */
+    fmpq *klo, *khi;           /* the segment ends k' below and above k_c */
+    atlas_count_struct *count;
+    slong ncell_decided;
+    atlas_section_count_struct *pcount;   /* the points' counts, or NULL */
+    slong npt_decided;
+}
+atlas_irr_fibre_struct;
+
 typedef struct
 {
     int status;                /* ATLAS_OK: every critical k isolated, every 2-cell counted and certified */
@@ -204,6 +236,24 @@ typedef struct
     slong ncells_crit_decided, ncells_crit_undecided;   /* their cells (1- and 0-cells) */
     slong ncells_edge_decided, ncells_edge_undecided;   /* the edges k = 1, k = -1 (one-parameter tables) */
     char crit_reason[320];     /* why the other fibres over critical k are undecided */
+    /* the irreducible factors in (a, k) of the curves that involve a, and the projection kept */
+    slong nfac;
+    fmpz_poly_struct **fac_cf; /* coefficients in a, polynomials in k */
+    slong *fac_deg;            /* deg_a */
+    int *fac_even;             /* a polynomial in a^2 */
+    char fac_name[ATLAS_MAX_FAC][24];   /* the first curve it divides */
+    fmpz_poly_struct *fac_disc;    /* disc_a (zero when deg_a < 2) */
+    fmpz_poly_struct *fac_res;     /* Res_a of the pairs i < j at [i nfac + j] */
+    slong *curve_fac_exp;      /* ncurves x nfac: exponent of factor j in curve i */
+    /* the fibres over the irrational critical k values */
+    slong nirr;
+    atlas_irr_fibre_struct *irr;
+    slong nirr_isolated;       /* fibres with their points isolated */
+    slong irr_cells_decided, irr_cells_undecided;   /* open a-intervals (1-cells) */
+    slong irr_pts_decided, irr_pts_undecided;       /* points (0-cells) */
+    slong irr_count_cells[16], irr_count_pts[16];
+    slong irr_max_count;
+    double seconds_irr;
     double seconds_cells1;
     double seconds;
 }
@@ -219,6 +269,17 @@ typedef atlas_cad_struct atlas_cad_t[1];
    so the cell i of the fibre over any rational k in it is the same 2-cell. */
 int atlas_cad_compute(atlas_cad_t C, const atlas_t A);
 void atlas_cad_clear(atlas_cad_t C);
+/* The fibre over the critical value j (irrational): the points, the open
+   a-intervals counted by the segment argument (F->status ATLAS_OK when all
+   are). Needs C's factors and projection (atlas_cad_compute). */
+int atlas_irr_fibre_compute(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, const atlas_t A, slong j);
+void atlas_irr_fibre_clear(atlas_irr_fibre_struct *F);
+/* The count at (a_w, k_c) by the segment argument (the curves at a = a_w
+   enclosed over a ball around k_c excluding 0; the core at both ends klo, khi,
+   equal); exported for the tests. */
+int atlas_irr_segment_count(atlas_count_struct *c, fmpq_t klo, fmpq_t khi, const atlas_t A, const fmpq_t aw,
+                            const fmpz_poly_t m, const arb_t kval);
+
 /* The open k-interval containing the rational k0 (>= 0), or -1 - j when k0
    is the critical value j, or -1000000 outside (-1, 1). */
 slong atlas_cad_locate_k(const atlas_cad_t C, const fmpq_t k0);

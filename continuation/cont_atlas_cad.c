@@ -182,6 +182,43 @@ static void cad_cells1(atlas_cad_t C, const atlas_t A)
         }
         fmpq_clear(kc);
     }
+    /* the fibres over the irrational critical k values */
+    double t1 = foilx_wall_seconds();
+    C->irr = flint_calloc(FLINT_MAX(1, nirr), sizeof(atlas_irr_fibre_struct));
+    for (slong j = 0; j < C->ncrit; j++)
+    {
+        if (fmpz_poly_degree(C->kpoly + j) == 1)
+            continue;
+        atlas_irr_fibre_struct *F = C->irr + C->nirr++;
+        atlas_irr_fibre_compute(F, C, A, j);
+        if (F->ncell == 0)
+        {
+            C->irr_cells_undecided++;   /* the fibre as a whole: its points not isolated */
+            continue;
+        }
+        C->nirr_isolated++;
+        for (slong i = 0; i < F->ncell; i++)
+            if (F->count[i].status == ATLAS_OK)
+            {
+                slong n = F->count[i].n_axis + F->count[i].n_off;
+                C->irr_cells_decided++;
+                C->irr_count_cells[FLINT_MIN(15, n)]++;
+                C->irr_max_count = FLINT_MAX(C->irr_max_count, n);
+            }
+            else
+                C->irr_cells_undecided++;
+        for (slong i = 0; i < F->npt; i++)
+            if (F->pcount != NULL && F->pcount[i].count.status == ATLAS_OK)
+            {
+                slong n = F->pcount[i].count.n_axis + F->pcount[i].count.n_off;
+                C->irr_pts_decided++;
+                C->irr_count_pts[FLINT_MIN(15, n)]++;
+                C->irr_max_count = FLINT_MAX(C->irr_max_count, n);
+            }
+            else
+                C->irr_pts_undecided++;
+    }
+    C->seconds_irr = foilx_wall_seconds() - t1;
     /* the edges of the strip */
     for (int e = -1; e <= 1; e += 2)
     {
@@ -195,9 +232,9 @@ static void cad_cells1(atlas_cad_t C, const atlas_t A)
         fmpq_clear(ke);
     }
     snprintf(C->crit_reason, sizeof C->crit_reason,
-             "%ld of the critical k values are irrational (degree 2 to %ld): their fibres are not computed "
-             "(the curves over Q(k) are not specialised), so their cells and points are undecided",
-             (long) nirr, (long) maxk);
+             "%ld of the critical k values are irrational (degree 2 to %ld): their fibres are computed over the ball k_c "
+             "(cont_atlas_irr.c), %ld with their points isolated",
+             (long) nirr, (long) maxk, (long) C->nirr_isolated);
     C->seconds_cells1 = foilx_wall_seconds() - t0;
 }
 
@@ -220,6 +257,7 @@ int atlas_cad_compute(atlas_cad_t C, const atlas_t A)
     fmpz_mpoly_t t;
     fmpz_mpoly_factor_init(F, ctx);
     fmpz_mpoly_init(t, ctx);
+    C->curve_fac_exp = flint_calloc(FLINT_MAX(1, A->ncurves) * ATLAS_MAX_FAC, sizeof(slong));
     for (slong i = 0; i < A->ncurves; i++)
     {
         fmpz_mpoly_factor(F, A->curve[i].f, ctx);
@@ -230,17 +268,51 @@ int atlas_cad_compute(atlas_cad_t C, const atlas_t A)
                 push_k(&L, F->poly + j, ctx, &C->maxdeg);   /* a curve k = const */
                 continue;
             }
+            if (fmpz_sgn(F->poly[j].coeffs) < 0)
+                fmpz_mpoly_neg(F->poly + j, F->poly + j, ctx);
             slong m;
             for (m = 0; m < nf; m++)
                 if (fmpz_mpoly_equal(fac + m, F->poly + j, ctx))
                     break;
-            if (m < nf)
-                continue;
-            fac = flint_realloc(fac, (nf + 1) * sizeof(fmpz_mpoly_struct));
-            fmpz_mpoly_init(fac + nf, ctx);
-            fmpz_mpoly_set(fac + nf, F->poly + j, ctx);
-            nf++;
+            if (m == nf && nf < ATLAS_MAX_FAC)
+            {
+                fac = flint_realloc(fac, (nf + 1) * sizeof(fmpz_mpoly_struct));
+                fmpz_mpoly_init(fac + nf, ctx);
+                fmpz_mpoly_set(fac + nf, F->poly + j, ctx);
+                snprintf(C->fac_name[nf], sizeof C->fac_name[nf], "%s", A->curve[i].name);
+                nf++;
+            }
+            if (m < ATLAS_MAX_FAC)
+                C->curve_fac_exp[i * ATLAS_MAX_FAC + m] += fmpz_get_si(F->exp + j);
         }
+    }
+    C->nfac = nf;
+    C->fac_deg = flint_calloc(FLINT_MAX(1, nf), sizeof(slong));
+    C->fac_cf = flint_calloc(FLINT_MAX(1, nf), sizeof(fmpz_poly_struct *));
+    C->fac_even = flint_calloc(FLINT_MAX(1, nf), sizeof(int));
+    C->fac_disc = flint_malloc(FLINT_MAX(1, nf) * sizeof(fmpz_poly_struct));
+    C->fac_res = flint_malloc(FLINT_MAX(1, nf * nf) * sizeof(fmpz_poly_struct));
+    for (slong m = 0; m < nf; m++)
+        fmpz_poly_init(C->fac_disc + m);
+    for (slong m = 0; m < nf * nf; m++)
+        fmpz_poly_init(C->fac_res + m);
+    for (slong m = 0; m < nf; m++)
+    {
+        /* the coefficients in a as polynomials in k */
+        slong n = fmpz_mpoly_degree_si(fac + m, ATLAS_VAR_A, ctx);
+        C->fac_deg[m] = n;
+        C->fac_cf[m] = flint_malloc((n + 1) * sizeof(fmpz_poly_struct));
+        for (slong e = 0; e <= n; e++)
+        {
+            ulong ee = (ulong) e;
+            slong vv = ATLAS_VAR_A;
+            fmpz_poly_init(C->fac_cf[m] + e);
+            fmpz_mpoly_get_coeff_vars_ui(t, fac + m, &vv, &ee, 1, ctx);
+            fmpz_mpoly_get_fmpz_poly(C->fac_cf[m] + e, t, ATLAS_VAR_K, ctx);
+        }
+        C->fac_even[m] = 1;
+        for (slong e = 1; e <= n; e += 2)
+            C->fac_even[m] = C->fac_even[m] && fmpz_poly_is_zero(C->fac_cf[m] + e);
     }
     /* the projection: lc_a, f(0, k), disc_a, pairwise Res_a */
     slong va = ATLAS_VAR_A;
@@ -255,12 +327,14 @@ int atlas_cad_compute(atlas_cad_t C, const atlas_t A)
         if (d >= 2)
         {
             fmpz_mpoly_discriminant(t, fac + m, ATLAS_VAR_A, ctx);
+            fmpz_mpoly_get_fmpz_poly(C->fac_disc + m, t, ATLAS_VAR_K, ctx);
             push_k(&L, t, ctx, &C->maxdeg);
             C->nproj++;
         }
         for (slong j = m + 1; j < nf; j++)
         {
             fmpz_mpoly_resultant(t, fac + m, fac + j, ATLAS_VAR_A, ctx);
+            fmpz_mpoly_get_fmpz_poly(C->fac_res + m * nf + j, t, ATLAS_VAR_K, ctx);
             push_k(&L, t, ctx, &C->maxdeg);
             C->nproj++;
         }
@@ -417,6 +491,24 @@ void atlas_cad_clear(atlas_cad_t C)
     for (slong i = 0; i < C->nint && C->fib != NULL; i++)
         atlas_fibre_clear(C->fib + i);   /* every one was initialised */
     flint_free(C->fib);
+    for (slong i = 0; i < C->nirr; i++)
+        atlas_irr_fibre_clear(C->irr + i);
+    flint_free(C->irr);
+    for (slong m = 0; m < C->nfac; m++)
+    {
+        for (slong e = 0; e <= C->fac_deg[m]; e++)
+            fmpz_poly_clear(C->fac_cf[m] + e);
+        flint_free(C->fac_cf[m]);
+        fmpz_poly_clear(C->fac_disc + m);
+    }
+    for (slong m = 0; m < C->nfac * C->nfac; m++)
+        fmpz_poly_clear(C->fac_res + m);
+    flint_free(C->fac_cf);
+    flint_free(C->fac_deg);
+    flint_free(C->fac_even);
+    flint_free(C->fac_disc);
+    flint_free(C->fac_res);
+    flint_free(C->curve_fac_exp);
 }
 
 slong atlas_cad_locate_k(const atlas_cad_t C, const fmpq_t k0)

@@ -266,6 +266,52 @@ static char *trim(char *s)
     return s;
 }
 
+
+/* one irrational critical fibre in the JSON: its points and open a-intervals */
+static void irr_json(FILE *fp, const atlas_irr_fibre_struct *F, int comma)
+{
+    char *km = foilx_arb_mid_str(F->kval, 15), *pl = fmpz_poly_get_str_pretty(F->m, "k");
+    fprintf(fp, "        {\"k_approx\": \"%s\", \"polynomial\": \"%s\", \"status\": \"%s\", \"reason\": ", km, pl,
+            F->status == ATLAS_OK ? "certified" : "undecided");
+    foilx_json_string(fp, F->reason);
+    flint_free(km); flint_free(pl);
+    fprintf(fp, ",\n         \"cells\": [");
+    for (slong j = 0; j < F->ncell; j++)
+    {
+        const atlas_count_struct *c = F->count + j;
+        char *aw = fmpq_get_str(NULL, 10, F->witness + j), *kl = fmpq_get_str(NULL, 10, F->klo + j),
+             *kh = fmpq_get_str(NULL, 10, F->khi + j);
+        fprintf(fp, "%s{\"a_witness\": \"%s\", \"k_below\": \"%s\", \"k_above\": \"%s\", \"certified\": %s, \"count\": %ld, "
+                    "\"on_axis\": %ld, \"saddle\": %ld, \"maximum\": %ld, \"minimum\": %ld}",
+                j ? ", " : "", aw, kl, kh, c->status == ATLAS_OK ? "true" : "false", (long) (c->n_axis + c->n_off),
+                (long) c->n_axis, (long) c->n_saddle, (long) c->n_max, (long) c->n_min);
+        flint_free(aw); flint_free(kl); flint_free(kh);
+    }
+    fprintf(fp, "],\n         \"points\": [");
+    for (slong j = 0; j < F->npt; j++)
+    {
+        char *m = foilx_arb_mid_str(F->pt + j, 15);
+        fprintf(fp, "%s{\"a_approx\": \"%s\"", j ? ", " : "", m);
+        flint_free(m);
+        if (F->pcount != NULL)
+        {
+            const atlas_section_count_struct *sc = F->pcount + j;
+            const atlas_count_struct *c = &sc->count;
+            fprintf(fp, ", \"kind\": \"%s\", \"certified\": %s, \"count\": %ld, \"on_axis\": %ld, \"saddle\": %ld, "
+                        "\"maximum\": %ld, \"minimum\": %ld, \"degenerate\": %ld, \"type_undecided\": %ld, "
+                        "\"recomputed_at_point\": %s, \"degenerate_type\": ",
+                    sc->kind, c->status == ATLAS_OK ? "true" : "false", (long) (c->n_axis + c->n_off), (long) c->n_axis,
+                    (long) c->n_saddle, (long) c->n_max, (long) c->n_min, (long) c->n_degenerate, (long) c->n_type_undecided,
+                    sc->direct ? "true" : "false");
+            foilx_json_string(fp, sc->degenerate);
+            fprintf(fp, ", \"reason\": ");
+            foilx_json_string(fp, c->reason);
+        }
+        fprintf(fp, "}");
+    }
+    fprintf(fp, "]}%s\n", comma ? "," : "");
+}
+
 static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct **S, slong *ns, int json)
 {
     const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
@@ -417,6 +463,17 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
             u += snprintf(counts1 + u, sizeof counts1 - u, "%s%d: %ld", u ? ", " : "", n, (long) C->count_cells1[n]);
             max1 = n;
         }
+    char countsi[256], countsp[256];
+    u = 0;
+    countsi[0] = '\0';
+    for (int n = 0; n < 16; n++)
+        if (C->irr_count_cells[n] && u < sizeof countsi)
+            u += snprintf(countsi + u, sizeof countsi - u, "%s%d: %ld", u ? ", " : "", n, (long) C->irr_count_cells[n]);
+    u = 0;
+    countsp[0] = '\0';
+    for (int n = 0; n < 16; n++)
+        if (C->irr_count_pts[n] && u < sizeof countsp)
+            u += snprintf(countsp + u, sizeof countsp - u, "%s%d: %ld", u ? ", " : "", n, (long) C->irr_count_pts[n]);
     if (json)
     {
         fprintf(fp, "  ],\n  \"decomposition\": {\"status\": \"%s\", \"projection_polynomials\": %ld, \"max_degree\": %ld, "
@@ -474,7 +531,15 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
                     "\"cells_undecided\": %ld, \"undecided\": ", (long) C->ncrit, (long) C->nfib_crit_decided,
                 (long) C->ncells_crit_decided, (long) C->ncells_crit_undecided);
         foilx_json_string(fp, C->crit_reason);
-        fprintf(fp, "},\n    \"edges\": {\"cells_certified\": %ld, \"cells_undecided\": %ld},\n", (long) C->ncells_edge_decided,
+        fprintf(fp, "},\n    \"irrational_fibres\": {\"total\": %ld, \"points_isolated\": %ld, \"one_cells_certified\": %ld, "
+                    "\"one_cells_undecided\": %ld, \"one_cell_counts\": \"%s\", \"points_certified\": %ld, \"points_undecided\": %ld, "
+                    "\"point_counts\": \"%s\", \"max_count\": %ld, \"seconds\": %.2f,\n      \"fibres\": [\n",
+                (long) C->nirr, (long) C->nirr_isolated, (long) C->irr_cells_decided, (long) C->irr_cells_undecided, countsi,
+                (long) C->irr_pts_decided, (long) C->irr_pts_undecided, countsp, (long) C->irr_max_count, C->seconds_irr);
+        for (slong i = 0; i < C->nirr; i++)
+            irr_json(fp, C->irr + i, i + 1 < C->nirr);
+        fprintf(fp, "      ]},\n");
+        fprintf(fp, "    \"edges\": {\"cells_certified\": %ld, \"cells_undecided\": %ld},\n", (long) C->ncells_edge_decided,
                 (long) C->ncells_edge_undecided);
         fprintf(fp, "    \"seconds\": %.2f, \"seconds_one_cells\": %.2f}\n}\n", C->seconds, C->seconds_cells1);
     }
@@ -495,6 +560,12 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
                     "the one-parameter table, its rational critical values by the core's enumeration at the point) %ld cells and points certified, "
                     "%ld undecided; %s\n", (long) C->ncrit,
                 (long) C->nfib_crit_decided, (long) C->ncells_crit_decided, (long) C->ncells_crit_undecided, C->crit_reason);
+        fprintf(fp, "  fibres over the %ld irrational critical k values (k_c a ball, the points where a curve vanishes isolated "
+                    "exactly): %ld with their points isolated; %ld open a-intervals (1-cells) certified by the segment argument "
+                    "(the core's count at (a_w, k') on both sides of k_c, no curve on the segment), %ld undecided; by count: %s; "
+                    "%ld points (0-cells) certified, %ld undecided; by count: %s; maximum %ld; %.2f s\n",
+                (long) C->nirr, (long) C->nirr_isolated, (long) C->irr_cells_decided, (long) C->irr_cells_undecided, countsi,
+                (long) C->irr_pts_decided, (long) C->irr_pts_undecided, countsp, (long) C->irr_max_count, C->seconds_irr);
         fprintf(fp, "  the edges k = 1 and k = -1 (one-parameter tables; rational critical values by the core's enumeration "
                     "at the point): %ld cells and points certified, %ld undecided (irrational critical values)\n",
                 (long) C->ncells_edge_decided, (long) C->ncells_edge_undecided);

@@ -1,0 +1,722 @@
+/* The fibres of the decomposition over the irrational critical k values
+   (notes/atlas.md, "The fibres over the irrational critical k"): k = k_c, a
+   real root of an irreducible m(k) in Z[k] isolated by a ball.
+
+   The points of the fibre are the positive real roots in a of the
+   irreducible factors f(a, k) of the event curves at k = k_c: ball
+   polynomials in a (k_c as a ball, the coefficients that m divides set to
+   zero exactly), in b = a^2 for the factors even in a. Where the roots do
+   not separate, exact facts decide: m divides the discriminant (a multiple
+   root exists) and, at some precision, all roots but two are isolated and
+   exactly one root disc of the derivative can carry a zero of the factor:
+   that is one double root (notes/atlas.md); m divides the resultant of two
+   factors (a common root exists) and exactly one pair of their root balls
+   overlaps: that pair is the common root.
+   Between consecutive points a rational witness a_w; its count by the
+   segment argument: on the closed segment from (a_w, k') to (a_w, k_c) no
+   curve vanishes (each curve at a = a_w, a polynomial in k with rational
+   coefficients, enclosed over a ball containing the segment excludes 0),
+   so the count there is the core's certified count at the rational point
+   (a_w, k'); k' on both sides of k_c, which must agree. */
+#include <string.h>
+#include <flint/fmpq_poly.h>
+#include <flint/nmod_poly.h>
+#include <arb_fmpz_poly.h>
+#include <acb_poly.h>
+#include "cont_atlas.h"
+#include "output.h"
+
+/* the order of the irreducible (primitive) m in p; -1 when p is zero. A
+   nonzero remainder modulo a prime not dividing lc(m) proves m does not
+   divide p (the fast path); otherwise exact divisions in Z[k]. */
+static slong order_in(const fmpz_poly_t p, const fmpz_poly_t m)
+{
+    if (fmpz_poly_is_zero(p))
+        return -1;
+    if (fmpz_poly_degree(p) < fmpz_poly_degree(m))
+        return 0;
+    mp_limb_t pr = UWORD(4611686018427387847);   /* a prime < 2^62 */
+    if (fmpz_fdiv_ui(fmpz_poly_lead(m), pr) != 0)
+    {
+        nmod_poly_t a, b, q, r;
+        nmod_poly_init(a, pr); nmod_poly_init(b, pr); nmod_poly_init(q, pr); nmod_poly_init(r, pr);
+        fmpz_poly_get_nmod_poly(a, p);
+        fmpz_poly_get_nmod_poly(b, m);
+        nmod_poly_divrem(q, r, a, b);
+        int nz = !nmod_poly_is_zero(r);
+        nmod_poly_clear(a); nmod_poly_clear(b); nmod_poly_clear(q); nmod_poly_clear(r);
+        if (nz)
+            return 0;
+    }
+    fmpz_poly_t q, r;
+    fmpz_poly_init(q); fmpz_poly_init(r);
+    fmpz_poly_set(q, p);
+    slong e = 0;
+    while (fmpz_poly_degree(q) >= fmpz_poly_degree(m) && fmpz_poly_divides(r, q, m))
+    {
+        e++;
+        fmpz_poly_swap(q, r);
+    }
+    fmpz_poly_clear(q); fmpz_poly_clear(r);
+    return e;
+}
+
+/* k_c at precision prec: the real root of m overlapping the isolating ball */
+static int kc_ball(arb_t kb, const fmpz_poly_t m, const arb_t k0, slong prec)
+{
+    slong d = fmpz_poly_degree(m);
+    acb_ptr z = _acb_vec_init(d);
+    arb_fmpz_poly_complex_roots(z, m, 0, prec);
+    int n = 0;
+    for (slong i = 0; i < d; i++)
+        if (acb_is_real(z + i) && arb_overlaps(acb_realref(z + i), k0))
+        {
+            arb_set(kb, acb_realref(z + i));
+            n++;
+        }
+    _acb_vec_clear(z, d);
+    return n == 1;
+}
+
+/* f(a_w, k) as an integer polynomial in k (numerator) */
+static void poly_at_a(fmpz_poly_t r, const fmpz_mpoly_t f, const fmpq_t a0, const fmpz_mpoly_ctx_t ctx)
+{
+    fmpq_poly_t q;
+    fmpq_t t, u;
+    fmpz_t c;
+    ulong e[4];
+    fmpq_poly_init(q);
+    fmpq_init(t); fmpq_init(u);
+    fmpz_init(c);
+    for (slong i = 0; i < fmpz_mpoly_length(f, ctx); i++)
+    {
+        fmpz_mpoly_get_term_coeff_fmpz(c, f, i, ctx);
+        fmpz_mpoly_get_term_exp_ui(e, f, i, ctx);
+        fmpq_pow_si(t, a0, (slong) e[ATLAS_VAR_A]);
+        fmpq_mul_fmpz(t, t, c);
+        fmpq_poly_get_coeff_fmpq(u, q, (slong) e[ATLAS_VAR_K]);
+        fmpq_add(u, u, t);
+        fmpq_poly_set_coeff_fmpq(q, (slong) e[ATLAS_VAR_K], u);
+    }
+    fmpq_poly_get_numerator(r, q);
+    fmpq_poly_clear(q);
+    fmpq_clear(t); fmpq_clear(u);
+    fmpz_clear(c);
+}
+
+/* the coefficients in a of f, as polynomials in k: cf[e], e = 0..deg_a f */
+static slong coeffs_in_a(fmpz_poly_struct **cf, const fmpz_mpoly_t f, const fmpz_mpoly_ctx_t ctx)
+{
+    slong n = fmpz_mpoly_degree_si(f, ATLAS_VAR_A, ctx);
+    *cf = flint_malloc((n + 1) * sizeof(fmpz_poly_struct));
+    fmpz_t c, v;
+    fmpz_init(c); fmpz_init(v);
+    ulong e[4];
+    for (slong i = 0; i <= n; i++)
+        fmpz_poly_init(*cf + i);
+    for (slong i = 0; i < fmpz_mpoly_length(f, ctx); i++)
+    {
+        fmpz_mpoly_get_term_coeff_fmpz(c, f, i, ctx);
+        fmpz_mpoly_get_term_exp_ui(e, f, i, ctx);
+        fmpz_poly_get_coeff_fmpz(v, *cf + e[ATLAS_VAR_A], (slong) e[ATLAS_VAR_K]);
+        fmpz_add(v, v, c);
+        fmpz_poly_set_coeff_fmpz(*cf + e[ATLAS_VAR_A], (slong) e[ATLAS_VAR_K], v);
+    }
+    fmpz_clear(c); fmpz_clear(v);
+    return n;
+}
+
+typedef struct
+{
+    acb_ptr z;       /* the roots of the factor at k_c (a = 0 roots stripped) */
+    slong n;
+    slong dbl;       /* index of the double root (one entry), or -1 */
+    int sqfree;      /* proven square-free at k_c (isolated, or by the discriminant) */
+    slong alloc;
+}
+froots;
+
+/* the roots of factor i at (k_c ball kb): isolated, or with exactly one double root (m divides the discriminant) */
+static int factor_roots(froots *R, const fmpz_poly_struct *cf, slong n, const fmpz_poly_t m, slong ordlc, slong orddisc,
+                        const arb_t kb, slong prec)
+{
+    /* exact degree and exact zero coefficients */
+    slong top = n, low = 0;
+    int *zero = flint_calloc(n + 1, sizeof(int));
+    for (slong e = 0; e <= n; e++)
+        zero[e] = fmpz_poly_is_zero(cf + e) || order_in(cf + e, m) > 0;
+    while (top >= 0 && zero[top])
+        top--;
+    while (low <= top && zero[low])
+        low++;
+    R->n = 0;
+    R->dbl = -1;
+    R->sqfree = 0;
+    R->z = NULL;
+    int ok = 0;
+    if (top < 0)
+    {
+        flint_free(zero);
+        return 0;
+    }
+    slong d = top - low;
+    acb_poly_t h, D;
+    acb_poly_init(h); acb_poly_init(D);
+    arb_t v;
+    arb_init(v);
+    for (slong e = low; e <= top; e++)
+    {
+        if (zero[e])
+            continue;
+        arb_fmpz_poly_evaluate_arb(v, cf + e, kb, prec);
+        acb_poly_set_coeff_si(h, e - low, 1);
+        arb_set(acb_realref(h->coeffs + e - low), v);
+        arb_zero(acb_imagref(h->coeffs + e - low));
+    }
+    flint_free(zero);
+    R->alloc = FLINT_MAX(1, d);
+    R->z = _acb_vec_init(R->alloc);
+    R->n = d;
+    if (d == 0)
+    {
+        R->sqfree = 1;
+        ok = 1;
+        goto out;
+    }
+    if (acb_poly_find_roots(R->z, h, NULL, 0, prec) == d)
+    {
+        ok = 1;
+        for (slong i = 0; i < d && ok; i++)
+            for (slong j = i + 1; j < d && ok; j++)
+                ok = !acb_overlaps(R->z + i, R->z + j);
+        R->sqfree = ok;
+    }
+    if (!ok && ordlc == 0 && orddisc >= 1 && low == 0 && d >= 2)
+    {
+        /* exactly one double root x0, real, the others simple: the d - 2 isolated discs of h and the one
+           root of h' over whose disc h may vanish, disjoint from them (as in cont_atlas_cell1.c) */
+        acb_ptr w = _acb_vec_init(d - 1);
+        acb_t t;
+        acb_init(t);
+        acb_poly_derivative(D, h, prec);
+        slong iso = acb_poly_find_roots(R->z, h, NULL, 0, prec);
+        int okd = iso == d - 2 && acb_poly_find_roots(w, D, NULL, 0, prec) == d - 1;
+        slong hit = -1, nh = 0;
+        for (slong i = 0; i < d - 1 && okd; i++)
+        {
+            for (slong j = i + 1; j < d - 1; j++)
+                okd = okd && !acb_overlaps(w + i, w + j);
+            acb_poly_evaluate(t, h, w + i, prec);
+            if (acb_contains_zero(t))
+            {
+                hit = i;
+                nh++;
+            }
+        }
+        okd = okd && nh == 1 && arb_contains_zero(acb_imagref(w + hit));
+        if (okd)
+        {
+            acb_set(R->z + d - 2, w + hit);
+            arb_zero(acb_imagref(R->z + d - 2));
+            for (slong i = 0; i < d - 1 && okd; i++)
+                for (slong j = i + 1; j < d - 1 && okd; j++)
+                    okd = !acb_overlaps(R->z + i, R->z + j);
+        }
+        acb_clear(t);
+        _acb_vec_clear(w, d - 1);
+        if (okd)
+        {
+            R->dbl = d - 2;
+            R->n = d - 1;   /* distinct roots */
+            ok = 1;
+        }
+    }
+out:
+    acb_poly_clear(h); acb_poly_clear(D);
+    arb_clear(v);
+    return ok;
+}
+
+static int root_real(const acb_struct *z, slong n, slong i)
+{
+    acb_t cj;
+    acb_init(cj);
+    acb_conj(cj, z + i);
+    int self = acb_overlaps(cj, z + i), other = 0;
+    for (slong l = 0; l < n; l++)
+        if (l != i && acb_overlaps(cj, z + l))
+            other = 1;
+    acb_clear(cj);
+    if (self && !other)
+        return 1;
+    if (!self && !arb_contains_zero(acb_imagref(z + i)))
+        return 0;
+    return -1;
+}
+
+typedef struct
+{
+    arb_struct v;
+    int group;
+    slong fac;
+    int dbl;
+}
+rpt;
+
+static int cmp_rpt(const void *x, const void *y)
+{
+    return arf_cmp(arb_midref(&((const rpt *) x)->v), arb_midref(&((const rpt *) y)->v));
+}
+
+static int find(int *par, int i)
+{
+    while (par[i] != i)
+        i = par[i] = par[par[i]];
+    return i;
+}
+
+static void clear_points(atlas_irr_fibre_struct *F)
+{
+    for (slong i = 0; i < F->npt; i++)
+    {
+        arb_clear(F->pt + i);
+        arf_clear(F->pt_lo + i);
+        arf_clear(F->pt_hi + i);
+    }
+    flint_free(F->pt);
+    flint_free(F->pt_lo);
+    flint_free(F->pt_hi);
+    flint_free(F->pt_fac);
+    flint_free(F->pt_dbl);
+    flint_free(F->pt_group);
+    F->npt = 0;
+    F->pt = NULL;
+    F->pt_lo = F->pt_hi = NULL;
+    F->pt_fac = F->pt_dbl = NULL;
+    F->pt_group = NULL;
+}
+
+/* the roots of factor i in the plane where the pair test is made: b = a^2 for an even factor (its
+   b-roots), else the a-roots, squared when the other factor of the pair is even */
+static void pair_plane(acb_ptr w, const froots *R, int even, int square, slong prec)
+{
+    for (slong u = 0; u < R->n; u++)
+    {
+        if (square && !even)
+            acb_mul(w + u, R->z + u, R->z + u, prec);
+        else
+            acb_set(w + u, R->z + u);
+    }
+}
+
+/* the points of the fibre at precision prec; 1 when isolated */
+static int fibre_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, slong prec, char *why, size_t whyn)
+{
+    slong nf = C->nfac;
+    arb_t kb;
+    arb_init(kb);
+    froots *R = flint_calloc(nf, sizeof(froots));
+    rpt *P = NULL;
+    slong np = 0;
+    int ok = kc_ball(kb, F->m, F->kval, prec);
+    if (!ok)
+        snprintf(why, whyn, "k_c not refined");
+    for (slong i = 0; i < nf && ok; i++)
+    {
+        /* an even factor f(a) = g(a^2): its roots in b = a^2, disc_a f = c g(0) (disc_b g)^2 */
+        fmpz_poly_struct *cf = C->fac_cf[i];
+        slong n = C->fac_deg[i], od = F->ord_disc[i];
+        fmpz_poly_struct *g = NULL;
+        if (C->fac_even[i])
+        {
+            n /= 2;
+            g = flint_malloc((n + 1) * sizeof(fmpz_poly_struct));
+            for (slong e = 0; e <= n; e++)
+                g[e] = cf[2 * e];   /* shallow: read only */
+            cf = g;
+            slong o0 = order_in(cf + 0, F->m);
+            od = o0 >= 0 && od >= o0 && (od - o0) % 2 == 0 ? (od - o0) / 2 : -1;
+        }
+        ok = factor_roots(R + i, cf, n, F->m, F->ord_lc[i], od, kb, prec);
+        flint_free(g);
+        if (!ok)
+            snprintf(why, whyn, "the roots in %s of factor %ld (%s) at k_c are not isolated (orders of m: lc %ld, disc %ld)",
+                     C->fac_even[i] ? "b = a^2" : "a", (long) i, C->fac_name[i], (long) F->ord_lc[i], (long) od);
+    }
+    /* positive real roots a */
+    for (slong i = 0; i < nf && ok; i++)
+        for (slong j = 0; j < R[i].n && ok; j++)
+        {
+            int re = root_real(R[i].z, R[i].n, j);
+            if (re < 0)
+            {
+                ok = 0;
+                snprintf(why, whyn, "a root of factor %ld not decided real", (long) i);
+                break;
+            }
+            if (!re)
+                continue;
+            arb_srcptr r = acb_realref(R[i].z + j);
+            if (arb_is_negative(r))
+                continue;
+            if (!arb_is_positive(r))
+            {
+                ok = 0;
+                snprintf(why, whyn, "a root of factor %ld not separated from a = 0", (long) i);
+                break;
+            }
+            P = flint_realloc(P, (np + 1) * sizeof(rpt));
+            arb_init(&P[np].v);
+            if (C->fac_even[i])
+                arb_sqrt(&P[np].v, r, prec);
+            else
+                arb_set(&P[np].v, r);
+            P[np].fac = i;
+            P[np].dbl = j == R[i].dbl;
+            P[np].group = (int) np;
+            np++;
+        }
+    /* common roots of two factors: Res_a(f_i, f_j)(k_c) = 0 (the exact order of m, their leading
+       coefficients not zero there) says a common root c exists; if exactly one pair of their root
+       balls overlaps (in b = a^2 when one is even: c^2 is then a common root there), it is c */
+    int *par = flint_malloc(FLINT_MAX(1, np) * sizeof(int));
+    for (slong i = 0; i < np; i++)
+        par[i] = (int) i;
+    for (slong i = 0; i < np && ok; i++)
+        for (slong j = i + 1; j < np && ok; j++)
+        {
+            if (!arb_overlaps(&P[i].v, &P[j].v))
+                continue;
+            slong fi = P[i].fac, fj = P[j].fac;
+            if (fi == fj)
+            {
+                ok = 0;
+                snprintf(why, whyn, "two roots of factor %ld overlap", (long) fi);
+                break;
+            }
+            slong a = FLINT_MIN(fi, fj), b = FLINT_MAX(fi, fj);
+            slong ord = F->ord_res[a * nf + b];
+            int one = ord >= 1 && F->ord_lc[a] == 0 && F->ord_lc[b] == 0;
+            slong nov = 0;
+            if (one)
+            {
+                int sq = C->fac_even[a] || C->fac_even[b];
+                acb_ptr wa = _acb_vec_init(FLINT_MAX(1, R[a].n)), wb = _acb_vec_init(FLINT_MAX(1, R[b].n));
+                pair_plane(wa, R + a, C->fac_even[a], sq, prec);
+                pair_plane(wb, R + b, C->fac_even[b], sq, prec);
+                for (slong u = 0; u < R[a].n; u++)
+                    for (slong w = 0; w < R[b].n; w++)
+                        nov += acb_overlaps(wa + u, wb + w);
+                _acb_vec_clear(wa, FLINT_MAX(1, R[a].n));
+                _acb_vec_clear(wb, FLINT_MAX(1, R[b].n));
+            }
+            if (one && nov == 1)
+                par[find(par, (int) i)] = find(par, (int) j);
+            else
+            {
+                ok = 0;
+                snprintf(why, whyn, "roots of factors %ld (%s) and %ld (%s) not separated (order of m in their resultant %ld, "
+                         "%ld pairs of root balls overlap)", (long) a, C->fac_name[a], (long) b, C->fac_name[b], (long) ord,
+                         (long) nov);
+            }
+        }
+    if (ok)
+    {
+        /* the points: one per group, sorted */
+        for (slong i = 0; i < np; i++)
+            P[i].group = find(par, (int) i);
+        qsort(P, np, sizeof(rpt), cmp_rpt);
+        clear_points(F);
+        for (slong i = 0; i < np; i++)
+        {
+            slong g;
+            for (g = 0; g < F->npt; g++)
+                if (F->pt_group[g] == P[i].group)
+                    break;
+            if (g == F->npt)
+            {
+                F->pt = flint_realloc(F->pt, (g + 1) * sizeof(arb_struct));
+                F->pt_fac = flint_realloc(F->pt_fac, (g + 1) * sizeof(ulong));
+                F->pt_dbl = flint_realloc(F->pt_dbl, (g + 1) * sizeof(ulong));
+                F->pt_group = flint_realloc(F->pt_group, (g + 1) * sizeof(int));
+                F->pt_lo = flint_realloc(F->pt_lo, (g + 1) * sizeof(arf_struct));
+                F->pt_hi = flint_realloc(F->pt_hi, (g + 1) * sizeof(arf_struct));
+                arb_init(F->pt + g);
+                arb_set(F->pt + g, &P[i].v);
+                arf_init(F->pt_lo + g);
+                arf_init(F->pt_hi + g);
+                arb_get_lbound_arf(F->pt_lo + g, &P[i].v, prec);
+                arb_get_ubound_arf(F->pt_hi + g, &P[i].v, prec);
+                F->pt_fac[g] = 0;
+                F->pt_dbl[g] = 0;
+                F->pt_group[g] = P[i].group;
+                F->npt++;
+            }
+            arf_t b;
+            arf_init(b);
+            arb_get_lbound_arf(b, &P[i].v, prec);
+            if (arf_cmp(b, F->pt_lo + g) < 0)
+                arf_set(F->pt_lo + g, b);
+            arb_get_ubound_arf(b, &P[i].v, prec);
+            if (arf_cmp(b, F->pt_hi + g) > 0)
+                arf_set(F->pt_hi + g, b);
+            arf_clear(b);
+            if (arb_rel_accuracy_bits(&P[i].v) > arb_rel_accuracy_bits(F->pt + g))
+                arb_set(F->pt + g, &P[i].v);
+            F->pt_fac[g] |= UWORD(1) << P[i].fac;
+            if (P[i].dbl)
+                F->pt_dbl[g] |= UWORD(1) << P[i].fac;
+        }
+        /* groups are sorted (their balls are pairwise disjoint across groups) */
+        for (slong g = 0; g + 1 < F->npt && ok; g++)
+            ok = arf_cmp(F->pt_hi + g, F->pt_lo + g + 1) < 0;
+        if (!ok)
+            snprintf(why, whyn, "the points of the fibre are not ordered");
+        F->prec = prec;
+        arb_set(F->kball, kb);
+    }
+    flint_free(par);
+    for (slong i = 0; i < np; i++)
+        arb_clear(&P[i].v);
+    flint_free(P);
+    for (slong i = 0; i < nf; i++)
+        if (R[i].z != NULL)
+            _acb_vec_clear(R[i].z, R[i].alloc);
+    flint_free(R);
+    arb_clear(kb);
+    return ok;
+}
+
+/* the count at (a_w, k_c) by the segment argument: on the closed segments from (a_w, k_c) to
+   (a_w, klo) and to (a_w, khi) no curve vanishes (each curve at a = a_w, enclosed over a ball
+   containing both, excludes 0), so the count at (a_w, k_c) is the core's at either end */
+static int segment_count(atlas_count_struct *c, fmpq_t klo, fmpq_t khi, const atlas_t A, const fmpq_t aw,
+                         const fmpz_poly_t m, const arb_t kval, char *why, size_t whyn)
+{
+    const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
+    slong nc = A->ncurves;
+    fmpz_poly_struct *p = flint_malloc(nc * sizeof(fmpz_poly_struct));
+    int ok = 1, found = 0;
+    memset(c, 0, sizeof *c);
+    c->status = ATLAS_UNDECIDED;
+    for (slong i = 0; i < nc; i++)
+    {
+        fmpz_poly_init(p + i);
+        poly_at_a(p + i, A->curve[i].f, aw, ctx);
+        if (ok && fmpz_poly_is_zero(p + i))
+        {
+            ok = 0;
+            snprintf(why, whyn, "curve %s vanishes on the line a = a_w", A->curve[i].name);
+        }
+        else if (ok && order_in(p + i, m) != 0)
+        {
+            ok = 0;
+            snprintf(why, whyn, "the witness lies on curve %s", A->curve[i].name);
+        }
+    }
+    arb_t kb, B, v;
+    arf_t lo, hi;
+    mag_t r;
+    arb_init(kb); arb_init(B); arb_init(v);
+    arf_init(lo); arf_init(hi);
+    mag_init(r);
+    for (slong prec = 128; ok && !found && prec <= 8192; prec *= 2)
+    {
+        if (!kc_ball(kb, m, kval, prec))
+            break;
+        for (slong s = 8; s <= prec - 16 && !found; s *= 2)
+        {
+            /* B = k_c's ball widened by 2^-s */
+            arb_set(B, kb);
+            mag_set_ui_2exp_si(r, 1, -s);
+            mag_add(arb_radref(B), arb_radref(B), r);
+            int clear = 1;
+            for (slong i = 0; i < nc && clear; i++)
+            {
+                arb_fmpz_poly_evaluate_arb(v, p + i, B, prec);
+                clear = !arb_contains_zero(v);
+            }
+            if (!clear)
+                continue;
+            /* klo in [lower(B), lower(kb)), khi in (upper(kb), upper(B)] */
+            fmpq_t l, u;
+            fmpq_init(l); fmpq_init(u);
+            arb_get_lbound_arf(lo, B, prec);
+            arf_get_fmpq(l, lo);
+            arb_get_lbound_arf(hi, kb, prec);
+            arf_get_fmpq(u, hi);
+            fmpq_simplest_between(klo, l, u);
+            if (fmpq_equal(klo, u))
+            {
+                fmpq_add(klo, l, u);
+                fmpq_div_2exp(klo, klo, 1);
+            }
+            int okl = fmpq_cmp(klo, u) < 0;
+            arb_get_ubound_arf(lo, kb, prec);
+            arf_get_fmpq(l, lo);
+            arb_get_ubound_arf(hi, B, prec);
+            arf_get_fmpq(u, hi);
+            fmpq_simplest_between(khi, l, u);
+            if (fmpq_equal(khi, l))
+            {
+                fmpq_add(khi, l, u);
+                fmpq_div_2exp(khi, khi, 1);
+            }
+            okl = okl && fmpq_cmp(khi, l) > 0;
+            fmpq_clear(l); fmpq_clear(u);
+            found = okl;
+        }
+    }
+    if (ok && !found)
+    {
+        ok = 0;
+        snprintf(why, whyn, "no curve-free segment found at a_w");
+    }
+    if (ok)
+    {
+        atlas_count_struct c1, c2;
+        int s1 = atlas_core_count(&c1, aw, klo), s2 = atlas_core_count(&c2, aw, khi);
+        if (s1 != ATLAS_OK || s2 != ATLAS_OK)
+            snprintf(why, whyn, "the core's enumeration is undecided at an end of the segment: %.120s",
+                     s1 != ATLAS_OK ? c1.reason : c2.reason);
+        else if (c1.n_axis != c2.n_axis || c1.n_off != c2.n_off || c1.n_saddle != c2.n_saddle || c1.n_max != c2.n_max
+                 || c1.n_min != c2.n_min || c1.n_type_undecided != c2.n_type_undecided)
+            snprintf(why, whyn, "the two sides of k_c disagree (%ld, %ld)", (long) (c1.n_axis + c1.n_off),
+                     (long) (c2.n_axis + c2.n_off));
+        else
+        {
+            *c = c1;
+            c->status = ATLAS_OK;
+            snprintf(c->reason, sizeof c->reason, "the segment argument: the core's count at (a_w, k') on both sides of k_c");
+        }
+    }
+    if (c->status != ATLAS_OK)
+        snprintf(c->reason, sizeof c->reason, "%.190s", why);
+    for (slong i = 0; i < nc; i++)
+        fmpz_poly_clear(p + i);
+    flint_free(p);
+    arb_clear(kb); arb_clear(B); arb_clear(v);
+    arf_clear(lo); arf_clear(hi);
+    mag_clear(r);
+    return c->status;
+}
+
+void atlas_irr_fibre_clear(atlas_irr_fibre_struct *F)
+{
+    clear_points(F);
+    fmpz_poly_clear(F->m);
+    arb_clear(F->kval);
+    arb_clear(F->kball);
+    flint_free(F->ord_lc);
+    flint_free(F->ord_disc);
+    flint_free(F->ord_res);
+    if (F->witness != NULL)
+    {
+        _fmpq_vec_clear(F->witness, F->ncell);
+        _fmpq_vec_clear(F->klo, F->ncell);
+        _fmpq_vec_clear(F->khi, F->ncell);
+    }
+    flint_free(F->count);
+    flint_free(F->pcount);
+}
+
+int atlas_irr_fibre_compute(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, const atlas_t A, slong j)
+{
+    const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
+    memset(F, 0, sizeof *F);
+    fmpz_poly_init(F->m);
+    arb_init(F->kval);
+    arb_init(F->kball);
+    fmpz_poly_set(F->m, C->kpoly + j);
+    arb_set(F->kval, C->kval + j);
+    F->status = ATLAS_UNDECIDED;
+    slong nf = C->nfac;
+    if (fmpz_poly_degree(F->m) < 2 || nf > FLINT_BITS)
+    {
+        snprintf(F->reason, sizeof F->reason, "not an irrational critical value (or too many factors)");
+        return F->status;
+    }
+    /* no curve contains the line k = k_c: m does not divide all its coefficients in a */
+    for (slong i = 0; i < A->ncurves; i++)
+    {
+        fmpz_poly_struct *cf;
+        slong n = coeffs_in_a(&cf, A->curve[i].f, ctx);
+        int all = 1;
+        for (slong e = 0; e <= n; e++)
+        {
+            all = all && order_in(cf + e, F->m) != 0;
+            fmpz_poly_clear(cf + e);
+        }
+        flint_free(cf);
+        if (all)
+        {
+            snprintf(F->reason, sizeof F->reason, "curve %s contains the line k = k_c", A->curve[i].name);
+            return F->status;
+        }
+    }
+    /* the exact orders of m in the projection */
+    F->ord_lc = flint_calloc(nf, sizeof(slong));
+    F->ord_disc = flint_calloc(nf, sizeof(slong));
+    F->ord_res = flint_calloc(nf * nf, sizeof(slong));
+    for (slong i = 0; i < nf; i++)
+    {
+        F->ord_lc[i] = order_in(C->fac_cf[i] + C->fac_deg[i], F->m);
+        F->ord_disc[i] = C->fac_deg[i] >= 2 ? order_in(C->fac_disc + i, F->m) : 0;
+        for (slong l = i + 1; l < nf; l++)
+            F->ord_res[i * nf + l] = order_in(C->fac_res + i * nf + l, F->m);
+    }
+    char why[200] = "";
+    int ok = 0;
+    for (slong prec = 128; prec <= 2048 && !ok; prec *= 2)
+        ok = fibre_points(F, C, prec, why, sizeof why);
+    if (!ok)
+    {
+        snprintf(F->reason, sizeof F->reason, "the points of the fibre: %.170s", why);
+        return F->status;
+    }
+    /* the open a-intervals: witnesses, counts by the segment argument */
+    F->ncell = F->npt + 1;
+    F->witness = _fmpq_vec_init(F->ncell);
+    F->klo = _fmpq_vec_init(F->ncell);
+    F->khi = _fmpq_vec_init(F->ncell);
+    F->count = flint_calloc(F->ncell, sizeof(atlas_count_struct));
+    for (slong i = 0; i < F->ncell; i++)
+    {
+        fmpq_t l, u, d;
+        fmpq_init(l); fmpq_init(u); fmpq_init(d);
+        if (i > 0)
+            arf_get_fmpq(l, F->pt_hi + i - 1);
+        if (i < F->npt)
+        {
+            arf_get_fmpq(u, F->pt_lo + i);
+            fmpq_sub(d, u, l);
+        }
+        else
+        {
+            fmpq_set(d, l);
+            if (fmpq_cmp_si(d, 1) < 0)
+                fmpq_one(d);
+        }
+        fmpq_div_2exp(d, d, 2);
+        fmpq_add(l, l, d);
+        fmpq_mul_2exp(d, d, 1);
+        fmpq_add(u, l, d);
+        fmpq_simplest_between(F->witness + i, l, u);
+        fmpq_clear(l); fmpq_clear(u); fmpq_clear(d);
+        char w2[200];
+        segment_count(F->count + i, F->klo + i, F->khi + i, A, F->witness + i, F->m, F->kval, w2, sizeof w2);
+        F->ncell_decided += F->count[i].status == ATLAS_OK;
+    }
+    F->status = F->ncell_decided == F->ncell ? ATLAS_OK : ATLAS_UNDECIDED;
+    if (F->status != ATLAS_OK)
+        snprintf(F->reason, sizeof F->reason, "%ld of %ld open a-intervals undecided", (long) (F->ncell - F->ncell_decided),
+                 (long) F->ncell);
+    return F->status;
+}
+
+int atlas_irr_segment_count(atlas_count_struct *c, fmpq_t klo, fmpq_t khi, const atlas_t A, const fmpq_t aw,
+                            const fmpz_poly_t m, const arb_t kval)
+{
+    char why[200];
+    return segment_count(c, klo, khi, A, aw, m, kval, why, sizeof why);
+}

@@ -1,0 +1,183 @@
+/* The fibres over the irrational critical k values (cont_atlas_irr.c):
+   - every such fibre has its points isolated and every open a-interval
+     counted (the segment argument), and its counts lie in the range of
+     the 2-cells;
+   - at sampled fibres (fixed seed), at each open interval's witness a_w,
+     the core's certified enumeration at rational (a_w, k'') with k'' within
+     2^-30 of k_c below and above (not the segment's own k') gives the
+     cell's count and types;
+   - the number of points of a sampled fibre equals the number of clusters
+     of the sections of the rational fibres over k_c -+ 2^-60 (an
+     independent route: exact factorisation at rational k; the sections
+     converge to the points as k -> k_c, a double root from one side at
+     least), each cluster near one point and each point near a cluster;
+   - the segment argument refuses a witness on a curve (a point of a
+     rational fibre used as the critical value). */
+#include <string.h>
+#include <arb_fmpz_poly.h>
+#include <acb.h>
+#include "harness.h"
+#include "cont_atlas.h"
+
+static __attribute__((noinline)) char *qs(const fmpq *q)
+{
+    return fmpq_get_str(NULL, 10, q);
+}
+
+/* k_c at 256 bits: the real root of m overlapping kval */
+static void kc_mid(fmpq_t km, const atlas_irr_fibre_struct *F)
+{
+    slong d = fmpz_poly_degree(F->m);
+    acb_ptr z = _acb_vec_init(d);
+    arb_fmpz_poly_complex_roots(z, F->m, 0, 256);
+    for (slong i = 0; i < d; i++)
+        if (acb_is_real(z + i) && arb_overlaps(acb_realref(z + i), F->kval))
+            arf_get_fmpq(km, arb_midref(acb_realref(z + i)));
+    _acb_vec_clear(z, d);
+}
+
+static int same(const atlas_count_struct *a, const atlas_count_struct *b)
+{
+    return a->n_axis == b->n_axis && a->n_off == b->n_off && a->n_saddle == b->n_saddle && a->n_max == b->n_max
+           && a->n_min == b->n_min && a->n_type_undecided == b->n_type_undecided;
+}
+
+int main(void)
+{
+    atlas_t A;
+    atlas_init(A);
+    TEST_CHECK(A->ok, "atlas: %s", A->reason);
+    atlas_cad_t C;
+    TEST_CHECK(atlas_cad_compute(C, A) == ATLAS_OK, "decomposition: %s", C->reason);
+    slong nirr = 0;
+    for (slong j = 0; j < C->ncrit; j++)
+        nirr += fmpz_poly_degree(C->kpoly + j) >= 2;
+    TEST_CHECK(C->nirr == nirr && nirr > 0, "%ld irrational critical values, %ld fibres", (long) nirr, (long) C->nirr);
+    for (slong i = 0; i < C->nirr; i++)
+    {
+        const atlas_irr_fibre_struct *F = C->irr + i;
+        TEST_CHECK(F->status == ATLAS_OK && F->ncell == F->npt + 1, "fibre %ld: %s", (long) i, F->reason);
+        for (slong c = 0; c < F->ncell && F->status == ATLAS_OK; c++)
+        {
+            slong n = F->count[c].n_axis + F->count[c].n_off;
+            TEST_CHECK(F->count[c].status == ATLAS_OK && C->count_cells[FLINT_MIN(15, n)] > 0,
+                       "fibre %ld cell %ld: count %ld not among the 2-cells' (%s)", (long) i, (long) c, (long) n,
+                       F->count[c].reason);
+        }
+    }
+    flint_rand_t st;
+    flint_randinit(st);
+    /* the witnesses against the core within 2^-30 of k_c */
+    slong ncmp = 0, nfail = 0;
+    slong nsamp = FLINT_MIN(C->nirr, TEST_ITERS(10));
+    fmpq_t km, kk, e;
+    fmpq_init(km); fmpq_init(kk); fmpq_init(e);
+    for (slong s = 0; s < nsamp; s++)
+    {
+        const atlas_irr_fibre_struct *F = C->irr + (nsamp == C->nirr ? s : (slong) n_randint(st, (ulong) C->nirr));
+        if (F->status != ATLAS_OK)
+            continue;
+        kc_mid(km, F);
+        for (slong c = 0; c < F->ncell; c++)
+            for (int side = -1; side <= 1; side += 2)
+            {
+                fmpq_set_si(e, side, 1);
+                fmpq_div_2exp(e, e, 31);
+                fmpq_add(kk, km, e);
+                atlas_count_struct r;
+                int ok = atlas_core_count(&r, F->witness + c, kk) == ATLAS_OK;
+                TEST_CHECK(ok && same(&r, F->count + c), "a_w = %s, k'' = %s: core %ld (%s), fibre cell %ld", qs(F->witness + c),
+                           qs(kk), (long) (r.n_axis + r.n_off), r.reason, (long) (F->count[c].n_axis + F->count[c].n_off));
+                ncmp++;
+                nfail += !(ok && same(&r, F->count + c));
+            }
+    }
+    printf("t_atlas_irr: %ld witnesses compared with the core at k_c -+ 2^-31 (%ld failed)\n", (long) ncmp, (long) nfail);
+    /* the points against the sections of the rational fibres over k_c -+ 2^-60 */
+    slong npts = 0, nclus = 0;
+    for (slong s = 0; s < FLINT_MIN(C->nirr, TEST_ITERS(6)); s++)
+    {
+        const atlas_irr_fibre_struct *F = C->irr + n_randint(st, (ulong) C->nirr);
+        if (F->status != ATLAS_OK)
+            continue;
+        kc_mid(km, F);
+        int *seen = flint_calloc(F->npt + 1, sizeof(int));
+        int okall = 1;
+        arb_t d, eps;
+        arb_init(d); arb_init(eps);
+        arb_set_si(eps, 1);
+        arb_mul_2exp_si(eps, eps, -12);
+        for (int side = -1; side <= 1; side += 2)
+        {
+            fmpq_set_si(e, side, 1);
+            fmpq_div_2exp(e, e, 60);
+            fmpq_add(kk, km, e);
+            atlas_fibre_t N;
+            int ok = atlas_fibre_init(N, A, kk) == ATLAS_OK;
+            TEST_CHECK(ok, "fibre over %s: %s", qs(kk), N->reason);
+            for (slong j = 0; ok && j < N->nsec; j++)
+            {
+                /* the nearest point of the fibre: within 2^-12, and the only one */
+                slong near = -1, nn = 0;
+                for (slong p = 0; p < F->npt; p++)
+                {
+                    arb_sub(d, N->sec[j].value, F->pt + p, 256);
+                    arb_abs(d, d);
+                    if (arb_lt(d, eps))
+                    {
+                        near = p;
+                        nn++;
+                    }
+                }
+                if (nn == 1)
+                    seen[near] = 1;
+                else
+                    okall = 0;
+                TEST_CHECK(nn == 1, "section %ld over %s (a = %s): near %ld points of the fibre", (long) j, qs(kk),
+                           arb_get_str(N->sec[j].value, 12, 0), (long) nn);
+            }
+            atlas_fibre_clear(N);
+        }
+        slong ns = 0;
+        for (slong p = 0; p < F->npt; p++)
+            ns += seen[p];
+        TEST_CHECK(okall && ns == F->npt, "fibre %s: %ld points, %ld of them limits of sections", arb_get_str(F->kval, 12, 0),
+                   (long) F->npt, (long) ns);
+        npts += F->npt;
+        nclus += ns;
+        flint_free(seen);
+        arb_clear(d); arb_clear(eps);
+    }
+    printf("t_atlas_irr: %ld points of sampled fibres, %ld found as limits of the neighbouring sections\n", (long) npts,
+           (long) nclus);
+    /* the segment argument refuses a witness on a curve: k = 1/2 (a rational critical value, m = 2k - 1) at a
+       rational point of its fibre (a = 1/2, the contact at a source) */
+    {
+        fmpz_poly_t m;
+        arb_t kv;
+        fmpq_t a, lo, hi;
+        atlas_count_struct c;
+        fmpz_poly_init(m);
+        arb_init(kv);
+        fmpq_init(a); fmpq_init(lo); fmpq_init(hi);
+        fmpz_poly_set_coeff_si(m, 0, -1);
+        fmpz_poly_set_coeff_si(m, 1, 2);
+        arb_set_d(kv, 0.5);
+        mag_set_d(arb_radref(kv), 1e-3);
+        fmpq_set_si(a, 1, 2);
+        TEST_CHECK(atlas_irr_segment_count(&c, lo, hi, A, a, m, kv) != ATLAS_OK, "a witness on a curve was accepted");
+        fmpq_set_si(a, 3, 1);
+        int r = atlas_irr_segment_count(&c, lo, hi, A, a, m, kv);
+        atlas_count_struct d;
+        TEST_CHECK(r == ATLAS_OK && atlas_core_count(&d, a, lo) == ATLAS_OK && same(&c, &d)
+                   && fmpq_cmp(lo, hi) < 0, "the segment at a = 3 over k = 1/2: %s", c.reason);
+        fmpz_poly_clear(m);
+        arb_clear(kv);
+        fmpq_clear(a); fmpq_clear(lo); fmpq_clear(hi);
+    }
+    fmpq_clear(km); fmpq_clear(kk); fmpq_clear(e);
+    flint_randclear(st);
+    atlas_cad_clear(C);
+    atlas_clear(A);
+    return foilx_test_finish("t_atlas_irr");
+}
