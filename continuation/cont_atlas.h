@@ -178,6 +178,19 @@ slong atlas_fibre_count_sections(atlas_fibre_t Fb, const atlas_t A);
 int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, const atlas_t A, slong j,
                               const int *contact_s);
 
+/* The count at a point (a*, k) of one curve, a simple zero along a line
+   (a section over a rational k, or a point of a fibre over an irrational
+   k): sc->events, sc->mult, sc->kind given; the kind's rule from the
+   neighbours L and R along the line, and the recomputation at the point
+   with the balls of (a*, k) that balls(a, k, data, prec) gives (0 when it
+   cannot). Returns sc->count.status. */
+typedef int (*atlas_ball_fn)(arb_t a, arb_t k, void *data, slong prec);
+int atlas_point_count(atlas_section_count_struct *sc, const atlas_t A, const atlas_count_struct *L,
+                      const atlas_count_struct *R, const int *contact_s, atlas_ball_fn balls, void *data);
+/* ATLAS_EV_* of a curve by its name; the name of an event bit */
+int atlas_curve_event(const char *name);
+const char *atlas_event_name(int bit);
+
 /* ---- the cylindrical decomposition of the strip (cont_atlas_cad.c) ---- */
 
 #define ATLAS_MAX_FAC 64
@@ -274,6 +287,12 @@ void atlas_cad_clear(atlas_cad_t C);
    are). Needs C's factors and projection (atlas_cad_compute). */
 int atlas_irr_fibre_compute(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, const atlas_t A, slong j);
 void atlas_irr_fibre_clear(atlas_irr_fibre_struct *F);
+/* The count at the point g of F with sc->events, sc->mult, sc->kind given
+   (the exact ones, or others for a test that a wrong kind is caught) and the
+   neighbours L, R along the fibre (F's, or tampered ones); undecided unless
+   exactly one curve factor vanishes there. Returns sc->count.status. */
+int atlas_irr_point_count_given(atlas_section_count_struct *sc, const atlas_cad_struct *C, const atlas_irr_fibre_struct *F,
+                                const atlas_t A, slong g, const atlas_count_struct *L, const atlas_count_struct *R);
 /* The count at (a_w, k_c) by the segment argument (the curves at a = a_w
    enclosed over a ball around k_c excluding 0; the core at both ends klo, khi,
    equal); exported for the tests. */

@@ -24,7 +24,10 @@
 #include "model.h"
 #include "poly_classify.h"
 
-static int curve_event(const char *name)
+static int rule(atlas_count_struct *c, char *deg, size_t degn, int *types, int ev, const atlas_count_struct *L,
+                const atlas_count_struct *R);
+
+int atlas_curve_event(const char *name)
 {
     if (strcmp(name, "fold") == 0)
         return ATLAS_EV_FOLD;
@@ -41,7 +44,7 @@ static int curve_event(const char *name)
     return ATLAS_EV_OTHER;
 }
 
-static const char *event_name(int bit)
+const char *atlas_event_name(int bit)
 {
     switch (bit)
     {
@@ -55,16 +58,14 @@ static const char *event_name(int bit)
     }
 }
 
-/* f(x, Y = 0, a, k0) at the ball a as a polynomial in x (balls) */
-static void eval_x(arb_poly_t r, const fmpz_mpoly_t f, const arb_t a, const fmpq_t k0, const fmpz_mpoly_ctx_struct *ctx,
+/* f(x, Y = 0, a, k) at the balls a, k as a polynomial in x (balls) */
+static void eval_x(arb_poly_t r, const fmpz_mpoly_t f, const arb_t a, const arb_t k, const fmpz_mpoly_ctx_struct *ctx,
                    slong prec)
 {
     ulong e[4];
     fmpz_t c;
-    fmpq_t kq;
     arb_t t, u;
     fmpz_init(c);
-    fmpq_init(kq);
     arb_init(t); arb_init(u);
     arb_poly_zero(r);
     for (slong i = 0; i < fmpz_mpoly_length(f, ctx); i++)
@@ -73,8 +74,7 @@ static void eval_x(arb_poly_t r, const fmpz_mpoly_t f, const arb_t a, const fmpq
         if (e[ATLAS_VAR_Y] > 0)
             continue;
         fmpz_mpoly_get_term_coeff_fmpz(c, f, i, ctx);
-        fmpq_pow_si(kq, k0, (slong) e[ATLAS_VAR_K]);
-        arb_set_fmpq(t, kq, prec);
+        arb_pow_ui(t, k, e[ATLAS_VAR_K], prec);
         arb_mul_fmpz(t, t, c, prec);
         arb_pow_ui(u, a, e[ATLAS_VAR_A], prec);
         arb_mul(t, t, u, prec);
@@ -83,7 +83,6 @@ static void eval_x(arb_poly_t r, const fmpz_mpoly_t f, const arb_t a, const fmpq
         arb_poly_set_coeff_arb(r, (slong) e[ATLAS_VAR_X], u);
     }
     fmpz_clear(c);
-    fmpq_clear(kq);
     arb_clear(t); arb_clear(u);
 }
 
@@ -99,17 +98,16 @@ static int add_type(atlas_count_struct *c, const model_arb_t M, const arb_t x, c
 }
 
 /* the equilibria at (a*, k0) recomputed in ball arithmetic; 1 when decided */
-static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atlas_t A, const atlas_fibre_struct *Fb,
-                       slong j, int ev, const int *contact_s, slong prec)
+static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atlas_t A, atlas_ball_fn balls, void *data,
+                       int ev, const int *contact_s, slong prec)
 {
     const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
     const poly_atlas_elim_struct *E = A->E;
-    const atlas_section_struct *s = Fb->sec + j;
     int ok = 0;
     memset(c, 0, sizeof *c);
     deg[0] = '\0';
-    slong d = fmpz_poly_degree(s->poly);
-    acb_ptr z = _acb_vec_init(d);
+    arb_t kb;
+    arb_init(kb);
     arb_t a, t, u, Y, y, x0;
     arb_poly_t L, Qp, U0, V0, W;
     acb_poly_t Lc;
@@ -119,32 +117,20 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
     arb_init(a); arb_init(t); arb_init(u); arb_init(Y); arb_init(y); arb_init(x0);
     arb_poly_init(L); arb_poly_init(Qp); arb_poly_init(U0); arb_poly_init(V0); arb_poly_init(W);
     acb_poly_init(Lc);
-    fmpq_t kk;
-    fmpq_init(kk);
-    fmpq_set(kk, Fb->k);
     foilx_params_init(p);
-    fmpq_set(p->a, Fb->witness + j);
     fmpq_one(p->q1);
-    fmpq_set(p->q2, Fb->k);
     fmpq_one(p->R);
     model_arb_init(M, p, prec);
-    /* a* refined: the one root of p overlapping the section's ball */
-    arb_fmpz_poly_complex_roots(z, s->poly, 0, prec);
-    int nover = 0;
-    for (slong m = 0; m < d; m++)
-        if (acb_is_real(z + m) && arb_overlaps(acb_realref(z + m), s->value))
-        {
-            arb_set(a, acb_realref(z + m));
-            nover++;
-        }
-    if (nover != 1 || !arb_is_positive(a))
+    /* (a*, k) as balls at this precision */
+    if (!balls(a, kb, data, prec) || !arb_is_positive(a))
         goto done;
     arb_set(M->a, a);
+    arb_set(M->q2, kb);
     /* off the axis: Q(x, a*, k0), y^2 = (U0 + V0 x)/W */
-    eval_x(Qp, E->Q, a, kk, ctx, prec);
-    eval_x(U0, E->U0, a, kk, ctx, prec);
-    eval_x(V0, E->V0, a, kk, ctx, prec);
-    eval_x(W, E->W, a, kk, ctx, prec);
+    eval_x(Qp, E->Q, a, kb, ctx, prec);
+    eval_x(U0, E->U0, a, kb, ctx, prec);
+    eval_x(V0, E->V0, a, kb, ctx, prec);
+    eval_x(W, E->W, a, kb, ctx, prec);
     arb_srcptr q0 = Qp->coeffs, q1 = Qp->coeffs + 1, q2 = Qp->coeffs + 2;
     if (arb_poly_length(Qp) != 3 || arb_contains_zero(q2) || arb_contains_zero(W->coeffs))
         goto done;
@@ -223,7 +209,7 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
     if ((ev & ATLAS_EV_PITCHFORK_Y) && centre < 0)
         goto done_x;
     /* on the axis: L5(x, a*, k0), simple roots but at a fold-axis event */
-    eval_x(L, E->L5, a, kk, ctx, prec);
+    eval_x(L, E->L5, a, kb, ctx, prec);
     slong n = arb_poly_degree(L), nr = n, dbl_axis = -1;
     if (n < 2 || arb_contains_zero(L->coeffs + n))
         goto done_x;
@@ -375,13 +361,12 @@ done_x:
 done:
     if (r != NULL)
         _acb_vec_clear(r, arb_poly_degree(L));
-    _acb_vec_clear(z, d);
+    arb_clear(kb);
     arb_clear(a); arb_clear(t); arb_clear(u); arb_clear(Y); arb_clear(y); arb_clear(x0);
     arb_poly_clear(L); arb_poly_clear(Qp); arb_poly_clear(U0); arb_poly_clear(V0); arb_poly_clear(W);
     acb_poly_clear(Lc);
     model_arb_clear(M);
     foilx_params_clear(p);
-    fmpq_clear(kk);
     return ok;
 }
 
@@ -489,7 +474,7 @@ static int rule(atlas_count_struct *c, char *deg, size_t degn, int *types, int e
         return 0;
     }
     c->status = ATLAS_OK;
-    snprintf(c->reason, sizeof c->reason, "the %s rule from the neighbouring 2-cells", event_name(ev));
+    snprintf(c->reason, sizeof c->reason, "the %s rule from the neighbouring 2-cells", atlas_event_name(ev));
     return 1;
 }
 
@@ -502,7 +487,7 @@ static void section_events(atlas_section_count_struct *sc, int *contact_s, const
     fmpz_poly_init(qq); fmpz_poly_init(rr);
     int first_contact = -1;
     for (slong i = 0; i < A->ncurves; i++)
-        if (first_contact < 0 && curve_event(A->curve[i].name) == ATLAS_EV_CONTACT_AXIS)
+        if (first_contact < 0 && atlas_curve_event(A->curve[i].name) == ATLAS_EV_CONTACT_AXIS)
             first_contact = (int) i;
     sc->events = 0;
     sc->mult = 0;
@@ -519,7 +504,7 @@ static void section_events(atlas_section_count_struct *sc, int *contact_s, const
         }
         if (m == 0)
             continue;
-        int ev = curve_event(A->curve[i].name);
+        int ev = atlas_curve_event(A->curve[i].name);
         sc->events |= ev;
         sc->mult = FLINT_MAX(sc->mult, m);
         if (ev == ATLAS_EV_CONTACT_AXIS && first_contact >= 0 && i - first_contact < 4)
@@ -529,12 +514,47 @@ static void section_events(atlas_section_count_struct *sc, int *contact_s, const
     for (int b = 1; b <= ATLAS_EV_OTHER; b <<= 1)
         if (sc->events & b)
             snprintf(sc->kind + strlen(sc->kind), sizeof sc->kind - strlen(sc->kind), "%s%s", sc->kind[0] ? "+" : "",
-                     event_name(b));
+                     atlas_event_name(b));
     fmpz_poly_clear(qq); fmpz_poly_clear(rr);
+}
+
+/* the section's a* refined from its polynomial (the one root overlapping its ball), k exact */
+typedef struct
+{
+    const atlas_fibre_struct *Fb;
+    slong j;
+}
+sec_data;
+
+static int sec_balls(arb_t a, arb_t k, void *data, slong prec)
+{
+    const sec_data *D = data;
+    const atlas_section_struct *s = D->Fb->sec + D->j;
+    slong d = fmpz_poly_degree(s->poly);
+    acb_ptr z = _acb_vec_init(d);
+    arb_fmpz_poly_complex_roots(z, s->poly, 0, prec);
+    int nover = 0;
+    for (slong m = 0; m < d; m++)
+        if (acb_is_real(z + m) && arb_overlaps(acb_realref(z + m), s->value))
+        {
+            arb_set(a, acb_realref(z + m));
+            nover++;
+        }
+    _acb_vec_clear(z, d);
+    arb_set_fmpq(k, D->Fb->k, prec);
+    return nover == 1;
 }
 
 int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, const atlas_t A, slong j,
                               const int *contact_s)
+{
+    const atlas_count_struct *L = atlas_fibre_cell_count(Fb, A, j), *R = atlas_fibre_cell_count(Fb, A, j + 1);
+    sec_data D = { Fb, j };
+    return atlas_point_count(sc, A, L, R, contact_s, sec_balls, &D);
+}
+
+int atlas_point_count(atlas_section_count_struct *sc, const atlas_t A, const atlas_count_struct *L,
+                      const atlas_count_struct *R, const int *contact_s, atlas_ball_fn balls, void *data)
 {
     atlas_count_struct *c = &sc->count;
     memset(c, 0, sizeof *c);
@@ -546,7 +566,7 @@ int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, 
     int single = ev != 0 && (ev & (ev - 1)) == 0;
     if (!single)
     {
-        snprintf(c->reason, sizeof c->reason, "%s on one section: several kinds of event at once", sc->kind);
+        snprintf(c->reason, sizeof c->reason, "%s at one point: several kinds of event at once", sc->kind);
         return c->status;
     }
     if (sc->mult != 1)
@@ -555,7 +575,6 @@ int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, 
                  sc->kind);
         return c->status;
     }
-    const atlas_count_struct *L = atlas_fibre_cell_count(Fb, A, j), *R = atlas_fibre_cell_count(Fb, A, j + 1);
     int types;
     if (!rule(c, sc->degenerate, sizeof sc->degenerate, &types, ev, L, R))
         return c->status;
@@ -565,7 +584,7 @@ int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, 
     int got = 0;
     memset(&dc, 0, sizeof dc);
     for (slong prec = 128; prec <= 2048 && !got; prec *= 2)
-        got = direct_prec(&dc, ddeg, sizeof ddeg, A, Fb, j, sc->events, contact_s, prec);
+        got = direct_prec(&dc, ddeg, sizeof ddeg, A, balls, data, sc->events, contact_s, prec);
     if (got)
     {
         if (!same_count(&dc, c, types))

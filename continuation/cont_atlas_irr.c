@@ -309,6 +309,32 @@ static void pair_plane(acb_ptr w, const froots *R, int even, int square, slong p
     }
 }
 
+/* the roots of factor i at the ball kb: in b = a^2 for an even factor f(a) = g(a^2)
+   (disc_a f = c g(0) (disc_b g)^2 gives the order of m in disc_b g) */
+static int factor_roots_i(froots *R, const atlas_cad_struct *C, const atlas_irr_fibre_struct *F, slong i, const arb_t kb,
+                          slong prec, char *why, size_t whyn)
+{
+    fmpz_poly_struct *cf = C->fac_cf[i];
+    slong n = C->fac_deg[i], od = F->ord_disc[i];
+    fmpz_poly_struct *g = NULL;
+    if (C->fac_even[i])
+    {
+        n /= 2;
+        g = flint_malloc((n + 1) * sizeof(fmpz_poly_struct));
+        for (slong e = 0; e <= n; e++)
+            g[e] = cf[2 * e];   /* shallow: read only */
+        cf = g;
+        slong o0 = order_in(cf + 0, F->m);
+        od = o0 >= 0 && od >= o0 && (od - o0) % 2 == 0 ? (od - o0) / 2 : -1;
+    }
+    int ok = factor_roots(R, cf, n, F->m, F->ord_lc[i], od, kb, prec);
+    flint_free(g);
+    if (!ok && why != NULL)
+        snprintf(why, whyn, "the roots in %s of factor %ld (%s) at k_c are not isolated (orders of m: lc %ld, disc %ld)",
+                 C->fac_even[i] ? "b = a^2" : "a", (long) i, C->fac_name[i], (long) F->ord_lc[i], (long) od);
+    return ok;
+}
+
 /* the points of the fibre at precision prec; 1 when isolated */
 static int fibre_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, slong prec, char *why, size_t whyn)
 {
@@ -322,27 +348,7 @@ static int fibre_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, sl
     if (!ok)
         snprintf(why, whyn, "k_c not refined");
     for (slong i = 0; i < nf && ok; i++)
-    {
-        /* an even factor f(a) = g(a^2): its roots in b = a^2, disc_a f = c g(0) (disc_b g)^2 */
-        fmpz_poly_struct *cf = C->fac_cf[i];
-        slong n = C->fac_deg[i], od = F->ord_disc[i];
-        fmpz_poly_struct *g = NULL;
-        if (C->fac_even[i])
-        {
-            n /= 2;
-            g = flint_malloc((n + 1) * sizeof(fmpz_poly_struct));
-            for (slong e = 0; e <= n; e++)
-                g[e] = cf[2 * e];   /* shallow: read only */
-            cf = g;
-            slong o0 = order_in(cf + 0, F->m);
-            od = o0 >= 0 && od >= o0 && (od - o0) % 2 == 0 ? (od - o0) / 2 : -1;
-        }
-        ok = factor_roots(R + i, cf, n, F->m, F->ord_lc[i], od, kb, prec);
-        flint_free(g);
-        if (!ok)
-            snprintf(why, whyn, "the roots in %s of factor %ld (%s) at k_c are not isolated (orders of m: lc %ld, disc %ld)",
-                     C->fac_even[i] ? "b = a^2" : "a", (long) i, C->fac_name[i], (long) F->ord_lc[i], (long) od);
-    }
+        ok = factor_roots_i(R + i, C, F, i, kb, prec, why, whyn);
     /* positive real roots a */
     for (slong i = 0; i < nf && ok; i++)
         for (slong j = 0; j < R[i].n && ok; j++)
@@ -601,6 +607,133 @@ static int segment_count(atlas_count_struct *c, fmpq_t klo, fmpq_t khi, const at
     return c->status;
 }
 
+/* the point (a*, k_c) at precision prec: k_c refined from m, a* the one root of its factor
+   overlapping the point's ball */
+typedef struct
+{
+    const atlas_cad_struct *C;
+    const atlas_irr_fibre_struct *F;
+    slong g, fac;
+}
+pt_data;
+
+static int pt_balls(arb_t a, arb_t k, void *data, slong prec)
+{
+    const pt_data *D = data;
+    const atlas_irr_fibre_struct *F = D->F;
+    if (!kc_ball(k, F->m, F->kval, prec))
+        return 0;
+    froots R;
+    if (!factor_roots_i(&R, D->C, F, D->fac, k, prec, NULL, 0))
+    {
+        if (R.z != NULL)
+            _acb_vec_clear(R.z, R.alloc);
+        return 0;
+    }
+    int n = 0;
+    arb_t v;
+    arb_init(v);
+    for (slong j = 0; j < R.n; j++)
+    {
+        if (root_real(R.z, R.n, j) != 1 || !arb_is_positive(acb_realref(R.z + j)))
+            continue;
+        if (D->C->fac_even[D->fac])
+            arb_sqrt(v, acb_realref(R.z + j), prec);
+        else
+            arb_set(v, acb_realref(R.z + j));
+        if (arb_overlaps(v, F->pt + D->g))
+        {
+            arb_set(a, v);
+            n++;
+        }
+    }
+    arb_clear(v);
+    _acb_vec_clear(R.z, R.alloc);
+    return n == 1;
+}
+
+int atlas_irr_point_count_given(atlas_section_count_struct *sc, const atlas_cad_struct *C, const atlas_irr_fibre_struct *F,
+                                const atlas_t A, slong g, const atlas_count_struct *L, const atlas_count_struct *R)
+{
+    int contact_s[4] = { 0, 0, 0, 0 };
+    int first_contact = -1;
+    slong fac = -1, nfac = 0;
+    for (slong j = 0; j < C->nfac; j++)
+        if (F->pt_fac[g] & (UWORD(1) << j))
+        {
+            nfac++;
+            fac = j;
+        }
+    for (slong i = 0; i < A->ncurves; i++)
+        if (atlas_curve_event(A->curve[i].name) == ATLAS_EV_CONTACT_AXIS)
+        {
+            if (first_contact < 0)
+                first_contact = (int) i;
+            if (i - first_contact < 4 && fac >= 0 && C->curve_fac_exp[i * ATLAS_MAX_FAC + fac] > 0)
+                contact_s[i - first_contact] = 1;
+        }
+    if (nfac != 1)
+    {
+        memset(&sc->count, 0, sizeof sc->count);
+        sc->count.status = ATLAS_UNDECIDED;
+        snprintf(sc->count.reason, sizeof sc->count.reason, "%ld curve factors meet at the point", (long) nfac);
+        return sc->count.status;
+    }
+    pt_data D = { C, F, g, fac };
+    return atlas_point_count(sc, A, L, R, contact_s, pt_balls, &D);
+}
+
+/* the points of the fibre: the events there (the curves whose factors vanish, with multiplicity),
+   the kind's rule from the neighbouring open intervals along the fibre, the recomputation at
+   (a*, k_c) */
+static void count_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, const atlas_t A)
+{
+    F->pcount = flint_calloc(FLINT_MAX(1, F->npt), sizeof(atlas_section_count_struct));
+    slong nf = C->nfac;
+    for (slong g = 0; g < F->npt; g++)
+    {
+        atlas_section_count_struct *sc = F->pcount + g;
+        sc->events = 0;
+        sc->mult = 0;
+        char curves[160] = "";
+        for (slong i = 0; i < A->ncurves; i++)
+        {
+            slong m = 0;
+            for (slong j = 0; j < nf; j++)
+                if (F->pt_fac[g] & (UWORD(1) << j))
+                    m += C->curve_fac_exp[i * ATLAS_MAX_FAC + j] * ((F->pt_dbl[g] & (UWORD(1) << j)) ? 2 : 1);
+            if (m == 0)
+                continue;
+            int ev = atlas_curve_event(A->curve[i].name);
+            sc->events |= ev;
+            sc->mult = FLINT_MAX(sc->mult, m);
+            size_t u = strlen(curves);
+            snprintf(curves + u, sizeof curves - u, "%s%s", u ? ", " : "", A->curve[i].name);
+        }
+        sc->kind[0] = '\0';
+        for (int b = 1; b <= ATLAS_EV_OTHER; b <<= 1)
+            if (sc->events & b)
+                snprintf(sc->kind + strlen(sc->kind), sizeof sc->kind - strlen(sc->kind), "%s%s", sc->kind[0] ? "+" : "",
+                         atlas_event_name(b));
+        slong nfac = 0;
+        for (slong j = 0; j < nf; j++)
+            nfac += (F->pt_fac[g] & (UWORD(1) << j)) != 0;
+        if (nfac != 1)
+        {
+            memset(&sc->count, 0, sizeof sc->count);
+            sc->count.status = ATLAS_UNDECIDED;
+            snprintf(sc->count.reason, sizeof sc->count.reason, "%ld curve factors meet at the point (curves %.120s)",
+                     (long) nfac, curves);
+            continue;
+        }
+        atlas_irr_point_count_given(sc, C, F, A, g, F->count + g, F->count + g + 1);
+        if (sc->count.status != ATLAS_OK && sc->mult != 1)
+            snprintf(sc->count.reason, sizeof sc->count.reason, "a multiple zero (multiplicity %ld) in a of the curves %.120s",
+                     (long) sc->mult, curves);
+        F->npt_decided += sc->count.status == ATLAS_OK;
+    }
+}
+
 void atlas_irr_fibre_clear(atlas_irr_fibre_struct *F)
 {
     clear_points(F);
@@ -707,6 +840,7 @@ int atlas_irr_fibre_compute(atlas_irr_fibre_struct *F, const atlas_cad_struct *C
         segment_count(F->count + i, F->klo + i, F->khi + i, A, F->witness + i, F->m, F->kval, w2, sizeof w2);
         F->ncell_decided += F->count[i].status == ATLAS_OK;
     }
+    count_points(F, C, A);
     F->status = F->ncell_decided == F->ncell ? ATLAS_OK : ATLAS_UNDECIDED;
     if (F->status != ATLAS_OK)
         snprintf(F->reason, sizeof F->reason, "%ld of %ld open a-intervals undecided", (long) (F->ncell - F->ncell_decided),
