@@ -12,7 +12,13 @@
      converge to the points as k -> k_c, a double root from one side at
      least), each cluster near one point and each point near a cluster;
    - the segment argument refuses a witness on a curve (a point of a
-     rational fibre used as the critical value). */
+     rational fibre used as the critical value);
+   - every certified point's count follows from its neighbours along the
+     fibre by the kind's rule written out here again (totals and the number
+     of degenerate equilibria); at sampled points a wrong kind (where the
+     neighbours differ) and a tampered neighbour are refused, and a fold
+     whose neighbours are made up into a consistent 0 | 4 (or 2 more on the
+     axis) is caught by the recomputation at (a*, k_c). */
 #include <string.h>
 #include <arb_fmpz_poly.h>
 #include <acb.h>
@@ -34,6 +40,59 @@ static void kc_mid(fmpq_t km, const atlas_irr_fibre_struct *F)
         if (acb_is_real(z + i) && arb_overlaps(acb_realref(z + i), F->kval))
             arf_get_fmpq(km, arb_midref(acb_realref(z + i)));
     _acb_vec_clear(z, d);
+}
+
+/* the kind's rule on totals (independent of cont_atlas_cell1.c's): 1 when it applies */
+static int kind_rule(slong *n, slong *ndeg, const char *kind, slong nl, slong nr)
+{
+    slong lo = FLINT_MIN(nl, nr), hi = FLINT_MAX(nl, nr);
+    *ndeg = 0;
+    if (strcmp(kind, "fold") == 0)
+    {
+        if (hi == lo)
+            *n = lo;
+        else if (hi == lo + 4)
+        {
+            *n = lo + 2;
+            *ndeg = 2;
+        }
+        else
+            return 0;
+    }
+    else if (strcmp(kind, "fold-axis") == 0)
+    {
+        if (hi == lo)
+            *n = lo;
+        else if (hi == lo + 2)
+        {
+            *n = lo + 1;
+            *ndeg = 1;
+        }
+        else
+            return 0;
+    }
+    else if (strcmp(kind, "pitchfork-y") == 0)
+    {
+        if (hi != lo && hi != lo + 2)
+            return 0;
+        *n = lo;   /* the pair is on y = 0 at the centre */
+        *ndeg = hi == lo + 2;
+    }
+    else if (strncmp(kind, "contact-axis", 12) == 0)
+    {
+        if (hi != lo && hi != lo + 1)
+            return 0;
+        *n = lo;   /* the root on the circle is not in the domain */
+    }
+    else if (strcmp(kind, "meets-spurious") == 0)
+    {
+        if (hi != lo)
+            return 0;
+        *n = lo;
+    }
+    else
+        return 0;
+    return 1;
 }
 
 static int same(const atlas_count_struct *a, const atlas_count_struct *b)
@@ -175,6 +234,81 @@ int main(void)
         arb_clear(kv);
         fmpq_clear(a); fmpq_clear(lo); fmpq_clear(hi);
     }
+    /* the points */
+    slong nrule = 0, wrong = 0, tamper = 0, fake = 0;
+    const int kinds[5] = { ATLAS_EV_FOLD, ATLAS_EV_PITCHFORK_Y, ATLAS_EV_FOLD_AXIS, ATLAS_EV_CONTACT_AXIS, ATLAS_EV_SPURIOUS };
+    for (slong i = 0; i < C->nirr; i++)
+    {
+        atlas_irr_fibre_struct *F = C->irr + i;
+        for (slong g = 0; g < F->npt && F->pcount != NULL; g++)
+        {
+            const atlas_section_count_struct *sc = F->pcount + g;
+            if (sc->count.status != ATLAS_OK)
+                continue;
+            const atlas_count_struct *L = F->count + g, *R = F->count + g + 1;
+            slong n, ndeg;
+            int ap = kind_rule(&n, &ndeg, sc->kind, L->n_axis + L->n_off, R->n_axis + R->n_off);
+            TEST_CHECK(ap && n == sc->count.n_axis + sc->count.n_off && ndeg == sc->count.n_degenerate
+                           && sc->count.n_saddle + sc->count.n_max + sc->count.n_min + sc->count.n_type_undecided + ndeg == n,
+                       "fibre %ld point %ld (%s): %ld | %ld -> %ld (%ld degenerate)", (long) i, (long) g, sc->kind,
+                       (long) (L->n_axis + L->n_off), (long) (R->n_axis + R->n_off), (long) (sc->count.n_axis + sc->count.n_off),
+                       (long) sc->count.n_degenerate);
+            nrule++;
+            if (i % 4 != 0)
+                continue;
+            int ev = sc->events & ATLAS_EV_CONTACT_AXIS ? ATLAS_EV_CONTACT_AXIS : sc->events;
+            atlas_section_count_struct cp;
+            if (!same(L, R))
+                for (int m = 0; m < 5; m++)
+                {
+                    if (kinds[m] == ev)
+                        continue;
+                    cp = *sc;
+                    cp.events = kinds[m];
+                    TEST_CHECK(atlas_irr_point_count_given(&cp, C, F, A, g, L, R) != ATLAS_OK,
+                               "fibre %ld point %ld (%s): the wrong kind %d was accepted", (long) i, (long) g, sc->kind, kinds[m]);
+                    wrong++;
+                }
+            atlas_count_struct T = *R;
+            if (ev == ATLAS_EV_CONTACT_AXIS)
+            {
+                T.n_off += 2;
+                T.n_saddle += 2;
+            }
+            else
+            {
+                T.n_axis += 1;
+                T.n_saddle += 1;
+            }
+            cp = *sc;
+            TEST_CHECK(atlas_irr_point_count_given(&cp, C, F, A, g, L, &T) != ATLAS_OK,
+                       "fibre %ld point %ld (%s): a tampered neighbour was accepted", (long) i, (long) g, sc->kind);
+            tamper++;
+            if ((ev == ATLAS_EV_FOLD && same(L, R) && L->n_off == 0) || (ev == ATLAS_EV_FOLD_AXIS && same(L, R)))
+            {
+                T = *R;
+                if (ev == ATLAS_EV_FOLD)
+                {
+                    T.n_off += 4;
+                    T.n_saddle += 2;
+                    T.n_max += 2;
+                }
+                else
+                {
+                    T.n_axis += 2;
+                    T.n_saddle += 1;
+                    T.n_max += 1;
+                }
+                cp = *sc;
+                TEST_CHECK(atlas_irr_point_count_given(&cp, C, F, A, g, L, &T) != ATLAS_OK,
+                           "fibre %ld point %ld (%s): a fake fold was not caught at (a*, k_c)", (long) i, (long) g, sc->kind);
+                fake++;
+            }
+        }
+    }
+    printf("t_atlas_irr: %ld certified points checked by the kind's rule; %ld wrong kinds, %ld tampered neighbours, "
+           "%ld fake folds refused\n", (long) nrule, (long) wrong, (long) tamper, (long) fake);
+    TEST_CHECK(nrule > 0 && wrong > 0 && tamper > 0 && fake > 0, "nothing checked");
     fmpq_clear(km); fmpq_clear(kk); fmpq_clear(e);
     flint_randclear(st);
     atlas_cad_clear(C);
