@@ -98,12 +98,19 @@ int main(int argc, char **argv)
         atlas_cad_t C;
         atlas_init(At);
         atlas_cad_compute(C, At);
+        double s1 = foilx_wall_seconds();
+        atlas_cad_compute_irr(C, At);
+        double s2 = foilx_wall_seconds();
         printf("b_atlas whole atlas (elimination, 20 curves, projection onto k: %ld polynomials of degree <= %ld, %ld critical k, "
                "%ld k-intervals, %ld open 2-cells counted): %s, %.2f s wall (budget 60 s)\n", (long) C->nproj, (long) C->maxdeg,
                (long) C->ncrit, (long) C->nint, (long) C->ncells2, C->status == ATLAS_OK ? "certified" : "UNDECIDED",
-               foilx_wall_seconds() - s);
+               s2 - s);
         printf("b_atlas lower-dimensional cells: %ld of %ld 1-cells certified, fibres over the critical k (rational ones) "
                "included: %.2f s wall of the above\n", (long) C->ncells1_decided, (long) C->ncells1, C->seconds_cells1);
+        printf("b_atlas fibres over the %ld irrational critical k: %ld with their points isolated, %ld of %ld open a-intervals "
+               "and %ld of %ld points certified: %.2f s wall of the above (without them %.2f s)\n", (long) C->nirr,
+               (long) C->nirr_isolated, (long) C->irr_cells_decided, (long) (C->irr_cells_decided + C->irr_cells_undecided),
+               (long) C->irr_pts_decided, (long) (C->irr_pts_decided + C->irr_pts_undecided), s2 - s1, s1 - s);
         atlas_cad_clear(C);
         atlas_clear(At);
     }

@@ -259,7 +259,8 @@ typedef struct
     fmpz_poly_struct *fac_res;     /* Res_a of the pairs i < j at [i nfac + j] */
     slong *curve_fac_exp;      /* ncurves x nfac: exponent of factor j in curve i */
     /* the fibres over the irrational critical k values */
-    slong nirr;
+    slong nirr_k, maxdeg_irr;  /* irrational critical values, the largest degree of their polynomials */
+    slong nirr;                /* their fibres computed (atlas_cad_compute_irr), 0 before */
     atlas_irr_fibre_struct *irr;
     slong nirr_isolated;       /* fibres with their points isolated */
     slong irr_cells_decided, irr_cells_undecided;   /* open a-intervals (1-cells) */
@@ -282,6 +283,10 @@ typedef atlas_cad_struct atlas_cad_t[1];
    so the cell i of the fibre over any rational k in it is the same 2-cell. */
 int atlas_cad_compute(atlas_cad_t C, const atlas_t A);
 void atlas_cad_clear(atlas_cad_t C);
+/* The fibres over the irrational critical k values (cont_atlas_irr.c), after
+   atlas_cad_compute (the summary needs them; --query and the figure do not:
+   a rational k is never on them). */
+void atlas_cad_compute_irr(atlas_cad_t C, const atlas_t A);
 /* The fibre over the critical value j (irrational): the points, the open
    a-intervals counted by the segment argument (F->status ATLAS_OK when all
    are). Needs C's factors and projection (atlas_cad_compute). */

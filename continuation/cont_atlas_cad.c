@@ -141,7 +141,7 @@ static void cad_cells1(atlas_cad_t C, const atlas_t A)
         }
     }
     /* the fibres over the critical k values: rational ones are computed like
-       any fibre (k = 0: the one-parameter table); an irrational k is not */
+       any fibre (k = 0: the one-parameter table); the irrational ones in atlas_cad_compute_irr */
     slong nirr = 0, maxk = 0;
     for (slong j = 0; j < C->ncrit; j++)
     {
@@ -182,9 +182,33 @@ static void cad_cells1(atlas_cad_t C, const atlas_t A)
         }
         fmpq_clear(kc);
     }
+    /* the edges of the strip */
+    for (int e = -1; e <= 1; e += 2)
+    {
+        fmpq_t ke;
+        fmpq_init(ke);
+        fmpq_set_si(ke, e, 1);
+        slong dec, und;
+        table_cells(&dec, &und, ke);
+        C->ncells_edge_decided += dec;
+        C->ncells_edge_undecided += und;
+        fmpq_clear(ke);
+    }
+    C->nirr_k = nirr;
+    C->maxdeg_irr = maxk;
+    snprintf(C->crit_reason, sizeof C->crit_reason,
+             "%ld of the critical k values are irrational (degree 2 to %ld): their fibres are computed separately "
+             "(atlas_cad_compute_irr)", (long) nirr, (long) maxk);
+    C->seconds_cells1 = foilx_wall_seconds() - t0;
+}
+
+void atlas_cad_compute_irr(atlas_cad_t C, const atlas_t A)
+{
+    if (C->status != ATLAS_OK || C->irr != NULL)
+        return;
     /* the fibres over the irrational critical k values */
     double t1 = foilx_wall_seconds();
-    C->irr = flint_calloc(FLINT_MAX(1, nirr), sizeof(atlas_irr_fibre_struct));
+    C->irr = flint_calloc(FLINT_MAX(1, C->nirr_k), sizeof(atlas_irr_fibre_struct));
     for (slong j = 0; j < C->ncrit; j++)
     {
         if (fmpz_poly_degree(C->kpoly + j) == 1)
@@ -219,23 +243,10 @@ static void cad_cells1(atlas_cad_t C, const atlas_t A)
                 C->irr_pts_undecided++;
     }
     C->seconds_irr = foilx_wall_seconds() - t1;
-    /* the edges of the strip */
-    for (int e = -1; e <= 1; e += 2)
-    {
-        fmpq_t ke;
-        fmpq_init(ke);
-        fmpq_set_si(ke, e, 1);
-        slong dec, und;
-        table_cells(&dec, &und, ke);
-        C->ncells_edge_decided += dec;
-        C->ncells_edge_undecided += und;
-        fmpq_clear(ke);
-    }
+    C->seconds += C->seconds_irr;
     snprintf(C->crit_reason, sizeof C->crit_reason,
              "%ld of the critical k values are irrational (degree 2 to %ld): their fibres are computed over the ball k_c "
-             "(cont_atlas_irr.c), %ld with their points isolated",
-             (long) nirr, (long) maxk, (long) C->nirr_isolated);
-    C->seconds_cells1 = foilx_wall_seconds() - t0;
+             "(cont_atlas_irr.c), %ld with their points isolated", (long) C->nirr_k, (long) C->maxdeg_irr, (long) C->nirr_isolated);
 }
 
 int atlas_cad_compute(atlas_cad_t C, const atlas_t A)

@@ -720,7 +720,10 @@ int cmd_atlas(int argc, char **argv)
     {
         int json = !strcmp(fmt, "json"), all = A->ok && C->status == ATLAS_OK;
         if (qpath == NULL)
+        {
+            atlas_cad_compute_irr(C, A);
             summary(fp, A, C, &S, &ns, json);
+        }
         else
         {
             if (json)

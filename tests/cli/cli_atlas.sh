@@ -23,6 +23,32 @@ grep -q '"closed_form": {"Q": "' "$T/j" && grep -q '"name": "fold"' "$T/j" || { 
 if command -v python3 >/dev/null; then
     python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$T/j" || { echo "FAIL: json does not parse"; fail=1; }
 fi
+# the fibres over the irrational critical k: the summary line, the JSON totals add up, and sampled open
+# a-intervals' counts equal foilx equilibria at the segment's end (a_witness, k_below)
+grep -q '^  fibres over the [0-9]* irrational critical k values (k_c a ball, .*: [0-9]* with their points isolated; [0-9]* open a-intervals (1-cells) certified by the segment argument .*, [0-9]* undecided; by count: .*; [0-9]* points (0-cells) certified, [0-9]* undecided; by count: .*; maximum [0-9]*; ' "$T/s" \
+    || { echo "FAIL: irrational fibres line"; grep 'irrational critical' "$T/s"; fail=1; }
+if command -v python3 >/dev/null; then
+    python3 - "$T/j" >"$T/irr" <<'PY' || { echo "FAIL: irrational fibres JSON"; fail=1; }
+import json, sys
+d = json.load(open(sys.argv[1]))["decomposition"]["irrational_fibres"]
+F = d["fibres"]
+assert d["total"] == len(F) > 0
+cells = [c for f in F for c in f["cells"]]
+pts = [p for f in F for p in f["points"]]
+assert d["one_cells_certified"] == sum(c["certified"] for c in cells)
+assert d["one_cells_certified"] + d["one_cells_undecided"] == len(cells)
+assert d["points_certified"] == sum(p["certified"] for p in pts)
+assert d["points_certified"] + d["points_undecided"] == len(pts)
+for f in F:
+    assert len(f["cells"]) == len(f["points"]) + 1
+for c in cells[::37]:
+    print(c["a_witness"], c["k_below"], c["count"])
+PY
+    while read -r a k n; do
+        m=$("$F" equilibria --a "$a" --q1 1 --q2 "$k" --format json | sed -n 's/.*"count": \([0-9]*\).*/\1/p' | head -1)
+        [ "$m" = "$n" ] || { echo "FAIL: irrational fibre cell a=$a k'=$k: atlas $n, core $m"; fail=1; }
+    done <"$T/irr"
+fi
 # queries: the located count equals foilx equilibria at the point (q1 = 1, q2 = k, R = 1)
 cat >"$T/q" <<'Q'
 # a k

@@ -108,6 +108,7 @@ int main(void)
     TEST_CHECK(A->ok, "atlas: %s", A->reason);
     atlas_cad_t C;
     TEST_CHECK(atlas_cad_compute(C, A) == ATLAS_OK, "decomposition: %s", C->reason);
+    atlas_cad_compute_irr(C, A);
     slong nirr = 0;
     for (slong j = 0; j < C->ncrit; j++)
         nirr += fmpz_poly_degree(C->kpoly + j) >= 2;
