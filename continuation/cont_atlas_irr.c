@@ -258,7 +258,7 @@ typedef struct
 {
     arb_struct v;
     int group;
-    slong fac;
+    slong fac, idx;   /* the factor, the root's index among its roots */
     int dbl;
 }
 rpt;
@@ -378,6 +378,7 @@ static int fibre_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, sl
             else
                 arb_set(&P[np].v, r);
             P[np].fac = i;
+            P[np].idx = j;
             P[np].dbl = j == R[i].dbl;
             P[np].group = (int) np;
             np++;
@@ -410,9 +411,12 @@ static int fibre_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, sl
                 acb_ptr wa = _acb_vec_init(FLINT_MAX(1, R[a].n)), wb = _acb_vec_init(FLINT_MAX(1, R[b].n));
                 pair_plane(wa, R + a, C->fac_even[a], sq, prec);
                 pair_plane(wb, R + b, C->fac_even[b], sq, prec);
+                /* the one overlapping pair must be these two roots */
+                slong ia = fi == a ? P[i].idx : P[j].idx, ib = fi == a ? P[j].idx : P[i].idx;
                 for (slong u = 0; u < R[a].n; u++)
                     for (slong w = 0; w < R[b].n; w++)
-                        nov += acb_overlaps(wa + u, wb + w);
+                        if (acb_overlaps(wa + u, wb + w))
+                            nov += (u == ia && w == ib) ? 1 : 2;
                 _acb_vec_clear(wa, FLINT_MAX(1, R[a].n));
                 _acb_vec_clear(wb, FLINT_MAX(1, R[b].n));
             }
@@ -545,12 +549,17 @@ static int segment_count(atlas_count_struct *c, fmpq_t klo, fmpq_t khi, const at
             if (!clear)
                 continue;
             /* klo in [lower(B), lower(kb)), khi in (upper(kb), upper(B)] */
-            fmpq_t l, u;
-            fmpq_init(l); fmpq_init(u);
+            fmpq_t l, u, q;
+            fmpq_init(l); fmpq_init(u); fmpq_init(q);
             arb_get_lbound_arf(lo, B, prec);
             arf_get_fmpq(l, lo);
             arb_get_lbound_arf(hi, kb, prec);
             arf_get_fmpq(u, hi);
+            /* the middle half, away from the rounded bounds */
+            fmpq_sub(q, u, l);
+            fmpq_div_2exp(q, q, 2);
+            fmpq_add(l, l, q);
+            fmpq_sub(u, u, q);
             fmpq_simplest_between(klo, l, u);
             if (fmpq_equal(klo, u))
             {
@@ -562,6 +571,10 @@ static int segment_count(atlas_count_struct *c, fmpq_t klo, fmpq_t khi, const at
             arf_get_fmpq(l, lo);
             arb_get_ubound_arf(hi, B, prec);
             arf_get_fmpq(u, hi);
+            fmpq_sub(q, u, l);
+            fmpq_div_2exp(q, q, 2);
+            fmpq_add(l, l, q);
+            fmpq_sub(u, u, q);
             fmpq_simplest_between(khi, l, u);
             if (fmpq_equal(khi, l))
             {
@@ -569,7 +582,15 @@ static int segment_count(atlas_count_struct *c, fmpq_t klo, fmpq_t khi, const at
                 fmpq_div_2exp(khi, khi, 1);
             }
             okl = okl && fmpq_cmp(khi, l) > 0;
-            fmpq_clear(l); fmpq_clear(u);
+            /* both ends in B (the bounds above are rounded outwards) */
+            arb_t t;
+            arb_init(t);
+            arb_set_fmpq(t, klo, prec);
+            okl = okl && arb_contains(B, t);
+            arb_set_fmpq(t, khi, prec);
+            okl = okl && arb_contains(B, t);
+            arb_clear(t);
+            fmpq_clear(l); fmpq_clear(u); fmpq_clear(q);
             found = okl;
         }
     }
