@@ -463,6 +463,10 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
             u += snprintf(counts1 + u, sizeof counts1 - u, "%s%d: %ld", u ? ", " : "", n, (long) C->count_cells1[n]);
             max1 = n;
         }
+    long tot_dec = (long) (C->ncells2 + C->ncells1_decided + C->ncells_crit_decided + C->irr_cells_decided + C->irr_pts_decided
+                           + C->ncells_edge_decided);
+    long tot_und = (long) ((C->ncells1 - C->ncells1_decided) + C->ncells_crit_undecided + C->irr_cells_undecided
+                           + C->irr_pts_undecided + C->ncells_edge_undecided);
     char countsi[256], countsp[256];
     u = 0;
     countsi[0] = '\0';
@@ -541,6 +545,7 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
         fprintf(fp, "      ]},\n");
         fprintf(fp, "    \"edges\": {\"cells_certified\": %ld, \"cells_undecided\": %ld},\n", (long) C->ncells_edge_decided,
                 (long) C->ncells_edge_undecided);
+        fprintf(fp, "    \"all_cells\": {\"certified\": %ld, \"undecided\": %ld},\n", tot_dec, tot_und);
         fprintf(fp, "    \"seconds\": %.2f, \"seconds_one_cells\": %.2f}\n}\n", C->seconds, C->seconds_cells1);
     }
     else
@@ -569,6 +574,8 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
         fprintf(fp, "  the edges k = 1 and k = -1 (one-parameter tables; rational critical values by the core's enumeration "
                     "at the point): %ld cells and points certified, %ld undecided (irrational critical values)\n",
                 (long) C->ncells_edge_decided, (long) C->ncells_edge_undecided);
+        fprintf(fp, "  all cells of the decomposition of the strip (2-cells, 1-cells, points; the edges included): %ld certified, "
+                    "%ld undecided\n", tot_dec, tot_und);
     }
 }
 

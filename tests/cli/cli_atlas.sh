@@ -23,6 +23,8 @@ grep -q '"closed_form": {"Q": "' "$T/j" && grep -q '"name": "fold"' "$T/j" || { 
 if command -v python3 >/dev/null; then
     python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$T/j" || { echo "FAIL: json does not parse"; fail=1; }
 fi
+grep -q '^  all cells of the decomposition of the strip (2-cells, 1-cells, points; the edges included): [0-9]* certified, [0-9]* undecided$' "$T/s" \
+    || { echo "FAIL: all cells line"; fail=1; }
 # the fibres over the irrational critical k: the summary line, the JSON totals add up, and sampled open
 # a-intervals' counts equal foilx equilibria at the segment's end (a_witness, k_below)
 grep -q '^  fibres over the [0-9]* irrational critical k values (k_c a ball, .*: [0-9]* with their points isolated; [0-9]* open a-intervals (1-cells) certified by the segment argument .*, [0-9]* undecided; by count: .*; [0-9]* points (0-cells) certified, [0-9]* undecided; by count: .*; maximum [0-9]*; ' "$T/s" \
