@@ -93,9 +93,12 @@ set(FOILX_PRIVATE_LIBS ${FOILX_CALCIUM_LIBS} ${FOILX_GSL_LIBS} ${FOILX_OMP_LIBS}
 
 # The symbolic system, derived at build time by the library's own code
 # (poly/gen/gen_system.c) and compiled in as data (start-up, issue 13).
-add_executable(foilx_gen_system poly/gen/gen_system.c poly/gen/no_embedded.c
-  poly/poly_system.c poly/poly_system_embedded.c poly/poly_ratfunc.c src/model/params.c)
-target_include_directories(foilx_gen_system PRIVATE poly src/model)
+# The closed forms of the strip come from the elimination with a and k
+# symbolic (poly/gen/gen_closed.c, poly_atlas_*), checked there.
+add_executable(foilx_gen_system poly/gen/gen_system.c poly/gen/gen_closed.c poly/gen/no_embedded.c
+  poly/poly_system.c poly/poly_system_embedded.c poly/poly_ratfunc.c src/model/params.c
+  poly/poly_atlas_system.c poly/poly_atlas_elim.c src/output/output.c)
+target_include_directories(foilx_gen_system PRIVATE poly poly/gen src/model src/output)
 target_link_libraries(foilx_gen_system PRIVATE ${FOILX_BASE_LIBS})
 set(FOILX_SYSTEM_DATA ${CMAKE_CURRENT_BINARY_DIR}/generated/poly_system_data.c)
 add_custom_command(OUTPUT ${FOILX_SYSTEM_DATA}

@@ -1,9 +1,12 @@
 /* Benchmark: median wall time per certified enumeration (poly_equilibria_solve,
    default options: 15 digits), in-process, one thread, for the paper's case
    (2.1) and for random rational parameter sets (fixed seed). Not a test.
-   Usage: b_equilibria [repetitions for (2.1)] [number of random sets] */
+   Usage: b_equilibria [repetitions for (2.1)] [number of random sets] [auto|resultant|closed]
+   (the method, poly_equilibria_opts_struct.method; default auto). With
+   closed, the random sets outside its reach count as undecided. */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 #include "output.h"
 #include "poly_equilibria.h"
@@ -45,6 +48,19 @@ int main(int argc, char **argv)
     poly_equilibria_init(r);
     poly_equilibria_opts_init(o);
     flint_randinit(st);
+    if (argc > 3)
+    {
+        int m;
+        for (m = 0; m < 3 && strcmp(argv[3], poly_equilibria_method_name(m)) != 0; m++)
+            ;
+        if (m == 3)
+        {
+            fprintf(stderr, "b_equilibria: unknown method '%s' (auto, resultant or closed)\n", argv[3]);
+            return 2;
+        }
+        o->method = m;
+    }
+    printf("method %s\n", poly_equilibria_method_name(o->method));
 
     time_one(p, o, r);  /* warm-up: the first call derives the system directly, */
     time_one(p, o, r);  /* the second derives the symbolic system once */

@@ -33,6 +33,18 @@ void poly_equilibria_opts_init(poly_equilibria_opts_t opts)
 {
     opts->digits = 15;
     opts->prec_max = 4096;
+    opts->method = POLY_EQUILIBRIA_METHOD_AUTO;
+}
+
+const char *poly_equilibria_method_name(int method)
+{
+    switch (method)
+    {
+        case POLY_EQUILIBRIA_METHOD_AUTO: return "auto";
+        case POLY_EQUILIBRIA_METHOD_RESULTANT: return "resultant";
+        case POLY_EQUILIBRIA_METHOD_CLOSED: return "closed";
+        default: return NULL;
+    }
 }
 
 void poly_equilibria_init(poly_equilibria_t res)
@@ -338,8 +350,50 @@ static void solve_check_disjoint(poly_equilibria_struct *res)
             }
 }
 
+/* The closed path (poly_equilibria_closed.c): 1 when it certified the
+   result (sorted, boxes disjoint), else 0 with why (lists reset). */
+static int solve_closed(lists *Ls, const foilx_params_t p, const poly_equilibria_opts_t opts, unsigned drop,
+                        char *why, size_t wlen)
+{
+    poly_equilibria_struct *res = Ls->res;
+    if (!poly_eq_closed_attempt(Ls, p, opts, drop, why, wlen))
+        return 0;
+    res->status = POLY_CERTIFIED;
+    res->count_certified = 1;
+    sort_eq(Ls);
+    solve_check_disjoint(res);
+    if (res->status != POLY_CERTIFIED)
+    {
+        snprintf(why, wlen, "%s", res->reason);
+        poly_eq_lists_reset(Ls);
+        res->reason[0] = '\0';
+        res->status = POLY_UNDECIDED;
+        res->count_certified = 0;
+        return 0;
+    }
+    return 1;
+}
+
+static int solve_method(poly_equilibria_t res, const foilx_params_t p, const poly_equilibria_opts_t opts,
+                        unsigned drop);
+
 int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
                           const poly_equilibria_opts_t opts)
+{
+    return solve_method(res, p, opts, 0);
+}
+
+int poly_equilibria_solve_closed_drop(poly_equilibria_t res, const foilx_params_t p,
+                                      const poly_equilibria_opts_t opts, unsigned drop)
+{
+    poly_equilibria_opts_t o;
+    *o = *opts;
+    o->method = POLY_EQUILIBRIA_METHOD_CLOSED;
+    return solve_method(res, p, o, drop);
+}
+
+static int solve_method(poly_equilibria_t res, const foilx_params_t p, const poly_equilibria_opts_t opts,
+                        unsigned drop)
 {
     prep_struct W;
     gradU_data gd;
@@ -358,8 +412,24 @@ int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
     Ls.res = res;
     Ls.info = NULL;
     Ls.alloc_eq = Ls.alloc_ex = 0;
-    gradU_data_init(&gd, p);
     bits = (slong) (opts->digits * 3.3219280948873623) + 4;
+    if (opts->method != POLY_EQUILIBRIA_METHOD_RESULTANT)
+    {
+        char why[256] = "";
+        int ok = solve_closed(&Ls, p, opts, drop, why, sizeof why);
+        if (ok || opts->method == POLY_EQUILIBRIA_METHOD_CLOSED)
+        {
+            if (!ok)
+            {
+                res->status = POLY_UNDECIDED;
+                res->count_certified = 0;
+                snprintf(res->reason, sizeof res->reason, "the closed form does not apply: %.200s", why);
+            }
+            flint_free(Ls.info);
+            return res->status;
+        }
+    }
+    gradU_data_init(&gd, p);
 
     if (!poly_eq_prep_init(&W, p))
     {

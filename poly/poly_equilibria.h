@@ -77,10 +77,18 @@ poly_equilibria_struct;
 
 typedef poly_equilibria_struct poly_equilibria_t[1];
 
+/* How poly_equilibria_solve enumerates (notes/poly.md, section 8):
+   AUTO: the closed forms of the strip first, the resultant core whenever a
+   condition of their proof fails or a sign is undecided (the default);
+   RESULTANT: the core only (resultants, grid, Krawczyk); CLOSED: the closed
+   forms only, POLY_UNDECIDED with the reason when they do not apply. */
+enum { POLY_EQUILIBRIA_METHOD_AUTO = 0, POLY_EQUILIBRIA_METHOD_RESULTANT = 1, POLY_EQUILIBRIA_METHOD_CLOSED = 2 };
+
 typedef struct
 {
     slong digits;         /* refine every box to this many significant digits (default 15) */
     slong prec_max;       /* precision budget in bits (default 4096) */
+    int method;           /* POLY_EQUILIBRIA_METHOD_* (default AUTO) */
 }
 poly_equilibria_opts_struct;
 
@@ -98,6 +106,9 @@ void poly_equilibria_clear(poly_equilibria_t res);
    reasons are listed in notes/poly.md (section 6). Thread-safe. */
 int poly_equilibria_solve(poly_equilibria_t res, const foilx_params_t p,
                           const poly_equilibria_opts_t opts);
+
+/* "auto", "resultant", "closed"; NULL for another value */
+const char *poly_equilibria_method_name(int method);
 
 const char *poly_potential_type_name(poly_potential_type t);  /* "maximum", ... */
 const char *poly_phase_type_name(poly_phase_type t);          /* "saddle-saddle", ... */

@@ -167,6 +167,26 @@ int poly_eq_attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_param
 int poly_eq_resultants_embedded(fmpz_poly_t rx, fmpz_poly_t ry, const poly_bivar_t P, const poly_bivar_t G,
                                 const foilx_params_t p);
 
+/* ------------------------------------------------------------------ */
+/* the closed-form path (poly_equilibria_closed.c)                      */
+
+/* test hooks: conditions the closed path can be told to drop, to show that
+   the comparison with the core catches a wrong enumeration (tests only) */
+enum { POLY_EQ_CLOSED_DROP_DOMAIN = 1, POLY_EQ_CLOSED_DROP_FIBRES = 2 };
+
+/* Fills Ls (reset first) with the equilibria, classified, and the excluded
+   roots from the closed forms of the strip (notes/poly.md, section 8), and
+   sets Ls->res->prec. Returns 1 when every condition of the proof holds and
+   every sign is decided, else 0 with why set (Ls empty). Not sorted. drop: 0
+   except in tests. */
+int poly_eq_closed_attempt(lists *Ls, const foilx_params_t p, const poly_equilibria_opts_t opts, unsigned drop,
+                           char *why, size_t wlen);
+
+/* poly_equilibria_solve with the closed path's conditions given by drop
+   (method CLOSED; tests only) */
+int poly_equilibria_solve_closed_drop(poly_equilibria_t res, const foilx_params_t p,
+                                      const poly_equilibria_opts_t opts, unsigned drop);
+
 #ifdef __cplusplus
 }
 #endif

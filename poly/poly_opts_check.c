@@ -18,6 +18,11 @@ int poly_equilibria_opts_check(char *msg, size_t len, const poly_equilibria_opts
         what = "the precision budget (bits)";
         v = opts->prec_max; lo = POLY_PREC_MIN; hi = POLY_PREC_LIMIT;
     }
+    else if (opts->method < POLY_EQUILIBRIA_METHOD_AUTO || opts->method > POLY_EQUILIBRIA_METHOD_CLOSED)
+    {
+        what = "the enumeration method";
+        v = opts->method; lo = POLY_EQUILIBRIA_METHOD_AUTO; hi = POLY_EQUILIBRIA_METHOD_CLOSED;
+    }
     if (what == NULL)
         return FOILX_PARAMS_OK;
     if (msg != NULL && len > 0)

@@ -68,6 +68,31 @@ poly_strip_data;
 
 extern const poly_strip_data poly_strip_embedded;
 
+/* The closed forms of the strip (notes/poly.md, section 8), derived at build
+   time by poly/gen/gen_closed.c from the elimination with a and k symbolic
+   (poly_atlas.h), every identity checked there exactly: with P, G the strip's
+   cleared system (equal, up to sign, to poly_strip_embedded's),
+     P(x, 0) = Lcont(a, k) (x + a)(x - a)(x^2 - a^2 - 1) L5(x, a, k),
+     Res_Y(P, G) = Scont(a, k) prod_i lin_i(x, a, k)^mult_i Q(x, a, k)
+   (lin_i: the factors of degree 1 in x, x itself among them), over
+   lin_i = 0 the common zeros of P and G are the roots of fib_i(Y, a, k)
+   (gcd, deg_Y fib_i = mult_i), on Q = 0 the common zero is
+   Y = (U0 + V0 x)/W, and lcG(a, k) = lc_Y(G) is free of x. Same layout as
+   poly_strip_data_poly (variables x, Y, a, k). */
+enum { POLY_CLOSED_MAX_LIN = 8 };
+
+typedef struct
+{
+    int have;
+    poly_strip_data_poly L5, Lcont, Q, Scont, U0, V0, W, lcG;
+    slong nlin;
+    poly_strip_data_poly lin[POLY_CLOSED_MAX_LIN], fib[POLY_CLOSED_MAX_LIN];
+    slong mult[POLY_CLOSED_MAX_LIN];
+}
+poly_closed_data;
+
+extern const poly_closed_data poly_closed_embedded;
+
 /* S = the embedded symbolic system, ex/ey its denominator exponents; returns
    0 (S untouched) if nothing is embedded. */
 int poly_system_init_symbolic_embedded(poly_system_t S, slong *ex, slong *ey);

@@ -9,6 +9,7 @@
 #include <flint/fmpz_mpoly.h>
 #include <flint/fmpz_vec.h>
 #include "poly_system_data.h"
+#include "gen_closed.h"
 
 /* f(x, y, a, q1, q2, R) -> f(x, y, a, 1, k, 1) in (x, y, a, k), then y^2 -> Y,
    made primitive with a positive leading coefficient */
@@ -40,7 +41,7 @@ static int strip_poly(fmpz_mpoly_t res, const fmpq_mpoly_t f, const poly_system_
     return ok;
 }
 
-static void write_strip(FILE *out, const char *name, const fmpz_mpoly_t f, const fmpz_mpoly_ctx_t zc)
+void write_strip(FILE *out, const char *name, const fmpz_mpoly_t f, const fmpz_mpoly_ctx_t zc)
 {
     slong n = fmpz_mpoly_length(f, zc);
     ulong e[4];
@@ -116,6 +117,8 @@ static void write_strip_all(FILE *out, const poly_system_t S)
     write_strip(out, "sG", G, zc);
     write_strip(out, "sResY", RY, zc);
     write_strip(out, "sResX", RX, zc);
+    if (!gen_closed_write(out, P, G, zc))
+        abort();
     fprintf(out, "\nconst poly_strip_data poly_strip_embedded = {\n    1, sP_DATA, sG_DATA, sResY_DATA, sResX_DATA,\n"
                  "    %ld, %ld, %ld, %ld\n};\n", degree_in(P, 0, zc), degree_in(P, 1, zc), degree_in(G, 0, zc),
             degree_in(G, 1, zc));

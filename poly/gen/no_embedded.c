@@ -4,3 +4,4 @@
 
 const poly_system_data poly_system_embedded = { 0 };
 const poly_strip_data poly_strip_embedded = { 0 };
+const poly_closed_data poly_closed_embedded = { 0 };
