@@ -406,8 +406,7 @@ static int closed_fibres(lists *Ls, const closed_data *d, const closed_ctx *C, c
                 fmpq_sub_si(T, T, 1);
                 fmpq_neg(T, T);
                 fmpz_poly_evaluate_fmpq(v, d->fib[i], T);
-                arb_set_fmpq(tb, T, C->wp);
-                if (fmpq_is_zero(v) && arb_contains(yb + j, tb))
+                if (fmpq_is_zero(v) && arb_contains_fmpq(yb + j, T))   /* the isolating balls are disjoint */
                     on |= 1 << cc;   /* strip's left (1) / right (2) */
             }
             if (on == 0)
