@@ -52,15 +52,34 @@ static void power_table(fmpz *pw, const fmpz_t n, const fmpz_t d, slong K)
     fmpz_clear(c);
 }
 
-enum { CL_LA = 24, CL_LK = 12 };   /* bounds on the degrees in a and k of the data (checked) */
-
-/* D(x, Y, A, k) times the common constant A_d^CL_LA k_d^CL_LK, as a
-   polynomial in the variable v (0: x, 1: Y; the other one must not occur).
-   Returns 0 when the data do not fit the bounds. */
-static int spec(fmpz_poly_t out, const poly_strip_data_poly *D, int v, const fmpz *pa, const fmpz *pk)
+/* the degrees of D in a and in k */
+static void degs_ak(slong *La, slong *Lk, const poly_strip_data_poly *D)
 {
+    for (slong i = 0; i < D->len; i++)
+    {
+        *La = FLINT_MAX(*La, D->exp[4 * i + 2]);
+        *Lk = FLINT_MAX(*Lk, D->exp[4 * i + 3]);
+    }
+}
+
+/* D(x, Y, A, k) times the positive constant A_d^La k_d^Lk, as a polynomial
+   in the variable v (0: x, 1: Y; the other one must not occur). La, Lk:
+   at least the degrees of D in a and k (La < 0: D's own, the smallest
+   scale, so that the integers stay small: no GMP integer for the usual
+   parameters). Returns 0 when the data do not fit. */
+static int spec(fmpz_poly_t out, const poly_strip_data_poly *D, int v, const fmpq_t A, const fmpq_t k, slong La,
+                slong Lk)
+{
+    if (La < 0)
+    {
+        La = Lk = 0;
+        degs_ak(&La, &Lk, D);
+    }
+    fmpz *pa = _fmpz_vec_init(La + 1), *pk = _fmpz_vec_init(Lk + 1);
     fmpz_t c, t;
     fmpz_init(c); fmpz_init(t);
+    power_table(pa, fmpq_numref(A), fmpq_denref(A), La);
+    power_table(pk, fmpq_numref(k), fmpq_denref(k), Lk);
     fmpz_poly_zero(out);
     const uint64_t *w = D->limbs;
     int ok = 1;
@@ -68,7 +87,7 @@ static int spec(fmpz_poly_t out, const poly_strip_data_poly *D, int v, const fmp
     {
         const unsigned char *e = D->exp + 4 * i;
         w = read_coeff(c, w);
-        if (e[2] > CL_LA || e[3] > CL_LK || e[1 - v] != 0)
+        if (e[2] > La || e[3] > Lk || e[1 - v] != 0)
         {
             ok = 0;
             break;
@@ -80,15 +99,16 @@ static int spec(fmpz_poly_t out, const poly_strip_data_poly *D, int v, const fmp
         fmpz_poly_set_coeff_fmpz(out, e[v], c);
     }
     fmpz_clear(c); fmpz_clear(t);
+    _fmpz_vec_clear(pa, La + 1); _fmpz_vec_clear(pk, Lk + 1);
     return ok;
 }
 
 /* a polynomial in (a, k) alone: its scaled value */
-static int spec_scalar(fmpz_t v, const poly_strip_data_poly *D, const fmpz *pa, const fmpz *pk)
+static int spec_scalar(fmpz_t v, const poly_strip_data_poly *D, const fmpq_t A, const fmpq_t k, slong La, slong Lk)
 {
     fmpz_poly_t f;
     fmpz_poly_init(f);
-    int ok = spec(f, D, 0, pa, pk) && fmpz_poly_degree(f) <= 0;
+    int ok = spec(f, D, 0, A, k, La, Lk) && fmpz_poly_degree(f) <= 0;
     fmpz_poly_get_coeff_fmpz(v, f, 0);
     fmpz_poly_clear(f);
     return ok;
@@ -224,7 +244,6 @@ static int closed_exact(closed_data *d, closed_ctx *C, const foilx_params_t p, c
     const poly_closed_data *D = &poly_closed_embedded;
     int ok = 0;
     fmpq_t t, u;
-    fmpz *pa = _fmpz_vec_init(CL_LA + 1), *pk = _fmpz_vec_init(CL_LK + 1);
     fmpz_poly_t g, m;
     fmpq_init(t); fmpq_init(u);
     fmpz_poly_init(g); fmpz_poly_init(m);
@@ -250,12 +269,16 @@ static int closed_exact(closed_data *d, closed_ctx *C, const foilx_params_t p, c
     fmpq_set_si(t, 1, 2);
     if (fmpq_is_one(d->A) || fmpq_equal(d->A, t))
         WHY("a = R or R = 2a (a special configuration of the discs)");
-    power_table(pa, fmpq_numref(d->A), fmpq_denref(d->A), CL_LA);
-    power_table(pk, fmpq_numref(d->k), fmpq_denref(d->k), CL_LK);
-    if (!spec(d->L5, &D->L5, 0, pa, pk) || !spec(d->Q, &D->Q, 0, pa, pk) || !spec_scalar(d->Lc, &D->Lcont, pa, pk)
-        || !spec_scalar(d->Sc, &D->Scont, pa, pk) || !spec_scalar(d->U0, &D->U0, pa, pk)
-        || !spec_scalar(d->V0, &D->V0, pa, pk) || !spec_scalar(d->W, &D->W, pa, pk)
-        || !spec_scalar(d->lcG, &D->lcG, pa, pk) || D->nlin > POLY_CLOSED_MAX_LIN)
+    /* U0, V0, W with one scale (their ratio matters); the others alone (only their roots or signs) */
+    slong La = 0, Lk = 0;
+    degs_ak(&La, &Lk, &D->U0);
+    degs_ak(&La, &Lk, &D->V0);
+    degs_ak(&La, &Lk, &D->W);
+    if (!spec(d->L5, &D->L5, 0, d->A, d->k, -1, -1) || !spec(d->Q, &D->Q, 0, d->A, d->k, -1, -1)
+        || !spec_scalar(d->Lc, &D->Lcont, d->A, d->k, -1, -1) || !spec_scalar(d->Sc, &D->Scont, d->A, d->k, -1, -1)
+        || !spec_scalar(d->U0, &D->U0, d->A, d->k, La, Lk) || !spec_scalar(d->V0, &D->V0, d->A, d->k, La, Lk)
+        || !spec_scalar(d->W, &D->W, d->A, d->k, La, Lk) || !spec_scalar(d->lcG, &D->lcG, d->A, d->k, -1, -1)
+        || D->nlin > POLY_CLOSED_MAX_LIN)
         WHY("the embedded closed forms do not fit the evaluator");
     /* C1: the contents, W and lc_Y(G) do not vanish */
     if (fmpz_is_zero(d->Lc) || fmpz_is_zero(d->Sc) || fmpz_is_zero(d->W) || fmpz_is_zero(d->lcG))
@@ -299,7 +322,7 @@ static int closed_exact(closed_data *d, closed_ctx *C, const foilx_params_t p, c
        C5: each fibre polynomial of its generic degree and square-free */
     for (slong i = 0; i < D->nlin; i++)
     {
-        if (!spec(d->lin[i], D->lin + i, 0, pa, pk) || !spec(d->fib[i], D->fib + i, 1, pa, pk))
+        if (!spec(d->lin[i], D->lin + i, 0, d->A, d->k, -1, -1) || !spec(d->fib[i], D->fib + i, 1, d->A, d->k, -1, -1))
             WHY("the embedded closed forms do not fit the evaluator");
         if (fmpz_poly_degree(d->lin[i]) != 1)
             WHY("a linear factor of Res_Y degenerates at the point");
@@ -318,7 +341,6 @@ static int closed_exact(closed_data *d, closed_ctx *C, const foilx_params_t p, c
 out:
     fmpq_clear(t); fmpq_clear(u);
     fmpz_poly_clear(g); fmpz_poly_clear(m);
-    _fmpz_vec_clear(pa, CL_LA + 1); _fmpz_vec_clear(pk, CL_LK + 1);
     return ok;
 }
 
