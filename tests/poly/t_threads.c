@@ -69,6 +69,9 @@ static void *run(void *arg)
     {
         const job *j = jobs + (w->first + i) % NJOBS;
         set_job(p, j);
+        /* the first solve of each thread by the resultant core (it reads the
+           shared symbolic system), then the core and the closed path in turn */
+        o->method = i == 0 || (w->first + i) % 2 ? POLY_EQUILIBRIA_METHOD_RESULTANT : POLY_EQUILIBRIA_METHOD_AUTO;
         poly_equilibria_solve(r, p, o);
         if (r->status != POLY_CERTIFIED || r->n != j->count)
         {
