@@ -353,7 +353,7 @@ static int closed_axis(lists *Ls, const closed_data *d, const closed_ctx *C, cha
     arb_t x, zero, t;
     int ok = 0;
     arb_init(x); arb_init(zero); arb_init(t);
-    slong n = poly_realroot_isolate(r, d->L5, C->bits + 8);
+    slong n = poly_realroot_isolate(r, d->L5, FLINT_MAX(C->bits + 8, C->wp - 24));   /* tighter when retried */
     for (slong j = 0; j < n; j++)
     {
         to_set(x, r + j, C);
@@ -409,7 +409,7 @@ static int closed_fibres(lists *Ls, const closed_data *d, const closed_ctx *C, c
         slong deg = fmpz_poly_degree(d->fib[i]);
         if (deg > 8)
             WHY("a fibre polynomial of unexpected degree");
-        slong n = deg >= 1 ? poly_realroot_isolate(yb, d->fib[i], 64) : 0;
+        slong n = deg >= 1 ? poly_realroot_isolate(yb, d->fib[i], C->wp) : 0;
         for (slong j = 0; j < n; j++)
         {
             if (arb_is_negative(yb + j))
