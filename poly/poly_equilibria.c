@@ -14,6 +14,10 @@
    found exactly (gcds) and listed as excluded. Everything is retried at
    doubled precision until decided or opts->prec_max is exceeded.
 
+   With the default method (AUTO) the closed forms of the strip are tried
+   first (poly_equilibria_closed.c, notes/poly.md section 8), and this path
+   runs only when a condition of their proof fails.
+
    Files (poly_equilibria_internal.h): this one holds the public API, the
    result lists and the driver poly_equilibria_solve (the precision loop,
    then refinement and classification of each box, then the disjointness

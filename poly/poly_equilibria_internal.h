@@ -9,6 +9,9 @@
                               each box, the disjointness check);
      poly_equilibria_exact.c  the exact step (poly_eq_prep_init: the on-axis
                               pieces, the resultants, the exact on-circle roots);
+     poly_equilibria_closed.c the closed-form path (method AUTO / CLOSED:
+                              the closed forms of the strip, the conditions
+                              of their proof, balls, classification);
      poly_equilibria_grid.c   the geometric step at one precision
                               (poly_eq_attempt: on-axis roots, the resultant
                               grid, each cell decided), with the certified real
