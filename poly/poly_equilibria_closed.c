@@ -555,34 +555,47 @@ int poly_eq_closed_attempt(lists *Ls, const foilx_params_t p, const poly_equilib
     poly_eq_lists_reset(Ls);
     if (!closed_exact(&d, &C, p, why, wlen))
         goto done;
-    /* the geometric part, at rising precision until every sign is decided */
-    for (C.wp = C.bits + 32; C.wp <= FLINT_MAX(opts->prec_max, 4 * (C.bits + 32)); C.wp *= 2)
+    /* The geometric part and the types (classified as the core does,
+       poly_classify.c, from the core's first classification precision), at
+       rising precision until every sign is decided and U is not lost to
+       cancellation (huge parameters: U is then tiny against the terms of
+       (1.4); the box, not the precision, limits U otherwise). A result kept
+       at the last precision is certified all the same. */
+    slong wmax = FLINT_MAX(opts->prec_max, 4 * (C.bits + 32));
+    for (C.wp = C.bits + 32; C.wp <= wmax; C.wp *= 2)
     {
         poly_eq_lists_reset(Ls);
         arb_set_fmpq(C.a, p->a, C.wp);
         arb_set_fmpq(C.R, p->R, C.wp);
         ok = closed_axis(Ls, &d, &C, why, wlen) && closed_fibres(Ls, &d, &C, why, wlen)
              && closed_offaxis(Ls, &d, &C, why, wlen);
-        if (ok || strstr(why, "not handled") != NULL)
+        if (!ok && strstr(why, "not handled") != NULL)
             break;
-    }
-    if (!ok)
-        goto done;
-    /* the types, as the core classifies (poly_classify.c) */
-    {
+        if (!ok)
+            continue;
         poly_equilibria_struct *res = Ls->res;
-        slong cp = FLINT_MAX(64, C.bits + 32);
+        slong cp = FLINT_MAX(FLINT_MAX(64, C.bits + 32), C.wp);
+        int tight = 1;
         model_arb_t M;
         model_arb_init(M, p, cp);
         for (slong i = 0; i < res->n && ok; i++)
+        {
             if (!poly_equilibrium_classify(res->eq + i, 0, M, cp))
             {
                 ok = 0;
-                poly_eq_describe_point(why, wlen, "the sign of det Hess U is not decided at the first precision",
-                                       res->eq[i].x, res->eq[i].y);
+                poly_eq_describe_point(why, wlen, "the sign of det Hess U is not decided", res->eq[i].x,
+                                       res->eq[i].y);
             }
+            tight &= arb_rel_accuracy_bits(res->eq[i].U) >= C.bits / 2;
+        }
         model_arb_clear(M);
         res->prec = C.wp;
+        if (ok && (tight || 2 * C.wp > wmax))
+            break;
+        if (!ok && 2 * C.wp > wmax)
+            break;
+        ok = 0;
+        snprintf(why, wlen, "U is not within the requested digits");
     }
 done:
     if (!ok)

@@ -288,6 +288,30 @@ int main(void)
         }
     }
 
+    /* huge parameters (U tiny against the terms of (1.4)): the closed path
+       raises its precision until U is not lost to cancellation */
+    {
+        const char *big[3][3] = { { "123456789012345678901234567890/7", "3", "-2" },
+                                  { "1/1000000", "3", "-2" }, { "10000000000000000000001/3", "-7", "5" } };
+        for (int c = 0; c < 3; c++)
+        {
+            foilx_params_clear(p);
+            foilx_params_init(p);
+            fmpq_set_str(p->a, big[c][0], 10);
+            fmpq_set_str(p->q1, big[c][1], 10);
+            fmpq_set_str(p->q2, big[c][2], 10);
+            describe(desc, sizeof desc, p);
+            solve(C, p, POLY_EQUILIBRIA_METHOD_CLOSED);
+            solve(K, p, POLY_EQUILIBRIA_METHOD_RESULTANT);
+            TEST_CHECK(C->status == POLY_CERTIFIED, "%s: closed status %d (%s)", desc, C->status, C->reason);
+            if (C->status == POLY_CERTIFIED)
+                TEST_CHECK(compare(C, K, desc, 1) == 0, "%s: the closed path differs from the core", desc);
+            for (slong i = 0; i < C->n; i++)
+                TEST_CHECK(arb_rel_accuracy_bits(C->eq[i].U) >= 26, "%s: U of %ld lost (%ld bits)", desc, i,
+                           arb_rel_accuracy_bits(C->eq[i].U));
+        }
+    }
+
     /* 3. mutations: each dropped condition is caught on some set */
     {
         const unsigned drops[2] = { POLY_EQ_CLOSED_DROP_DOMAIN, POLY_EQ_CLOSED_DROP_FIBRES };
