@@ -9,6 +9,9 @@
                               each box, the disjointness check);
      poly_equilibria_exact.c  the exact step (poly_eq_prep_init: the on-axis
                               pieces, the resultants, the exact on-circle roots);
+     poly_equilibria_closed.c the closed-form path (method AUTO / CLOSED:
+                              the closed forms of the strip, the conditions
+                              of their proof, balls, classification);
      poly_equilibria_grid.c   the geometric step at one precision
                               (poly_eq_attempt: on-axis roots, the resultant
                               grid, each cell decided), with the certified real
@@ -166,6 +169,26 @@ int poly_eq_attempt(lists *Ls, prep_struct *W, gradU_data *gd, const foilx_param
    computes them per set. p: the parameters with (q1, q2) as given. */
 int poly_eq_resultants_embedded(fmpz_poly_t rx, fmpz_poly_t ry, const poly_bivar_t P, const poly_bivar_t G,
                                 const foilx_params_t p);
+
+/* ------------------------------------------------------------------ */
+/* the closed-form path (poly_equilibria_closed.c)                      */
+
+/* test hooks: conditions the closed path can be told to drop, to show that
+   the comparison with the core catches a wrong enumeration (tests only) */
+enum { POLY_EQ_CLOSED_DROP_DOMAIN = 1, POLY_EQ_CLOSED_DROP_FIBRES = 2 };
+
+/* Fills Ls (reset first) with the equilibria, classified, and the excluded
+   roots from the closed forms of the strip (notes/poly.md, section 8), and
+   sets Ls->res->prec. Returns 1 when every condition of the proof holds and
+   every sign is decided, else 0 with why set (Ls empty). Not sorted. drop: 0
+   except in tests. */
+int poly_eq_closed_attempt(lists *Ls, const foilx_params_t p, const poly_equilibria_opts_t opts, unsigned drop,
+                           char *why, size_t wlen);
+
+/* poly_equilibria_solve with the closed path's conditions given by drop
+   (method CLOSED; tests only) */
+int poly_equilibria_solve_closed_drop(poly_equilibria_t res, const foilx_params_t p,
+                                      const poly_equilibria_opts_t opts, unsigned drop);
 
 #ifdef __cplusplus
 }
