@@ -278,6 +278,154 @@ static int runs_store(void *ctx, long k, const void *buf, size_t len, int remote
     return 0;
 }
 
+/* ---- one process: several chunks at once ----
+
+   The work queue would compute the chunks one after the other, each an
+   OpenMP region over at most 32 runs that waits for its slowest run (x5.5,
+   notes/performance.md). Here each thread takes the next chunk, packs it
+   (under the batch's lock: one thread at a time may touch a batch),
+   computes it alone (the library's region nested inside this one runs on
+   one thread) and appends it to the checkpoint at once, so a kill loses at
+   most the chunks in flight. The results are stored into the batch by the
+   calling thread only (the first thread of the team, between its own
+   chunks, in chunk order, and after the region), since storing reports
+   progress and the library calls progress from the calling thread. A
+   result depends on its payload only: the grid is the same bit for bit. */
+typedef struct
+{
+    void *res;
+    size_t len;
+    int ready;                  /* 1: res is set (written last, seq_cst) */
+}
+runs_slot;
+
+typedef struct
+{
+    runs_job *J;
+    runs_slot *slot;
+    long ntodo, next, stored;
+    int stop;                   /* 1: take no more chunks (failure or cancel) */
+    int failed;                 /* 1: a chunk failed or the checkpoint cannot be written */
+    char msg[256];              /* why it failed (the work queue's callers drop it too) */
+}
+runs_local;
+
+static void local_fail(runs_local *L, const char *why)
+{
+#pragma omp critical(foilx_par_runs_msg)
+    if (!L->failed)
+    {
+        snprintf(L->msg, sizeof L->msg, "%s", why);
+#pragma omp atomic write seq_cst
+        L->failed = 1;
+    }
+#pragma omp atomic write seq_cst
+    L->stop = 1;
+}
+
+/* Calling thread: stores the ready results of chunks stored.. in order. */
+static void local_drain(runs_local *L)
+{
+    while (L->stored < L->ntodo)
+    {
+        runs_slot *s = L->slot + L->stored;
+        int ready;
+#pragma omp atomic read seq_cst
+        ready = s->ready;
+        if (!ready)
+            return;
+        int bad = 0, failed;
+        char why[256];
+#pragma omp atomic read seq_cst
+        failed = L->failed;
+        if (!failed)
+        {
+#pragma omp critical(foilx_par_runs_batch)
+            bad = chunk_store(L->J, L->J->todo[L->stored], s->res, s->len, why, sizeof why) != 0;
+        }
+        free(s->res);
+        s->res = NULL;
+        L->stored++;
+        if (bad)
+            local_fail(L, why);
+    }
+}
+
+/* One chunk k of the todo list on this thread: 0, or -1 (L failed). */
+static int local_chunk(runs_local *L, long k)
+{
+    runs_job *J = L->J;
+    void *in = NULL, *out = NULL;
+    size_t inlen = 0, outlen = 0;
+    int packed;
+#pragma omp critical(foilx_par_runs_batch)
+    packed = chunk_payload(J, J->todo[k], &in, &inlen) == 0;
+    if (!packed)
+    {
+        free(in);
+        local_fail(L, "out of memory");
+        return -1;
+    }
+    foilx_status st = foilx_runs_compute_packed(&out, &outlen, in, inlen);
+    if (st != FOILX_OK)
+    {
+        free(in);
+        local_fail(L, "a chunk of runs failed");
+        return -1;
+    }
+    if (J->P != NULL && J->P->ck != NULL)
+    {
+        uint64_t h[2];
+        int werr;
+        hash128(h, in, inlen);
+#pragma omp critical(foilx_par_runs_ck)
+        werr = ck_append(J->P, h, out, outlen) != 0;
+        if (werr)
+        {
+            free(in);
+            free(out);
+            local_fail(L, "the checkpoint cannot be written");
+            return -1;
+        }
+    }
+    free(in);
+    L->slot[k].res = out;
+    L->slot[k].len = outlen;
+#pragma omp atomic write seq_cst
+    L->slot[k].ready = 1;
+    return 0;
+}
+
+static int local_runs(runs_job *J, long ntodo)
+{
+    runs_local L = { J, calloc(ntodo > 0 ? ntodo : 1, sizeof(runs_slot)), ntodo, 0, 0, 0, 0, "" };
+    if (L.slot == NULL)
+        return -1;
+#pragma omp parallel
+    for (;;)
+    {
+        long k;
+        int stop;
+#pragma omp atomic read seq_cst
+        stop = L.stop;
+        if (stop)
+            break;
+#pragma omp atomic capture seq_cst
+        k = L.next++;
+        if (k >= ntodo || local_chunk(&L, k) != 0)
+            break;
+#pragma omp master
+        local_drain(&L);
+    }
+    /* every chunk taken is ready or failed: store the rest in order */
+    if (!L.failed)
+        local_drain(&L);
+    for (long k = 0; k < ntodo; k++)
+        free(L.slot[k].res);
+    free(L.slot);
+    return L.failed || L.stored < ntodo ? -1 : 0;
+}
+
 int par_runs(void *arg, foilx_runs_batch *batch)
 {
     par_runs_struct *P = arg;
@@ -329,7 +477,7 @@ int par_runs(void *arg, foilx_runs_batch *batch)
         P->chunks_total += nchunks;
     par_job job = { runs_payload, runs_compute, runs_store, &J };
     if (st == 0)
-        st = par_map(ntodo, &job, msg, sizeof msg);
+        st = par_size() > 1 ? par_map(ntodo, &job, msg, sizeof msg) : local_runs(&J, ntodo);
     free(J.todo);
     return st;
 }
