@@ -37,8 +37,8 @@ from . import _foilx
 
 __all__ = [
     "Ball", "Params", "Equilibrium", "Excluded", "Equilibria", "CriticalValue", "Cell",
-    "BifurcationTable", "Trajectory", "Basins", "Scatter",
-    "equilibria", "bifurcation", "trajectory", "basins", "scatter", "steppers",
+    "BifurcationTable", "Trajectory", "Basins", "CertifiedBasins", "Scatter",
+    "equilibria", "bifurcation", "trajectory", "basins", "basins_certify", "scatter", "steppers",
     "LABELS", "Cancelled", "__version__",
 ]
 
@@ -215,6 +215,34 @@ class Basins:
     nearly: int
     max_drift: float
     seconds: float
+
+
+@dataclasses.dataclass(frozen=True)
+class CertifiedBasins:
+    """CERTIFIED: every pixel centre's outcome by validated Taylor integration
+    in Arb balls from the exact rational centre (a theorem about the exact
+    solution), or undecided / failed with the reason."""
+    params: Params
+    status: str                          # "certified" (every pixel outside the discs decided) or "undecided"
+    labels: np.ndarray                   # (ny, nx) uint8, codes of LABELS ("in-disc" proven)
+    certified: np.ndarray                # (ny, nx) bool: falls-left, falls-right or escapes proven
+    pixel_pass: np.ndarray               # (ny, nx) uint8: the pass that decided (or the last tried), 0 none
+    t_lo: np.ndarray                     # (ny, nx) falls: contact time in [t_lo, t_hi]; escapes: the time
+    t_hi: np.ndarray                     #   the escape was proven; NaN where not integrated
+    nsteps: np.ndarray                   # (ny, nx) int32 validated steps
+    reason: np.ndarray                   # (ny, nx) uint8: 0 none, else the index of reasons
+    reasons: Tuple[str, ...]             # reasons[0] == "", reasons[c] the text of code c
+    x: np.ndarray                        # (nx,) pixel centres
+    y: np.ndarray                        # (ny,)
+    passes: Tuple[Tuple[str, int, int], ...]   # per pass: method, precision (bits), Taylor order
+    runs: Tuple[int, ...]                # validated runs per pass
+    counts: dict                         # label name -> pixels
+    ndomain: int                         # pixels outside the discs
+    ncert: int                           # certified pixels
+    hint: Optional[dict]                 # against the hint's labels: agree, disagree, undecided (or None)
+    seconds: float
+    cpu_seconds: float
+    threads: int
 
 
 @dataclasses.dataclass(frozen=True)
@@ -425,3 +453,50 @@ def scatter(E, *, b0=(-6, 6), n: int = 1201, y0=-30, early: bool = True,
     f = lambda b: np.frombuffer(b, dtype=np.float64)
     return Scatter(_params(p), f(b0s), f(th), f(b1), f(t), f(drift), np.frombuffer(outc, dtype=np.uint8),
                    nearly, max_drift, seconds)
+
+
+def basins_certify(n: int = 20, *, nx=None, ny=None, x=(-5, 5), y=(-4, 4), init: str = "rest", V=1.5,
+                   passes: int = 2, method: str = "direct", tmax=200.0, a=None, q1=None, q2=None, R=None,
+                   rho=None, m=None, hint=None, progress=None) -> CertifiedBasins:
+    """The CERTIFIED basins (as `foilx basins --certify`): every pixel centre
+    of an nx x ny grid (init "rest" or "aimed", V) gets the outcome of a
+    validated integration in Arb balls up to tmax, a theorem about the exact
+    solution, or "undecided" / "failed" with its reason (reason codes, the
+    texts in .reasons). Pass 1 by method ("direct" or "lohner"); undecided
+    pixels are retried by the later passes (Lohner, then twice the precision).
+    About 5 ms per pixel and core: at most 400000 pixels. hint: the labels of
+    a floating-point foilx.basins of the same grid (a Basins or an (ny, nx)
+    array), only compared (.hint), never used as a proof. progress: as for
+    basins (stages "certify, pass 1 (direct 64)", ...); Ctrl-C stops
+    (KeyboardInterrupt); nothing partial is returned."""
+    if init not in ("rest", "aimed"):
+        raise ValueError(f"init = {init!r}: must be 'rest' or 'aimed'")
+    if method not in ("direct", "lohner"):
+        raise ValueError(f"method = {method!r}: must be 'direct' or 'lohner'")
+    nx = _int("nx", n if nx is None else nx)
+    ny = _int("ny", n if ny is None else ny)
+    xlo, xhi = _range("x", x)
+    ylo, yhi = _range("y", y)
+    d = _foilx.basins_defaults()
+    bo = (nx, ny, xlo, xhi, ylo, yhi, 1 if init == "aimed" else 0, _float("V", V)) + tuple(d[8:])
+    co = (_int("passes", passes), 1 if method == "lohner" else 0, _float("tmax", tmax))
+    h = None
+    if hint is not None:
+        lab = hint.labels if isinstance(hint, Basins) else np.asarray(hint)
+        if lab.shape != (ny, nx):
+            raise ValueError(f"hint: labels of shape {lab.shape} for a grid of ny x nx = ({ny}, {nx})")
+        h = np.ascontiguousarray(lab, dtype=np.uint8).tobytes()
+    _check_progress(progress)
+    r = _foilx.basins_certify(_params_arg(a, q1, q2, R, rho, m), bo, co, h, progress)
+    (p, nx, ny, lab, pas, tlo, thi, nst, rea, reasons, xs, ys, pinfo, counts, ndomain, ncert, nrun,
+     agree, disagree, hund, seconds, cpu, threads) = r
+    shape = (ny, nx)
+    labels = np.frombuffer(lab, dtype=np.uint8).reshape(shape)
+    f = lambda b, t: np.frombuffer(b, dtype=t).reshape(shape)
+    return CertifiedBasins(_params(p), "certified" if ncert == ndomain else "undecided", labels,
+                           labels <= 2, f(pas, np.uint8), f(tlo, np.float64), f(thi, np.float64),
+                           f(nst, np.intc), f(rea, np.uint8), ("",) + tuple(reasons),
+                           np.frombuffer(xs, dtype=np.float64), np.frombuffer(ys, dtype=np.float64),
+                           tuple(pinfo), tuple(nrun[:len(pinfo)]), dict(zip(LABELS, counts)), ndomain, ncert,
+                           None if h is None else {"agree": agree, "disagree": disagree, "undecided": hund},
+                           seconds, cpu, threads)

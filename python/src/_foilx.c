@@ -340,6 +340,100 @@ static PyObject *py_scatter(PyObject *self, PyObject *args)
     return r;
 }
 
+static PyObject *pass_tuple(const pyfx_cert_opts *c, int q);
+
+static PyObject *py_cert_defaults(PyObject *self, PyObject *noargs)
+{
+    pyfx_cert_opts c;
+    (void) self; (void) noargs;
+    pyfx_cert_opts_init(&c);
+    return Py_BuildValue("(iid)", c.passes, c.lohner, c.tmax);
+}
+
+/* (method, bits, order) of each pass, or None for a pass the options refuse */
+static PyObject *cert_passes(const pyfx_cert_opts *c)
+{
+    PyObject *l;
+    BUILD_LIST(l, c->passes, pass_tuple(c, (int) i + 1));
+    return l;
+}
+
+static PyObject *pass_tuple(const pyfx_cert_opts *c, int q)
+{
+    const char *m = NULL;
+    long prec = 0, order = 0;
+    if (pyfx_cert_pass(&m, &prec, &order, c, q) != PYFX_OK)
+        Py_RETURN_NONE;
+    return Py_BuildValue("(sll)", m, prec, order);
+}
+
+static PyObject *py_basins_certify(PyObject *self, PyObject *args)
+{
+    PyObject *pt, *hint_obj, *r = NULL, *pp, *reasons, *passes;
+    pyfx_basins_opts b;
+    pyfx_cert_opts c;
+    pyfx_basins_cert C;
+    progress_arg pa = { NULL };
+    Py_buffer hint = { 0 };
+    char msg[PYFX_MSG];
+    int st;
+    (void) self;
+    pyfx_basins_opts_init(&b);
+    pyfx_cert_opts_init(&c);
+    if (!PyArg_ParseTuple(args, "O!(iiddddidiiii)(iid)O|O", &PyTuple_Type, &pt, &b.nx, &b.ny, &b.xlo, &b.xhi,
+                          &b.ylo, &b.yhi, &b.aimed, &b.V, &b.stride, &b.halo, &b.symmetry, &b.early, &c.passes,
+                          &c.lohner, &c.tmax, &hint_obj, &pa.callable))
+        return NULL;
+    if (hint_obj != Py_None)
+    {
+        if (PyObject_GetBuffer(hint_obj, &hint, PyBUF_SIMPLE) != 0)
+            return NULL;
+        if (b.nx < 0 || b.ny < 0 || hint.len != (Py_ssize_t) b.nx * b.ny)
+        {
+            PyErr_Format(PyExc_ValueError, "hint: %zd labels for a %d x %d grid", hint.len, b.nx, b.ny);
+            PyBuffer_Release(&hint);
+            return NULL;
+        }
+    }
+    c.progress = progress;
+    c.progress_arg = &pa;
+    pyfx_params *p = params_arg(pt);
+    if (p == NULL)
+    {
+        if (hint.obj) PyBuffer_Release(&hint);
+        return NULL;
+    }
+    Py_BEGIN_ALLOW_THREADS
+    st = pyfx_basins_certify(&C, p, &b, &c, hint.obj ? (const unsigned char *) hint.buf : NULL, msg, sizeof msg);
+    Py_END_ALLOW_THREADS
+    if (hint.obj) PyBuffer_Release(&hint);
+    if (st != PYFX_OK)
+    {
+        pyfx_params_free(p);
+        return fail(st, msg);
+    }
+    size_t N = (size_t) C.nx * (size_t) C.ny;
+    pp = params_tuple(p);
+    BUILD_LIST(reasons, C.nreasons, PyUnicode_FromString(C.reasons[i]));
+    passes = cert_passes(&c);
+    if (pp && reasons && passes)
+        r = Py_BuildValue("(NiiNNNNNNNNNN(llllll)ll(llll)lllddi)", pp, C.nx, C.ny, bytes_of(C.label, N),
+                          bytes_of(C.pass, N), bytes_of(C.t_lo, N * sizeof(double)),
+                          bytes_of(C.t_hi, N * sizeof(double)), bytes_of(C.nsteps, N * sizeof(int)),
+                          bytes_of(C.reason, N), reasons, bytes_of(C.x, (size_t) C.nx * sizeof(double)),
+                          bytes_of(C.y, (size_t) C.ny * sizeof(double)), passes,
+                          C.count[0], C.count[1], C.count[2], C.count[3], C.count[4], C.count[5],
+                          C.ndomain, C.ncert, C.nrun[0], C.nrun[1], C.nrun[2], C.nrun[3],
+                          C.hint_agree, C.hint_disagree, C.hint_undecided, C.seconds, C.cpu_seconds, C.threads);
+    else
+    {
+        Py_XDECREF(pp); Py_XDECREF(reasons); Py_XDECREF(passes);
+    }
+    pyfx_basins_cert_clear(&C);
+    pyfx_params_free(p);
+    return r;
+}
+
 static PyObject *py_rational(PyObject *self, PyObject *args)
 {
     const char *text;
@@ -369,6 +463,9 @@ static PyMethodDef methods[] = {
     { "basins", py_basins, METH_VARARGS, "(params, opts, basins_opts[, progress]): raw basins" },
     { "scatter_defaults", py_scatter_defaults, METH_NOARGS, "the scattering runs' default options" },
     { "scatter", py_scatter, METH_VARARGS, "(params, opts, scatter_opts[, progress]): raw scattering runs" },
+    { "cert_defaults", py_cert_defaults, METH_NOARGS, "the certified basins' default options (passes, lohner, tmax)" },
+    { "basins_certify", py_basins_certify, METH_VARARGS,
+      "(params, basins_opts, cert_opts, hint[, progress]): raw certified basins" },
     { "rational", py_rational, METH_VARARGS, "(text): the exact rational as 'p/q', or None" },
     { "info", py_info, METH_NOARGS, "(version, stepper names)" },
     { NULL, NULL, 0, NULL }

@@ -549,3 +549,126 @@ void pyfx_scatter_clear(pyfx_scatter *res)
     }
     memset(res, 0, sizeof *res);
 }
+
+/* ---- certified basins ---- */
+
+void pyfx_cert_opts_init(pyfx_cert_opts *c)
+{
+    foilx_basins_cert_opts_t co;
+    foilx_basins_cert_opts_init(co);
+    c->passes = co->passes;
+    c->lohner = co->method == FOILX_VALID_LOHNER;
+    c->tmax = co->tmax;
+    c->progress = NULL;
+    c->progress_arg = NULL;
+}
+
+static void cert_opts_from(foilx_basins_cert_opts_t co, const pyfx_cert_opts *c)
+{
+    foilx_basins_cert_opts_init(co);
+    co->passes = c->passes;
+    co->method = c->lohner ? FOILX_VALID_LOHNER : FOILX_VALID_DIRECT;
+    co->tmax = c->tmax;
+    co->progress = c->progress;
+    co->progress_arg = c->progress_arg;
+}
+
+int pyfx_cert_pass(const char **method, long *prec, long *order, const pyfx_cert_opts *c, int pass)
+{
+    foilx_basins_cert_opts_t co;
+    cert_opts_from(co, c);
+    return foilx_basins_cert_pass(method, prec, order, co, pass) == FOILX_OK ? PYFX_OK : PYFX_BAD_INPUT;
+}
+
+static void basins_opts_from(foilx_basins_opts_t bo, const pyfx_basins_opts *b)
+{
+    foilx_basins_opts_init(bo);
+    bo->nx = b->nx; bo->ny = b->ny;
+    bo->xlo = b->xlo; bo->xhi = b->xhi; bo->ylo = b->ylo; bo->yhi = b->yhi;
+    bo->start = b->aimed ? FOILX_START_AIMED : FOILX_START_AT_REST;
+    bo->V = b->V;
+    bo->stride = b->stride; bo->halo = b->halo; bo->symmetry = b->symmetry; bo->early = b->early;
+}
+
+int pyfx_basins_certify(pyfx_basins_cert *res, const pyfx_params *P, const pyfx_basins_opts *b,
+                        const pyfx_cert_opts *c, const unsigned char *hint, char *msg, size_t len)
+{
+    foilx_basins_opts_t bo;
+    foilx_basins_cert_opts_t co;
+    memset(res, 0, sizeof *res);
+    basins_opts_from(bo, b);
+    cert_opts_from(co, c);
+    foilx_basins_cert_struct *C = malloc(sizeof *C);
+    if (C == NULL)
+    {
+        snprintf(msg, len, "out of memory");
+        return PYFX_FAILED;
+    }
+    foilx_basins_cert_init(C);
+    res->handle = C;
+    foilx_status st = foilx_basins_certify(C, P->p, bo, co, hint, msg, len);
+    if (st != FOILX_OK && st != FOILX_UNDECIDED)
+    {
+        pyfx_basins_cert_clear(res);
+        return glue_code(st);
+    }
+    size_t N = (size_t) C->nx * (size_t) C->ny;
+    res->reason = calloc(N > 0 ? N : 1, 1);
+    res->x = malloc((size_t) C->nx * sizeof(double));
+    res->y = malloc((size_t) C->ny * sizeof(double));
+    /* codes 1 .. 255 for the distinct reasons (the library has a few dozen);
+       the reasons are the library's string constants */
+    res->reasons = calloc(255, sizeof *res->reasons);
+    if (res->reason == NULL || res->x == NULL || res->y == NULL || res->reasons == NULL)
+    {
+        pyfx_basins_cert_clear(res);
+        snprintf(msg, len, "out of memory");
+        return PYFX_FAILED;
+    }
+    for (size_t k = 0; k < N; k++)
+    {
+        const char *r = C->reason[k];
+        if (r == NULL)
+            continue;
+        int q = 0;
+        while (q < res->nreasons && strcmp(res->reasons[q], r) != 0)
+            q++;
+        if (q == res->nreasons)
+        {
+            if (res->nreasons == 255)
+            {
+                pyfx_basins_cert_clear(res);
+                snprintf(msg, len, "more than 255 distinct reasons of undecided pixels");
+                return PYFX_FAILED;
+            }
+            res->reasons[res->nreasons++] = r;
+        }
+        res->reason[k] = (unsigned char) (q + 1);
+    }
+    for (int i = 0; i < C->nx; i++) res->x[i] = foilx_basins_x(bo, i);
+    for (int j = 0; j < C->ny; j++) res->y[j] = foilx_basins_y(bo, j);
+    res->nx = C->nx; res->ny = C->ny;
+    res->label = C->label; res->pass = C->pass; res->t_lo = C->t_lo; res->t_hi = C->t_hi;
+    res->nsteps = C->nsteps;
+    memcpy(res->count, C->count, sizeof res->count);
+    memcpy(res->nrun, C->nrun, sizeof res->nrun);
+    res->ndomain = C->ndomain; res->ncert = C->ncert;
+    res->hint_agree = C->hint_agree; res->hint_disagree = C->hint_disagree;
+    res->hint_undecided = C->hint_undecided;
+    res->seconds = C->seconds; res->cpu_seconds = C->cpu_seconds; res->threads = C->threads;
+    return PYFX_OK;
+}
+
+void pyfx_basins_cert_clear(pyfx_basins_cert *res)
+{
+    if (res->handle)
+    {
+        foilx_basins_cert_clear(res->handle);
+        free(res->handle);
+    }
+    free(res->reason);
+    free(res->reasons);
+    free(res->x);
+    free(res->y);
+    memset(res, 0, sizeof *res);
+}

@@ -193,4 +193,47 @@ int pyfx_scatter_compute(pyfx_scatter *res, const pyfx_params *p, const pyfx_dyn
                          const pyfx_scatter_opts *so, char *msg, size_t len);
 void pyfx_scatter_clear(pyfx_scatter *res);
 
+/* ---- CERTIFIED basins (foilx_basins_certify, validated Taylor integration
+   in Arb balls): the window, nx, ny, start and V of bo; stride, halo,
+   symmetry and early are not used ---- */
+typedef struct
+{
+    int passes;                 /* 1 .. 4 */
+    int lohner;                 /* pass 1 by the Lohner method (else direct) */
+    double tmax;
+    pyfx_progress_fn progress;  /* NULL: none */
+    void *progress_arg;
+}
+pyfx_cert_opts;
+
+void pyfx_cert_opts_init(pyfx_cert_opts *co);
+/* what pass q (1 .. passes) of co runs: "direct"/"lohner", bits, order;
+   PYFX_OK or PYFX_BAD_INPUT */
+int pyfx_cert_pass(const char **method, long *prec, long *order, const pyfx_cert_opts *co, int pass);
+
+typedef struct
+{
+    int nx, ny;
+    unsigned char *label;       /* label[j * nx + i]: 0..4 outcomes, 5 in-disc (proven) */
+    unsigned char *pass;        /* the pass that decided, or the last tried; 0 not integrated */
+    double *t_lo, *t_hi;        /* falls: contact time in [t_lo, t_hi]; escapes: the time proven */
+    int *nsteps;
+    unsigned char *reason;      /* 0: none (decided or in-disc), else 1 + index into reasons */
+    const char **reasons;       /* the distinct reasons (string constants of the library) */
+    int nreasons;
+    double *x, *y;              /* pixel centres */
+    long count[6], ndomain, ncert, nrun[4];
+    long hint_agree, hint_disagree, hint_undecided;
+    double seconds, cpu_seconds;
+    int threads;
+    void *handle;
+}
+pyfx_basins_cert;
+
+/* hint: nx * ny labels of a floating-point basins of the same grid (only
+   compared), or NULL */
+int pyfx_basins_certify(pyfx_basins_cert *res, const pyfx_params *p, const pyfx_basins_opts *bo,
+                        const pyfx_cert_opts *co, const unsigned char *hint, char *msg, size_t len);
+void pyfx_basins_cert_clear(pyfx_basins_cert *res);
+
 #endif
