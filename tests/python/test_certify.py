@@ -69,6 +69,15 @@ cp = foilx.basins_certify(nx=4, ny=3, a="21/10", q2="1.5")
 check(cp.params.a == Fraction(21, 10) and cp.params.q2 == Fraction(3, 2), f"exact params {cp.params}")
 
 
+# aimed starts (Fig. 6): escapes too, and the same agreement
+fa = foilx.basins(**G, init="aimed", V=2)
+ca = foilx.basins_certify(**G, init="aimed", V=2, hint=fa)
+consistent(ca, "aimed")
+both = (ca.labels <= 2) & (fa.labels <= 2)
+check(ca.counts["escapes"] > 0 and np.array_equal(ca.labels[both], fa.labels[both])
+      and ca.hint["disagree"] == 0 and ca.hint["agree"] == both.sum(), f"aimed: {ca.counts} {ca.hint}")
+check(bool(np.all(ca.t_lo[ca.labels == 2] == ca.t_hi[ca.labels == 2])), "escapes: t_lo = t_hi (the proven time)")
+
 # ---- a short time limit: undecided pixels with their reason; what is decided agrees ----
 s = foilx.basins_certify(**G, tmax=8, passes=1)
 consistent(s, "tmax 8")
@@ -79,7 +88,9 @@ check(bool(np.all(s.t_lo[dec] <= 8)), "what tmax 8 decides happens before 8")
 check(len(s.passes) == 1 and s.passes[0][0] == "direct", f"one direct pass: {s.passes}")
 
 # ---- pixel by pixel against the command line (same library function, another client) ----
-for kw, args in ((dict(tmax=8, passes=1), ["--tmax", "8", "--passes", "1"]), ({}, [])):
+for kw, args in ((dict(tmax=8, passes=1), ["--tmax", "8", "--passes", "1"]), ({}, []),
+                 (dict(init="aimed", V=2, method="lohner", passes=1), ["--init", "aimed", "--V", "2",
+                                                                       "--valid-method", "lohner", "--passes", "1"])):
     r = foilx.basins_certify(**G, **kw)
     st, out, err = cli("basins", "--certify", *GCLI, *args, "--csv", "-", "--no-progress")
     rows = [l for l in out.splitlines() if l and l[0].isdigit()]
