@@ -1,0 +1,84 @@
+#!/bin/sh
+# --resume in one process (no mpirun; src/cli/par_runs.c computes several
+# chunks at once, one per OpenMP thread, and appends each to the checkpoint
+# as it finishes): on 1 and 2 threads the files equal those of a run without
+# --resume; a run killed (kill -9) and resumed gives the same files and reuses
+# every complete line the killed run left; a checkpoint written on one thread
+# serves two and the reverse; every line of a finished checkpoint is whole.
+# Usage: cli_resume.sh FOILX SOURCE_DIR
+set -u
+foilx=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+fail=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cd "$tmp" || exit 1
+check() { _d=$1; shift; if "$@"; then echo "ok: $_d"; else echo "FAIL: $_d" >&2; fail=1; fi; }
+same() { _s=$1; _r=$2; shift 2; for f in "$@"; do cmp -s "$_r.${f##*.}" "$f" || { echo "FAIL: $_s ($f differs from $_r.${f##*.})" >&2; fail=1; return; }; done; echo "ok: $_s"; }
+units() { n=$(grep -c "^$2 " "$1" 2> /dev/null); echo "${n:-0}"; }
+# the complete chunk lines of a checkpoint (a kill may cut the last one)
+whole() { n=$(grep -c '^c [0-9a-f]\{16\} [0-9a-f]\{16\} [0-9]* [0-9a-f]* end$' "$1" 2> /dev/null); echo "${n:-0}"; }
+taken() { sed -n "s/^checkpoint $2: \([0-9]*\) of \([0-9]*\) chunks.*/\1 \2/p" "$1"; }
+# killrun FILE MIN OUT CMD...: CMD in the background, killed (kill -9) once
+# FILE has MIN chunk lines (or after 10 s); retried with a fresh checkpoint if
+# a loaded machine let it finish first (OUT exists), killed at the first line.
+killrun() {
+    _f=$1; _m=$2; _o=$3; shift 3
+    for _try in 1 2 3; do
+        rm -f "$_f" "$_o"
+        "$@" > /dev/null 2>&1 &
+        _p=$!
+        _i=0
+        while [ "$(units "$_f" c)" -lt "$_m" ] && [ $_i -lt 1000 ]; do sleep 0.01; _i=$((_i + 1)); done
+        kill -9 $_p 2> /dev/null
+        wait $_p 2> /dev/null
+        [ -e "$_o" ] || return 0
+        echo "note: run $_try finished before the kill; again" >&2
+        _m=1
+    done
+}
+
+B="basins --n 80 --stride 2 --no-progress"
+S="scatter --E 1,2 --b0 -6:6 --n 240 --no-progress"
+for t in 1 2; do
+    export OMP_NUM_THREADS=$t
+    "$foilx" $B --csv ref.csv --grid ref.bin > /dev/null
+    rm -f ck.runs
+    "$foilx" $B --csv r.csv --grid r.bin --resume ck.runs > r.txt
+    check "basins, $t thread(s): --resume exit 0" [ $? = 0 ]
+    same "basins, $t thread(s): --resume = without (CSV, grid)" ref r.csv r.bin
+    set -- $(taken r.txt ck.runs)
+    check "basins, $t thread(s): every chunk computed, one whole line each" [ "${1:-x}" = 0 -a "$(whole ck.runs)" = "${2:-y}" -a "$(wc -l < ck.runs)" = $((${2:-0} + 1)) ]
+    killrun ck.runs 20 k.csv "$foilx" $B --csv k.csv --resume ck.runs
+    check "basins, $t thread(s): killed before the end (no CSV)" [ ! -e k.csv ]
+    w=$(whole ck.runs)
+    "$foilx" $B --csv k.csv --grid k.bin --resume ck.runs > k.txt
+    check "basins, $t thread(s): resumed exit 0" [ $? = 0 ]
+    same "basins, $t thread(s): killed and resumed = uninterrupted" ref k.csv k.bin
+    set -- $(taken k.txt ck.runs)
+    check "basins, $t thread(s): the $w whole lines left by the kill all reused ($*)" [ "${1:-x}" = "$w" -a "$w" -gt 0 ]
+
+    "$foilx" $S --csv ref.csv > /dev/null
+    killrun cs.runs 3 ks.csv "$foilx" $S --csv ks.csv --resume cs.runs
+    check "scatter, $t thread(s): killed before the end (no CSV)" [ ! -e ks.csv ]
+    w=$(whole cs.runs)
+    "$foilx" $S --csv ks.csv --resume cs.runs > ks.txt
+    same "scatter, $t thread(s): killed and resumed = uninterrupted" ref ks.csv
+    set -- $(taken ks.txt cs.runs)
+    check "scatter, $t thread(s): the $w whole lines all reused ($*)" [ "${1:-x}" = "$w" ]
+    cp ref.csv ref$t.csv
+    rm -f cs.runs
+done
+same "scatter: 1 thread = 2 threads" ref1 ref2.csv
+
+# a checkpoint of one thread serves two, and the reverse: nothing recomputed
+for a in 1 2; do
+    b=$((3 - a))
+    rm -f x.runs
+    OMP_NUM_THREADS=$a "$foilx" $B --csv x.csv --resume x.runs > /dev/null
+    OMP_NUM_THREADS=$b "$foilx" $B --csv y.csv --resume x.runs > y.txt
+    set -- $(taken y.txt x.runs)
+    check "basins: a checkpoint of $a thread(s) read on $b: all $2 chunks taken" [ "${1:-x}" = "${2:-y}" ]
+    cmp -s x.csv y.csv
+    check "basins: $a and $b thread(s) from one checkpoint, same CSV" [ $? = 0 ]
+done
+exit $fail
