@@ -6,7 +6,10 @@
    (foilx_runs_batch_pack) carries everything a rank needs, so the other
    ranks only serve (par_runs_serve, through foilx_runs_compute_packed). The
    results are stored bit for bit: the labels, times and sums are those of
-   one process. In public types only (a client of the public API). */
+   one process. In one process (--resume without mpirun) the chunks of a
+   batch are computed several at once, one per OpenMP thread, each appended
+   to the checkpoint as it finishes. In public types only (a client of the
+   public API). */
 #ifndef FOILX_PAR_RUNS_H
 #define FOILX_PAR_RUNS_H
 
