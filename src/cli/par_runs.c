@@ -398,7 +398,9 @@ static int local_chunk(runs_local *L, long k)
 
 static int local_runs(runs_job *J, long ntodo)
 {
-    runs_local L = { J, calloc(ntodo > 0 ? ntodo : 1, sizeof(runs_slot)), ntodo, 0, 0, 0, 0, "" };
+    if (ntodo <= 0)
+        return 0;
+    runs_local L = { J, calloc(ntodo, sizeof(runs_slot)), ntodo, 0, 0, 0, 0, "" };
     if (L.slot == NULL)
         return -1;
 #pragma omp parallel
