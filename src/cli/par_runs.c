@@ -323,7 +323,8 @@ static void local_fail(runs_local *L, const char *why)
     L->stop = 1;
 }
 
-/* Calling thread: stores the ready results of chunks stored.. in order. */
+/* Calling thread: stores the ready results in todo order, from L->stored on,
+   up to the first chunk not ready yet. */
 static void local_drain(runs_local *L)
 {
     while (L->stored < L->ntodo)
