@@ -111,12 +111,15 @@ enum
     ATLAS_EV_SPURIOUS_AXIS = 32, /* an on-axis root at a source or a root of N3 (inside a disc) */
     ATLAS_EV_OTHER = 64        /* a curve that has no section for 0 < |k| < 1 (W, infinity, off-axis contact) */
 };
+#define ATLAS_EV_SPURIOUS_ANY (ATLAS_EV_SPURIOUS | ATLAS_EV_SPURIOUS_AXIS)
 
 typedef struct
 {
     atlas_count_struct count;  /* status ATLAS_OK: the count on the section (the whole 1-cell) is certified */
     int events;                /* ATLAS_EV_* of the curves vanishing there */
     slong mult;                /* largest multiplicity of the section's root in those curves */
+    slong mult_x;              /* the same over the curves of the kinds other than meets-spurious(-axis) */
+    slong nfac_x;              /* irreducible factors of those curves vanishing there (1 on a rational fibre) */
     int direct;                /* 1: recomputed at the algebraic point (a*, k) and equal to the rule; 0: rule only */
     char kind[80];             /* the events by name */
     char degenerate[120];      /* the degenerate equilibria and their type, "" if none */
@@ -180,8 +183,10 @@ int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, 
 
 /* The count at a point (a*, k) of one curve, a simple zero along a line
    (a section over a rational k, or a point of a fibre over an irrational
-   k): sc->events, sc->mult, sc->kind given; the kind's rule from the
-   neighbours L and R along the line, and the recomputation at the point
+   k): sc->events, sc->mult, sc->mult_x, sc->nfac_x, sc->kind given; the kind's
+   rule from the neighbours L and R along the line (one kind X besides the
+   meets-spurious ones, which change no count: X's rule, with X's curves
+   vanishing to the first order from one factor), and the recomputation at the point
    with the balls of (a*, k) that balls(a, k, data, prec) gives (0 when it
    cannot). Returns sc->count.status. */
 typedef int (*atlas_ball_fn)(arb_t a, arb_t k, void *data, slong prec);
@@ -295,7 +300,8 @@ void atlas_irr_fibre_clear(atlas_irr_fibre_struct *F);
 /* The count at the point g of F with sc->events, sc->mult, sc->kind given
    (the exact ones, or others for a test that a wrong kind is caught) and the
    neighbours L, R along the fibre (F's, or tampered ones); undecided unless
-   exactly one curve factor vanishes there. Returns sc->count.status. */
+   exactly one curve factor vanishes there, or one besides factors of the
+   meets-spurious curves only. Returns sc->count.status. */
 int atlas_irr_point_count_given(atlas_section_count_struct *sc, const atlas_cad_struct *C, const atlas_irr_fibre_struct *F,
                                 const atlas_t A, slong g, const atlas_count_struct *L, const atlas_count_struct *R);
 /* The count at (a_w, k_c) by the segment argument (the curves at a = a_w

@@ -86,6 +86,86 @@ static void eval_x(arb_poly_t r, const fmpz_mpoly_t f, const arb_t a, const arb_
     arb_clear(t); arb_clear(u);
 }
 
+/* f(x, Y, a, k) at the balls x, a, k as a polynomial in Y (balls) */
+static void eval_Y(acb_poly_t r, const fmpz_mpoly_t f, const arb_t x, const arb_t a, const arb_t k,
+                   const fmpz_mpoly_ctx_struct *ctx, slong prec)
+{
+    ulong e[4];
+    fmpz_t c;
+    arb_t t, u;
+    acb_t v;
+    fmpz_init(c);
+    arb_init(t); arb_init(u);
+    acb_init(v);
+    acb_poly_zero(r);
+    for (slong i = 0; i < fmpz_mpoly_length(f, ctx); i++)
+    {
+        fmpz_mpoly_get_term_exp_ui(e, f, i, ctx);
+        fmpz_mpoly_get_term_coeff_fmpz(c, f, i, ctx);
+        arb_pow_ui(t, k, e[ATLAS_VAR_K], prec);
+        arb_mul_fmpz(t, t, c, prec);
+        arb_pow_ui(u, a, e[ATLAS_VAR_A], prec);
+        arb_mul(t, t, u, prec);
+        arb_pow_ui(u, x, e[ATLAS_VAR_X], prec);
+        arb_mul(t, t, u, prec);
+        acb_poly_get_coeff_acb(v, r, (slong) e[ATLAS_VAR_Y]);
+        arb_add(acb_realref(v), acb_realref(v), t, prec);
+        acb_poly_set_coeff_acb(r, (slong) e[ATLAS_VAR_Y], v);
+    }
+    fmpz_clear(c);
+    arb_clear(t); arb_clear(u);
+    acb_clear(v);
+}
+
+/* Over the root x0 (a ball) of Q, the closed-form point (x0, Y0) is the only solution of P = G = 0 with Y
+   real and > 0 (the structure theorem at a meets-spurious point, where x0 is also a spurious abscissa of
+   Res_Y(P, G) and the fibre over it holds the spurious y^2 <= 0 as well): the roots of F(x0, .) (F = P,
+   else G) isolated in discs, each holding one root; exactly one disc meets Y0 (Y0 is a root of both
+   exactly: Q divides the cleared P(x, Y(x)) and G(x, Y(x))), so it is Y0; at every other one the other
+   polynomial H(x0, .) excludes 0 (no common root), or the root is not real (the disc off the real line),
+   or it is real and negative (the disc in Re Y < 0), or in a closed disc (not in the domain; at a = 1/2
+   the spurious point over x = -+1/(4a) is the source itself, y^2 = 0). 1 when proven. */
+static int only_closed_form(const atlas_t A, const arb_t x0, const arb_t Y0, const arb_t a, const arb_t k, slong prec)
+{
+    const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
+    acb_poly_t F, H;
+    acb_t v, y0;
+    acb_poly_init(F); acb_poly_init(H);
+    acb_init(v); acb_init(y0);
+    acb_set_arb(y0, Y0);
+    int ok = 0;
+    for (int sw = 0; sw < 2 && !ok; sw++)
+    {
+        eval_Y(F, sw ? A->S->G : A->S->P, x0, a, k, ctx, prec);
+        eval_Y(H, sw ? A->S->P : A->S->G, x0, a, k, ctx, prec);
+        slong d = acb_poly_degree(F);
+        if (d < 1 || acb_contains_zero(F->coeffs + d))
+            continue;
+        acb_ptr z = _acb_vec_init(d);
+        int good = acb_poly_find_roots(z, F, NULL, 0, prec) == d;
+        slong nY0 = 0;
+        for (slong i = 0; i < d && good; i++)
+            for (slong j = i + 1; j < d && good; j++)
+                good = !acb_overlaps(z + i, z + j);
+        for (slong i = 0; i < d && good; i++)
+        {
+            if (acb_overlaps(z + i, y0))
+            {
+                nY0++;
+                continue;
+            }
+            acb_poly_evaluate(v, H, z + i, prec);
+            good = !acb_contains_zero(v) || !arb_contains_zero(acb_imagref(z + i)) || arb_is_negative(acb_realref(z + i))
+                   || atlas_outside_arb(x0, acb_realref(z + i), a, prec) == 0;   /* or in a closed disc */
+        }
+        ok = good && nY0 == 1;
+        _acb_vec_clear(z, d);
+    }
+    acb_poly_clear(F); acb_poly_clear(H);
+    acb_clear(v); acb_clear(y0);
+    return ok;
+}
+
 static int add_type(atlas_count_struct *c, const model_arb_t M, const arb_t x, const arb_t y, slong mult, slong prec)
 {
     switch (poly_hessian_type(M, x, y, prec))
@@ -179,6 +259,8 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
         arb_mul(Y, V0->coeffs, xr[m], prec);
         arb_add(Y, Y, U0->coeffs, prec);
         arb_div(Y, Y, W->coeffs, prec);
+        if ((ev & ATLAS_EV_SPURIOUS) && !only_closed_form(A, xr[m], Y, a, kb, prec))
+            goto done_x;
         if ((ev & ATLAS_EV_PITCHFORK_Y) && arb_contains_zero(Y))
         {
             if (centre >= 0)
@@ -491,6 +573,8 @@ static void section_events(atlas_section_count_struct *sc, int *contact_s, const
             first_contact = (int) i;
     sc->events = 0;
     sc->mult = 0;
+    sc->mult_x = 0;
+    sc->nfac_x = 0;
     for (int s = 0; s < 4; s++)
         contact_s[s] = 0;
     for (slong i = 0; i < A->ncurves; i++)
@@ -507,6 +591,11 @@ static void section_events(atlas_section_count_struct *sc, int *contact_s, const
         int ev = atlas_curve_event(A->curve[i].name);
         sc->events |= ev;
         sc->mult = FLINT_MAX(sc->mult, m);
+        if (!(ev & ATLAS_EV_SPURIOUS_ANY))
+        {
+            sc->mult_x = FLINT_MAX(sc->mult_x, m);
+            sc->nfac_x = 1;   /* one irreducible p */
+        }
         if (ev == ATLAS_EV_CONTACT_AXIS && first_contact >= 0 && i - first_contact < 4)
             contact_s[i - first_contact] = 1;
     }
@@ -561,18 +650,28 @@ int atlas_point_count(atlas_section_count_struct *sc, const atlas_t A, const atl
     sc->direct = 0;
     sc->degenerate[0] = '\0';
     c->status = ATLAS_UNDECIDED;
-    /* an on-axis root at a source or N3 is inside a disc, on the circle or not: the contact rule */
-    int ev = sc->events == (ATLAS_EV_CONTACT_AXIS | ATLAS_EV_SPURIOUS_AXIS) ? ATLAS_EV_CONTACT_AXIS : sc->events;
+    /* the meets-spurious events change no count (notes/atlas.md, "Two events at one point"): an on-axis
+       root at a source or N3 is inside a disc; a root of Q over a spurious abscissa keeps its closed-form
+       point, distinct from the spurious one (checked at the point by the recomputation). So the rule is
+       that of the one other kind X, which must vanish to the first order from one factor. */
+    int evx = sc->events & ~ATLAS_EV_SPURIOUS_ANY;
+    int ev = evx != 0 ? evx : (sc->events & ATLAS_EV_SPURIOUS ? ATLAS_EV_SPURIOUS : sc->events);
     int single = ev != 0 && (ev & (ev - 1)) == 0;
     if (!single)
     {
         snprintf(c->reason, sizeof c->reason, "%s at one point: several kinds of event at once", sc->kind);
         return c->status;
     }
-    if (sc->mult != 1)
+    if (evx != 0 && sc->nfac_x != 1)
     {
-        snprintf(c->reason, sizeof c->reason, "a multiple root (multiplicity %ld) of the %s curve", (long) sc->mult,
-                 sc->kind);
+        snprintf(c->reason, sizeof c->reason, "%ld curve factors of the %s curve meet at the point", (long) sc->nfac_x,
+                 atlas_event_name(evx));
+        return c->status;
+    }
+    if (evx != 0 ? sc->mult_x != 1 : sc->mult != 1 && sc->events != ATLAS_EV_SPURIOUS)
+    {
+        snprintf(c->reason, sizeof c->reason, "a multiple root (multiplicity %ld) of the %s curve",
+                 (long) (evx != 0 ? sc->mult_x : sc->mult), sc->kind);
         return c->status;
     }
     int types;
@@ -602,6 +701,14 @@ int atlas_point_count(atlas_section_count_struct *sc, const atlas_t A, const atl
         c->n_type_undecided = dc.n_type_undecided;
         sc->direct = 1;
         snprintf(c->reason, sizeof c->reason, "the %s rule, and recomputed at a*", sc->kind);
+    }
+    else if (sc->events != ev)
+    {
+        /* two events at the point: the rule of X rests on the meets-spurious ones changing nothing, which
+           the recomputation proves (only_closed_form); without it, undecided */
+        snprintf(c->reason, sizeof c->reason, "%s: the recomputation at a* did not decide (needed with two events)",
+                 sc->kind);
+        c->status = ATLAS_UNDECIDED;
     }
     else if (!types)
     {

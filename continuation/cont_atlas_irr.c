@@ -673,27 +673,41 @@ static int pt_balls(arb_t a, arb_t k, void *data, slong prec)
     return n == 1;
 }
 
+/* whether factor j lies on a curve of a kind other than meets-spurious(-axis) */
+static int factor_x(const atlas_cad_struct *C, const atlas_t A, slong j)
+{
+    for (slong i = 0; i < A->ncurves; i++)
+        if (!(atlas_curve_event(A->curve[i].name) & ATLAS_EV_SPURIOUS_ANY) && C->curve_fac_exp[i * ATLAS_MAX_FAC + j] > 0)
+            return 1;
+    return 0;
+}
+
 int atlas_irr_point_count_given(atlas_section_count_struct *sc, const atlas_cad_struct *C, const atlas_irr_fibre_struct *F,
                                 const atlas_t A, slong g, const atlas_count_struct *L, const atlas_count_struct *R)
 {
     int contact_s[4] = { 0, 0, 0, 0 };
     int first_contact = -1;
-    slong fac = -1, nfac = 0;
+    slong fac = -1, nfac = 0, nfx = 0;
     for (slong j = 0; j < C->nfac; j++)
         if (F->pt_fac[g] & (UWORD(1) << j))
         {
             nfac++;
-            fac = j;
+            if (fac < 0 || (factor_x(C, A, j) && nfx == 0))
+                fac = j;   /* a* from the factor of the kind X when there is one */
+            nfx += factor_x(C, A, j);
         }
     for (slong i = 0; i < A->ncurves; i++)
         if (atlas_curve_event(A->curve[i].name) == ATLAS_EV_CONTACT_AXIS)
         {
             if (first_contact < 0)
                 first_contact = (int) i;
-            if (i - first_contact < 4 && fac >= 0 && C->curve_fac_exp[i * ATLAS_MAX_FAC + fac] > 0)
-                contact_s[i - first_contact] = 1;
+            for (slong j = 0; j < C->nfac; j++)
+                if (i - first_contact < 4 && (F->pt_fac[g] & (UWORD(1) << j)) && C->curve_fac_exp[i * ATLAS_MAX_FAC + j] > 0)
+                    contact_s[i - first_contact] = 1;
         }
-    if (nfac != 1)
+    /* one factor, or one of a kind X besides factors of the meets-spurious curves only (atlas_point_count
+       checks nfac_x and the multiplicities) */
+    if (nfac != 1 && !(nfx <= 1 && (sc->events & ATLAS_EV_SPURIOUS_ANY)))
     {
         memset(&sc->count, 0, sizeof sc->count);
         sc->count.status = ATLAS_UNDECIDED;
@@ -716,6 +730,8 @@ static void count_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, c
         atlas_section_count_struct *sc = F->pcount + g;
         sc->events = 0;
         sc->mult = 0;
+        sc->mult_x = 0;
+        sc->nfac_x = 0;
         char curves[160] = "";
         for (slong i = 0; i < A->ncurves; i++)
         {
@@ -728,6 +744,8 @@ static void count_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, c
             int ev = atlas_curve_event(A->curve[i].name);
             sc->events |= ev;
             sc->mult = FLINT_MAX(sc->mult, m);
+            if (!(ev & ATLAS_EV_SPURIOUS_ANY))
+                sc->mult_x = FLINT_MAX(sc->mult_x, m);
             size_t u = strlen(curves);
             snprintf(curves + u, sizeof curves - u, "%s%s", u ? ", " : "", A->curve[i].name);
         }
@@ -738,17 +756,20 @@ static void count_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, c
                          atlas_event_name(b));
         slong nfac = 0;
         for (slong j = 0; j < nf; j++)
-            nfac += (F->pt_fac[g] & (UWORD(1) << j)) != 0;
-        if (nfac != 1)
-        {
-            memset(&sc->count, 0, sizeof sc->count);
-            sc->count.status = ATLAS_UNDECIDED;
-            snprintf(sc->count.reason, sizeof sc->count.reason, "%ld curve factors meet at the point (curves %.120s)",
-                     (long) nfac, curves);
-            continue;
-        }
+            if (F->pt_fac[g] & (UWORD(1) << j))
+            {
+                nfac++;
+                sc->nfac_x += factor_x(C, A, j);
+            }
         atlas_irr_point_count_given(sc, C, F, A, g, F->count + g, F->count + g + 1);
-        if (sc->count.status != ATLAS_OK && sc->mult != 1)
+        if (sc->count.status != ATLAS_OK && nfac != 1)
+        {
+            char r[200];
+            snprintf(r, sizeof r, "%s", sc->count.reason);
+            snprintf(sc->count.reason, sizeof sc->count.reason, "%ld curve factors meet (%.40s): %.100s",
+                     (long) nfac, curves, r);
+        }
+        else if (sc->count.status != ATLAS_OK && sc->mult != 1)
             snprintf(sc->count.reason, sizeof sc->count.reason, "a multiple zero (multiplicity %ld) in a of the curves %.120s",
                      (long) sc->mult, curves);
         F->npt_decided += sc->count.status == ATLAS_OK;

@@ -46,6 +46,21 @@ static int core(slong *n, slong *nsad, slong *nmax, slong *nmin, const fmpq *a, 
     return ok;
 }
 
+/* the kind without its meets-spurious(-axis) events, which change no count (notes/atlas.md, "Two events at
+   one point"): the rule is the other kind's; "meets-spurious" when nothing else is left */
+static const char *kind_x(char *buf, size_t n, const char *kind)
+{
+    char tmp[120];
+    snprintf(tmp, sizeof tmp, "%s", kind);
+    buf[0] = '\0';
+    for (char *t = strtok(tmp, "+"); t != NULL; t = strtok(NULL, "+"))
+        if (strcmp(t, "meets-spurious") != 0 && strcmp(t, "meets-spurious-axis") != 0)
+            snprintf(buf + strlen(buf), n - strlen(buf), "%s%s", buf[0] ? "+" : "", t);
+    if (buf[0] == '\0')
+        snprintf(buf, n, "meets-spurious");
+    return buf;
+}
+
 /* the kind's rule on totals (independent of cont_atlas_cell1.c's): 1 when it applies */
 static int kind_rule(slong *n, slong *ndeg, const char *kind, slong nl, slong nr)
 {
@@ -204,7 +219,8 @@ int main(void)
         slong nl, nr, s1, x1, m1, n = -1, ndeg = -1;
         if (!core(&nl, &s1, &x1, &m1, am, Fb->k) || !core(&nr, &s1, &x1, &m1, ap, Fb->k))
             continue;
-        TEST_CHECK(kind_rule(&n, &ndeg, sc->kind, nl, nr), "k = %s, a* in (%s, %s): kind %s, core %ld | %ld", qs(Fb->k),
+        char kb[120];
+        TEST_CHECK(kind_rule(&n, &ndeg, kind_x(kb, sizeof kb, sc->kind), nl, nr), "k = %s, a* in (%s, %s): kind %s, core %ld | %ld", qs(Fb->k),
                    qs(am), qs(ap), sc->kind, (long) nl, (long) nr);
         TEST_CHECK(n == tot(&sc->count) && ndeg == sc->count.n_degenerate,
                    "k = %s, a* in (%s, %s), %s: section %ld (%ld degenerate), core either side %ld | %ld and the rule: %ld (%ld)",
@@ -283,7 +299,7 @@ int main(void)
             const atlas_section_count_struct *sc = Fb->scount + j;
             if (sc->count.status != ATLAS_OK)
                 continue;
-            int ev = sc->events & ATLAS_EV_CONTACT_AXIS ? ATLAS_EV_CONTACT_AXIS : sc->events;
+            int evx = sc->events & ~ATLAS_EV_SPURIOUS_ANY, ev = evx ? evx : ATLAS_EV_SPURIOUS;
             atlas_section_count_struct cp;
             if (!same_neighbours(Fb, j))
                 for (int m = 0; m < 5; m++)
@@ -342,6 +358,76 @@ int main(void)
     }
     TEST_CHECK(wrong >= 20 && tamper >= 50 && caught_direct >= 1, "only %d wrong kinds, %d tampered, %d fake folds tried",
                wrong, tamper, caught_direct);
+    /* 5. the point on the rational critical fibre k = 1/4 where a fold meets a meets-spurious event: certified
+       by the fold's rule and recomputed at a*; independently, the core's certified enumeration at rational a
+       within 2^-24 (or closer) below and above a* (located in the two neighbouring cells) with the rule written
+       out here; a wrong kind, a tampered neighbour, a double zero of the fold's curve are refused */
+    int n5 = 0, mut5 = 0;
+    {
+        fmpq_t kq;
+        fmpq_init(kq);
+        fmpq_set_si(kq, 1, 4);
+        atlas_fibre_t F;
+        TEST_CHECK(atlas_fibre_init(F, A, kq) == ATLAS_OK, "the fibre over k = 1/4: %s", F->reason);
+        atlas_fibre_count_sections(F, A);
+        for (slong j = 0; j < F->nsec; j++)
+        {
+            const atlas_section_count_struct *sc = F->scount + j;
+            int sp = sc->events & ATLAS_EV_SPURIOUS_ANY, evx = sc->events & ~ATLAS_EV_SPURIOUS_ANY;
+            if (sp == 0 || evx == 0 || sc->events == (ATLAS_EV_CONTACT_AXIS | ATLAS_EV_SPURIOUS_AXIS))
+                continue;
+            TEST_CHECK(sc->count.status == ATLAS_OK && sc->direct, "k = 1/4 section %ld (%s): %s", (long) j, sc->kind,
+                       sc->count.reason);
+            slong e = 24;
+            do
+            {
+                beside(am, F->sec + j, -1, e);
+                beside(ap, F->sec + j, 1, e);
+                e += 8;
+            } while ((atlas_fibre_locate(F, am) != j || atlas_fibre_locate(F, ap) != j + 1) && e <= 64);
+            slong nl = -1, nr = -1, s1, x1, m1, n = -1, ndeg = -1;
+            char kb[120];
+            TEST_CHECK(atlas_fibre_locate(F, am) == j && atlas_fibre_locate(F, ap) == j + 1 && core(&nl, &s1, &x1, &m1, am, kq)
+                           && core(&nr, &s1, &x1, &m1, ap, kq),
+                       "k = 1/4 section %ld: the core either side (%s, %s)", (long) j, qs(am), qs(ap));
+            TEST_CHECK(nl == tot(F->count + j) && nr == tot(F->count + j + 1)
+                           && kind_rule(&n, &ndeg, kind_x(kb, sizeof kb, sc->kind), nl, nr) && n == tot(&sc->count)
+                           && ndeg == sc->count.n_degenerate,
+                       "k = 1/4 section %ld (%s): core %ld | %ld (cells %ld | %ld), the rule %ld (%ld degenerate), section %ld (%ld)",
+                       (long) j, sc->kind, (long) nl, (long) nr, (long) tot(F->count + j), (long) tot(F->count + j + 1), (long) n,
+                       (long) ndeg, (long) tot(&sc->count), (long) sc->count.n_degenerate);
+            printf("t_atlas_cells: k = 1/4, a* in (%s, %s): %s, core either side %ld | %ld, the section %ld (%ld degenerate: %s)\n",
+                   qs(am), qs(ap), sc->kind, (long) nl, (long) nr, (long) tot(&sc->count), (long) sc->count.n_degenerate,
+                   sc->degenerate);
+            n5++;
+            atlas_section_count_struct cp;
+            for (int m = 0; m < 5 && !same_neighbours(F, j); m++)
+            {
+                if (kinds[m] == evx)
+                    continue;
+                cp = *sc;
+                cp.events = kinds[m] | sp;
+                TEST_CHECK(atlas_section_count_given(&cp, F, A, j, NULL) != ATLAS_OK,
+                           "k = 1/4 section %ld: the wrong kind %d was accepted", (long) j, kinds[m]);
+                mut5++;
+            }
+            atlas_count_struct save = F->count[j];
+            F->count[j].n_axis += 1;
+            F->count[j].n_saddle += 1;
+            cp = *sc;
+            TEST_CHECK(atlas_section_count_given(&cp, F, A, j, NULL) != ATLAS_OK,
+                       "k = 1/4 section %ld: a tampered neighbour was accepted", (long) j);
+            F->count[j] = save;
+            cp = *sc;
+            cp.mult_x = 2;
+            TEST_CHECK(atlas_section_count_given(&cp, F, A, j, NULL) != ATLAS_OK,
+                       "k = 1/4 section %ld: a double zero of the fold's curve was accepted", (long) j);
+            mut5 += 2;
+        }
+        atlas_fibre_clear(F);
+        fmpq_clear(kq);
+    }
+    TEST_CHECK(n5 >= 1 && mut5 >= 2, "k = 1/4: %d two-event sections, %d mutations", n5, mut5);
     printf("t_atlas_cells: %ld of %ld 1-cells decided; %d against the core either side; %d sections over other k (%d at "
            "rational points against the core); %d wrong kinds, %d tampered neighbours, %d fake folds refused\n",
            (long) ndec, (long) nsec, cmp2, cmp3, exact3, wrong, tamper, caught_direct);

@@ -42,6 +42,21 @@ static void kc_mid(fmpq_t km, const atlas_irr_fibre_struct *F)
     _acb_vec_clear(z, d);
 }
 
+/* the kind without its meets-spurious(-axis) events, which change no count (notes/atlas.md, "Two events at
+   one point"): the rule is the other kind's; "meets-spurious" when nothing else is left */
+static const char *kind_x(char *buf, size_t n, const char *kind)
+{
+    char tmp[120];
+    snprintf(tmp, sizeof tmp, "%s", kind);
+    buf[0] = '\0';
+    for (char *t = strtok(tmp, "+"); t != NULL; t = strtok(NULL, "+"))
+        if (strcmp(t, "meets-spurious") != 0 && strcmp(t, "meets-spurious-axis") != 0)
+            snprintf(buf + strlen(buf), n - strlen(buf), "%s%s", buf[0] ? "+" : "", t);
+    if (buf[0] == '\0')
+        snprintf(buf, n, "meets-spurious");
+    return buf;
+}
+
 /* the kind's rule on totals (independent of cont_atlas_cell1.c's): 1 when it applies */
 static int kind_rule(slong *n, slong *ndeg, const char *kind, slong nl, slong nr)
 {
@@ -248,7 +263,8 @@ int main(void)
                 continue;
             const atlas_count_struct *L = F->count + g, *R = F->count + g + 1;
             slong n, ndeg;
-            int ap = kind_rule(&n, &ndeg, sc->kind, L->n_axis + L->n_off, R->n_axis + R->n_off);
+            char kb[120];
+            int ap = kind_rule(&n, &ndeg, kind_x(kb, sizeof kb, sc->kind), L->n_axis + L->n_off, R->n_axis + R->n_off);
             TEST_CHECK(ap && n == sc->count.n_axis + sc->count.n_off && ndeg == sc->count.n_degenerate
                            && sc->count.n_saddle + sc->count.n_max + sc->count.n_min + sc->count.n_type_undecided + ndeg == n,
                        "fibre %ld point %ld (%s): %ld | %ld -> %ld (%ld degenerate)", (long) i, (long) g, sc->kind,
@@ -257,7 +273,7 @@ int main(void)
             nrule++;
             if (i % 4 != 0)
                 continue;
-            int ev = sc->events & ATLAS_EV_CONTACT_AXIS ? ATLAS_EV_CONTACT_AXIS : sc->events;
+            int evx = sc->events & ~ATLAS_EV_SPURIOUS_ANY, ev = evx ? evx : ATLAS_EV_SPURIOUS;
             atlas_section_count_struct cp;
             if (!same(L, R))
                 for (int m = 0; m < 5; m++)
@@ -309,6 +325,67 @@ int main(void)
     }
     printf("t_atlas_irr: %ld certified points checked by the kind's rule; %ld wrong kinds, %ld tampered neighbours, "
            "%ld fake folds refused\n", (long) nrule, (long) wrong, (long) tamper, (long) fake);
+    /* the points where a meets-spurious event meets another kind X (notes/atlas.md, "Two events at one
+       point"): certified by X's rule (checked above on every certified point) and recomputed at (a*, k_c)
+       (which proves there that the closed-form point is the only one over its abscissa); a wrong X, a
+       tampered neighbour, X's curve claimed to vanish twice or from two factors are refused */
+    slong ntwo = 0, ntwo_mut = 0;
+    for (slong i = 0; i < C->nirr; i++)
+    {
+        atlas_irr_fibre_struct *F = C->irr + i;
+        for (slong g = 0; g < F->npt && F->pcount != NULL; g++)
+        {
+            const atlas_section_count_struct *sc = F->pcount + g;
+            int sp = sc->events & ATLAS_EV_SPURIOUS_ANY, evx = sc->events & ~ATLAS_EV_SPURIOUS_ANY;
+            slong nf = 0;
+            for (slong j = 0; j < C->nfac; j++)
+                nf += (F->pt_fac[g] >> j) & 1;
+            if (sc->count.status != ATLAS_OK || nf < 2)
+                continue;
+            TEST_CHECK(sp != 0 && sc->direct && sc->nfac_x <= 1 && (evx == 0 || sc->mult_x == 1),
+                       "fibre %ld point %ld (%s): certified with %ld factors but not as X + meets-spurious, recomputed", (long) i,
+                       (long) g, sc->kind, (long) nf);
+            ntwo++;
+            const atlas_count_struct *L = F->count + g, *R = F->count + g + 1;
+            atlas_section_count_struct cp;
+            for (int m = 0; m < 5 && !same(L, R); m++)
+            {
+                if (kinds[m] == (evx ? evx : ATLAS_EV_SPURIOUS))
+                    continue;
+                cp = *sc;
+                cp.events = kinds[m] | sp;
+                TEST_CHECK(atlas_irr_point_count_given(&cp, C, F, A, g, L, R) != ATLAS_OK,
+                           "fibre %ld point %ld (%s): the wrong kind %d (+ meets-spurious) was accepted", (long) i, (long) g,
+                           sc->kind, kinds[m]);
+                ntwo_mut++;
+            }
+            atlas_count_struct T = *L;
+            if (evx == ATLAS_EV_CONTACT_AXIS)
+                T.n_off += 2;   /* one more on the axis would be a consistent contact */
+            else
+                T.n_axis += 1;
+            T.n_saddle += evx == ATLAS_EV_CONTACT_AXIS ? 2 : 1;
+            cp = *sc;
+            TEST_CHECK(atlas_irr_point_count_given(&cp, C, F, A, g, &T, R) != ATLAS_OK,
+                       "fibre %ld point %ld (%s): a tampered neighbour was accepted", (long) i, (long) g, sc->kind);
+            ntwo_mut++;
+            if (evx != 0)
+            {
+                cp = *sc;
+                cp.mult_x = 2;
+                TEST_CHECK(atlas_irr_point_count_given(&cp, C, F, A, g, L, R) != ATLAS_OK,
+                           "fibre %ld point %ld (%s): a double zero of X's curve was accepted", (long) i, (long) g, sc->kind);
+                cp = *sc;
+                cp.nfac_x = 2;
+                TEST_CHECK(atlas_irr_point_count_given(&cp, C, F, A, g, L, R) != ATLAS_OK,
+                           "fibre %ld point %ld (%s): two factors of kind X were accepted", (long) i, (long) g, sc->kind);
+                ntwo_mut += 2;
+            }
+        }
+    }
+    printf("t_atlas_irr: %ld points where two curve factors meet certified (X + meets-spurious), %ld mutations refused\n",
+           (long) ntwo, (long) ntwo_mut);
+    TEST_CHECK(ntwo >= 20 && ntwo_mut >= 3 * ntwo, "only %ld two-event points, %ld mutations", (long) ntwo, (long) ntwo_mut);
     TEST_CHECK(nrule > 0 && wrong > 0 && tamper > 0 && fake > 0, "nothing checked");
     fmpq_clear(km); fmpq_clear(kk); fmpq_clear(e);
     flint_randclear(st);
