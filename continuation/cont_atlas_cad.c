@@ -232,6 +232,13 @@ void atlas_cad_compute_irr(atlas_cad_t C, const atlas_t A)
             else
                 C->irr_cells_undecided++;
         for (slong i = 0; i < F->npt; i++)
+        {
+            int two = (F->pt_fac[i] & (F->pt_fac[i] - 1)) != 0;   /* two factors or more */
+            int dec = F->pcount != NULL && F->pcount[i].count.status == ATLAS_OK;
+            C->irr_pts_two_decided += two && dec;
+            C->irr_pts_two_undecided += two && !dec;
+        }
+        for (slong i = 0; i < F->npt; i++)
             if (F->pcount != NULL && F->pcount[i].count.status == ATLAS_OK)
             {
                 slong n = F->pcount[i].count.n_axis + F->pcount[i].count.n_off;
