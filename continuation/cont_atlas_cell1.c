@@ -166,6 +166,26 @@ static int only_closed_form(const atlas_t A, const arb_t x0, const arb_t Y0, con
     return ok;
 }
 
+/* whether x0 may be a root of a spurious factor of S = Res_Y(P, G) (x, or one linear in x): there the
+   root of Q is a multiple root of the specialised S and needs only_closed_form; elsewhere it is a simple
+   root of S (Q square-free: no fold), which carries exactly one solution, the closed form */
+static int at_spurious(const atlas_t A, const arb_t x0, const arb_t a, const arb_t k, slong prec)
+{
+    const poly_atlas_elim_struct *E = A->E;
+    acb_poly_t r;
+    acb_poly_init(r);
+    int hit = 0;
+    for (slong i = 0; i < E->nS && !hit; i++)
+    {
+        if (E->fS[i].role == ATLAS_ROLE_CARRIER || E->fS[i].role == ATLAS_ROLE_CONTENT)
+            continue;
+        eval_Y(r, E->fS[i].f, x0, a, k, A->S->ctx, prec);
+        hit = acb_poly_length(r) != 1 || acb_contains_zero(r->coeffs);
+    }
+    acb_poly_clear(r);
+    return hit;
+}
+
 static int add_type(atlas_count_struct *c, const model_arb_t M, const arb_t x, const arb_t y, slong mult, slong prec)
 {
     switch (poly_hessian_type(M, x, y, prec))
@@ -259,7 +279,7 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
         arb_mul(Y, V0->coeffs, xr[m], prec);
         arb_add(Y, Y, U0->coeffs, prec);
         arb_div(Y, Y, W->coeffs, prec);
-        if ((ev & ATLAS_EV_SPURIOUS) && !only_closed_form(A, xr[m], Y, a, kb, prec))
+        if ((ev & ATLAS_EV_SPURIOUS) && at_spurious(A, xr[m], a, kb, prec) && !only_closed_form(A, xr[m], Y, a, kb, prec))
             goto done_x;
         if ((ev & ATLAS_EV_PITCHFORK_Y) && arb_contains_zero(Y))
         {
