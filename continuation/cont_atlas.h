@@ -120,6 +120,7 @@ typedef struct
     slong mult;                /* largest multiplicity of the section's root in those curves */
     slong mult_x;              /* the same over the curves of the kinds other than meets-spurious(-axis) */
     slong nfac_x;              /* irreducible factors of those curves vanishing there (1 on a rational fibre) */
+    int sep;                   /* two such factors, each on the curves of one kind only, the kinds different */
     int direct;                /* 1: recomputed at the algebraic point (a*, k) and equal to the rule; 0: rule only */
     char kind[80];             /* the events by name */
     char degenerate[120];      /* the degenerate equilibria and their type, "" if none */

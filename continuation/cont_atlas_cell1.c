@@ -402,8 +402,8 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
                 hit = (int) m;
                 nhit++;
             }
-        if (nhit != 1)
-            goto done_x;
+        if (nhit != 1 || hit == dbl_axis)
+            goto done_x;   /* (the double root on the circle: one equilibrium with two events, not decided) */
         oncircle[hit] = 1;   /* that root is c_s: on the circle, not in the domain */
     }
     /* the pitchfork's centre is a root of P(x, 0) = c (x + a)(x - a)(x^2 - a^2 - 1) L5: one root of L5
@@ -412,7 +412,12 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
     {
         int nov = 0;
         for (slong m = 0; m < nr; m++)
-            nov += isreal[m] && arb_overlaps(acb_realref(r + m), xr[centre]);
+        {
+            int o = isreal[m] && arb_overlaps(acb_realref(r + m), xr[centre]);
+            nov += o;
+            if (o && (m == dbl_axis || oncircle[m]))
+                goto done_x;   /* the centre is also the fold's or the contact's root: not decided */
+        }
         if (nov > 1)
             goto done_x;
     }
@@ -580,6 +585,59 @@ static int rule(atlas_count_struct *c, char *deg, size_t degn, int *types, int e
     return 1;
 }
 
+/* Two kinds X1, X2 acting on different equilibria (each a simple event through its own factor): their
+   rules applied in turn, on the totals on and off the axis. Every split of the neighbours' differences
+   into the two events' own patterns is tried; 1 with the count at the point when all splits give the
+   same totals (*ndeg: the degenerate ones, -1 when the splits differ there). */
+static int rules_in_turn(slong *n_axis, slong *n_off, slong *ndeg, int ev, const atlas_count_struct *L,
+                         const atlas_count_struct *R)
+{
+    /* per kind: on the axis or off it, its possible jumps L -> R, the change at the point relative to L */
+    slong dA = R->n_axis - L->n_axis, dO = R->n_off - L->n_off;
+    int kinds[2], nk = 0;
+    for (int b = 1; b <= ATLAS_EV_CONTACT_AXIS; b <<= 1)
+        if (ev & b)
+            kinds[nk++] = b;
+    if (nk != 2 || ev == (ATLAS_EV_FOLD | ATLAS_EV_PITCHFORK_Y))
+        return 0;
+    int found = 0;
+    slong rA = 0, rO = 0, rD = 0;
+    for (slong j0 = -1; j0 <= 1; j0++)
+        for (slong j1 = -1; j1 <= 1; j1++)
+        {
+            slong jA = 0, jO = 0, pA = 0, pO = 0, dg = 0;
+            slong jj[2] = { j0, j1 };
+            for (int i = 0; i < 2; i++)
+            {
+                slong j = jj[i];
+                switch (kinds[i])
+                {
+                    case ATLAS_EV_FOLD: jO += 4 * j; pO += 2 * j; dg += j ? 2 : 0; break;
+                    case ATLAS_EV_PITCHFORK_Y: jO += 2 * j; pO += j < 0 ? 2 * j : 0; dg += j ? 1 : 0; break;
+                    case ATLAS_EV_FOLD_AXIS: jA += 2 * j; pA += j; dg += j ? 1 : 0; break;
+                    case ATLAS_EV_CONTACT_AXIS: jA += j; pA += j < 0 ? j : 0; break;
+                }
+            }
+            if (jA != dA || jO != dO)
+                continue;
+            if (!found)
+            {
+                rA = pA; rO = pO; rD = dg;
+                found = 1;
+            }
+            else if (rA != pA || rO != pO)
+                return 0;
+            else if (rD != dg)
+                rD = -1;
+        }
+    if (!found)
+        return 0;
+    *n_axis = L->n_axis + rA;
+    *n_off = L->n_off + rO;
+    *ndeg = rD < 0 ? -1 : L->n_degenerate + rD;
+    return 1;
+}
+
 /* the events on section j (exact: the curves at k that its polynomial divides) */
 static void section_events(atlas_section_count_struct *sc, int *contact_s, const atlas_fibre_struct *Fb, const atlas_t A,
                            const fmpz_poly_struct *ck, slong j)
@@ -595,6 +653,7 @@ static void section_events(atlas_section_count_struct *sc, int *contact_s, const
     sc->mult = 0;
     sc->mult_x = 0;
     sc->nfac_x = 0;
+    sc->sep = 0;   /* one irreducible p: never two factors */
     for (int s = 0; s < 4; s++)
         contact_s[s] = 0;
     for (slong i = 0; i < A->ncurves; i++)
@@ -662,6 +721,52 @@ int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, 
     return atlas_point_count(sc, A, L, R, contact_s, sec_balls, &D);
 }
 
+/* two kinds of event on different equilibria, each through its own factor to the first order: the
+   count at the point is the recomputation's (each boundary equilibrium identified by its own event, the
+   two distinct), which must equal the two rules applied in turn from the neighbours (notes/atlas.md,
+   "Two events at one point") */
+static int two_kinds(atlas_section_count_struct *sc, const atlas_t A, const atlas_count_struct *L,
+                     const atlas_count_struct *R, int evx, const int *contact_s, atlas_ball_fn balls, void *data)
+{
+    atlas_count_struct *c = &sc->count;
+    slong na, no, nd;
+    if (L->status != ATLAS_OK || R->status != ATLAS_OK)
+    {
+        snprintf(c->reason, sizeof c->reason, "a neighbour is undecided");
+        return c->status;
+    }
+    if (!rules_in_turn(&na, &no, &nd, evx, L, R))
+    {
+        snprintf(c->reason, sizeof c->reason, "%s: the neighbours do not fit the two rules in turn, or not in one way",
+                 sc->kind);
+        return c->status;
+    }
+    atlas_count_struct dc;
+    char ddeg[120];
+    int got = 0;
+    memset(&dc, 0, sizeof dc);
+    for (slong prec = 128; prec <= 2048 && !got; prec *= 2)
+        got = direct_prec(&dc, ddeg, sizeof ddeg, A, balls, data, sc->events, contact_s, prec);
+    if (!got)
+    {
+        snprintf(c->reason, sizeof c->reason, "%s: the recomputation at a* did not decide (two events: needed)", sc->kind);
+        return c->status;
+    }
+    if (dc.n_axis != na || dc.n_off != no || (nd >= 0 && dc.n_degenerate != nd))
+    {
+        snprintf(c->reason, sizeof c->reason, "%s: the two rules in turn (%ld) and the recomputation at a* (%ld) disagree",
+                 sc->kind, (long) (na + no), (long) (dc.n_axis + dc.n_off));
+        return c->status;
+    }
+    *c = dc;
+    snprintf(sc->degenerate, sizeof sc->degenerate, "%s", ddeg);
+    sc->direct = 1;
+    c->status = ATLAS_OK;
+    snprintf(c->reason, sizeof c->reason, "%s: recomputed at a* (each event's equilibrium identified, distinct), and the "
+             "two rules in turn agree", sc->kind);
+    return c->status;
+}
+
 int atlas_point_count(atlas_section_count_struct *sc, const atlas_t A, const atlas_count_struct *L,
                       const atlas_count_struct *R, const int *contact_s, atlas_ball_fn balls, void *data)
 {
@@ -677,6 +782,8 @@ int atlas_point_count(atlas_section_count_struct *sc, const atlas_t A, const atl
     int evx = sc->events & ~ATLAS_EV_SPURIOUS_ANY;
     int ev = evx != 0 ? evx : (sc->events & ATLAS_EV_SPURIOUS ? ATLAS_EV_SPURIOUS : sc->events);
     int single = ev != 0 && (ev & (ev - 1)) == 0;
+    if (!single && sc->sep && sc->nfac_x == 2 && sc->mult_x == 1 && (evx & ATLAS_EV_OTHER) == 0)
+        return two_kinds(sc, A, L, R, evx, contact_s, balls, data);
     if (!single)
     {
         snprintf(c->reason, sizeof c->reason, "%s at one point: several kinds of event at once", sc->kind);

@@ -673,6 +673,19 @@ static int pt_balls(arb_t a, arb_t k, void *data, slong prec)
     return n == 1;
 }
 
+/* the kinds (other than meets-spurious(-axis)) of the curves that factor j lies on */
+static int factor_kinds(const atlas_cad_struct *C, const atlas_t A, slong j)
+{
+    int k = 0;
+    for (slong i = 0; i < A->ncurves; i++)
+    {
+        int ev = atlas_curve_event(A->curve[i].name);
+        if (!(ev & ATLAS_EV_SPURIOUS_ANY) && C->curve_fac_exp[i * ATLAS_MAX_FAC + j] > 0)
+            k |= ev;
+    }
+    return k;
+}
+
 /* whether factor j lies on a curve of a kind other than meets-spurious(-axis) */
 static int factor_x(const atlas_cad_struct *C, const atlas_t A, slong j)
 {
@@ -707,7 +720,7 @@ int atlas_irr_point_count_given(atlas_section_count_struct *sc, const atlas_cad_
         }
     /* one factor, or one of a kind X besides factors of the meets-spurious curves only (atlas_point_count
        checks nfac_x and the multiplicities) */
-    if (nfac != 1 && !(nfx <= 1 && (sc->events & ATLAS_EV_SPURIOUS_ANY)))
+    if (nfac != 1 && !(nfx <= 1 && (sc->events & ATLAS_EV_SPURIOUS_ANY)) && !(nfx == 2 && sc->sep))
     {
         memset(&sc->count, 0, sizeof sc->count);
         sc->count.status = ATLAS_UNDECIDED;
@@ -732,6 +745,7 @@ static void count_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, c
         sc->mult = 0;
         sc->mult_x = 0;
         sc->nfac_x = 0;
+        sc->sep = 0;
         char curves[160] = "";
         for (slong i = 0; i < A->ncurves; i++)
         {
@@ -755,12 +769,21 @@ static void count_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, c
                 snprintf(sc->kind + strlen(sc->kind), sizeof sc->kind - strlen(sc->kind), "%s%s", sc->kind[0] ? "+" : "",
                          atlas_event_name(b));
         slong nfac = 0;
+        int ks[2] = { 0, 0 };
         for (slong j = 0; j < nf; j++)
             if (F->pt_fac[g] & (UWORD(1) << j))
             {
                 nfac++;
-                sc->nfac_x += factor_x(C, A, j);
+                if (factor_x(C, A, j))
+                {
+                    if (sc->nfac_x < 2)
+                        ks[sc->nfac_x] = factor_kinds(C, A, j);
+                    sc->nfac_x++;
+                }
             }
+        /* two factors of kinds that change counts, each on the curves of one kind only, different kinds */
+        sc->sep = sc->nfac_x == 2 && ks[0] != ks[1] && ks[0] != 0 && ks[1] != 0 && (ks[0] & (ks[0] - 1)) == 0
+                  && (ks[1] & (ks[1] - 1)) == 0;
         atlas_irr_point_count_given(sc, C, F, A, g, F->count + g, F->count + g + 1);
         if (sc->count.status != ATLAS_OK && nfac != 1)
         {

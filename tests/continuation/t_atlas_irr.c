@@ -110,6 +110,42 @@ static int kind_rule(slong *n, slong *ndeg, const char *kind, slong nl, slong nr
     return 1;
 }
 
+/* two kinds on different equilibria, their rules in turn (a table, independent of cont_atlas_cell1.c's):
+   the jumps (on the axis, off it) from the left to the right neighbour and the change at the point from
+   the left one; 1 with the total at the point when every split of the jumps gives the same total */
+static int two_rules(slong *n, const char *kind, const atlas_count_struct *L, const atlas_count_struct *R)
+{
+    static const char *names[4] = { "fold", "pitchfork-y", "fold-axis", "contact-axis" };
+    static const int tab[4][3][4] = {
+        { { 0, 0, 0, 0 }, { 0, 4, 0, 2 }, { 0, -4, 0, -2 } },    /* fold: a pair of pairs, at the point 2 */
+        { { 0, 0, 0, 0 }, { 0, 2, 0, 0 }, { 0, -2, 0, -2 } },    /* pitchfork-y: the lower side */
+        { { 0, 0, 0, 0 }, { 2, 0, 1, 0 }, { -2, 0, -1, 0 } },    /* fold-axis: at the point 1 */
+        { { 0, 0, 0, 0 }, { 1, 0, 0, 0 }, { -1, 0, -1, 0 } } };  /* contact-axis: the side inside */
+    int k[2], nk = 0;
+    char buf[120];
+    snprintf(buf, sizeof buf, "%s", kind);
+    for (char *t = strtok(buf, "+"); t != NULL; t = strtok(NULL, "+"))
+        for (int i = 0; i < 4; i++)
+            if (strcmp(t, names[i]) == 0 && nk < 2)
+                k[nk++] = i;
+    if (nk != 2)
+        return 0;
+    int found = 0;
+    for (int u = 0; u < 3; u++)
+        for (int v = 0; v < 3; v++)
+        {
+            const int *a = tab[k[0]][u], *b = tab[k[1]][v];
+            if (a[0] + b[0] != R->n_axis - L->n_axis || a[1] + b[1] != R->n_off - L->n_off)
+                continue;
+            slong t = L->n_axis + L->n_off + a[2] + a[3] + b[2] + b[3];
+            if (found && t != *n)
+                return 0;
+            *n = t;
+            found = 1;
+        }
+    return found;
+}
+
 static int same(const atlas_count_struct *a, const atlas_count_struct *b)
 {
     return a->n_axis == b->n_axis && a->n_off == b->n_off && a->n_saddle == b->n_saddle && a->n_max == b->n_max
@@ -251,7 +287,7 @@ int main(void)
         fmpq_clear(a); fmpq_clear(lo); fmpq_clear(hi);
     }
     /* the points */
-    slong nrule = 0, wrong = 0, tamper = 0, fake = 0;
+    slong nrule = 0, wrong = 0, tamper = 0, fake = 0, ntworule = 0, ntwomut = 0;
     const int kinds[5] = { ATLAS_EV_FOLD, ATLAS_EV_PITCHFORK_Y, ATLAS_EV_FOLD_AXIS, ATLAS_EV_CONTACT_AXIS, ATLAS_EV_SPURIOUS };
     for (slong i = 0; i < C->nirr; i++)
     {
@@ -264,6 +300,35 @@ int main(void)
             const atlas_count_struct *L = F->count + g, *R = F->count + g + 1;
             slong n, ndeg;
             char kb[120];
+            if (strchr(kind_x(kb, sizeof kb, sc->kind), '+') != NULL)
+            {
+                /* two kinds that change counts: the recomputation's count, checked by the two rules in turn */
+                TEST_CHECK(sc->direct && sc->sep && two_rules(&n, kb, L, R) && n == sc->count.n_axis + sc->count.n_off,
+                           "fibre %ld point %ld (%s): %ld | %ld -> %ld, not the two rules in turn", (long) i, (long) g,
+                           sc->kind, (long) (L->n_axis + L->n_off), (long) (R->n_axis + R->n_off),
+                           (long) (sc->count.n_axis + sc->count.n_off));
+                ntworule++;
+                atlas_section_count_struct cp = *sc;
+                cp.sep = 0;
+                TEST_CHECK(atlas_irr_point_count_given(&cp, C, F, A, g, L, R) != ATLAS_OK,
+                           "fibre %ld point %ld (%s): two kinds not on separate factors were accepted", (long) i, (long) g, sc->kind);
+                cp = *sc;
+                cp.mult_x = 2;
+                TEST_CHECK(atlas_irr_point_count_given(&cp, C, F, A, g, L, R) != ATLAS_OK,
+                           "fibre %ld point %ld (%s): a double zero was accepted", (long) i, (long) g, sc->kind);
+                atlas_count_struct T = *R;
+                T.n_off += 2;
+                T.n_saddle += 1;
+                T.n_max += 1;
+                cp = *sc;
+                int acc = atlas_irr_point_count_given(&cp, C, F, A, g, L, &T) == ATLAS_OK;
+                /* accepted only where the made-up neighbour fits the two rules in turn with the same count */
+                TEST_CHECK(!acc || (two_rules(&n, kb, L, &T) && n == cp.count.n_axis + cp.count.n_off),
+                           "fibre %ld point %ld (%s): a tampered neighbour (2 more off the axis) was accepted", (long) i,
+                           (long) g, sc->kind);
+                ntwomut += 2 + !acc;
+                continue;
+            }
             int ap = kind_rule(&n, &ndeg, kind_x(kb, sizeof kb, sc->kind), L->n_axis + L->n_off, R->n_axis + R->n_off);
             TEST_CHECK(ap && n == sc->count.n_axis + sc->count.n_off && ndeg == sc->count.n_degenerate
                            && sc->count.n_saddle + sc->count.n_max + sc->count.n_min + sc->count.n_type_undecided + ndeg == n,
@@ -340,7 +405,7 @@ int main(void)
             slong nf = 0;
             for (slong j = 0; j < C->nfac; j++)
                 nf += (F->pt_fac[g] >> j) & 1;
-            if (sc->count.status != ATLAS_OK || nf < 2)
+            if (sc->count.status != ATLAS_OK || nf < 2 || sc->sep)
                 continue;
             TEST_CHECK(sp != 0 && sc->direct && sc->nfac_x <= 1 && (evx == 0 || sc->mult_x == 1),
                        "fibre %ld point %ld (%s): certified with %ld factors but not as X + meets-spurious, recomputed", (long) i,
@@ -387,6 +452,9 @@ int main(void)
            (long) ntwo, (long) ntwo_mut);
     TEST_CHECK(ntwo >= 20 && ntwo_mut >= 3 * ntwo, "only %ld two-event points, %ld mutations", (long) ntwo, (long) ntwo_mut);
     TEST_CHECK(nrule > 0 && wrong > 0 && tamper > 0 && fake > 0, "nothing checked");
+    printf("t_atlas_irr: %ld points with two kinds that change counts (on different equilibria) checked by the two rules "
+           "in turn, %ld mutations refused\n", (long) ntworule, (long) ntwomut);
+    TEST_CHECK(ntworule >= 5, "only %ld points with two kinds checked", (long) ntworule);
     fmpq_clear(km); fmpq_clear(kk); fmpq_clear(e);
     flint_randclear(st);
     atlas_cad_clear(C);
