@@ -272,6 +272,7 @@ typedef struct
     slong irr_cells_decided, irr_cells_undecided;   /* open a-intervals (1-cells) */
     slong irr_pts_decided, irr_pts_undecided;       /* points (0-cells) */
     slong irr_pts_two_decided, irr_pts_two_undecided;   /* those where two or more curve factors meet */
+    slong irr_pts_two_sep_decided;   /* of those decided: two kinds that change counts (on different equilibria) */
     slong irr_count_cells[16], irr_count_pts[16];
     slong irr_max_count;
     double seconds_irr;

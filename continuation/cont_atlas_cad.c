@@ -237,6 +237,7 @@ void atlas_cad_compute_irr(atlas_cad_t C, const atlas_t A)
             int dec = F->pcount != NULL && F->pcount[i].count.status == ATLAS_OK;
             C->irr_pts_two_decided += two && dec;
             C->irr_pts_two_undecided += two && !dec;
+            C->irr_pts_two_sep_decided += two && dec && F->pcount[i].sep;
         }
         for (slong i = 0; i < F->npt; i++)
             if (F->pcount != NULL && F->pcount[i].count.status == ATLAS_OK)

@@ -538,10 +538,10 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
         fprintf(fp, "},\n    \"irrational_fibres\": {\"total\": %ld, \"points_isolated\": %ld, \"one_cells_certified\": %ld, "
                     "\"one_cells_undecided\": %ld, \"one_cell_counts\": \"%s\", \"points_certified\": %ld, \"points_undecided\": %ld, "
                     "\"point_counts\": \"%s\", \"max_count\": %ld, \"seconds\": %.2f, \"points_two_factors_certified\": %ld, "
-                    "\"points_two_factors_undecided\": %ld,\n      \"fibres\": [\n",
+                    "\"points_two_factors_undecided\": %ld, \"points_two_kinds_certified\": %ld,\n      \"fibres\": [\n",
                 (long) C->nirr, (long) C->nirr_isolated, (long) C->irr_cells_decided, (long) C->irr_cells_undecided, countsi,
                 (long) C->irr_pts_decided, (long) C->irr_pts_undecided, countsp, (long) C->irr_max_count, C->seconds_irr,
-                (long) C->irr_pts_two_decided, (long) C->irr_pts_two_undecided);
+                (long) C->irr_pts_two_decided, (long) C->irr_pts_two_undecided, (long) C->irr_pts_two_sep_decided);
         for (slong i = 0; i < C->nirr; i++)
             irr_json(fp, C->irr + i, i + 1 < C->nirr);
         fprintf(fp, "      ]},\n");
@@ -571,11 +571,12 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
                     "exactly): %ld with their points isolated; %ld open a-intervals (1-cells) certified by the segment argument "
                     "(the core's count at (a_w, k') on both sides of k_c, no curve on the segment), %ld undecided; by count: %s; "
                     "%ld points (0-cells) certified, %ld undecided; by count: %s; maximum %ld; %.2f s; where two curve factors "
-                    "meet: %ld certified (meets-spurious and one other kind: that kind's rule, and recomputed at the point), "
+                    "meet: %ld certified (meets-spurious and one other kind: that kind's rule, and recomputed at the point; "
+                    "%ld of them two kinds on different equilibria: recomputed at the point, the two rules in turn agree), "
                     "%ld undecided\n",
                 (long) C->nirr, (long) C->nirr_isolated, (long) C->irr_cells_decided, (long) C->irr_cells_undecided, countsi,
                 (long) C->irr_pts_decided, (long) C->irr_pts_undecided, countsp, (long) C->irr_max_count, C->seconds_irr,
-                (long) C->irr_pts_two_decided, (long) C->irr_pts_two_undecided);
+                (long) C->irr_pts_two_decided, (long) C->irr_pts_two_sep_decided, (long) C->irr_pts_two_undecided);
         fprintf(fp, "  the edges k = 1 and k = -1 (one-parameter tables; rational critical values by the core's enumeration "
                     "at the point): %ld cells and points certified, %ld undecided (irrational critical values)\n",
                 (long) C->ncells_edge_decided, (long) C->ncells_edge_undecided);
