@@ -595,9 +595,13 @@ static int rules_in_turn(slong *n_axis, slong *n_off, slong *ndeg, int ev, const
     /* per kind: on the axis or off it, its possible jumps L -> R, the change at the point relative to L */
     slong dA = R->n_axis - L->n_axis, dO = R->n_off - L->n_off;
     int kinds[2], nk = 0;
-    for (int b = 1; b <= ATLAS_EV_CONTACT_AXIS; b <<= 1)
+    for (int b = 1; b <= ATLAS_EV_OTHER; b <<= 1)
         if (ev & b)
-            kinds[nk++] = b;
+        {
+            if (nk < 2)
+                kinds[nk] = b;
+            nk++;
+        }
     if (nk != 2 || ev == (ATLAS_EV_FOLD | ATLAS_EV_PITCHFORK_Y))
         return 0;
     int found = 0;
