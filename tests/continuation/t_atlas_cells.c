@@ -396,9 +396,12 @@ int main(void)
                        "k = 1/4 section %ld (%s): core %ld | %ld (cells %ld | %ld), the rule %ld (%ld degenerate), section %ld (%ld)",
                        (long) j, sc->kind, (long) nl, (long) nr, (long) tot(F->count + j), (long) tot(F->count + j + 1), (long) n,
                        (long) ndeg, (long) tot(&sc->count), (long) sc->count.n_degenerate);
+            char *sm = qs(am), *sp2 = qs(ap);
             printf("t_atlas_cells: k = 1/4, a* in (%s, %s): %s, core either side %ld | %ld, the section %ld (%ld degenerate: %s)\n",
-                   qs(am), qs(ap), sc->kind, (long) nl, (long) nr, (long) tot(&sc->count), (long) sc->count.n_degenerate,
+                   sm, sp2, sc->kind, (long) nl, (long) nr, (long) tot(&sc->count), (long) sc->count.n_degenerate,
                    sc->degenerate);
+            flint_free(sm);
+            flint_free(sp2);
             n5++;
             atlas_section_count_struct cp;
             for (int m = 0; m < 5 && !same_neighbours(F, j); m++)
