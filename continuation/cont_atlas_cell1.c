@@ -86,6 +86,106 @@ static void eval_x(arb_poly_t r, const fmpz_mpoly_t f, const arb_t a, const arb_
     arb_clear(t); arb_clear(u);
 }
 
+/* f(x, Y, a, k) at the balls x, a, k as a polynomial in Y (balls) */
+static void eval_Y(acb_poly_t r, const fmpz_mpoly_t f, const arb_t x, const arb_t a, const arb_t k,
+                   const fmpz_mpoly_ctx_struct *ctx, slong prec)
+{
+    ulong e[4];
+    fmpz_t c;
+    arb_t t, u;
+    acb_t v;
+    fmpz_init(c);
+    arb_init(t); arb_init(u);
+    acb_init(v);
+    acb_poly_zero(r);
+    for (slong i = 0; i < fmpz_mpoly_length(f, ctx); i++)
+    {
+        fmpz_mpoly_get_term_exp_ui(e, f, i, ctx);
+        fmpz_mpoly_get_term_coeff_fmpz(c, f, i, ctx);
+        arb_pow_ui(t, k, e[ATLAS_VAR_K], prec);
+        arb_mul_fmpz(t, t, c, prec);
+        arb_pow_ui(u, a, e[ATLAS_VAR_A], prec);
+        arb_mul(t, t, u, prec);
+        arb_pow_ui(u, x, e[ATLAS_VAR_X], prec);
+        arb_mul(t, t, u, prec);
+        acb_poly_get_coeff_acb(v, r, (slong) e[ATLAS_VAR_Y]);
+        arb_add(acb_realref(v), acb_realref(v), t, prec);
+        acb_poly_set_coeff_acb(r, (slong) e[ATLAS_VAR_Y], v);
+    }
+    fmpz_clear(c);
+    arb_clear(t); arb_clear(u);
+    acb_clear(v);
+}
+
+/* Over the root x0 (a ball) of Q, the closed-form point (x0, Y0) is the only solution of P = G = 0 with Y
+   real and > 0 (the structure theorem at a meets-spurious point, where x0 is also a spurious abscissa of
+   Res_Y(P, G) and the fibre over it holds the spurious y^2 <= 0 as well): the roots of F(x0, .) (F = P,
+   else G) isolated in discs, each holding one root; exactly one disc meets Y0 (Y0 is a root of both
+   exactly: Q divides the cleared P(x, Y(x)) and G(x, Y(x))), so it is Y0; at every other one the other
+   polynomial H(x0, .) excludes 0 (no common root), or the root is not real (the disc off the real line),
+   or it is real and negative (the disc in Re Y < 0), or in a closed disc (not in the domain; at a = 1/2
+   the spurious point over x = -+1/(4a) is the source itself, y^2 = 0). 1 when proven. */
+static int only_closed_form(const atlas_t A, const arb_t x0, const arb_t Y0, const arb_t a, const arb_t k, slong prec)
+{
+    const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
+    acb_poly_t F, H;
+    acb_t v, y0;
+    acb_poly_init(F); acb_poly_init(H);
+    acb_init(v); acb_init(y0);
+    acb_set_arb(y0, Y0);
+    int ok = 0;
+    for (int sw = 0; sw < 2 && !ok; sw++)
+    {
+        eval_Y(F, sw ? A->S->G : A->S->P, x0, a, k, ctx, prec);
+        eval_Y(H, sw ? A->S->P : A->S->G, x0, a, k, ctx, prec);
+        slong d = acb_poly_degree(F);
+        if (d < 1 || acb_contains_zero(F->coeffs + d))
+            continue;
+        acb_ptr z = _acb_vec_init(d);
+        int good = acb_poly_find_roots(z, F, NULL, 0, prec) == d;
+        slong nY0 = 0;
+        for (slong i = 0; i < d && good; i++)
+            for (slong j = i + 1; j < d && good; j++)
+                good = !acb_overlaps(z + i, z + j);
+        for (slong i = 0; i < d && good; i++)
+        {
+            if (acb_overlaps(z + i, y0))
+            {
+                nY0++;
+                continue;
+            }
+            acb_poly_evaluate(v, H, z + i, prec);
+            good = !acb_contains_zero(v) || !arb_contains_zero(acb_imagref(z + i)) || arb_is_negative(acb_realref(z + i))
+                   || atlas_outside_arb(x0, acb_realref(z + i), a, prec) == 0;   /* or in a closed disc */
+        }
+        ok = good && nY0 == 1;
+        _acb_vec_clear(z, d);
+    }
+    acb_poly_clear(F); acb_poly_clear(H);
+    acb_clear(v); acb_clear(y0);
+    return ok;
+}
+
+/* whether x0 may be a root of a spurious factor of S = Res_Y(P, G) (x, or one linear in x): there the
+   root of Q is a multiple root of the specialised S and needs only_closed_form; elsewhere it is a simple
+   root of S (Q square-free: no fold), which carries exactly one solution, the closed form */
+static int at_spurious(const atlas_t A, const arb_t x0, const arb_t a, const arb_t k, slong prec)
+{
+    const poly_atlas_elim_struct *E = A->E;
+    acb_poly_t r;
+    acb_poly_init(r);
+    int hit = 0;
+    for (slong i = 0; i < E->nS && !hit; i++)
+    {
+        if (E->fS[i].role == ATLAS_ROLE_CARRIER || E->fS[i].role == ATLAS_ROLE_CONTENT)
+            continue;
+        eval_Y(r, E->fS[i].f, x0, a, k, A->S->ctx, prec);
+        hit = acb_poly_length(r) != 1 || acb_contains_zero(r->coeffs);
+    }
+    acb_poly_clear(r);
+    return hit;
+}
+
 static int add_type(atlas_count_struct *c, const model_arb_t M, const arb_t x, const arb_t y, slong mult, slong prec)
 {
     switch (poly_hessian_type(M, x, y, prec))
@@ -179,6 +279,8 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
         arb_mul(Y, V0->coeffs, xr[m], prec);
         arb_add(Y, Y, U0->coeffs, prec);
         arb_div(Y, Y, W->coeffs, prec);
+        if ((ev & ATLAS_EV_SPURIOUS) && at_spurious(A, xr[m], a, kb, prec) && !only_closed_form(A, xr[m], Y, a, kb, prec))
+            goto done_x;
         if ((ev & ATLAS_EV_PITCHFORK_Y) && arb_contains_zero(Y))
         {
             if (centre >= 0)
@@ -300,8 +402,8 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
                 hit = (int) m;
                 nhit++;
             }
-        if (nhit != 1)
-            goto done_x;
+        if (nhit != 1 || hit == dbl_axis)
+            goto done_x;   /* (the double root on the circle: one equilibrium with two events, not decided) */
         oncircle[hit] = 1;   /* that root is c_s: on the circle, not in the domain */
     }
     /* the pitchfork's centre is a root of P(x, 0) = c (x + a)(x - a)(x^2 - a^2 - 1) L5: one root of L5
@@ -310,7 +412,12 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
     {
         int nov = 0;
         for (slong m = 0; m < nr; m++)
-            nov += isreal[m] && arb_overlaps(acb_realref(r + m), xr[centre]);
+        {
+            int o = isreal[m] && arb_overlaps(acb_realref(r + m), xr[centre]);
+            nov += o;
+            if (o && (m == dbl_axis || oncircle[m]))
+                goto done_x;   /* the centre is also the fold's or the contact's root: not decided */
+        }
         if (nov > 1)
             goto done_x;
     }
@@ -478,6 +585,63 @@ static int rule(atlas_count_struct *c, char *deg, size_t degn, int *types, int e
     return 1;
 }
 
+/* Two kinds X1, X2 acting on different equilibria (each a simple event through its own factor): their
+   rules applied in turn, on the totals on and off the axis. Every split of the neighbours' differences
+   into the two events' own patterns is tried; 1 with the count at the point when all splits give the
+   same totals (*ndeg: the degenerate ones, -1 when the splits differ there). */
+static int rules_in_turn(slong *n_axis, slong *n_off, slong *ndeg, int ev, const atlas_count_struct *L,
+                         const atlas_count_struct *R)
+{
+    /* per kind: on the axis or off it, its possible jumps L -> R, the change at the point relative to L */
+    slong dA = R->n_axis - L->n_axis, dO = R->n_off - L->n_off;
+    int kinds[2], nk = 0;
+    for (int b = 1; b <= ATLAS_EV_OTHER; b <<= 1)
+        if (ev & b)
+        {
+            if (nk < 2)
+                kinds[nk] = b;
+            nk++;
+        }
+    if (nk != 2 || ev == (ATLAS_EV_FOLD | ATLAS_EV_PITCHFORK_Y))
+        return 0;
+    int found = 0;
+    slong rA = 0, rO = 0, rD = 0;
+    for (slong j0 = -1; j0 <= 1; j0++)
+        for (slong j1 = -1; j1 <= 1; j1++)
+        {
+            slong jA = 0, jO = 0, pA = 0, pO = 0, dg = 0;
+            slong jj[2] = { j0, j1 };
+            for (int i = 0; i < 2; i++)
+            {
+                slong j = jj[i];
+                switch (kinds[i])
+                {
+                    case ATLAS_EV_FOLD: jO += 4 * j; pO += 2 * j; dg += j ? 2 : 0; break;
+                    case ATLAS_EV_PITCHFORK_Y: jO += 2 * j; pO += j < 0 ? 2 * j : 0; dg += j ? 1 : 0; break;
+                    case ATLAS_EV_FOLD_AXIS: jA += 2 * j; pA += j; dg += j ? 1 : 0; break;
+                    case ATLAS_EV_CONTACT_AXIS: jA += j; pA += j < 0 ? j : 0; break;
+                }
+            }
+            if (jA != dA || jO != dO)
+                continue;
+            if (!found)
+            {
+                rA = pA; rO = pO; rD = dg;
+                found = 1;
+            }
+            else if (rA != pA || rO != pO)
+                return 0;
+            else if (rD != dg)
+                rD = -1;
+        }
+    if (!found)
+        return 0;
+    *n_axis = L->n_axis + rA;
+    *n_off = L->n_off + rO;
+    *ndeg = rD < 0 ? -1 : L->n_degenerate + rD;
+    return 1;
+}
+
 /* the events on section j (exact: the curves at k that its polynomial divides) */
 static void section_events(atlas_section_count_struct *sc, int *contact_s, const atlas_fibre_struct *Fb, const atlas_t A,
                            const fmpz_poly_struct *ck, slong j)
@@ -491,6 +655,9 @@ static void section_events(atlas_section_count_struct *sc, int *contact_s, const
             first_contact = (int) i;
     sc->events = 0;
     sc->mult = 0;
+    sc->mult_x = 0;
+    sc->nfac_x = 0;
+    sc->sep = 0;   /* one irreducible p: never two factors */
     for (int s = 0; s < 4; s++)
         contact_s[s] = 0;
     for (slong i = 0; i < A->ncurves; i++)
@@ -507,6 +674,11 @@ static void section_events(atlas_section_count_struct *sc, int *contact_s, const
         int ev = atlas_curve_event(A->curve[i].name);
         sc->events |= ev;
         sc->mult = FLINT_MAX(sc->mult, m);
+        if (!(ev & ATLAS_EV_SPURIOUS_ANY))
+        {
+            sc->mult_x = FLINT_MAX(sc->mult_x, m);
+            sc->nfac_x = 1;   /* one irreducible p */
+        }
         if (ev == ATLAS_EV_CONTACT_AXIS && first_contact >= 0 && i - first_contact < 4)
             contact_s[i - first_contact] = 1;
     }
@@ -553,6 +725,52 @@ int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, 
     return atlas_point_count(sc, A, L, R, contact_s, sec_balls, &D);
 }
 
+/* two kinds of event on different equilibria, each through its own factor to the first order: the
+   count at the point is the recomputation's (each boundary equilibrium identified by its own event, the
+   two distinct), which must equal the two rules applied in turn from the neighbours (notes/atlas.md,
+   "Two events at one point") */
+static int two_kinds(atlas_section_count_struct *sc, const atlas_t A, const atlas_count_struct *L,
+                     const atlas_count_struct *R, int evx, const int *contact_s, atlas_ball_fn balls, void *data)
+{
+    atlas_count_struct *c = &sc->count;
+    slong na, no, nd;
+    if (L->status != ATLAS_OK || R->status != ATLAS_OK)
+    {
+        snprintf(c->reason, sizeof c->reason, "a neighbour is undecided");
+        return c->status;
+    }
+    if (!rules_in_turn(&na, &no, &nd, evx, L, R))
+    {
+        snprintf(c->reason, sizeof c->reason, "%s: the neighbours do not fit the two rules in turn, or not in one way",
+                 sc->kind);
+        return c->status;
+    }
+    atlas_count_struct dc;
+    char ddeg[120];
+    int got = 0;
+    memset(&dc, 0, sizeof dc);
+    for (slong prec = 128; prec <= 2048 && !got; prec *= 2)
+        got = direct_prec(&dc, ddeg, sizeof ddeg, A, balls, data, sc->events, contact_s, prec);
+    if (!got)
+    {
+        snprintf(c->reason, sizeof c->reason, "%s: the recomputation at a* did not decide (two events: needed)", sc->kind);
+        return c->status;
+    }
+    if (dc.n_axis != na || dc.n_off != no || (nd >= 0 && dc.n_degenerate != nd))
+    {
+        snprintf(c->reason, sizeof c->reason, "%s: the two rules in turn (%ld) and the recomputation at a* (%ld) disagree",
+                 sc->kind, (long) (na + no), (long) (dc.n_axis + dc.n_off));
+        return c->status;
+    }
+    *c = dc;
+    snprintf(sc->degenerate, sizeof sc->degenerate, "%s", ddeg);
+    sc->direct = 1;
+    c->status = ATLAS_OK;
+    snprintf(c->reason, sizeof c->reason, "%s: recomputed at a* (each event's equilibrium identified, distinct), and the "
+             "two rules in turn agree", sc->kind);
+    return c->status;
+}
+
 int atlas_point_count(atlas_section_count_struct *sc, const atlas_t A, const atlas_count_struct *L,
                       const atlas_count_struct *R, const int *contact_s, atlas_ball_fn balls, void *data)
 {
@@ -561,18 +779,30 @@ int atlas_point_count(atlas_section_count_struct *sc, const atlas_t A, const atl
     sc->direct = 0;
     sc->degenerate[0] = '\0';
     c->status = ATLAS_UNDECIDED;
-    /* an on-axis root at a source or N3 is inside a disc, on the circle or not: the contact rule */
-    int ev = sc->events == (ATLAS_EV_CONTACT_AXIS | ATLAS_EV_SPURIOUS_AXIS) ? ATLAS_EV_CONTACT_AXIS : sc->events;
+    /* the meets-spurious events change no count (notes/atlas.md, "Two events at one point"): an on-axis
+       root at a source or N3 is inside a disc; a root of Q over a spurious abscissa keeps its closed-form
+       point, distinct from the spurious one (checked at the point by the recomputation). So the rule is
+       that of the one other kind X, which must vanish to the first order from one factor. */
+    int evx = sc->events & ~ATLAS_EV_SPURIOUS_ANY;
+    int ev = evx != 0 ? evx : (sc->events & ATLAS_EV_SPURIOUS ? ATLAS_EV_SPURIOUS : sc->events);
     int single = ev != 0 && (ev & (ev - 1)) == 0;
+    if (!single && sc->sep && sc->nfac_x == 2 && sc->mult_x == 1 && (evx & ATLAS_EV_OTHER) == 0)
+        return two_kinds(sc, A, L, R, evx, contact_s, balls, data);
     if (!single)
     {
         snprintf(c->reason, sizeof c->reason, "%s at one point: several kinds of event at once", sc->kind);
         return c->status;
     }
-    if (sc->mult != 1)
+    if (evx != 0 && sc->nfac_x != 1)
     {
-        snprintf(c->reason, sizeof c->reason, "a multiple root (multiplicity %ld) of the %s curve", (long) sc->mult,
-                 sc->kind);
+        snprintf(c->reason, sizeof c->reason, "%ld curve factors of the %s curve meet at the point", (long) sc->nfac_x,
+                 atlas_event_name(evx));
+        return c->status;
+    }
+    if (evx != 0 ? sc->mult_x != 1 : sc->mult != 1 && sc->events != ATLAS_EV_SPURIOUS)
+    {
+        snprintf(c->reason, sizeof c->reason, "a multiple root (multiplicity %ld) of the %s curve",
+                 (long) (evx != 0 ? sc->mult_x : sc->mult), sc->kind);
         return c->status;
     }
     int types;
@@ -602,6 +832,14 @@ int atlas_point_count(atlas_section_count_struct *sc, const atlas_t A, const atl
         c->n_type_undecided = dc.n_type_undecided;
         sc->direct = 1;
         snprintf(c->reason, sizeof c->reason, "the %s rule, and recomputed at a*", sc->kind);
+    }
+    else if (sc->events != ev)
+    {
+        /* two events at the point: the rule of X rests on the meets-spurious ones changing nothing, which
+           the recomputation proves (only_closed_form); without it, undecided */
+        snprintf(c->reason, sizeof c->reason, "%s: the recomputation at a* did not decide (needed with two events)",
+                 sc->kind);
+        c->status = ATLAS_UNDECIDED;
     }
     else if (!types)
     {
