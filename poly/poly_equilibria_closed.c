@@ -23,35 +23,6 @@
 /* ------------------------------------------------------------------ */
 /* the data at the strip point                                          */
 
-static const uint64_t *read_coeff(fmpz_t c, const uint64_t *w)
-{
-    slong n = (slong) (w[0] & ~(UINT64_C(1) << 63));
-    if (n == 1)
-        fmpz_set_ui(c, (ulong) w[1]);
-    else
-        fmpz_set_ui_array(c, (const ulong *) (w + 1), n);
-    if (w[0] >> 63)
-        fmpz_neg(c, c);
-    return w + 1 + n;
-}
-
-/* pw[e] = n^e d^(K-e), e = 0..K */
-static void power_table(fmpz *pw, const fmpz_t n, const fmpz_t d, slong K)
-{
-    fmpz_t c;
-    fmpz_init(c);
-    fmpz_one(pw + 0);
-    for (slong e = 1; e <= K; e++)
-        fmpz_mul(pw + e, pw + e - 1, n);
-    fmpz_one(c);
-    for (slong e = K; e >= 0; e--)
-    {
-        fmpz_mul(pw + e, pw + e, c);
-        fmpz_mul(c, c, d);
-    }
-    fmpz_clear(c);
-}
-
 /* the degrees of D in a and in k */
 static void degs_ak(slong *La, slong *Lk, const poly_strip_data_poly *D)
 {
@@ -78,15 +49,15 @@ static int spec(fmpz_poly_t out, const poly_strip_data_poly *D, int v, const fmp
     fmpz *pa = _fmpz_vec_init(La + 1), *pk = _fmpz_vec_init(Lk + 1);
     fmpz_t c, t;
     fmpz_init(c); fmpz_init(t);
-    power_table(pa, fmpq_numref(A), fmpq_denref(A), La);
-    power_table(pk, fmpq_numref(k), fmpq_denref(k), Lk);
+    poly_data_power_table(pa, fmpq_numref(A), fmpq_denref(A), La);
+    poly_data_power_table(pk, fmpq_numref(k), fmpq_denref(k), Lk);
     fmpz_poly_zero(out);
     const uint64_t *w = D->limbs;
     int ok = 1;
     for (slong i = 0; i < D->len && ok; i++)
     {
         const unsigned char *e = D->exp + 4 * i;
-        w = read_coeff(c, w);
+        w = poly_data_read_coeff(c, w);
         if (e[2] > La || e[3] > Lk || e[1 - v] != 0)
         {
             ok = 0;

@@ -18,35 +18,6 @@
 #include "poly_equilibria_internal.h"
 #include "poly_system_data.h"
 
-static const uint64_t *read_coeff(fmpz_t c, const uint64_t *w)
-{
-    slong n = (slong) (w[0] & ~(UINT64_C(1) << 63));
-    if (n == 1)
-        fmpz_set_ui(c, (ulong) w[1]);
-    else
-        fmpz_set_ui_array(c, (const ulong *) (w + 1), n);
-    if (w[0] >> 63)
-        fmpz_neg(c, c);
-    return w + 1 + n;
-}
-
-/* pw[e] = n^e d^(K-e), e = 0..K */
-static void power_table(fmpz *pw, const fmpz_t n, const fmpz_t d, slong K)
-{
-    fmpz_t c;
-    fmpz_init(c);
-    fmpz_one(pw + 0);
-    for (slong e = 1; e <= K; e++)
-        fmpz_mul(pw + e, pw + e - 1, n);
-    fmpz_one(c);
-    for (slong e = K; e >= 0; e--)
-    {
-        fmpz_mul(pw + e, pw + e, c);
-        fmpz_mul(c, c, d);
-    }
-    fmpz_clear(c);
-}
-
 /* out[j], j = 0..dv: the coefficient of v^j of
    D(u/R, v/R^2, a', k) times a common nonzero constant, made primitive with
    a positive leading coefficient (in v, then u). */
@@ -62,9 +33,9 @@ static void specialise(fmpz_poly_struct *out, slong dv, const poly_strip_data_po
         Lw = FLINT_MAX(Lw, e[0] + 2 * e[1]);
     }
     fmpz *A = _fmpz_vec_init(La + 1), *K = _fmpz_vec_init(Lk + 1), *S = _fmpz_vec_init(Lw + 1);
-    power_table(A, fmpq_numref(ap), fmpq_denref(ap), La);
-    power_table(K, fmpq_numref(k), fmpq_denref(k), Lk);
-    power_table(S, fmpq_denref(R), fmpq_numref(R), Lw);   /* (1/R)^w times R_n^Lw */
+    poly_data_power_table(A, fmpq_numref(ap), fmpq_denref(ap), La);
+    poly_data_power_table(K, fmpq_numref(k), fmpq_denref(k), Lk);
+    poly_data_power_table(S, fmpq_denref(R), fmpq_numref(R), Lw);   /* (1/R)^w times R_n^Lw */
     fmpz_t c, t, acc, acc2;
     fmpz_init(c); fmpz_init(t); fmpz_init(acc); fmpz_init(acc2);
     for (slong j = 0; j <= dv; j++)
@@ -76,7 +47,7 @@ static void specialise(fmpz_poly_struct *out, slong dv, const poly_strip_data_po
     {
         const unsigned char *e = D->exp + 4 * i, *f = e + 4;
         int last = i + 1 == D->len;
-        w = read_coeff(c, w);
+        w = poly_data_read_coeff(c, w);
         fmpz_addmul(acc, K + e[3], c);
         if (last || f[0] != e[0] || f[1] != e[1] || f[2] != e[2])
         {

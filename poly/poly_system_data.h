@@ -101,6 +101,14 @@ int poly_system_init_symbolic_embedded(poly_system_t S, slong *ex, slong *ey);
    S->uy->den (exact divisions); S symbolic, at most POLY_DATA_MAX_FACTORS */
 void poly_system_den_exponents(slong *ex, slong *ey, const poly_system_t S);
 
+/* reads one coefficient of a data table into c (a length word, its sign in
+   the top bit, then the limbs); returns the word after it */
+const uint64_t *poly_data_read_coeff(fmpz_t c, const uint64_t *w);
+
+/* pw[e] = n^e d^(K-e), e = 0..K: the powers that evaluate a table's
+   polynomial at n/d with the denominator cleared */
+void poly_data_power_table(fmpz *pw, const fmpz_t n, const fmpz_t d, slong K);
+
 #ifdef __cplusplus
 }
 #endif
