@@ -155,6 +155,10 @@ const atlas_count_struct *atlas_fibre_cell_count(atlas_fibre_t Fb, const atlas_t
 /* f(a, k0) (f in the atlas context, free of x and Y) as an integer
    polynomial in a: the numerator of the specialisation (content kept). */
 void atlas_poly_at_k(fmpz_poly_t r, const fmpz_mpoly_t f, const fmpq_t k0, const fmpz_mpoly_ctx_t ctx);
+/* f with the variable fix (ATLAS_VAR_A or ATLAS_VAR_K) set to v, as an integer
+   polynomial in the variable var (the numerator) */
+void atlas_poly_at(fmpz_poly_t r, const fmpz_mpoly_t f, int fix, const fmpq_t v, int var,
+                   const fmpz_mpoly_ctx_t ctx);
 /* The core's certified enumeration (poly_equilibria_solve) at the rational
    point (a, k) as an atlas count; the status ATLAS_OK when certified. The
    count of a point cell with a rational witness (the point itself). */

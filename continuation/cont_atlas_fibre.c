@@ -128,8 +128,10 @@ void atlas_clear(atlas_t A)
     flint_free(A->S);
 }
 
-/* f(a, k0) as an integer polynomial in a */
-void atlas_poly_at_k(fmpz_poly_t r, const fmpz_mpoly_t f, const fmpq_t k0, const fmpz_mpoly_ctx_t ctx)
+/* f with the variable fix set to v, as an integer polynomial (numerator) in
+   the variable var */
+void atlas_poly_at(fmpz_poly_t r, const fmpz_mpoly_t f, int fix, const fmpq_t v, int var,
+                   const fmpz_mpoly_ctx_t ctx)
 {
     fmpq_poly_t q;
     fmpq_t t, u;
@@ -142,16 +144,22 @@ void atlas_poly_at_k(fmpz_poly_t r, const fmpz_mpoly_t f, const fmpq_t k0, const
     {
         fmpz_mpoly_get_term_coeff_fmpz(c, f, i, ctx);
         fmpz_mpoly_get_term_exp_ui(e, f, i, ctx);
-        fmpq_pow_si(t, k0, (slong) e[ATLAS_VAR_K]);
+        fmpq_pow_si(t, v, (slong) e[fix]);
         fmpq_mul_fmpz(t, t, c);
-        fmpq_poly_get_coeff_fmpq(u, q, (slong) e[ATLAS_VAR_A]);
+        fmpq_poly_get_coeff_fmpq(u, q, (slong) e[var]);
         fmpq_add(u, u, t);
-        fmpq_poly_set_coeff_fmpq(q, (slong) e[ATLAS_VAR_A], u);
+        fmpq_poly_set_coeff_fmpq(q, (slong) e[var], u);
     }
     fmpq_poly_get_numerator(r, q);
     fmpq_poly_clear(q);
     fmpq_clear(t); fmpq_clear(u);
     fmpz_clear(c);
+}
+
+/* f(a, k0) as an integer polynomial in a */
+void atlas_poly_at_k(fmpz_poly_t r, const fmpz_mpoly_t f, const fmpq_t k0, const fmpz_mpoly_ctx_t ctx)
+{
+    atlas_poly_at(r, f, ATLAS_VAR_K, k0, ATLAS_VAR_A, ctx);
 }
 
 static int cmp_sec(const void *x, const void *y)

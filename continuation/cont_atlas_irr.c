@@ -78,32 +78,6 @@ static int kc_ball(arb_t kb, const fmpz_poly_t m, const arb_t k0, slong prec)
     return n == 1;
 }
 
-/* f(a_w, k) as an integer polynomial in k (numerator) */
-static void poly_at_a(fmpz_poly_t r, const fmpz_mpoly_t f, const fmpq_t a0, const fmpz_mpoly_ctx_t ctx)
-{
-    fmpq_poly_t q;
-    fmpq_t t, u;
-    fmpz_t c;
-    ulong e[4];
-    fmpq_poly_init(q);
-    fmpq_init(t); fmpq_init(u);
-    fmpz_init(c);
-    for (slong i = 0; i < fmpz_mpoly_length(f, ctx); i++)
-    {
-        fmpz_mpoly_get_term_coeff_fmpz(c, f, i, ctx);
-        fmpz_mpoly_get_term_exp_ui(e, f, i, ctx);
-        fmpq_pow_si(t, a0, (slong) e[ATLAS_VAR_A]);
-        fmpq_mul_fmpz(t, t, c);
-        fmpq_poly_get_coeff_fmpq(u, q, (slong) e[ATLAS_VAR_K]);
-        fmpq_add(u, u, t);
-        fmpq_poly_set_coeff_fmpq(q, (slong) e[ATLAS_VAR_K], u);
-    }
-    fmpq_poly_get_numerator(r, q);
-    fmpq_poly_clear(q);
-    fmpq_clear(t); fmpq_clear(u);
-    fmpz_clear(c);
-}
-
 /* the coefficients in a of f, as polynomials in k: cf[e], e = 0..deg_a f */
 static slong coeffs_in_a(fmpz_poly_struct **cf, const fmpz_mpoly_t f, const fmpz_mpoly_ctx_t ctx)
 {
@@ -512,7 +486,7 @@ static int segment_count(atlas_count_struct *c, fmpq_t klo, fmpq_t khi, const at
     for (slong i = 0; i < nc; i++)
     {
         fmpz_poly_init(p + i);
-        poly_at_a(p + i, A->curve[i].f, aw, ctx);
+        atlas_poly_at(p + i, A->curve[i].f, ATLAS_VAR_A, aw, ATLAS_VAR_K, ctx);   /* f(a_w, k) */
         if (ok && fmpz_poly_is_zero(p + i))
         {
             ok = 0;
