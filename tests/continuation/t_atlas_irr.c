@@ -24,6 +24,7 @@
 #include <acb.h>
 #include "harness.h"
 #include "cont_atlas.h"
+#include "atlas_rule.h"
 
 static __attribute__((noinline)) char *qs(const fmpq *q)
 {
@@ -55,59 +56,6 @@ static const char *kind_x(char *buf, size_t n, const char *kind)
     if (buf[0] == '\0')
         snprintf(buf, n, "meets-spurious");
     return buf;
-}
-
-/* the kind's rule on totals (independent of cont_atlas_cell1.c's): 1 when it applies */
-static int kind_rule(slong *n, slong *ndeg, const char *kind, slong nl, slong nr)
-{
-    slong lo = FLINT_MIN(nl, nr), hi = FLINT_MAX(nl, nr);
-    *ndeg = 0;
-    if (strcmp(kind, "fold") == 0)
-    {
-        if (hi == lo)
-            *n = lo;
-        else if (hi == lo + 4)
-        {
-            *n = lo + 2;
-            *ndeg = 2;
-        }
-        else
-            return 0;
-    }
-    else if (strcmp(kind, "fold-axis") == 0)
-    {
-        if (hi == lo)
-            *n = lo;
-        else if (hi == lo + 2)
-        {
-            *n = lo + 1;
-            *ndeg = 1;
-        }
-        else
-            return 0;
-    }
-    else if (strcmp(kind, "pitchfork-y") == 0)
-    {
-        if (hi != lo && hi != lo + 2)
-            return 0;
-        *n = lo;   /* the pair is on y = 0 at the centre */
-        *ndeg = hi == lo + 2;
-    }
-    else if (strncmp(kind, "contact-axis", 12) == 0)
-    {
-        if (hi != lo && hi != lo + 1)
-            return 0;
-        *n = lo;   /* the root on the circle is not in the domain */
-    }
-    else if (strcmp(kind, "meets-spurious") == 0)
-    {
-        if (hi != lo)
-            return 0;
-        *n = lo;
-    }
-    else
-        return 0;
-    return 1;
 }
 
 /* two kinds on different equilibria, their rules in turn (a table, independent of cont_atlas_cell1.c's):
