@@ -13,6 +13,7 @@
 #include <flint/fmpq.h>
 #include "params.h"
 #include <arb.h>
+#include <acb_poly.h>
 #include <flint/fmpz_poly.h>
 #include "poly_atlas.h"
 
@@ -195,6 +196,10 @@ int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, 
    with the balls of (a*, k) that balls(a, k, data, prec) gives (0 when it
    cannot). Returns sc->count.status. */
 typedef int (*atlas_ball_fn)(arb_t a, arb_t k, void *data, slong prec);
+/* f of degree n >= 2 known to have exactly one double root, real, and no triple
+   one: z[0 .. n-3] the isolated discs of the simple roots, z[n-2] the double root
+   (imaginary part 0); 1 when proven at prec, else 0 (cont_atlas_cell1.c). */
+int atlas_roots_one_double(acb_ptr z, const acb_poly_t f, slong n, slong prec);
 int atlas_point_count(atlas_section_count_struct *sc, const atlas_t A, const atlas_count_struct *L,
                       const atlas_count_struct *R, const int *contact_s, atlas_ball_fn balls, void *data);
 /* ATLAS_EV_* of a curve by its name; the name of an event bit */

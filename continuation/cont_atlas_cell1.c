@@ -186,6 +186,47 @@ static int at_spurious(const atlas_t A, const arb_t x0, const arb_t a, const arb
     return hit;
 }
 
+/* f of degree n >= 2 (ball coefficients) known to have exactly one double root,
+   real, and no triple one: z[0 .. n-3] the isolated discs of the n - 2 simple roots,
+   z[n-2] the double root (the one root disc of f' over which f may vanish, disjoint
+   from them; imaginary part set to 0). 1 when proven at prec, else 0. */
+int atlas_roots_one_double(acb_ptr z, const acb_poly_t f, slong n, slong prec)
+{
+    acb_poly_t D;
+    acb_ptr w = _acb_vec_init(n - 1);
+    acb_t v;
+    acb_poly_init(D);
+    acb_init(v);
+    acb_poly_derivative(D, f, prec);
+    slong iso = acb_poly_find_roots(z, f, NULL, 0, prec);
+    int ok = iso == n - 2 && acb_poly_find_roots(w, D, NULL, 0, prec) == n - 1;
+    slong hit = -1, nh = 0;
+    for (slong m = 0; m < n - 1 && ok; m++)
+    {
+        for (slong l = m + 1; l < n - 1; l++)
+            ok = ok && !acb_overlaps(w + m, w + l);
+        acb_poly_evaluate(v, f, w + m, prec);
+        if (acb_contains_zero(v))
+        {
+            hit = m;
+            nh++;
+        }
+    }
+    ok = ok && nh == 1 && arb_contains_zero(acb_imagref(w + hit));
+    if (ok)
+    {
+        acb_set(z + n - 2, w + hit);
+        arb_zero(acb_imagref(z + n - 2));
+        for (slong m = 0; m < n - 1 && ok; m++)
+            for (slong l = m + 1; l < n - 1 && ok; l++)
+                ok = !acb_overlaps(z + m, z + l);
+    }
+    acb_poly_clear(D);
+    acb_clear(v);
+    _acb_vec_clear(w, n - 1);
+    return ok;
+}
+
 static int add_type(atlas_count_struct *c, const model_arb_t M, const arb_t x, const arb_t y, slong mult, slong prec)
 {
     switch (poly_hessian_type(M, x, y, prec))
@@ -322,37 +363,7 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
         /* exactly one double root x0, real (a simple zero of disc_x L5, notes/atlas.md), and not
            triple: a simple root of L5'. The n - 2 isolated discs of L5 (moved to the front) and
            the one root disc of L5' where L5 may vanish, disjoint from them, hold every root. */
-        slong iso = acb_poly_find_roots(r, Lc, NULL, 0, prec);
-        acb_poly_t D;
-        acb_ptr w = _acb_vec_init(n - 1);
-        acb_t v;
-        acb_poly_init(D);
-        acb_init(v);
-        acb_poly_derivative(D, Lc, prec);
-        int okd = iso == n - 2 && acb_poly_find_roots(w, D, NULL, 0, prec) == n - 1;
-        slong hit = -1, nh = 0;
-        for (slong m = 0; m < n - 1 && okd; m++)
-        {
-            for (slong l = m + 1; l < n - 1; l++)
-                okd = okd && !acb_overlaps(w + m, w + l);
-            acb_poly_evaluate(v, Lc, w + m, prec);
-            if (acb_contains_zero(v))
-            {
-                hit = m;
-                nh++;
-            }
-        }
-        okd = okd && nh == 1;
-        if (okd)
-        {
-            acb_set(r + n - 2, w + hit);
-            arb_zero(acb_imagref(r + n - 2));   /* x0 is real */
-            okd = arb_contains_zero(acb_imagref(w + hit));
-        }
-        acb_poly_clear(D);
-        acb_clear(v);
-        _acb_vec_clear(w, n - 1);
-        if (!okd)
+        if (!atlas_roots_one_double(r, Lc, n, prec))
             goto done_x;
         nr = n - 1;
         dbl_axis = n - 2;

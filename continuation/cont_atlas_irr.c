@@ -134,8 +134,8 @@ static int factor_roots(froots *R, const fmpz_poly_struct *cf, slong n, const fm
         return 0;
     }
     slong d = top - low;
-    acb_poly_t h, D;
-    acb_poly_init(h); acb_poly_init(D);
+    acb_poly_t h;
+    acb_poly_init(h);
     arb_t v;
     arb_init(v);
     for (slong e = low; e <= top; e++)
@@ -167,38 +167,8 @@ static int factor_roots(froots *R, const fmpz_poly_struct *cf, slong n, const fm
     }
     if (!ok && ordlc == 0 && orddisc >= 1 && low == 0 && d >= 2)
     {
-        /* exactly one double root x0, real, the others simple: the d - 2 isolated discs of h and the one
-           root of h' over whose disc h may vanish, disjoint from them (as in cont_atlas_cell1.c) */
-        acb_ptr w = _acb_vec_init(d - 1);
-        acb_t t;
-        acb_init(t);
-        acb_poly_derivative(D, h, prec);
-        slong iso = acb_poly_find_roots(R->z, h, NULL, 0, prec);
-        int okd = iso == d - 2 && acb_poly_find_roots(w, D, NULL, 0, prec) == d - 1;
-        slong hit = -1, nh = 0;
-        for (slong i = 0; i < d - 1 && okd; i++)
-        {
-            for (slong j = i + 1; j < d - 1; j++)
-                okd = okd && !acb_overlaps(w + i, w + j);
-            acb_poly_evaluate(t, h, w + i, prec);
-            if (acb_contains_zero(t))
-            {
-                hit = i;
-                nh++;
-            }
-        }
-        okd = okd && nh == 1 && arb_contains_zero(acb_imagref(w + hit));
-        if (okd)
-        {
-            acb_set(R->z + d - 2, w + hit);
-            arb_zero(acb_imagref(R->z + d - 2));
-            for (slong i = 0; i < d - 1 && okd; i++)
-                for (slong j = i + 1; j < d - 1 && okd; j++)
-                    okd = !acb_overlaps(R->z + i, R->z + j);
-        }
-        acb_clear(t);
-        _acb_vec_clear(w, d - 1);
-        if (okd)
+        /* exactly one double root x0, real, the others simple */
+        if (atlas_roots_one_double(R->z, h, d, prec))
         {
             R->dbl = d - 2;
             R->n = d - 1;   /* distinct roots */
@@ -206,7 +176,7 @@ static int factor_roots(froots *R, const fmpz_poly_struct *cf, slong n, const fm
         }
     }
 out:
-    acb_poly_clear(h); acb_poly_clear(D);
+    acb_poly_clear(h);
     arb_clear(v);
     return ok;
 }
