@@ -3,6 +3,7 @@
    the count at an event of one kind from the counts of its two neighbours. */
 #ifndef FOILX_TEST_ATLAS_RULE_H
 #define FOILX_TEST_ATLAS_RULE_H
+#include <stdio.h>
 #include <string.h>
 #include <flint/flint.h>
 
@@ -57,6 +58,21 @@ static inline int kind_rule(slong *n, slong *ndeg, const char *kind, slong nl, s
     else
         return 0;
     return 1;
+}
+
+/* the kind without its meets-spurious(-axis) events, which change no count (notes/atlas.md, "Two events at
+   one point"): the rule is the other kind's; "meets-spurious" when nothing else is left */
+static inline const char *kind_x(char *buf, size_t n, const char *kind)
+{
+    char tmp[120];
+    snprintf(tmp, sizeof tmp, "%s", kind);
+    buf[0] = '\0';
+    for (char *t = strtok(tmp, "+"); t != NULL; t = strtok(NULL, "+"))
+        if (strcmp(t, "meets-spurious") != 0 && strcmp(t, "meets-spurious-axis") != 0)
+            snprintf(buf + strlen(buf), n - strlen(buf), "%s%s", buf[0] ? "+" : "", t);
+    if (buf[0] == '\0')
+        snprintf(buf, n, "meets-spurious");
+    return buf;
 }
 
 #endif

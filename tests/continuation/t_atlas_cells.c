@@ -47,21 +47,6 @@ static int core(slong *n, slong *nsad, slong *nmax, slong *nmin, const fmpq *a, 
     return ok;
 }
 
-/* the kind without its meets-spurious(-axis) events, which change no count (notes/atlas.md, "Two events at
-   one point"): the rule is the other kind's; "meets-spurious" when nothing else is left */
-static const char *kind_x(char *buf, size_t n, const char *kind)
-{
-    char tmp[120];
-    snprintf(tmp, sizeof tmp, "%s", kind);
-    buf[0] = '\0';
-    for (char *t = strtok(tmp, "+"); t != NULL; t = strtok(NULL, "+"))
-        if (strcmp(t, "meets-spurious") != 0 && strcmp(t, "meets-spurious-axis") != 0)
-            snprintf(buf + strlen(buf), n - strlen(buf), "%s%s", buf[0] ? "+" : "", t);
-    if (buf[0] == '\0')
-        snprintf(buf, n, "meets-spurious");
-    return buf;
-}
-
 /* a rational a within 2^-e below (side < 0) or above the section's root, outside its ball */
 static void beside(fmpq_t r, const atlas_section_struct *s, int side, slong e)
 {

@@ -43,21 +43,6 @@ static void kc_mid(fmpq_t km, const atlas_irr_fibre_struct *F)
     _acb_vec_clear(z, d);
 }
 
-/* the kind without its meets-spurious(-axis) events, which change no count (notes/atlas.md, "Two events at
-   one point"): the rule is the other kind's; "meets-spurious" when nothing else is left */
-static const char *kind_x(char *buf, size_t n, const char *kind)
-{
-    char tmp[120];
-    snprintf(tmp, sizeof tmp, "%s", kind);
-    buf[0] = '\0';
-    for (char *t = strtok(tmp, "+"); t != NULL; t = strtok(NULL, "+"))
-        if (strcmp(t, "meets-spurious") != 0 && strcmp(t, "meets-spurious-axis") != 0)
-            snprintf(buf + strlen(buf), n - strlen(buf), "%s%s", buf[0] ? "+" : "", t);
-    if (buf[0] == '\0')
-        snprintf(buf, n, "meets-spurious");
-    return buf;
-}
-
 /* two kinds on different equilibria, their rules in turn (a table, independent of cont_atlas_cell1.c's):
    the jumps (on the axis, off it) from the left to the right neighbour and the change at the point from
    the left one; 1 with the total at the point when every split of the jumps gives the same total */
