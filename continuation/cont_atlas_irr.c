@@ -441,6 +441,30 @@ static int fibre_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, sl
     return ok;
 }
 
+/* r: a simple rational in the middle half of [lo, hi] (away from the rounded
+   bounds), the midpoint if that is the end at the side of k_c (hi when kc_hi, else
+   lo); 1 when r is strictly inside the middle half on that side */
+static int segment_end(fmpq_t r, const arf_t lo, const arf_t hi, int kc_hi)
+{
+    fmpq_t l, u, q;
+    fmpq_init(l); fmpq_init(u); fmpq_init(q);
+    arf_get_fmpq(l, lo);
+    arf_get_fmpq(u, hi);
+    fmpq_sub(q, u, l);
+    fmpq_div_2exp(q, q, 2);
+    fmpq_add(l, l, q);
+    fmpq_sub(u, u, q);
+    fmpq_simplest_between(r, l, u);
+    if (fmpq_equal(r, kc_hi ? u : l))
+    {
+        fmpq_add(r, l, u);
+        fmpq_div_2exp(r, r, 1);
+    }
+    int ok = kc_hi ? fmpq_cmp(r, u) < 0 : fmpq_cmp(r, l) > 0;
+    fmpq_clear(l); fmpq_clear(u); fmpq_clear(q);
+    return ok;
+}
+
 /* the count at (a_w, k_c) by the segment argument: on the closed segments from (a_w, k_c) to
    (a_w, klo) and to (a_w, khi) no curve vanishes (each curve at a = a_w, enclosed over a ball
    containing both, excludes 0), so the count at (a_w, k_c) is the core's at either end */
@@ -493,39 +517,13 @@ static int segment_count(atlas_count_struct *c, fmpq_t klo, fmpq_t khi, const at
             if (!clear)
                 continue;
             /* klo in [lower(B), lower(kb)), khi in (upper(kb), upper(B)] */
-            fmpq_t l, u, q;
-            fmpq_init(l); fmpq_init(u); fmpq_init(q);
             arb_get_lbound_arf(lo, B, prec);
-            arf_get_fmpq(l, lo);
             arb_get_lbound_arf(hi, kb, prec);
-            arf_get_fmpq(u, hi);
-            /* the middle half, away from the rounded bounds */
-            fmpq_sub(q, u, l);
-            fmpq_div_2exp(q, q, 2);
-            fmpq_add(l, l, q);
-            fmpq_sub(u, u, q);
-            fmpq_simplest_between(klo, l, u);
-            if (fmpq_equal(klo, u))
-            {
-                fmpq_add(klo, l, u);
-                fmpq_div_2exp(klo, klo, 1);
-            }
-            int okl = fmpq_cmp(klo, u) < 0;
+            int okl = segment_end(klo, lo, hi, 1);
             arb_get_ubound_arf(lo, kb, prec);
-            arf_get_fmpq(l, lo);
             arb_get_ubound_arf(hi, B, prec);
-            arf_get_fmpq(u, hi);
-            fmpq_sub(q, u, l);
-            fmpq_div_2exp(q, q, 2);
-            fmpq_add(l, l, q);
-            fmpq_sub(u, u, q);
-            fmpq_simplest_between(khi, l, u);
-            if (fmpq_equal(khi, l))
-            {
-                fmpq_add(khi, l, u);
-                fmpq_div_2exp(khi, khi, 1);
-            }
-            okl = okl && fmpq_cmp(khi, l) > 0;
+            int okh = segment_end(khi, lo, hi, 0);
+            okl = okl && okh;
             /* both ends in B (the bounds above are rounded outwards) */
             arb_t t;
             arb_init(t);
@@ -534,7 +532,6 @@ static int segment_count(atlas_count_struct *c, fmpq_t klo, fmpq_t khi, const at
             arb_set_fmpq(t, khi, prec);
             okl = okl && arb_contains(B, t);
             arb_clear(t);
-            fmpq_clear(l); fmpq_clear(u); fmpq_clear(q);
             found = okl;
         }
     }
