@@ -118,42 +118,6 @@ static void to_set(arb_t x, const arb_t xs, const closed_ctx *C)
         arb_neg(x, x);
 }
 
-/* 1 outside both discs, -1 inside the left, -2 inside the right, -3 inside
-   both, 0 undecided (the set's coordinates; Y = y^2) */
-static int locate(const arb_t x, const arb_t Y, const closed_ctx *C)
-{
-    arb_t d1, d2, R2;
-    arb_init(d1); arb_init(d2); arb_init(R2);
-    arb_sqr(R2, C->R, C->wp);
-    arb_add(d1, x, C->a, C->wp);
-    arb_sqr(d1, d1, C->wp);
-    arb_add(d1, d1, Y, C->wp);
-    arb_sub(d1, d1, R2, C->wp);
-    arb_sub(d2, x, C->a, C->wp);
-    arb_sqr(d2, d2, C->wp);
-    arb_add(d2, d2, Y, C->wp);
-    arb_sub(d2, d2, R2, C->wp);
-    int r;
-    if (arb_is_positive(d1) && arb_is_positive(d2))
-        r = 1;
-    else if (arb_is_negative(d1) && arb_is_negative(d2))
-        r = -3;
-    else if (arb_is_negative(d1))
-        r = -1;
-    else if (arb_is_negative(d2))
-        r = -2;
-    else
-        r = 0;
-    arb_clear(d1); arb_clear(d2); arb_clear(R2);
-    return r;
-}
-
-static const char *inside_reason(int loc)
-{
-    return loc == -1 ? "inside the left contact disc"
-         : loc == -2 ? "inside the right contact disc" : "inside both contact discs";
-}
-
 /* the radius of v is at most 2^-bits max(|v|, R) (as the core's boxes) */
 static int radius_ok(const arb_t v, const closed_ctx *C)
 {
@@ -328,12 +292,12 @@ static int closed_axis(lists *Ls, const closed_data *d, const closed_ctx *C, cha
     for (slong j = 0; j < n; j++)
     {
         to_set(x, r + j, C);
-        int loc = locate(x, zero, C);
+        int loc = poly_eq_locate(x, zero, C->a, C->R, C->wp);
         if (loc == 0)
             WHY("could not decide whether an on-axis root lies outside the contact discs");
         if (loc < 0)
         {
-            poly_eq_push_ex(Ls, x, zero, inside_reason(loc));
+            poly_eq_push_ex(Ls, x, zero, poly_eq_inside_reason(loc));
             continue;
         }
         if (!radius_ok(x, C))
@@ -486,14 +450,14 @@ static int closed_offaxis(lists *Ls, const closed_data *d, const closed_ctx *C, 
         arb_sqr(b, C->R, C->wp);
         arb_mul(Y, Ys, b, C->wp);
         arb_sqrtpos(y, Y, C->wp);
-        int loc = (C->drop & POLY_EQ_CLOSED_DROP_DOMAIN) ? 1 : locate(x, Y, C);
+        int loc = (C->drop & POLY_EQ_CLOSED_DROP_DOMAIN) ? 1 : poly_eq_locate(x, Y, C->a, C->R, C->wp);
         if (loc == 0)
             WHY("could not decide whether an off-axis solution lies outside the contact discs");
         if (loc < 0)
         {
-            poly_eq_push_ex(Ls, x, y, inside_reason(loc));
+            poly_eq_push_ex(Ls, x, y, poly_eq_inside_reason(loc));
             arb_neg(y, y);
-            poly_eq_push_ex(Ls, x, y, inside_reason(loc));
+            poly_eq_push_ex(Ls, x, y, poly_eq_inside_reason(loc));
             continue;
         }
         if (!radius_ok(x, C) || !radius_ok(y, C))

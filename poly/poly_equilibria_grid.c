@@ -128,51 +128,6 @@ void poly_eq_numer_fn(arb_ptr f, arb_ptr J, const arb_t x, const arb_t y, void *
 /* ------------------------------------------------------------------ */
 /* one attempt at a fixed precision                                     */
 
-/* d = (x + s a)^2 + Y - R^2 */
-static void disc_value(arb_t d, const arb_t x, const arb_t Y, const prep_struct *W, int s, slong prec)
-{
-    arb_t t;
-    arb_init(t);
-    if (s > 0)
-        arb_add(t, x, W->a, prec);
-    else
-        arb_sub(t, x, W->a, prec);
-    arb_mul(d, t, t, prec);
-    arb_add(d, d, Y, prec);
-    arb_mul(t, W->R, W->R, prec);
-    arb_sub(d, d, t, prec);
-    arb_clear(t);
-}
-
-/* 1 outside both discs, -1 inside the left, -2 inside the right, -3 inside
-   both, 0 undecided */
-static int locate(const arb_t x, const arb_t Y, const prep_struct *W, slong prec)
-{
-    arb_t d1, d2;
-    int r;
-    arb_init(d1); arb_init(d2);
-    disc_value(d1, x, Y, W, 1, prec);
-    disc_value(d2, x, Y, W, -1, prec);
-    if (arb_is_positive(d1) && arb_is_positive(d2))
-        r = 1;
-    else if (arb_is_negative(d1) && arb_is_negative(d2))
-        r = -3;
-    else if (arb_is_negative(d1))
-        r = -1;
-    else if (arb_is_negative(d2))
-        r = -2;
-    else
-        r = 0;
-    arb_clear(d1); arb_clear(d2);
-    return r;
-}
-
-static const char *inside_reason(int loc)
-{
-    return loc == -1 ? "inside the left contact disc"
-         : loc == -2 ? "inside the right contact disc" : "inside both contact discs";
-}
-
 /* sets b to the ball m +- r */
 static void ball_around(arb_t b, const arb_t m, const mag_t r)
 {
@@ -213,7 +168,7 @@ static int verify_gradU(arb_t bx, arb_t by, PG_data *pg, const prep_struct *W, c
         mag_add(arb_radref(bx), arb_radref(bx), arb_radref(x));
         mag_add(arb_radref(by), arb_radref(by), arb_radref(y));
         arb_sqr(kx, by, prec);
-        if (locate(bx, kx, W, prec) == 1   /* inside the domain: zeros of F = zeros of grad U */
+        if (poly_eq_locate(bx, kx, W->a, W->R, prec) == 1   /* inside the domain: zeros of F = zeros of grad U */
             && poly_krawczyk_step(kx, ky, poly_eq_numer_fn, pg, bx, by, prec) == POLY_KRAWCZYK_UNIQUE)
             ok = 1;
         else
@@ -239,7 +194,7 @@ static int attempt_axis(lists *Ls, const prep_struct *W, PG_data *pg, slong prec
         poly_eq_real_roots(&rl, W->lp[i].f, 1, 0, rootprec);
         for (slong j = 0; j < rl.n && ok; j++)
         {
-            int loc = locate(rl.x + j, zero, W, prec);
+            int loc = poly_eq_locate(rl.x + j, zero, W->a, W->R, prec);
             if (loc == 0)
             {
                 poly_eq_describe_point(reason, rlen,
@@ -248,7 +203,7 @@ static int attempt_axis(lists *Ls, const prep_struct *W, PG_data *pg, slong prec
                 ok = 0;
             }
             else if (loc < 0)
-                poly_eq_push_ex(Ls, rl.x + j, zero, inside_reason(loc));
+                poly_eq_push_ex(Ls, rl.x + j, zero, poly_eq_inside_reason(loc));
             else
             {
                 eq_info inf = { 0, i, j };
@@ -447,13 +402,13 @@ static int attempt_cell_solution(lists *Ls, const prep_struct *W, PG_data *pg, a
                                  arb_t t, arb_t u, slong prec, char *reason, size_t rlen)
 {
     int ok = 1;
-    int loc = locate(bx, by, W, prec);
+    int loc = poly_eq_locate(bx, by, W->a, W->R, prec);
     for (int k = 0; k < 8 && loc == 0; k++)
     {
         poly_krawczyk_step(t, u, PG_fn, pg, bx, by, prec);
         arb_intersection(bx, bx, t, prec);
         arb_intersection(by, by, u, prec);
-        loc = locate(bx, by, W, prec);
+        loc = poly_eq_locate(bx, by, W->a, W->R, prec);
     }
     arb_sqrtpos(u, by, prec);
     if (loc == 0)
@@ -465,9 +420,9 @@ static int attempt_cell_solution(lists *Ls, const prep_struct *W, PG_data *pg, a
     }
     if (loc < 0)
     {
-        poly_eq_push_ex(Ls, bx, u, inside_reason(loc));
+        poly_eq_push_ex(Ls, bx, u, poly_eq_inside_reason(loc));
         arb_neg(t, u);
-        poly_eq_push_ex(Ls, bx, t, inside_reason(loc));
+        poly_eq_push_ex(Ls, bx, t, poly_eq_inside_reason(loc));
         return 1;
     }
     /* a physical pair (x*, +-sqrt(Y*)): verify on grad U */

@@ -57,6 +57,11 @@ lists;
 
 poly_equilibrium_struct *poly_eq_push_eq(lists *L, const eq_info *inf);
 void poly_eq_push_ex(lists *L, const arb_t x, const arb_t y, const char *reason);
+/* (x, y) with Y = y^2 against the discs (x -+ a)^2 + y^2 <= R^2: 1 outside both, -1
+   inside the left, -2 inside the right, -3 inside both, 0 undecided at prec
+   (poly_equilibria_locate.c); the excluded-root reason of an inside location */
+int poly_eq_locate(const arb_t x, const arb_t Y, const arb_t a, const arb_t R, slong prec);
+const char *poly_eq_inside_reason(int loc);
 void poly_eq_lists_reset(lists *L);
 
 /* "what near (x, y) = (..., ...)" into buf, for a reason */
