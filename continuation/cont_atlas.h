@@ -155,6 +155,9 @@ void atlas_fibre_clear(atlas_fibre_t Fb);
 const atlas_count_struct *atlas_fibre_cell_count(atlas_fibre_t Fb, const atlas_t A, slong i);
 /* f(a, k0) (f in the atlas context, free of x and Y) as an integer
    polynomial in a: the numerator of the specialisation (content kept). */
+/* the simplest rational in the middle half of the gap (l, u); u NULL: to
+   infinity (cont_atlas_fibre.c) */
+void atlas_gap_witness(fmpq_t w, const fmpq_t l, const fmpq_t u);
 void atlas_poly_at_k(fmpz_poly_t r, const fmpz_mpoly_t f, const fmpq_t k0, const fmpz_mpoly_ctx_t ctx);
 /* f with the variable fix (ATLAS_VAR_A or ATLAS_VAR_K) set to v, as an integer
    polynomial in the variable var (the numerator) */
@@ -196,6 +199,9 @@ int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, 
    with the balls of (a*, k) that balls(a, k, data, prec) gives (0 when it
    cannot). Returns sc->count.status. */
 typedef int (*atlas_ball_fn)(arb_t a, arb_t k, void *data, slong prec);
+/* root i of the n disjoint discs z of a real polynomial: 1 real, 0 not real, -1
+   undecided (cont_atlas_cell1.c) */
+int atlas_root_real(const acb_struct *z, slong n, slong i);
 /* f of degree n >= 2 known to have exactly one double root, real, and no triple
    one: z[0 .. n-3] the isolated discs of the simple roots, z[n-2] the double root
    (imaginary part 0); 1 when proven at prec, else 0 (cont_atlas_cell1.c). */

@@ -186,6 +186,25 @@ static int at_spurious(const atlas_t A, const arb_t x0, const arb_t a, const arb
     return hit;
 }
 
+/* root i of the n disjoint discs z of a real polynomial: 1 real (its conjugate
+   disc meets its own only), 0 not real, -1 undecided */
+int atlas_root_real(const acb_struct *z, slong n, slong i)
+{
+    acb_t cj;
+    acb_init(cj);
+    acb_conj(cj, z + i);
+    int self = acb_overlaps(cj, z + i), other = 0;
+    for (slong l = 0; l < n; l++)
+        if (l != i && acb_overlaps(cj, z + l))
+            other = 1;
+    acb_clear(cj);
+    if (self && !other)
+        return 1;
+    if (!self && !arb_contains_zero(acb_imagref(z + i)))
+        return 0;
+    return -1;
+}
+
 /* f of degree n >= 2 (ball coefficients) known to have exactly one double root,
    real, and no triple one: z[0 .. n-3] the isolated discs of the n - 2 simple roots,
    z[n-2] the double root (the one root disc of f' over which f may vanish, disjoint
@@ -377,22 +396,8 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
     /* real roots: those whose conjugate ball meets their own ball only */
     int isreal[8];
     for (slong m = 0; m < nr; m++)
-    {
-        acb_t cj;
-        acb_init(cj);
-        acb_conj(cj, r + m);
-        int self = acb_overlaps(cj, r + m), other = 0;
-        for (slong l = 0; l < nr; l++)
-            if (l != m && acb_overlaps(cj, r + l))
-                other = 1;
-        acb_clear(cj);
-        if (self && !other)
-            isreal[m] = 1;
-        else if (!self && !arb_contains_zero(acb_imagref(r + m)))
-            isreal[m] = 0;
-        else
+        if ((isreal[m] = atlas_root_real(r, nr, m)) < 0)
             goto done_x;
-    }
     /* the exact circle points c_s = +-a* +-1 that the events put on a root */
     int oncircle[8] = { 0 };
     for (int sidx = 0; sidx < 4; sidx++)

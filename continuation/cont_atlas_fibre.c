@@ -168,6 +168,28 @@ static int cmp_sec(const void *x, const void *y)
     return arf_cmp(arb_midref(s->value), arb_midref(t->value));
 }
 
+/* the simplest rational in the middle half of the gap (l, u); u NULL: the gap
+   (l, infinity), whose "middle half" is taken as (l + d/4, l + 3d/4), d = max(l, 1) */
+void atlas_gap_witness(fmpq_t w, const fmpq_t l, const fmpq_t u)
+{
+    fmpq_t lo, hi, d;
+    fmpq_init(lo); fmpq_init(hi); fmpq_init(d);
+    if (u != NULL)
+        fmpq_sub(d, u, l);
+    else
+    {
+        fmpq_set(d, l);
+        if (fmpq_cmp_si(d, 1) < 0)
+            fmpq_one(d);
+    }
+    fmpq_div_2exp(d, d, 2);
+    fmpq_add(lo, l, d);
+    fmpq_mul_2exp(d, d, 1);
+    fmpq_add(hi, lo, d);
+    fmpq_simplest_between(w, lo, hi);
+    fmpq_clear(lo); fmpq_clear(hi); fmpq_clear(d);
+}
+
 int atlas_fibre_init(atlas_fibre_t Fb, const atlas_t A, const fmpq_t k0)
 {
     const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
@@ -281,9 +303,9 @@ int atlas_fibre_init(atlas_fibre_t Fb, const atlas_t A, const fmpq_t k0)
     Fb->count_done = flint_calloc(Fb->ncell, sizeof(int));
     for (slong i = 0; i < Fb->ncell; i++)
     {
-        fmpq_t l, u, d;
+        fmpq_t l, u;
         arf_t b;
-        fmpq_init(l); fmpq_init(u); fmpq_init(d);
+        fmpq_init(l); fmpq_init(u);
         arf_init(b);
         if (i > 0)
         {
@@ -294,20 +316,9 @@ int atlas_fibre_init(atlas_fibre_t Fb, const atlas_t A, const fmpq_t k0)
         {
             arb_get_lbound_arf(b, Fb->sec[i].value, 128);
             arf_get_fmpq(u, b);
-            fmpq_sub(d, u, l);
         }
-        else
-        {
-            fmpq_set(d, l);
-            if (fmpq_cmp_si(d, 1) < 0)
-                fmpq_one(d);
-        }
-        fmpq_div_2exp(d, d, 2);
-        fmpq_add(l, l, d);
-        fmpq_mul_2exp(d, d, 1);
-        fmpq_add(u, l, d);
-        fmpq_simplest_between(Fb->witness + i, l, u);
-        fmpq_clear(l); fmpq_clear(u); fmpq_clear(d);
+        atlas_gap_witness(Fb->witness + i, l, i < Fb->nsec ? u : NULL);
+        fmpq_clear(l); fmpq_clear(u);
         arf_clear(b);
     }
     Fb->status = ATLAS_OK;

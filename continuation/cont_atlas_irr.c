@@ -181,23 +181,6 @@ out:
     return ok;
 }
 
-static int root_real(const acb_struct *z, slong n, slong i)
-{
-    acb_t cj;
-    acb_init(cj);
-    acb_conj(cj, z + i);
-    int self = acb_overlaps(cj, z + i), other = 0;
-    for (slong l = 0; l < n; l++)
-        if (l != i && acb_overlaps(cj, z + l))
-            other = 1;
-    acb_clear(cj);
-    if (self && !other)
-        return 1;
-    if (!self && !arb_contains_zero(acb_imagref(z + i)))
-        return 0;
-    return -1;
-}
-
 typedef struct
 {
     arb_struct v;
@@ -297,7 +280,7 @@ static int fibre_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, sl
     for (slong i = 0; i < nf && ok; i++)
         for (slong j = 0; j < R[i].n && ok; j++)
         {
-            int re = root_real(R[i].z, R[i].n, j);
+            int re = atlas_root_real(R[i].z, R[i].n, j);
             if (re < 0)
             {
                 ok = 0;
@@ -597,7 +580,7 @@ static int pt_balls(arb_t a, arb_t k, void *data, slong prec)
     arb_init(v);
     for (slong j = 0; j < R.n; j++)
     {
-        if (root_real(R.z, R.n, j) != 1 || !arb_is_positive(acb_realref(R.z + j)))
+        if (atlas_root_real(R.z, R.n, j) != 1 || !arb_is_positive(acb_realref(R.z + j)))
             continue;
         if (D->C->fac_even[D->fac])
             arb_sqrt(v, acb_realref(R.z + j), prec);
@@ -821,27 +804,14 @@ int atlas_irr_fibre_compute(atlas_irr_fibre_struct *F, const atlas_cad_struct *C
     F->count = flint_calloc(F->ncell, sizeof(atlas_count_struct));
     for (slong i = 0; i < F->ncell; i++)
     {
-        fmpq_t l, u, d;
-        fmpq_init(l); fmpq_init(u); fmpq_init(d);
+        fmpq_t l, u;
+        fmpq_init(l); fmpq_init(u);
         if (i > 0)
             arf_get_fmpq(l, F->pt_hi + i - 1);
         if (i < F->npt)
-        {
             arf_get_fmpq(u, F->pt_lo + i);
-            fmpq_sub(d, u, l);
-        }
-        else
-        {
-            fmpq_set(d, l);
-            if (fmpq_cmp_si(d, 1) < 0)
-                fmpq_one(d);
-        }
-        fmpq_div_2exp(d, d, 2);
-        fmpq_add(l, l, d);
-        fmpq_mul_2exp(d, d, 1);
-        fmpq_add(u, l, d);
-        fmpq_simplest_between(F->witness + i, l, u);
-        fmpq_clear(l); fmpq_clear(u); fmpq_clear(d);
+        atlas_gap_witness(F->witness + i, l, i < F->npt ? u : NULL);
+        fmpq_clear(l); fmpq_clear(u);
         char w2[200];
         segment_count(F->count + i, F->klo + i, F->khi + i, A, F->witness + i, F->m, F->kval, w2, sizeof w2);
         F->ncell_decided += F->count[i].status == ATLAS_OK;
