@@ -8,6 +8,7 @@
 # Usage: cli_mpi.sh FOILX SOURCE_DIR
 set -u
 foilx=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+. "$2/tests/cli/killrun.sh"   # units, killrun (before the cd: $2 may be relative)
 fail=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -44,26 +45,6 @@ if ! grep -q '^ranks 2' probe.txt; then
     echo "skip: foilx is built without MPI (FOILX_MPI OFF): mpirun runs independent processes"
     exit 0
 fi
-units() { n=$(grep -c "^$2 " "$1" 2> /dev/null); echo "${n:-0}"; }   # grep -c prints 0 and fails on no match
-# killrun FILE TAG MIN OUT CMD...: runs CMD in the background, kills it (kill -9)
-# once FILE has MIN lines starting with TAG (or after 10 s). A loaded machine
-# can let the run finish between the poll and the kill (OUT then exists): it is
-# retried up to twice with a fresh checkpoint, killed at the first line.
-killrun() {
-    _f=$1; _t=$2; _m=$3; _o=$4; shift 4
-    for _try in 1 2 3; do
-        rm -f "$_f" "$_o"
-        "$@" > /dev/null 2>&1 &
-        _p=$!
-        _i=0
-        while [ "$(units "$_f" "$_t")" -lt "$_m" ] && [ $_i -lt 1000 ]; do sleep 0.01; _i=$((_i + 1)); done
-        kill -9 $_p 2> /dev/null
-        wait $_p 2> /dev/null
-        [ -e "$_o" ] || return 0
-        echo "note: run $_try finished before the kill; again" >&2
-        _m=1
-    done
-}
 
 # 1. basins: a small Fig. 6 grid (refinement levels are phases across the ranks).
 B="basins --a 3/2 --init aimed --V 3/2 --x -6:6 --y -6:6 --n 60 --stride 4 --no-progress"

@@ -8,35 +8,16 @@
 # Usage: cli_resume.sh FOILX SOURCE_DIR
 set -u
 foilx=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+. "$2/tests/cli/killrun.sh"   # units, killrun (before the cd: $2 may be relative)
 fail=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp" || exit 1
 check() { _d=$1; shift; if "$@"; then echo "ok: $_d"; else echo "FAIL: $_d" >&2; fail=1; fi; }
 same() { _s=$1; _r=$2; shift 2; for f in "$@"; do cmp -s "$_r.${f##*.}" "$f" || { echo "FAIL: $_s ($f differs from $_r.${f##*.})" >&2; fail=1; return; }; done; echo "ok: $_s"; }
-units() { n=$(grep -c "^$2 " "$1" 2> /dev/null); echo "${n:-0}"; }
 # the complete chunk lines of a checkpoint (a kill may cut the last one)
 whole() { n=$(grep -c '^c [0-9a-f]\{16\} [0-9a-f]\{16\} [0-9]* [0-9a-f]* end$' "$1" 2> /dev/null); echo "${n:-0}"; }
 taken() { sed -n "s/^checkpoint $2: \([0-9]*\) of \([0-9]*\) chunks.*/\1 \2/p" "$1"; }
-# killrun FILE MIN OUT CMD...: CMD in the background, killed (kill -9) once
-# FILE has MIN chunk lines (or after 10 s); retried with a fresh checkpoint if
-# a loaded machine let it finish first (OUT exists), killed at the first line.
-killrun() {
-    _f=$1; _m=$2; _o=$3; shift 3
-    for _try in 1 2 3; do
-        rm -f "$_f" "$_o"
-        "$@" > /dev/null 2>&1 &
-        _p=$!
-        _i=0
-        while [ "$(units "$_f" c)" -lt "$_m" ] && [ $_i -lt 1000 ]; do sleep 0.01; _i=$((_i + 1)); done
-        kill -9 $_p 2> /dev/null
-        wait $_p 2> /dev/null
-        [ -e "$_o" ] || return 0
-        echo "note: run $_try finished before the kill; again" >&2
-        _m=1
-    done
-}
-
 B="basins --n 80 --stride 2 --no-progress"
 S="scatter --E 1,2 --b0 -6:6 --n 240 --no-progress"
 for t in 1 2; do
@@ -48,7 +29,7 @@ for t in 1 2; do
     same "basins, $t thread(s): --resume = without (CSV, grid)" ref r.csv r.bin
     set -- $(taken r.txt ck.runs)
     check "basins, $t thread(s): every chunk computed, one whole line each" [ "${1:-x}" = 0 -a "$(whole ck.runs)" = "${2:-y}" -a "$(wc -l < ck.runs)" = $((${2:-0} + 1)) ]
-    killrun ck.runs 20 k.csv "$foilx" $B --csv k.csv --resume ck.runs
+    killrun ck.runs c 20 k.csv "$foilx" $B --csv k.csv --resume ck.runs
     check "basins, $t thread(s): killed before the end (no CSV)" [ ! -e k.csv ]
     w=$(whole ck.runs)
     "$foilx" $B --csv k.csv --grid k.bin --resume ck.runs > k.txt
@@ -58,7 +39,7 @@ for t in 1 2; do
     check "basins, $t thread(s): the $w whole lines left by the kill all reused ($*)" [ "${1:-x}" = "$w" -a "$w" -gt 0 ]
 
     "$foilx" $S --csv ref.csv > /dev/null
-    killrun cs.runs 3 ks.csv "$foilx" $S --csv ks.csv --resume cs.runs
+    killrun cs.runs c 3 ks.csv "$foilx" $S --csv ks.csv --resume cs.runs
     check "scatter, $t thread(s): killed before the end (no CSV)" [ ! -e ks.csv ]
     w=$(whole cs.runs)
     "$foilx" $S --csv ks.csv --resume cs.runs > ks.txt

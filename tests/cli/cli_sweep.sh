@@ -6,6 +6,7 @@
 # Usage: cli_sweep.sh FOILX SOURCE_DIR
 set -u
 foilx=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+. "$2/tests/cli/killrun.sh"   # units, killrun (before the cd: $2 may be relative)
 fail=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -61,23 +62,7 @@ if [ -s prog.err ]; then
     check "progress lines: units, rate, time left" grep -q '^foilx sweep: .* units, [0-9]* trajectories/s, about [0-9]* s left$' prog.err
     check "progress lines and nothing else" [ "$(grep -vc '^foilx sweep: ' prog.err)" = 0 ]
 fi
-units_done() { n=$(grep -c '^u ' ck.units 2> /dev/null); echo "${n:-0}"; }   # grep -c prints 0 and fails on no match
-# A fast or loaded machine can let the run finish between the poll and the
-# kill (k.csv then exists): retried up to twice with a fresh checkpoint,
-# killed at the first unit (as cli_mpi.sh's killrun).
-min=4
-for try in 1 2 3; do
-    rm -f ck.units k.csv k.json
-    OMP_NUM_THREADS=1 "$foilx" sweep $B --csv k.csv --json k.json --resume ck.units > /dev/null 2>&1 &
-    pid=$!
-    i=0
-    while [ "$(units_done)" -lt $min ] && [ $i -lt 4000 ]; do sleep 0.01; i=$((i + 1)); done
-    kill -9 $pid 2> /dev/null
-    wait $pid 2> /dev/null
-    [ -e k.csv ] || [ -e k.json ] || break
-    echo "note: run $try finished before the kill; again" >&2
-    min=1
-done
+KILLRUN_POLLS=4000 killrun ck.units u 4 "k.csv k.json" env OMP_NUM_THREADS=1 "$foilx" sweep $B --csv k.csv --json k.json --resume ck.units
 check "killed before the end (no output file yet)" [ ! -e k.csv -a ! -e k.json ]
 # A unit line cut in the middle by the kill is dropped on resume.
 printf 'u 3/2 1 12 4' >> ck.units
