@@ -16,6 +16,7 @@
 #include <acb_poly.h>
 #include <flint/fmpz_poly.h>
 #include "poly_atlas.h"
+#include "cont_bif.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -246,6 +247,37 @@ typedef struct
 }
 atlas_irr_fibre_struct;
 
+/* ---- the edge k = 1 at its critical values (cont_atlas_edge.c) ---- */
+
+/* The certified number and types of the equilibria at a = a*, the one real
+   root of the irreducible apoly in aball (a* > 0), for the system S of
+   q1 = q2 (and S's R), counted exactly: every equilibrium lies on y = 0 or
+   x = 0 (bif_claim_axes, proven for all a > 0), the irreducible factors of
+   L(x, a) and G(0, Y, a) are solved in radicals at a* (Calcium qqbar), the
+   disc tests are exact, and the types are the signs of the diagonal Hessian
+   (balls from prec up to 8192 bits; a sign is zero only where proven: a
+   multiple root, or the other carrier vanishing there). Degenerate
+   equilibria are counted in n_degenerate (not in the types) and described in
+   deg. ATLAS_OK: complete and certified; ATLAS_UNDECIDED with the reason
+   (the claim not proven, a factor not solvable by one square root, a type
+   undecided); ATLAS_ERROR: refused input (S not of q1 = q2, apoly reducible,
+   aball not holding exactly one real root, a* <= 0). a* may be rational. */
+int atlas_edge_count(atlas_count_struct *c, char *deg, size_t degn, const bif_system_t S, const fmpz_poly_t apoly,
+                     const arb_t aball, slong prec);
+
+/* one critical value a* of the table of an edge k = +-1 (or 0), counted at the point */
+typedef struct
+{
+    fmpq_t k;
+    fmpz_poly_t poly;          /* irreducible in a */
+    arb_t value;               /* isolating ball (the table's) */
+    atlas_count_struct count;  /* ATLAS_OK: certified */
+    char degenerate[240];
+    int exact;                 /* 1: counted by atlas_edge_count (k = 1) */
+    int core;                  /* 1: counted by the core's enumeration (a* rational); equal when both */
+}
+atlas_edge_point_struct;
+
 typedef struct
 {
     int status;                /* ATLAS_OK: every critical k isolated, every 2-cell counted and certified */
@@ -290,6 +322,9 @@ typedef struct
     slong irr_pts_two_sep_decided;   /* of those decided: two kinds that change counts (on different equilibria) */
     slong irr_count_cells[16], irr_count_pts[16];
     slong irr_max_count;
+    /* the critical values of the tables of k = 0, 1, -1, counted at the point */
+    slong nedge_pts;
+    atlas_edge_point_struct *edge_pts;
     double seconds_irr;
     double seconds_cells1;
     double seconds;

@@ -71,11 +71,16 @@ static int cmp_kroot(const void *x, const void *y)
    one-parameter table: its open a-intervals, and its critical values where
    they are rational (the point is its own witness: the core's enumeration
    there), the irrational ones undecided */
-static void table_cells(slong *dec, slong *und, const fmpq_t kc)
+/* The cells of the one-parameter table at k = kc (0 or +-1) and its critical
+   values as points: a rational one by the core's enumeration there, on k = 1
+   every one exactly on the axes (atlas_edge_count); both when both apply,
+   certified only when they agree. The points are kept in C->edge_pts. */
+static void table_cells(atlas_cad_struct *C, slong *dec, slong *und, const fmpq_t kc)
 {
     foilx_params_t p;
     bif_opts_t o;
     bif_table_t T;
+    bif_system_t S;
     *dec = *und = 0;
     foilx_params_init(p);
     fmpq_one(p->q1);
@@ -83,6 +88,9 @@ static void table_cells(slong *dec, slong *und, const fmpq_t kc)
     bif_opts_init(o);
     bif_table_init(T);
     int ok = bif_table_compute(T, p, o) == BIF_OK;
+    int edge1 = fmpq_is_one(kc);
+    if (edge1)
+        bif_system_init(S, p);
     for (slong i = 0; i < T->ncell; i++)
     {
         if (ok && T->cell[i].count.status == BIF_OK)
@@ -90,25 +98,79 @@ static void table_cells(slong *dec, slong *und, const fmpq_t kc)
         else
             (*und)++;
     }
+    C->edge_pts = flint_realloc(C->edge_pts, (C->nedge_pts + FLINT_MAX(1, T->ncrit)) * sizeof(atlas_edge_point_struct));
     for (slong i = 0; i < T->ncrit; i++)
     {
-        atlas_count_struct c;
-        fmpq_t a;
-        fmpq_init(a);
-        int r = ok && fmpz_poly_degree(T->crit[i].poly) == 1;
-        if (r)
+        atlas_edge_point_struct *e = C->edge_pts + C->nedge_pts++;
+        memset(e, 0, sizeof *e);
+        fmpq_init(e->k);
+        fmpq_set(e->k, kc);
+        fmpz_poly_init(e->poly);
+        fmpz_poly_set(e->poly, T->crit[i].poly);
+        arb_init(e->value);
+        arb_set(e->value, T->crit[i].value);
+        e->count.status = ATLAS_UNDECIDED;
+        snprintf(e->count.reason, sizeof e->count.reason, ok ? "an irrational critical value off k = 1: not counted at the point"
+                                                              : "the table is not certified");
+        if (!ok)
         {
-            fmpz_neg(fmpq_numref(a), T->crit[i].poly->coeffs);
-            fmpz_set(fmpq_denref(a), T->crit[i].poly->coeffs + 1);
-            fmpq_canonicalise(a);
-            r = fmpq_sgn(a) > 0 && atlas_core_count(&c, a, kc) == ATLAS_OK;
+            (*und)++;
+            continue;
         }
-        if (r)
+        atlas_count_struct cx, cc;
+        char deg[240] = "";
+        if (edge1)
+        {
+            e->exact = 1;
+            atlas_edge_count(&cx, deg, sizeof deg, S, e->poly, e->value, 128);
+        }
+        if (fmpz_poly_degree(e->poly) == 1)
+        {
+            fmpq_t a;
+            fmpq_init(a);
+            fmpz_neg(fmpq_numref(a), e->poly->coeffs);
+            fmpz_set(fmpq_denref(a), e->poly->coeffs + 1);
+            fmpq_canonicalise(a);
+            e->core = 1;
+            if (fmpq_sgn(a) <= 0 || atlas_core_count(&cc, a, kc) != ATLAS_OK)
+            {
+                cc.status = ATLAS_UNDECIDED;
+                if (fmpq_sgn(a) <= 0)
+                    snprintf(cc.reason, sizeof cc.reason, "a* <= 0");
+            }
+            fmpq_clear(a);
+        }
+        if (e->exact && e->core && cx.status == ATLAS_OK && cc.status == ATLAS_OK)
+        {
+            /* two proofs: they must agree in count and types */
+            int same = cx.n_axis == cc.n_axis && cx.n_off == cc.n_off && cx.n_saddle == cc.n_saddle
+                       && cx.n_max == cc.n_max && cx.n_min == cc.n_min && cx.n_degenerate == cc.n_degenerate;
+            e->count = cx;
+            snprintf(e->degenerate, sizeof e->degenerate, "%s", deg);
+            if (!same)
+            {
+                e->count.status = ATLAS_UNDECIDED;
+                snprintf(e->count.reason, sizeof e->count.reason, "the exact count on the axes and the core's enumeration "
+                                                                  "at the point do not agree");
+            }
+            else
+                snprintf(e->count.reason, sizeof e->count.reason, "counted exactly on the axes and by the core's enumeration "
+                                                                  "at the point, equal");
+        }
+        else if (e->exact && (cx.status == ATLAS_OK || !e->core))
+        {
+            e->count = cx;
+            snprintf(e->degenerate, sizeof e->degenerate, "%s", deg);
+        }
+        else if (e->core)
+            e->count = cc;
+        if (e->count.status == ATLAS_OK)
             (*dec)++;
         else
             (*und)++;
-        fmpq_clear(a);
     }
+    if (edge1)
+        bif_system_clear(S);
     bif_table_clear(T);
     bif_opts_clear(o);
     foilx_params_clear(p);
@@ -160,7 +222,7 @@ static void cad_cells1(atlas_cad_t C, const atlas_t A)
         if (fmpq_is_zero(kc))
         {
             slong dec, und;
-            table_cells(&dec, &und, kc);
+            table_cells(C, &dec, &und, kc);
             C->nfib_crit_decided += und == 0;
             C->ncells_crit_decided += dec;
             C->ncells_crit_undecided += und;
@@ -189,7 +251,7 @@ static void cad_cells1(atlas_cad_t C, const atlas_t A)
         fmpq_init(ke);
         fmpq_set_si(ke, e, 1);
         slong dec, und;
-        table_cells(&dec, &und, ke);
+        table_cells(C, &dec, &und, ke);
         C->ncells_edge_decided += dec;
         C->ncells_edge_undecided += und;
         fmpq_clear(ke);
@@ -520,6 +582,13 @@ void atlas_cad_clear(atlas_cad_t C)
         flint_free(C->fac_cf[m]);
         fmpz_poly_clear(C->fac_disc + m);
     }
+    for (slong i = 0; i < C->nedge_pts; i++)
+    {
+        fmpq_clear(C->edge_pts[i].k);
+        fmpz_poly_clear(C->edge_pts[i].poly);
+        arb_clear(C->edge_pts[i].value);
+    }
+    flint_free(C->edge_pts);
     for (slong m = 0; m < C->nfac * C->nfac; m++)
         fmpz_poly_clear(C->fac_res + m);
     flint_free(C->fac_cf);

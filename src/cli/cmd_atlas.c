@@ -312,6 +312,45 @@ static void irr_json(FILE *fp, const atlas_irr_fibre_struct *F, int comma)
     fprintf(fp, "]}%s\n", comma ? "," : "");
 }
 
+/* the critical values of the tables of k = 0, 1, -1 counted at the point */
+static void edge_points(FILE *fp, const atlas_cad_struct *C, int json)
+{
+    for (slong i = 0; i < C->nedge_pts; i++)
+    {
+        const atlas_edge_point_struct *e = C->edge_pts + i;
+        const atlas_count_struct *c = &e->count;
+        char *m = foilx_arb_mid_str(e->value, 15), *pl = fmpz_poly_get_str_pretty(e->poly, "a");
+        char *ks = fmpq_get_str(NULL, 10, e->k);
+        const char *how = e->exact && e->core ? "exact on the axes and the core at the point"
+                          : e->exact          ? "exact on the axes"
+                                              : "the core at the point";
+        if (json)
+        {
+            fprintf(fp, "%s{\"k\": \"%s\", \"a_approx\": \"%s\", \"polynomial\": \"%s\", \"method\": \"%s\", "
+                        "\"certified\": %s, \"count\": %ld, \"on_axis\": %ld, \"saddle\": %ld, \"maximum\": %ld, "
+                        "\"minimum\": %ld, \"degenerate\": %ld, \"type_undecided\": %ld, \"degenerate_type\": ",
+                    i ? ",\n        " : "", ks, m, pl, how, c->status == ATLAS_OK ? "true" : "false",
+                    (long) (c->n_axis + c->n_off), (long) c->n_axis, (long) c->n_saddle, (long) c->n_max, (long) c->n_min,
+                    (long) c->n_degenerate, (long) c->n_type_undecided);
+            foilx_json_string(fp, e->degenerate);
+            fprintf(fp, ", \"reason\": ");
+            foilx_json_string(fp, c->reason);
+            fprintf(fp, "}");
+        }
+        else
+        {
+            char t[256];
+            if (c->status == ATLAS_OK)
+                count_text(t, sizeof t, c);
+            else
+                snprintf(t, sizeof t, "undecided: %.200s", c->reason);
+            fprintf(fp, "    k = %s, a = %s (root of %s; %s): %s%s%s\n", ks, m, pl, how, t,
+                    e->degenerate[0] ? "; degenerate: " : "", e->degenerate);
+        }
+        flint_free(m); flint_free(pl); flint_free(ks);
+    }
+}
+
 static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct **S, slong *ns, int json)
 {
     const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
@@ -547,6 +586,9 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
         fprintf(fp, "      ]},\n");
         fprintf(fp, "    \"edges\": {\"cells_certified\": %ld, \"cells_undecided\": %ld},\n", (long) C->ncells_edge_decided,
                 (long) C->ncells_edge_undecided);
+        fprintf(fp, "    \"table_points\": [");
+        edge_points(fp, C, 1);
+        fprintf(fp, "],\n");
         fprintf(fp, "    \"all_cells\": {\"certified\": %ld, \"undecided\": %ld},\n", tot_dec, tot_und);
         fprintf(fp, "    \"seconds\": %.2f, \"seconds_one_cells\": %.2f}\n}\n", C->seconds, C->seconds_cells1);
     }
@@ -577,9 +619,11 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
                 (long) C->nirr, (long) C->nirr_isolated, (long) C->irr_cells_decided, (long) C->irr_cells_undecided, countsi,
                 (long) C->irr_pts_decided, (long) C->irr_pts_undecided, countsp, (long) C->irr_max_count, C->seconds_irr,
                 (long) C->irr_pts_two_decided, (long) C->irr_pts_two_sep_decided, (long) C->irr_pts_two_undecided);
-        fprintf(fp, "  the edges k = 1 and k = -1 (one-parameter tables; rational critical values by the core's enumeration "
-                    "at the point): %ld cells and points certified, %ld undecided (irrational critical values)\n",
-                (long) C->ncells_edge_decided, (long) C->ncells_edge_undecided);
+        fprintf(fp, "  the edges k = 1 and k = -1 (one-parameter tables; their critical values counted at the point: on k = 1 "
+                    "exactly on the axes, the rational ones also by the core's enumeration): %ld cells and points certified, "
+                    "%ld undecided\n", (long) C->ncells_edge_decided, (long) C->ncells_edge_undecided);
+        fprintf(fp, "  the critical values of the tables of k = 0, 1, -1 (points of the decomposition):\n");
+        edge_points(fp, C, 0);
         fprintf(fp, "  all cells of the decomposition of the strip (2-cells, 1-cells, points; the edges included): %ld certified, "
                     "%ld undecided\n", tot_dec, tot_und);
     }
