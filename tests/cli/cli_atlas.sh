@@ -51,6 +51,32 @@ PY
         [ "$m" = "$n" ] || { echo "FAIL: irrational fibre cell a=$a k'=$k: atlas $n, core $m"; fail=1; }
     done <"$T/irr"
 fi
+# the critical values of the edge tables, counted at the point: on k = 1 all 9 (7 irrational) exactly,
+# the neighbouring cells of the table of q1 = q2 on both sides within one fold / pitchfork of them
+if command -v python3 >/dev/null; then
+    "$F" bifurcation --q1 1 --q2 1 --format json >"$T/b11" || { echo "FAIL: bifurcation q1 = q2"; fail=1; }
+    python3 - "$T/j" "$T/b11" <<'PY' || { echo "FAIL: table_points JSON"; fail=1; }
+import json, sys
+d = json.load(open(sys.argv[1]))["decomposition"]
+P = [p for p in d["table_points"] if p["k"] == "1"]
+assert len(P) == 9 and all(p["certified"] for p in P), P
+assert sum(p["polynomial"].count("a^") > 0 for p in P) == 7
+assert d["edges"]["cells_undecided"] == 0
+assert sum(p["degenerate"] for p in P) == 3
+C = json.load(open(sys.argv[2]))["cells"]
+assert len(C) == len(P) + 1
+P.sort(key=lambda p: float(p["a_approx"]))
+for i, p in enumerate(P):
+    assert p["saddle"] + p["maximum"] + p["minimum"] + p["degenerate"] == p["count"]
+    assert p["degenerate"] == 0 or p["degenerate_type"]
+    lo, hi = sorted((C[i]["count"], C[i + 1]["count"]))
+    assert lo <= p["count"] <= hi, (p, C[i], C[i + 1])
+    # nondegenerate equilibria persist to both sides
+    assert p["count"] - p["degenerate"] <= lo, (p, lo)
+PY
+fi
+grep -q '^    k = 1, a = 1.41421356237310 (root of a^2-2; exact on the axes): 3 equilibria (1 on y = 0, 2 off it; 1 saddle, 0 maximum, 0 minimum, 2 degenerate, 0 type undecided) certified; degenerate: 2 on x = 0' "$T/s" \
+    || { echo "FAIL: k = 1, a = sqrt 2 point"; grep '^    k = 1' "$T/s"; fail=1; }
 # queries: the located count equals foilx equilibria at the point (q1 = 1, q2 = k, R = 1)
 cat >"$T/q" <<'Q'
 # a k
