@@ -160,11 +160,20 @@ static int answer(FILE *fp, const char *as, const char *ks, const fmpq_t a, slic
             }
             if (on && fmpz_poly_degree(T->crit[i].poly) == 1)
             {
-                /* a rational critical value: a point cell, its own witness */
+                /* a rational critical value: a point cell, its own witness (counted as in the summary when
+                   the decomposition has it: on k = 1 also exactly on the axes) */
                 atlas_count_struct pc;
-                atlas_core_count(&pc, a, s->k);
-                snprintf(cell, sizeof cell, "the critical value c%ld of the table at k = %s (a point cell, its own witness: "
-                         "the core's enumeration there)", (long) i + 1, ks);
+                const atlas_edge_point_struct *ep = NULL;
+                for (slong j = 0; j < C->nedge_pts && ep == NULL; j++)
+                    if (fmpq_equal(C->edge_pts[j].k, s->k) && fmpz_poly_equal(C->edge_pts[j].poly, T->crit[i].poly))
+                        ep = C->edge_pts + j;
+                if (ep != NULL)
+                    pc = ep->count;
+                else
+                    atlas_core_count(&pc, a, s->k);
+                snprintf(cell, sizeof cell, "the critical value c%ld of the table at k = %s (a point cell, its own witness: %s)",
+                         (long) i + 1, ks, ep != NULL && ep->exact ? "exactly on the axes and the core's enumeration there"
+                                                                   : "the core's enumeration there");
                 if (pc.status == ATLAS_OK)
                     count_text(cnt, sizeof cnt, &pc);
                 else
