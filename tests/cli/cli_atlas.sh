@@ -63,6 +63,20 @@ assert len(P) == 9 and all(p["certified"] for p in P), P
 assert sum(p["polynomial"].count("a^") > 0 for p in P) == 7
 assert d["edges"]["cells_undecided"] == 0
 assert sum(p["degenerate"] for p in P) == 3
+# where each count occurs on the open 2-cells (the README's global facts): 0 and 3 for every k,
+# 5 exactly for 0 < k < 1, 1 and 2 on either side of one critical k ~ -0.2521
+K = [float(c["value"]) for c in d["critical_k"]]
+occ = {}
+for i, iv in enumerate(d["intervals"]):
+    for c in iv["cells"]:
+        occ.setdefault(c["count"], set()).add(i)
+assert sorted(occ) == [0, 1, 2, 3, 5], sorted(occ)
+every = set(range(len(K) + 1))
+assert occ[0] == every and occ[3] == every
+z = K.index(0.0)
+assert occ[5] == set(range(z + 1, len(K) + 1))
+s = min(occ[1])
+assert occ[1] == set(range(s, len(K) + 1)) and occ[2] == set(range(0, s)) and abs(K[s - 1] + 0.2521232) < 1e-6
 C = json.load(open(sys.argv[2]))["cells"]
 assert len(C) == len(P) + 1
 P.sort(key=lambda p: float(p["a_approx"]))
