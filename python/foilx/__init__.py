@@ -36,7 +36,7 @@ import numpy as np
 from . import _foilx
 
 __all__ = [
-    "Ball", "Params", "Equilibrium", "Excluded", "Equilibria", "CriticalValue", "Cell",
+    "Ball", "Params", "Equilibrium", "Excluded", "Equilibria", "AtValue", "CriticalValue", "Cell",
     "BifurcationTable", "Trajectory", "Basins", "CertifiedBasins", "Scatter",
     "equilibria", "bifurcation", "trajectory", "basins", "basins_certify", "scatter", "steppers",
     "LABELS", "Cancelled", "__version__",
@@ -137,6 +137,26 @@ class Equilibria:
 
 
 @dataclasses.dataclass(frozen=True)
+class AtValue:
+    """The equilibria at a critical value itself: certified for q1 = q2 (counted
+    exactly on the axes) and at rational values where no equilibrium is
+    degenerate; degenerate ones are in count and degenerate, not in the types."""
+    status: str                          # "certified" or "undecided"
+    count: int
+    on_axis: int
+    off_axis: int
+    saddle: int
+    maximum: int
+    minimum: int
+    degenerate: int
+    text: str                            # the degenerate equilibria in words, or why not counted
+
+    @property
+    def certified(self) -> bool:
+        return self.status == "certified"
+
+
+@dataclasses.dataclass(frozen=True)
 class CriticalValue:
     polynomial: str                      # irreducible, in a, e.g. "a^2-2"
     coefficients: Tuple[int, ...]        # of the polynomial, constant term first
@@ -144,6 +164,7 @@ class CriticalValue:
     interval: Tuple[Fraction, Fraction]  # isolating interval, exact
     closed_form: str                     # e.g. "Sqrt(2)" (Calcium), or ""
     origin: str                          # which critical polynomials vanish there
+    at_value: AtValue                    # the equilibria at the value itself
 
 
 @dataclasses.dataclass(frozen=True)
@@ -338,9 +359,10 @@ def bifurcation(q1=None, q2=None, R=None, *, a_range=(0, 5), prec: int = 128,
                            _exact_text("a_range high end", hi), int(prec), int(digits))
     p, status, reason, lo_s, hi_s, npolys, seconds, crit, cells, claim_checked, claim_proven, claim_text = r
     cv = []
-    for poly, coeffs, value, ilo, ihi, closed, origin in crit:
+    for poly, coeffs, value, ilo, ihi, closed, origin, at in crit:
         c = tuple(int(w) for w in coeffs.split()[1:])
-        cv.append(CriticalValue(poly, c, _ball(value), (Fraction(ilo), Fraction(ihi)), closed, origin))
+        av = AtValue("certified" if at[0] == 0 else "undecided", *at[1:])
+        cv.append(CriticalValue(poly, c, _ball(value), (Fraction(ilo), Fraction(ihi)), closed, origin, av))
     lo_f, hi_f = Fraction(lo_s), Fraction(hi_s)
     cl = []
     for i, (wit, st, n_axis, n_off, n_off_x0, n_s, n_max, n_min, n_und, n_core, own, core, why) in enumerate(cells):

@@ -161,9 +161,12 @@ static PyObject *py_bifurcation(PyObject *self, PyObject *args)
         return fail(st, msg);
     }
     pp = params_tuple(p);
-    BUILD_LIST(crit, T.ncrit, Py_BuildValue("(ssNssss)", T.crit[i].polynomial, T.crit[i].coefficients,
+    BUILD_LIST(crit, T.ncrit, Py_BuildValue("(ssNssss(illllllls))", T.crit[i].polynomial, T.crit[i].coefficients,
                                             ball(&T.crit[i].value), T.crit[i].lo, T.crit[i].hi,
-                                            T.crit[i].closed, T.crit[i].origin));
+                                            T.crit[i].closed, T.crit[i].origin, T.crit[i].at_status,
+                                            T.crit[i].at_n_axis + T.crit[i].at_n_off, T.crit[i].at_n_axis,
+                                            T.crit[i].at_n_off, T.crit[i].at_n_saddle, T.crit[i].at_n_max,
+                                            T.crit[i].at_n_min, T.crit[i].at_n_degenerate, T.crit[i].at_text));
     BUILD_LIST(cells, T.ncell, Py_BuildValue("(siiiiiiiilOOs)", T.cell[i].witness, T.cell[i].status,
                                              (int) T.cell[i].n_axis, (int) T.cell[i].n_off,
                                              (int) T.cell[i].n_off_x0, (int) T.cell[i].n_saddle,

@@ -263,6 +263,14 @@ int pyfx_bifurcation_compute(pyfx_bifurcation *res, const pyfx_params *P, const 
         r->hi = q_str(c->hi);
         r->closed = dup_str(c->closed_form);
         r->origin = dup_str(c->origin);
+        r->at_status = c->at_status == FOILX_OK ? 0 : 1;
+        r->at_n_axis = c->at_n_axis;
+        r->at_n_off = c->at_n_off;
+        r->at_n_saddle = c->at_n_saddle;
+        r->at_n_max = c->at_n_max;
+        r->at_n_min = c->at_n_min;
+        r->at_n_degenerate = c->at_n_degenerate;
+        r->at_text = dup_str(c->at_text);
     }
     for (slong i = 0; i < T->ncell; i++)
     {
@@ -292,7 +300,7 @@ void pyfx_bifurcation_clear(pyfx_bifurcation *res)
     {
         pyfx_critical *r = res->crit + i;
         free(r->polynomial); free(r->coefficients); ball_clear(&r->value);
-        free(r->lo); free(r->hi); free(r->closed); free(r->origin);
+        free(r->lo); free(r->hi); free(r->closed); free(r->origin); free(r->at_text);
     }
     for (long i = 0; res->cell && i < res->ncell; i++)
     {

@@ -73,6 +73,9 @@ typedef struct
     pyfx_ball value;
     char *lo, *hi;              /* isolating interval, exact */
     char *closed, *origin;
+    int at_status;              /* 0: the count at the value itself certified, 1: not */
+    long at_n_axis, at_n_off, at_n_saddle, at_n_max, at_n_min, at_n_degenerate;
+    char *at_text;
 }
 pyfx_critical;
 

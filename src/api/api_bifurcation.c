@@ -6,6 +6,7 @@
 #include <foilx/foilx_bifurcation.h>
 #include "params.h"
 #include "cont_bif.h"
+#include "cont_atlas.h"
 #include "api_internal.h"
 
 static char *dup_text(const char *s)
@@ -45,6 +46,7 @@ static void table_empty(foilx_bifurcation_t T)
         fmpq_clear(T->crit[i].hi);
         free_text(T->crit[i].closed_form);
         free_text(T->crit[i].origin);
+        free_text(T->crit[i].at_text);
     }
     for (slong i = 0; i < T->ncell; i++)
     {
@@ -104,6 +106,67 @@ static foilx_status refuse(foilx_bifurcation_t T, foilx_status st, const char *w
         T->status = FOILX_ENOMEM;
     }
     return T->status;
+}
+
+/* the count at the critical value c itself (see foilx_critical_value_struct) */
+static int count_at_value(foilx_critical_value_struct *c, const bif_system_t S, int edge, const foilx_params *p)
+{
+    atlas_count_struct e;
+    bif_count_struct b;
+    char deg[240] = "", why[240] = "";
+    int have_e = 0, have_b = 0;
+    if (edge)
+        have_e = atlas_edge_count(&e, deg, sizeof deg, S, c->poly, c->value, 128) == ATLAS_OK;
+    if (fmpz_poly_degree(c->poly) == 1)
+    {
+        fmpq_t a;
+        fmpq_init(a);
+        fmpz_neg(fmpq_numref(a), c->poly->coeffs);
+        fmpz_set(fmpq_denref(a), c->poly->coeffs + 1);
+        fmpq_canonicalise(a);
+        have_b = S->ok && fmpq_sgn(a) > 0 && bif_count_at(&b, S, a, p) == BIF_OK;
+        fmpq_clear(a);
+    }
+    c->at_status = FOILX_UNDECIDED;
+    if (have_e && have_b
+        && (e.n_axis != b.n_axis || e.n_off != b.n_off || e.n_saddle != b.n_saddle || e.n_max != b.n_max
+            || e.n_min != b.n_min || e.n_degenerate != 0))
+        snprintf(why, sizeof why, "not counted: the exact count on the axes and the enumerations at the point differ");
+    else if (have_e)
+    {
+        c->at_status = FOILX_OK;
+        c->at_n_axis = e.n_axis;
+        c->at_n_off = e.n_off;
+        c->at_n_saddle = e.n_saddle;
+        c->at_n_max = e.n_max;
+        c->at_n_min = e.n_min;
+        c->at_n_degenerate = e.n_degenerate;
+        snprintf(why, sizeof why, "%s", deg);
+    }
+    else if (have_b)
+    {
+        c->at_status = FOILX_OK;
+        c->at_n_axis = b.n_axis;
+        c->at_n_off = b.n_off;
+        c->at_n_saddle = b.n_saddle;
+        c->at_n_max = b.n_max;
+        c->at_n_min = b.n_min;
+    }
+    else if (edge)
+        snprintf(why, sizeof why, "not counted: %.200s", e.reason);
+    else if (fmpz_poly_degree(c->poly) == 1)
+        snprintf(why, sizeof why, "not counted: the enumerations at the point did not certify (a degenerate equilibrium)");
+    else
+        snprintf(why, sizeof why, "not counted: at an irrational value only for q1 = q2 (foilx atlas counts the points "
+                                  "of the strip)");
+    c->at_n = c->at_n_axis + c->at_n_off;
+    c->at_text = dup_text(why);
+    if (c->at_text == NULL)
+    {
+        c->at_text = api_empty;
+        return 0;
+    }
+    return 1;
 }
 
 foilx_status foilx_bifurcation_compute(foilx_bifurcation_t T, const foilx_params *p,
@@ -176,6 +239,20 @@ foilx_status foilx_bifurcation_compute(foilx_bifurcation_t T, const foilx_params
         }
     }
     T->ncrit = R->ncrit;
+    /* the counts at the values themselves (S derived again: the table does not keep its system) */
+    if (R->ncrit > 0 && R->status != BIF_ERROR)
+    {
+        bif_system_t S;
+        bif_system_init(S, p);
+        int edge = S->ok && fmpq_equal(p->q1, p->q2);
+        for (slong i = 0; i < R->ncrit; i++)
+            if (!count_at_value(T->crit + i, S, edge, p))
+                nomem = 1;
+        bif_system_clear(S);
+    }
+    else
+        for (slong i = 0; i < R->ncrit; i++)
+            T->crit[i].at_text = api_empty;
     for (slong i = 0; i < R->ncell; i++)
     {
         foilx_cell_struct *c = T->cell + i;

@@ -80,6 +80,22 @@ static void cell_bounds(char *l, char *u, size_t n, const foilx_bifurcation_t T,
         snprintf(u, n, "c%ld", (long) i + 1);
 }
 
+/* the equilibria at a critical value itself, when counted */
+static void at_value_text(char *buf, size_t n, const foilx_critical_value_struct *c)
+{
+    if (c->at_status != FOILX_OK)
+    {
+        snprintf(buf, n, "%s", c->at_text);
+        return;
+    }
+    char d[48] = "";
+    if (c->at_n_degenerate > 0)
+        snprintf(d, sizeof d, ", %ld degenerate", (long) c->at_n_degenerate);
+    snprintf(buf, n, "%ld %s (%ld on y = 0, %ld off it): %ld saddle, %ld maximum, %ld minimum%s (certified)%s%s",
+             (long) c->at_n, eq_word((long) c->at_n), (long) c->at_n_axis, (long) c->at_n_off, (long) c->at_n_saddle,
+             (long) c->at_n_max, (long) c->at_n_min, d, c->at_text[0] ? "; degenerate: " : "", c->at_text);
+}
+
 void bif_write(FILE *fp, const foilx_bifurcation_t T, const char *q1, const char *q2, const char *R,
                const char *format, int all)
 {
@@ -121,9 +137,16 @@ void bif_write(FILE *fp, const foilx_bifurcation_t T, const char *q1, const char
             fprintf(fp, ", \"event\": ");
             cli_json_string(fp, ev);
             fprintf(fp, ", \"changes\": %s", T->ncell == T->ncrit + 1 && T->crit[i].changes ? "true" : "false");
-            fprintf(fp, ", \"count_left\": %ld, \"count_right\": %ld}%s\n",
+            fprintf(fp, ", \"count_left\": %ld, \"count_right\": %ld",
                     (long) (T->cell[i].n_axis + T->cell[i].n_off),
-                    (long) (T->cell[i + 1].n_axis + T->cell[i + 1].n_off), i + 1 < T->ncrit ? "," : "");
+                    (long) (T->cell[i + 1].n_axis + T->cell[i + 1].n_off));
+            fprintf(fp, ",\n     \"at_value\": {\"status\": \"%s\", \"count\": %ld, \"on_axis\": %ld, \"off_axis\": %ld, "
+                        "\"saddle\": %ld, \"maximum\": %ld, \"minimum\": %ld, \"degenerate\": %ld, \"text\": ",
+                    c->at_status == FOILX_OK ? "certified" : "undecided", (long) c->at_n, (long) c->at_n_axis,
+                    (long) c->at_n_off, (long) c->at_n_saddle, (long) c->at_n_max, (long) c->at_n_min,
+                    (long) c->at_n_degenerate);
+            cli_json_string(fp, c->at_text);
+            fprintf(fp, "}}%s\n", i + 1 < T->ncrit ? "," : "");
             flint_free(pol); free(m); flint_free(ql); flint_free(qh);
         }
         fprintf(fp, "  ],\n  \"cells\": [\n");
@@ -213,13 +236,26 @@ void bif_write(FILE *fp, const foilx_bifurcation_t T, const char *q1, const char
         event_text(ev, sizeof ev, &T->cell[i], &T->cell[i + 1]);
         fprintf(fp, "      as a increases through it: %ld -> %ld %s, %s\n      polynomials vanishing there: %s\n",
                 nl, nr, eq_word(nr), ev, c->origin);
+        if (c->at_status == FOILX_OK)
+        {
+            char at[512];
+            at_value_text(at, sizeof at, c);
+            fprintf(fp, "      at the value itself: %s\n", at);
+        }
         flint_free(pol); free(m);
     }
     if (all || !full)
         fprintf(fp, "cells (count certified at the rational witness; constant on the open cell):\n");
     else
+    {
+        int all_at = 1;
+        for (slong i = 0; i < T->ncrit; i++)
+            all_at &= T->crit[i].at_status == FOILX_OK;
         fprintf(fp, "cells between them (count certified at the rational witness; constant on the open cells between "
-                    "the critical values; at a potential value itself it is not claimed):\n");
+                    "the critical values; %s):\n", all_at ? "at each critical value itself: its line above, --all for the "
+                                                          "potential ones"
+                                                        : "at a potential value itself it is not claimed");
+    }
     for (slong i = 0; full && i < T->ncell; )
     {
         /* the run of cells i..j joined by potential values only */

@@ -93,6 +93,16 @@ int main(void)
         TEST_CHECK(T->crit[i].changes == differ, "value %ld: changes %d, counts differ %d", (long) i,
                    T->crit[i].changes, differ);
         TEST_CHECK(fmpq_cmp(T->crit[i].hi, T->root_bound) <= 0, "value %ld beyond the root bound", (long) i);
+        /* q1 = q2: the count at the value itself, between its neighbours; the nondegenerate
+           equilibria there persist on both sides */
+        const foilx_critical_value_struct *c = T->crit + i;
+        slong lo = FLINT_MIN(l->n, u->n), hi = FLINT_MAX(l->n, u->n);
+        TEST_CHECK(c->at_status == FOILX_OK && c->at_n == c->at_n_axis + c->at_n_off
+                   && c->at_n == c->at_n_saddle + c->at_n_max + c->at_n_min + c->at_n_degenerate
+                   && lo <= c->at_n && c->at_n <= hi && c->at_n - c->at_n_degenerate <= lo
+                   && (c->at_n_degenerate > 0) == (c->at_text[0] != '\0'),
+                   "value %ld: at it %ld (%ld degenerate: %s), neighbours %ld | %ld", (long) i, (long) c->at_n,
+                   (long) c->at_n_degenerate, c->at_text, (long) l->n, (long) u->n);
     }
     arb_clear(s2); arb_clear(y); arb_clear(half); arb_poly_clear(P);
 

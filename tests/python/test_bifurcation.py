@@ -25,6 +25,10 @@ def compare(args, kw):
         f = lambda x: sum(k * x ** i for i, k in enumerate(c.coefficients))
         lo, hi = c.interval
         check(f(lo) * f(hi) <= 0, f"{tag}: {c.polynomial} has no sign change on its interval")
+        a, b = c.at_value, d["at_value"]
+        check((a.status, a.count, a.on_axis, a.off_axis, a.saddle, a.maximum, a.minimum, a.degenerate, a.text)
+              == (b["status"], b["count"], b["on_axis"], b["off_axis"], b["saddle"], b["maximum"], b["minimum"],
+                  b["degenerate"], b["text"]), f"{tag}: at the value {c.polynomial}: {a} vs {b}")
     for cell, d in zip(t.cells, j["cells"]):
         check((str(cell.witness), cell.status, cell.count, cell.on_axis, cell.off_axis, cell.saddle, cell.maximum,
                cell.minimum) == (d["witness"], d["status"], d["count"], d["on_axis"], d["off_axis"], d["saddle"],
@@ -58,6 +62,16 @@ if s2 and s12:
         # and the certified enumeration at the witness agrees
         e = foilx.equilibria(a=w, q1=1, q2=1)
         check(e.count == cell.count and e.status == "certified", f"q1 = q2: equilibria at a = {w}: {e.count}")
+    # at the values themselves (Sec. 2.1 closed forms): at sqrt 2 the origin and the fold pair (0, +-1);
+    # at sqrt(1 + sqrt 2) the pitchfork centre at the origin and the saddles (0, +-sqrt 2)
+    av = s2.at_value
+    check((av.certified, av.count, av.on_axis, av.off_axis, av.saddle, av.degenerate) == (True, 3, 1, 2, 1, 2),
+          f"q1 = q2 at a = sqrt 2: {av}")
+    av = s12.at_value
+    check((av.certified, av.count, av.on_axis, av.off_axis, av.saddle, av.maximum, av.degenerate)
+          == (True, 3, 1, 2, 2, 0, 1), f"q1 = q2 at a = sqrt(1 + sqrt 2): {av}")
+    check(all(c.at_value.certified and c.at_value.count == c.at_value.saddle + c.at_value.maximum
+              + c.at_value.minimum + c.at_value.degenerate for c in t.critical_values), "q1 = q2: every value counted")
     # the cell bounds are the critical values in order
     check(all(t.cells[i].upper is t.critical_values[i] for i in range(len(t.critical_values))), "cell bounds")
 check(t.a_range == (0, 5), f"default a range {t.a_range}")

@@ -33,6 +33,16 @@ typedef struct
     char *origin;          /* which critical polynomials vanish there, in words */
     int changes;           /* 1: the count or the types differ across it (or a count next to
                               it is not certified); 0: a potential value only */
+    /* the equilibria at the value itself: for q1 = q2 counted exactly on the axes (every
+       equilibrium lies on one, proven; roots in radicals; notes/atlas.md, "The edge k = 1"),
+       for a rational value also by the two enumerations of the cells there (certified only
+       where no equilibrium is degenerate); both must agree. at_status FOILX_OK: certified,
+       degenerate equilibria counted in at_n and at_n_degenerate, not in the types;
+       FOILX_UNDECIDED: not counted (always for an irrational value when q1 != q2) */
+    foilx_status at_status;
+    slong at_n, at_n_axis, at_n_off;
+    slong at_n_saddle, at_n_max, at_n_min, at_n_degenerate;
+    char *at_text;         /* the degenerate equilibria in words, or why not counted; "" when none */
 }
 foilx_critical_value_struct;
 
