@@ -265,6 +265,17 @@ atlas_irr_fibre_struct;
 int atlas_edge_count(atlas_count_struct *c, char *deg, size_t degn, const bif_system_t S, const fmpz_poly_t apoly,
                      const arb_t aball, slong prec);
 
+/* The certified count at a = a* (the one real root of the irreducible apoly in
+   aball, a* > 0) for q1, q2, R of p (p->a unused), by the atlas
+   (cont_atlas_at.c): reduced to the strip (A* = a* / R, k = q2/q1 or its
+   inverse), A* located exactly in the fibre over the rational k (balls, then
+   qqbar where they meet): on a section its certified count (degenerate ones
+   described in deg), else the certified count of its open cell. ATLAS_UNDECIDED
+   for k in {0, 1, -1} (the tables' own fibres) or when the fibre is not
+   certified there; ATLAS_ERROR for a refused input. */
+int atlas_count_at(atlas_count_struct *c, char *deg, size_t degn, const atlas_t A, const foilx_params_t p,
+                   const fmpz_poly_t apoly, const arb_t aball);
+
 /* one critical value a* of the table of an edge k = +-1 (or 0), counted at the point */
 typedef struct
 {

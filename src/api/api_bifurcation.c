@@ -87,6 +87,7 @@ void foilx_bifurcation_opts_init(foilx_bifurcation_opts_t o)
     fmpq_set(o->hi, b->hi);
     o->prec = b->prec;
     o->hi_inf = b->hi_inf;
+    o->at_values = 1;
     bif_opts_clear(b);
 }
 
@@ -109,7 +110,15 @@ static foilx_status refuse(foilx_bifurcation_t T, foilx_status st, const char *w
 }
 
 /* the count at the critical value c itself (see foilx_critical_value_struct) */
-static int count_at_value(foilx_critical_value_struct *c, const bif_system_t S, int edge, const foilx_params *p)
+typedef struct
+{
+    atlas_t A;
+    int init;
+}
+lazy_atlas;
+
+static int count_at_value(foilx_critical_value_struct *c, const bif_system_t S, int edge, const foilx_params *p,
+                          lazy_atlas *L)
 {
     atlas_count_struct e;
     bif_count_struct b;
@@ -127,8 +136,33 @@ static int count_at_value(foilx_critical_value_struct *c, const bif_system_t S, 
         have_b = S->ok && fmpq_sgn(a) > 0 && bif_count_at(&b, S, a, p) == BIF_OK;
         fmpq_clear(a);
     }
+    /* otherwise the atlas: the point located in the fibre over k = q2/q1 (not on k = 0, +-1) */
+    int have_g = 0;
+    atlas_count_struct g;
+    if (!edge && !have_b && L != NULL)
+    {
+        if (!L->init)
+        {
+            atlas_init(L->A);
+            L->init = 1;
+        }
+        have_g = atlas_count_at(&g, deg, sizeof deg, L->A, p, c->poly, c->value) == ATLAS_OK;
+        if (!have_g)
+            snprintf(why, sizeof why, "not counted: %.200s", g.reason);
+    }
     c->at_status = FOILX_UNDECIDED;
-    if (have_e && have_b
+    if (have_g)
+    {
+        c->at_status = FOILX_OK;
+        c->at_n_axis = g.n_axis;
+        c->at_n_off = g.n_off;
+        c->at_n_saddle = g.n_saddle;
+        c->at_n_max = g.n_max;
+        c->at_n_min = g.n_min;
+        c->at_n_degenerate = g.n_degenerate;
+        snprintf(why, sizeof why, "%s", deg);
+    }
+    else if (have_e && have_b
         && (e.n_axis != b.n_axis || e.n_off != b.n_off || e.n_saddle != b.n_saddle || e.n_max != b.n_max
             || e.n_min != b.n_min || e.n_degenerate != 0))
         snprintf(why, sizeof why, "not counted: the exact count on the axes and the enumerations at the point differ");
@@ -154,11 +188,6 @@ static int count_at_value(foilx_critical_value_struct *c, const bif_system_t S, 
     }
     else if (edge)
         snprintf(why, sizeof why, "not counted: %.200s", e.reason);
-    else if (fmpz_poly_degree(c->poly) == 1)
-        snprintf(why, sizeof why, "not counted: the enumerations at the point did not certify (a degenerate equilibrium)");
-    else
-        snprintf(why, sizeof why, "not counted: at an irrational value only for q1 = q2 (foilx atlas counts the points "
-                                  "of the strip)");
     c->at_n = c->at_n_axis + c->at_n_off;
     c->at_text = dup_text(why);
     if (c->at_text == NULL)
@@ -185,6 +214,7 @@ foilx_status foilx_bifurcation_compute(foilx_bifurcation_t T, const foilx_params
         b->prec = o->prec;
         b->hi_inf = o->hi_inf != 0;
     }
+    int at_values = o == NULL || o->at_values != 0;
     fmpq_set(T->lo, b->lo);
     fmpq_set(T->hi, b->hi);
     T->hi_inf = b->hi_inf;
@@ -240,19 +270,31 @@ foilx_status foilx_bifurcation_compute(foilx_bifurcation_t T, const foilx_params
     }
     T->ncrit = R->ncrit;
     /* the counts at the values themselves (S derived again: the table does not keep its system) */
-    if (R->ncrit > 0 && R->status != BIF_ERROR)
+    if (R->ncrit > 0 && R->status != BIF_ERROR && at_values)
     {
         bif_system_t S;
         bif_system_init(S, p);
         int edge = S->ok && fmpq_equal(p->q1, p->q2);
+        lazy_atlas L;
+        L.init = 0;
         for (slong i = 0; i < R->ncrit; i++)
-            if (!count_at_value(T->crit + i, S, edge, p))
+            if (!count_at_value(T->crit + i, S, edge, p, &L))
                 nomem = 1;
+        if (L.init)
+            atlas_clear(L.A);
         bif_system_clear(S);
     }
     else
         for (slong i = 0; i < R->ncrit; i++)
-            T->crit[i].at_text = api_empty;
+        {
+            T->crit[i].at_status = FOILX_UNDECIDED;
+            T->crit[i].at_text = dup_text(at_values ? "not counted: the table failed" : "not counted (at_values = 0)");
+            if (T->crit[i].at_text == NULL)
+            {
+                T->crit[i].at_text = api_empty;
+                nomem = 1;
+            }
+        }
     for (slong i = 0; i < R->ncell; i++)
     {
         foilx_cell_struct *c = T->cell + i;

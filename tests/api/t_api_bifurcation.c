@@ -3,11 +3,37 @@
    rational interval, the values ascend, sqrt(2)/4 and 1/2 are among them
    with their closed forms, every certified cell count equals a separate
    certified enumeration at its witness, the paper's axis claim is checked;
-   refused input gets its status. */
+   every value is counted at the value itself (between its neighbours, the
+   nondegenerate ones no more than the smaller side, equal to it at a
+   potential value), also for (5, 1), (1, 5) with R = 3/2 (the same counts:
+   mirror and scaling), (-5, 1) and (2, -1); at (5, 1) the fold c19 has its
+   pair of degenerate saddle-nodes and the pitchfork c20 its centre;
+   at_values = 0 counts nothing; refused input gets its status. */
 #include <string.h>
 #include <foilx/foilx.h>
 #include <arb_poly.h>
 #include "harness.h"
+
+/* every value counted at itself, consistent with its neighbours; returns the number of values */
+static slong check_at_values(const foilx_bifurcation_t T, const char *tag)
+{
+    for (slong i = 0; i < T->ncrit; i++)
+    {
+        const foilx_critical_value_struct *c = T->crit + i;
+        const foilx_cell_struct *l = T->cell + i, *u = T->cell + i + 1;
+        slong lo = FLINT_MIN(l->n, u->n), hi = FLINT_MAX(l->n, u->n);
+        TEST_CHECK(c->at_status == FOILX_OK && c->at_n == c->at_n_axis + c->at_n_off
+                   && c->at_n == c->at_n_saddle + c->at_n_max + c->at_n_min + c->at_n_degenerate
+                   && lo <= c->at_n && c->at_n <= hi && c->at_n - c->at_n_degenerate <= lo
+                   && (c->at_n_degenerate > 0) == (c->at_text[0] != '\0'),
+                   "%s value %ld: at it %ld (%ld degenerate: %s), neighbours %ld | %ld", tag, (long) i, (long) c->at_n,
+                   (long) c->at_n_degenerate, c->at_text, (long) l->n, (long) u->n);
+        if (!c->changes && c->at_n_degenerate == 0)
+            TEST_CHECK(c->at_n == l->n && c->at_n_saddle == l->n_saddle && c->at_n_max == l->n_max,
+                       "%s potential value %ld: %ld at it, %ld beside", tag, (long) i, (long) c->at_n, (long) l->n);
+    }
+    return T->ncrit;
+}
 
 int main(void)
 {
@@ -105,6 +131,61 @@ int main(void)
                    (long) c->at_n_degenerate, c->at_text, (long) l->n, (long) u->n);
     }
     arb_clear(s2); arb_clear(y); arb_clear(half); arb_poly_clear(P);
+
+    /* the counts at the values for q1 != q2 (by the atlas), and their invariance */
+    {
+        foilx_bifurcation_t T2;
+        foilx_bifurcation_init(T2);
+        foilx_params_set_si(p, "q1", 5, 1);
+        foilx_params_set_si(p, "q2", 1, 1);
+        TEST_CHECK(foilx_bifurcation_compute(T, p, NULL) == FOILX_OK, "(5, 1): %s", T->reason);
+        slong n51 = check_at_values(T, "(5, 1)");
+        int fold = 0, pitch = 0;
+        for (slong i = 0; i < T->ncrit; i++)
+        {
+            const foilx_critical_value_struct *c = T->crit + i;
+            fold += !strcmp(c->closed_form, "Sqrt(Div(Add(9, Mul(3, Sqrt(5))), 5))") && c->at_n == 3
+                    && c->at_n_degenerate == 2 && c->at_n_off == 2 && strstr(c->at_text, "fold") != NULL;
+            pitch += fmpz_poly_degree(c->poly) == 8 && c->at_n == 3 && c->at_n_degenerate == 1 && c->at_n_axis == 1
+                     && strstr(c->at_text, "pitchfork") != NULL;
+        }
+        TEST_CHECK(fold == 1 && pitch == 1, "(5, 1): the fold %d and the pitchfork %d at the values", fold, pitch);
+        foilx_params_set_si(p, "q1", 1, 1);
+        foilx_params_set_si(p, "q2", 5, 1);
+        foilx_params_set_si(p, "R", 3, 2);
+        TEST_CHECK(foilx_bifurcation_compute(T2, p, NULL) == FOILX_OK && T2->ncrit == n51, "(1, 5), R = 3/2: %s",
+                   T2->reason);
+        for (slong i = 0; i < T2->ncrit && T2->ncrit == n51; i++)
+        {
+            const foilx_critical_value_struct *a = T->crit + i, *b = T2->crit + i;
+            TEST_CHECK(a->at_status == b->at_status && a->at_n == b->at_n && a->at_n_axis == b->at_n_axis
+                       && a->at_n_saddle == b->at_n_saddle && a->at_n_max == b->at_n_max
+                       && a->at_n_degenerate == b->at_n_degenerate,
+                       "value %ld: (5, 1) %ld, (1, 5) R = 3/2 %ld", (long) i, (long) a->at_n, (long) b->at_n);
+        }
+        foilx_params_set_si(p, "R", 1, 1);
+        long qs[2][2] = { { -5, 1 }, { 2, -1 } };
+        for (int j = 0; j < 2; j++)
+        {
+            foilx_params_set_si(p, "q1", qs[j][0], 1);
+            foilx_params_set_si(p, "q2", qs[j][1], 1);
+            TEST_CHECK(foilx_bifurcation_compute(T2, p, NULL) == FOILX_OK, "(%ld, %ld): %s", qs[j][0], qs[j][1], T2->reason);
+            check_at_values(T2, j ? "(2, -1)" : "(-5, 1)");
+        }
+        /* at_values = 0: nothing counted */
+        foilx_params_set_si(p, "q1", 5, 1);
+        foilx_params_set_si(p, "q2", 1, 1);
+        o->at_values = 0;
+        TEST_CHECK(foilx_bifurcation_compute(T2, p, o) == FOILX_OK, "at_values 0");
+        int none = 1;
+        for (slong i = 0; i < T2->ncrit; i++)
+            none &= T2->crit[i].at_status == FOILX_UNDECIDED && strstr(T2->crit[i].at_text, "at_values") != NULL;
+        TEST_CHECK(none, "at_values = 0 counts nothing");
+        o->at_values = 1;
+        foilx_bifurcation_clear(T2);
+        foilx_params_set_si(p, "q2", 1, 1);
+        foilx_params_set_si(p, "q1", 1, 1);
+    }
 
     /* refused input */
     o->prec = 16;

@@ -36,9 +36,11 @@ typedef struct
     /* the equilibria at the value itself: for q1 = q2 counted exactly on the axes (every
        equilibrium lies on one, proven; roots in radicals; notes/atlas.md, "The edge k = 1"),
        for a rational value also by the two enumerations of the cells there (certified only
-       where no equilibrium is degenerate); both must agree. at_status FOILX_OK: certified,
+       where no equilibrium is degenerate; both must agree), otherwise by the atlas (the value
+       located exactly in its fibre over k = q2/q1 reduced to [-1, 1], on a section or inside a
+       cell; notes/bifurcation.md). at_status FOILX_OK: certified,
        degenerate equilibria counted in at_n and at_n_degenerate, not in the types;
-       FOILX_UNDECIDED: not counted (always for an irrational value when q1 != q2) */
+       FOILX_UNDECIDED: not counted (at_text says why) */
     foilx_status at_status;
     slong at_n, at_n_axis, at_n_off;
     slong at_n_saddle, at_n_max, at_n_min, at_n_degenerate;
@@ -95,6 +97,8 @@ typedef struct
     slong prec;            /* isolation precision in bits (default 128; 32 .. 8192) */
     int hi_inf;            /* 1 (default): the range is (lo, infinity) and hi is not used; the
                               last cell is then proven to reach a -> infinity (notes/bifurcation.md) */
+    int at_values;         /* 1 (default): count the equilibria at each critical value itself
+                              (crit[i].at_*; for q1 != q2 by the atlas, about 0.1-0.5 s more); 0: not */
 }
 foilx_bifurcation_opts_struct;
 
