@@ -399,7 +399,7 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
         if ((isreal[m] = atlas_root_real(r, nr, m)) < 0)
             goto done_x;
     /* the exact circle points c_s = +-a* +-1 that the events put on a root */
-    int oncircle[8] = { 0 };
+    int oncircle[8] = { 0 }, in_disc = 0;
     for (int sidx = 0; sidx < 4; sidx++)
     {
         if (contact_s == NULL || !contact_s[sidx])
@@ -411,13 +411,22 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
             arb_sub_ui(t, t, 1, prec);
         else
             arb_add_ui(t, t, 1, prec);
-        int hit = -1, nhit = 0;
+        int hit = -1, nhit = 0, nin = 0;
         for (slong m = 0; m < nr; m++)
             if (isreal[m] && arb_overlaps(acb_realref(r + m), t))
             {
                 hit = (int) m;
                 nhit++;
+                arb_zero(Y);
+                nin += atlas_outside_arb(acb_realref(r + m), Y, a, prec) == 0;
             }
+        /* every root that may be c_s lies in a closed disc (at a = 1/2 the circle point a - 1 is the
+           centre of the other disc): whichever it is, it is no equilibrium, the double root included */
+        if (nhit >= 1 && nin == nhit)
+        {
+            in_disc = 1;
+            continue;
+        }
         if (nhit != 1 || hit == dbl_axis)
             goto done_x;   /* (the double root on the circle: one equilibrium with two events, not decided) */
         oncircle[hit] = 1;   /* that root is c_s: on the circle, not in the domain */
@@ -477,7 +486,8 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
             goto done_x;
     }
     c->status = ATLAS_OK;
-    snprintf(c->reason, sizeof c->reason, "recomputed at the algebraic point");
+    snprintf(c->reason, sizeof c->reason, "recomputed at the algebraic point%s",
+             in_disc ? " (an event's root in a closed disc)" : "");
     ok = 1;
 done_x:
     arb_clear(xr[0]); arb_clear(xr[1]);
@@ -782,8 +792,12 @@ static int two_kinds(atlas_section_count_struct *sc, const atlas_t A, const atla
     snprintf(sc->degenerate, sizeof sc->degenerate, "%s", ddeg);
     sc->direct = 1;
     c->status = ATLAS_OK;
-    snprintf(c->reason, sizeof c->reason, "%s: recomputed at a* (each event's equilibrium identified, distinct), and the "
-             "two rules in turn agree", sc->kind);
+    if (strstr(dc.reason, "closed disc") != NULL)
+        snprintf(c->reason, sizeof c->reason, "%s: recomputed at a* (each event's root identified, distinct, or in a "
+                 "closed disc: no equilibrium), and the two rules in turn agree", sc->kind);
+    else
+        snprintf(c->reason, sizeof c->reason, "%s: recomputed at a* (each event's equilibrium identified, distinct), and "
+                 "the two rules in turn agree", sc->kind);
     return c->status;
 }
 
