@@ -123,6 +123,8 @@ typedef struct
     slong nfac_x;              /* irreducible factors of those curves vanishing there (1 on a rational fibre) */
     int sep;                   /* two such factors, each on the curves of one kind only, the kinds different */
     int direct;                /* 1: recomputed at the algebraic point (a*, k) and equal to the rule; 0: rule only */
+    int axis_dbl2;             /* 1: proven exactly that L5 has two distinct double roots there, no triple one
+                                  (a node of the fold-axis curve on an irrational fibre, cont_atlas_irr.c) */
     char kind[80];             /* the events by name */
     char degenerate[120];      /* the degenerate equilibria and their type, "" if none */
 }

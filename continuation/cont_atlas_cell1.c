@@ -246,6 +246,49 @@ int atlas_roots_one_double(acb_ptr z, const acb_poly_t f, slong n, slong prec)
     return ok;
 }
 
+/* f of degree n >= 4 known exactly to have two distinct double roots, no triple one, the others simple
+   (two_double_axis in cont_atlas_irr.c): z[0 .. n-5] the isolated discs of the simple roots, z[n-4], z[n-3]
+   the double roots (the two root discs of f' over which f may vanish: each double root is a root of f',
+   each disc of f' holds one root of f'). Reality is left to atlas_root_real over the n - 2 discs, which
+   hold every distinct root once. 1 when proven at prec, else 0. */
+static int roots_two_double(acb_ptr z, const acb_poly_t f, slong n, slong prec)
+{
+    acb_poly_t D;
+    acb_ptr w = _acb_vec_init(n - 1);
+    acb_t v;
+    acb_poly_init(D);
+    acb_init(v);
+    acb_poly_derivative(D, f, prec);
+    slong iso = acb_poly_find_roots(z, f, NULL, 0, prec);
+    int ok = iso == n - 4 && acb_poly_find_roots(w, D, NULL, 0, prec) == n - 1;
+    slong hit[2] = { -1, -1 }, nh = 0;
+    for (slong m = 0; m < n - 1 && ok; m++)
+    {
+        for (slong l = m + 1; l < n - 1; l++)
+            ok = ok && !acb_overlaps(w + m, w + l);
+        acb_poly_evaluate(v, f, w + m, prec);
+        if (acb_contains_zero(v))
+        {
+            if (nh < 2)
+                hit[nh] = m;
+            nh++;
+        }
+    }
+    ok = ok && nh == 2;
+    if (ok)
+    {
+        acb_set(z + n - 4, w + hit[0]);
+        acb_set(z + n - 3, w + hit[1]);
+        for (slong m = 0; m < n - 2 && ok; m++)
+            for (slong l = m + 1; l < n - 2 && ok; l++)
+                ok = !acb_overlaps(z + m, z + l);
+    }
+    acb_poly_clear(D);
+    acb_clear(v);
+    _acb_vec_clear(w, n - 1);
+    return ok;
+}
+
 static int add_type(atlas_count_struct *c, const model_arb_t M, const arb_t x, const arb_t y, slong mult, slong prec)
 {
     switch (poly_hessian_type(M, x, y, prec))
@@ -259,7 +302,7 @@ static int add_type(atlas_count_struct *c, const model_arb_t M, const arb_t x, c
 
 /* the equilibria at (a*, k0) recomputed in ball arithmetic; 1 when decided */
 static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atlas_t A, atlas_ball_fn balls, void *data,
-                       int ev, const int *contact_s, slong prec)
+                       int ev, int ndbl, const int *contact_s, slong prec)
 {
     const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
     const poly_atlas_elim_struct *E = A->E;
@@ -372,12 +415,22 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
         goto done_x;
     /* on the axis: L5(x, a*, k0), simple roots but at a fold-axis event */
     eval_x(L, E->L5, a, kb, ctx, prec);
-    slong n = arb_poly_degree(L), nr = n, dbl_axis = -1;
+    slong n = arb_poly_degree(L), nr = n, dbl_axis = -1, dbl_axis2 = -1;
     if (n < 2 || arb_contains_zero(L->coeffs + n))
         goto done_x;
     acb_poly_set_arb_poly(Lc, L);
     r = _acb_vec_init(n);
-    if (ev & ATLAS_EV_FOLD_AXIS)
+    if ((ev & ATLAS_EV_FOLD_AXIS) && ndbl == 2)
+    {
+        /* two double roots, proven exactly at the point (a node of the fold-axis curve): the n - 4 isolated
+           discs of L5 and the two root discs of L5' where L5 may vanish */
+        if (n < 4 || !roots_two_double(r, Lc, n, prec))
+            goto done_x;
+        nr = n - 2;
+        dbl_axis = n - 4;
+        dbl_axis2 = n - 3;
+    }
+    else if (ev & ATLAS_EV_FOLD_AXIS)
     {
         /* exactly one double root x0, real (a simple zero of disc_x L5, notes/atlas.md), and not
            triple: a simple root of L5'. The n - 2 isolated discs of L5 (moved to the front) and
@@ -427,7 +480,7 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
             in_disc = 1;
             continue;
         }
-        if (nhit != 1 || hit == dbl_axis)
+        if (nhit != 1 || hit == dbl_axis || hit == dbl_axis2)
             goto done_x;   /* (the double root on the circle: one equilibrium with two events, not decided) */
         oncircle[hit] = 1;   /* that root is c_s: on the circle, not in the domain */
     }
@@ -440,7 +493,7 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
         {
             int o = isreal[m] && arb_overlaps(acb_realref(r + m), xr[centre]);
             nov += o;
-            if (o && (m == dbl_axis || oncircle[m]))
+            if (o && (m == dbl_axis || m == dbl_axis2 || oncircle[m]))
                 goto done_x;   /* the centre is also the fold's or the contact's root: not decided */
         }
         if (nov > 1)
@@ -459,11 +512,14 @@ static int direct_prec(atlas_count_struct *c, char *deg, size_t degn, const atla
         if (o == 0)
             continue;
         c->n_axis++;
-        if (m == dbl_axis)
+        if (m == dbl_axis || m == dbl_axis2)
         {
             /* the fold on the axis: U_xx = 0 exactly there */
             c->n_degenerate++;
-            snprintf(deg, degn, "1 on y = 0: fold of L5 (U_xx = 0), a degenerate saddle-node");
+            if (c->n_degenerate == 2)
+                snprintf(deg, degn, "2 on y = 0: folds of L5 (U_xx = 0), degenerate saddle-nodes");
+            else
+                snprintf(deg, degn, "1 on y = 0: fold of L5 (U_xx = 0), a degenerate saddle-node");
             continue;
         }
         if (centre >= 0 && arb_overlaps(xm, xr[centre]))
@@ -615,11 +671,12 @@ static int rule(atlas_count_struct *c, char *deg, size_t degn, int *types, int e
    rules applied in turn, on the totals on and off the axis. Every split of the neighbours' differences
    into the two events' own patterns is tried; 1 with the count at the point when all splits give the
    same totals (*ndeg: the degenerate ones, -1 when the splits differ there). */
+static int rules_in_turn_k(slong *n_axis, slong *n_off, slong *ndeg, const int *kinds, const atlas_count_struct *L,
+                           const atlas_count_struct *R);
+
 static int rules_in_turn(slong *n_axis, slong *n_off, slong *ndeg, int ev, const atlas_count_struct *L,
                          const atlas_count_struct *R)
 {
-    /* per kind: on the axis or off it, its possible jumps L -> R, the change at the point relative to L */
-    slong dA = R->n_axis - L->n_axis, dO = R->n_off - L->n_off;
     int kinds[2], nk = 0;
     for (int b = 1; b <= ATLAS_EV_OTHER; b <<= 1)
         if (ev & b)
@@ -630,6 +687,15 @@ static int rules_in_turn(slong *n_axis, slong *n_off, slong *ndeg, int ev, const
         }
     if (nk != 2 || ev == (ATLAS_EV_FOLD | ATLAS_EV_PITCHFORK_Y))
         return 0;
+    return rules_in_turn_k(n_axis, n_off, ndeg, kinds, L, R);
+}
+
+/* the same for the two kinds kinds[0], kinds[1] (possibly equal: two folds on the axis at a node) */
+static int rules_in_turn_k(slong *n_axis, slong *n_off, slong *ndeg, const int *kinds, const atlas_count_struct *L,
+                           const atlas_count_struct *R)
+{
+    /* per kind: on the axis or off it, its possible jumps L -> R, the change at the point relative to L */
+    slong dA = R->n_axis - L->n_axis, dO = R->n_off - L->n_off;
     int found = 0;
     slong rA = 0, rO = 0, rD = 0;
     for (slong j0 = -1; j0 <= 1; j0++)
@@ -684,6 +750,7 @@ static void section_events(atlas_section_count_struct *sc, int *contact_s, const
     sc->mult_x = 0;
     sc->nfac_x = 0;
     sc->sep = 0;   /* one irreducible p: never two factors */
+    sc->axis_dbl2 = 0;   /* p square-free: never a double root */
     for (int s = 0; s < 4; s++)
         contact_s[s] = 0;
     for (slong i = 0; i < A->ncurves; i++)
@@ -776,7 +843,7 @@ static int two_kinds(atlas_section_count_struct *sc, const atlas_t A, const atla
     int got = 0;
     memset(&dc, 0, sizeof dc);
     for (slong prec = 128; prec <= 2048 && !got; prec *= 2)
-        got = direct_prec(&dc, ddeg, sizeof ddeg, A, balls, data, sc->events, contact_s, prec);
+        got = direct_prec(&dc, ddeg, sizeof ddeg, A, balls, data, sc->events, 1, contact_s, prec);
     if (!got)
     {
         snprintf(c->reason, sizeof c->reason, "%s: the recomputation at a* did not decide (two events: needed)", sc->kind);
@@ -793,11 +860,58 @@ static int two_kinds(atlas_section_count_struct *sc, const atlas_t A, const atla
     sc->direct = 1;
     c->status = ATLAS_OK;
     if (strstr(dc.reason, "closed disc") != NULL)
-        snprintf(c->reason, sizeof c->reason, "%s: recomputed at a* (each event's root identified, distinct, or in a "
+        snprintf(c->reason, sizeof c->reason, "%.60s: recomputed at a* (each event's root identified, distinct, or in a "
                  "closed disc: no equilibrium), and the two rules in turn agree", sc->kind);
     else
         snprintf(c->reason, sizeof c->reason, "%s: recomputed at a* (each event's equilibrium identified, distinct), and "
                  "the two rules in turn agree", sc->kind);
+    return c->status;
+}
+
+/* two folds on the axis at once (a node of the fold-axis curve, proven exactly: L5 has two distinct double
+   roots and no triple one, sc->axis_dbl2). Along the line disc_x L5 = c d1 d2 near the point (d1, d2 the
+   discriminants of the two clusters of two roots), of order 2 = ord d1 + ord d2 with both >= 1: each a
+   simple zero, one fold on the axis each, on different roots. The count is the recomputation's (both
+   double roots identified exactly), which must equal the fold-axis rule applied twice in turn. */
+static int two_folds_axis(atlas_section_count_struct *sc, const atlas_t A, const atlas_count_struct *L,
+                          const atlas_count_struct *R, const int *contact_s, atlas_ball_fn balls, void *data)
+{
+    atlas_count_struct *c = &sc->count;
+    const int kinds[2] = { ATLAS_EV_FOLD_AXIS, ATLAS_EV_FOLD_AXIS };
+    slong na, no, nd;
+    if (L->status != ATLAS_OK || R->status != ATLAS_OK)
+    {
+        snprintf(c->reason, sizeof c->reason, "a neighbour is undecided");
+        return c->status;
+    }
+    if (!rules_in_turn_k(&na, &no, &nd, kinds, L, R))
+    {
+        snprintf(c->reason, sizeof c->reason, "%s twice (a node): the neighbours do not fit two folds on the axis", sc->kind);
+        return c->status;
+    }
+    atlas_count_struct dc;
+    char ddeg[120];
+    int got = 0;
+    memset(&dc, 0, sizeof dc);
+    for (slong prec = 128; prec <= 2048 && !got; prec *= 2)
+        got = direct_prec(&dc, ddeg, sizeof ddeg, A, balls, data, sc->events, 2, contact_s, prec);
+    if (!got)
+    {
+        snprintf(c->reason, sizeof c->reason, "%s twice (a node): the recomputation at a* did not decide", sc->kind);
+        return c->status;
+    }
+    if (dc.n_axis != na || dc.n_off != no || (nd >= 0 && dc.n_degenerate != nd))
+    {
+        snprintf(c->reason, sizeof c->reason, "%s twice (a node): the two rules in turn (%ld) and the recomputation at a* "
+                 "(%ld) disagree", sc->kind, (long) (na + no), (long) (dc.n_axis + dc.n_off));
+        return c->status;
+    }
+    *c = dc;
+    snprintf(sc->degenerate, sizeof sc->degenerate, "%s", ddeg);
+    sc->direct = 1;
+    c->status = ATLAS_OK;
+    snprintf(c->reason, sizeof c->reason, "%.60s twice (a node: two double roots of L5, exactly): recomputed at a*, and the "
+             "fold-axis rule twice in turn agrees", sc->kind);
     return c->status;
 }
 
@@ -829,6 +943,8 @@ int atlas_point_count(atlas_section_count_struct *sc, const atlas_t A, const atl
                  atlas_event_name(evx));
         return c->status;
     }
+    if (sc->axis_dbl2 && sc->events == ATLAS_EV_FOLD_AXIS && sc->nfac_x == 1 && sc->mult_x == 2)
+        return two_folds_axis(sc, A, L, R, contact_s, balls, data);
     if (evx != 0 ? sc->mult_x != 1 : sc->mult != 1 && sc->events != ATLAS_EV_SPURIOUS)
     {
         snprintf(c->reason, sizeof c->reason, "a multiple root (multiplicity %ld) of the %s curve",
@@ -844,7 +960,7 @@ int atlas_point_count(atlas_section_count_struct *sc, const atlas_t A, const atl
     int got = 0;
     memset(&dc, 0, sizeof dc);
     for (slong prec = 128; prec <= 2048 && !got; prec *= 2)
-        got = direct_prec(&dc, ddeg, sizeof ddeg, A, balls, data, sc->events, contact_s, prec);
+        got = direct_prec(&dc, ddeg, sizeof ddeg, A, balls, data, sc->events, 1, contact_s, prec);
     if (got)
     {
         if (!same_count(&dc, c, types))

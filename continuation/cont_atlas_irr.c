@@ -597,6 +597,314 @@ static int pt_balls(arb_t a, arb_t k, void *data, slong prec)
     return n == 1;
 }
 
+/* ---- two double roots of L5 at a point, exactly (a node of the fold-axis curve) ----
+   K0 = Q[k]/(m) (a field: m irreducible), elements fmpq_poly reduced mod m; K = K0[s]/(s^2 - beta)
+   for a* = s, a*^2 = beta in K0 (an even factor), else a* in K0 itself; elements u + v s. Every
+   zero test is exact. */
+typedef struct
+{
+    fmpq_poly_t u, v;
+}
+kel;
+
+typedef struct
+{
+    const fmpz_poly_struct *m;
+    fmpq_poly_t mq, beta;
+    int quad;   /* K = K0(s), s^2 = beta */
+}
+kfield;
+
+static void kel_init(kel *x)
+{
+    fmpq_poly_init(x->u);
+    fmpq_poly_init(x->v);
+}
+
+static void kel_clear(kel *x)
+{
+    fmpq_poly_clear(x->u);
+    fmpq_poly_clear(x->v);
+}
+
+static int kel_is_zero(const kel *x)
+{
+    return fmpq_poly_is_zero(x->u) && fmpq_poly_is_zero(x->v);
+}
+
+static void k0_mul(fmpq_poly_t r, const fmpq_poly_t x, const fmpq_poly_t y, const kfield *K)
+{
+    fmpq_poly_mul(r, x, y);
+    fmpq_poly_rem(r, r, K->mq);
+}
+
+/* 1/x in K0; 0 when x = 0 */
+static int k0_inv(fmpq_poly_t r, const fmpq_poly_t x, const kfield *K)
+{
+    fmpq_poly_t g, t;
+    fmpq_poly_init(g); fmpq_poly_init(t);
+    int ok = !fmpq_poly_is_zero(x);
+    if (ok)
+    {
+        fmpq_poly_xgcd(g, r, t, x, K->mq);
+        ok = fmpq_poly_is_one(g);
+    }
+    fmpq_poly_clear(g); fmpq_poly_clear(t);
+    return ok;
+}
+
+static void kel_mul(kel *r, const kel *x, const kel *y, const kfield *K)
+{
+    fmpq_poly_t a, b;
+    fmpq_poly_init(a); fmpq_poly_init(b);
+    k0_mul(a, x->u, y->u, K);
+    k0_mul(b, x->v, y->v, K);
+    k0_mul(b, b, K->beta, K);
+    fmpq_poly_add(a, a, b);
+    k0_mul(b, x->u, y->v, K);
+    k0_mul(r->v, x->v, y->u, K);
+    fmpq_poly_add(r->v, r->v, b);
+    fmpq_poly_swap(r->u, a);
+    fmpq_poly_clear(a); fmpq_poly_clear(b);
+}
+
+/* 1/x = (u - v s) / (u^2 - beta v^2); 0 when x = 0 or its norm is 0 (then K is no field: undecided) */
+static int kel_inv(kel *r, const kel *x, const kfield *K)
+{
+    fmpq_poly_t n, t;
+    fmpq_poly_init(n); fmpq_poly_init(t);
+    k0_mul(n, x->u, x->u, K);
+    k0_mul(t, x->v, x->v, K);
+    k0_mul(t, t, K->beta, K);
+    fmpq_poly_sub(n, n, t);
+    int ok = k0_inv(t, n, K);
+    if (ok)
+    {
+        k0_mul(r->u, x->u, t, K);
+        k0_mul(r->v, x->v, t, K);
+        fmpq_poly_neg(r->v, r->v);
+    }
+    fmpq_poly_clear(n); fmpq_poly_clear(t);
+    return ok;
+}
+
+/* the degree of a polynomial over K (exact; -1 for zero) */
+static slong kp_deg(const kel *p, slong n)
+{
+    while (n >= 0 && kel_is_zero(p + n))
+        n--;
+    return n;
+}
+
+static kel *kp_new(slong len)
+{
+    kel *p = flint_malloc(FLINT_MAX(1, len) * sizeof(kel));
+    for (slong i = 0; i < len; i++)
+        kel_init(p + i);
+    return p;
+}
+
+static void kp_free(kel *p, slong len)
+{
+    for (slong i = 0; i < len; i++)
+        kel_clear(p + i);
+    flint_free(p);
+}
+
+/* G = gcd(A, B) over K, monic (A, B, G arrays of length len); its degree, -1 when A = B = 0, or -2 when
+   an inversion fails (K no field) */
+static slong kp_gcd(kel *G, const kel *A, const kel *B, slong len, const kfield *K)
+{
+    kel *w[2] = { kp_new(len), kp_new(len) };
+    for (slong i = 0; i < len; i++)
+    {
+        fmpq_poly_set(w[0][i].u, A[i].u);
+        fmpq_poly_set(w[0][i].v, A[i].v);
+        fmpq_poly_set(w[1][i].u, B[i].u);
+        fmpq_poly_set(w[1][i].v, B[i].v);
+    }
+    kel q, t, il;
+    kel_init(&q); kel_init(&t); kel_init(&il);
+    int ia = 0;
+    slong d[2] = { kp_deg(w[0], len - 1), kp_deg(w[1], len - 1) }, res = -2;
+    if (d[0] < d[1])
+        ia = 1;
+    while (d[1 - ia] >= 0)
+    {
+        /* w[ia] <- w[ia] mod w[ib] */
+        kel *a = w[ia], *b = w[1 - ia];
+        slong db = d[1 - ia];
+        if (!kel_inv(&il, b + db, K))
+            goto out;
+        while (d[ia] >= db)
+        {
+            slong da = d[ia];
+            kel_mul(&q, a + da, &il, K);
+            for (slong i = 0; i <= db; i++)
+            {
+                kel_mul(&t, &q, b + i, K);
+                fmpq_poly_sub(a[da - db + i].u, a[da - db + i].u, t.u);
+                fmpq_poly_sub(a[da - db + i].v, a[da - db + i].v, t.v);
+            }
+            d[ia] = kp_deg(a, da - 1);
+        }
+        ia = 1 - ia;
+    }
+    res = d[ia];
+    if (res >= 0)
+    {
+        if (!kel_inv(&il, w[ia] + res, K))
+            res = -2;
+        else
+            for (slong i = 0; i < len; i++)
+            {
+                if (i <= res)
+                    kel_mul(G + i, w[ia] + i, &il, K);
+                else
+                {
+                    fmpq_poly_zero(G[i].u);
+                    fmpq_poly_zero(G[i].v);
+                }
+            }
+    }
+out:
+    kel_clear(&q); kel_clear(&t); kel_clear(&il);
+    kp_free(w[0], len);
+    kp_free(w[1], len);
+    return res;
+}
+
+/* the derivative of p (length len) */
+static void kp_derivative(kel *r, const kel *p, slong len)
+{
+    for (slong i = 0; i + 1 < len; i++)
+    {
+        fmpq_poly_scalar_mul_si(r[i].u, p[i + 1].u, i + 1);
+        fmpq_poly_scalar_mul_si(r[i].v, p[i + 1].v, i + 1);
+    }
+    fmpq_poly_zero(r[len - 1].u);
+    fmpq_poly_zero(r[len - 1].v);
+}
+
+/* an element of K0 as a ball at k = kb */
+static void k0_eval(arb_t r, const fmpq_poly_t x, const arb_t kb, slong prec)
+{
+    fmpz_poly_t n;
+    fmpz_poly_init(n);
+    fmpq_poly_get_numerator(n, x);
+    arb_fmpz_poly_evaluate_arb(r, n, kb, prec);
+    arb_div_fmpz(r, r, fmpq_poly_denref(x), prec);
+    fmpz_poly_clear(n);
+}
+
+/* Whether L5(x, a*, k_c) has exactly two distinct double roots and no other multiple root, proven
+   exactly: fac is a factor with a double root at the point (even: in b = a^2); over K0, gcd(f, f') is
+   linear (one multiple root, the point's: its ball must overlap a*, resp. a*^2), so a* (resp. a*^2) is
+   in K0; then over K = Q(k_c, a*) gcd(L5, L5_x) has degree 2 and is square-free. */
+static int two_double_axis(const atlas_cad_struct *C, const atlas_irr_fibre_struct *F, const atlas_t A, slong g,
+                           slong fac)
+{
+    const fmpz_mpoly_ctx_struct *ctx = A->S->ctx;
+    kfield K;
+    K.m = F->m;
+    fmpq_poly_init(K.mq);
+    fmpq_poly_init(K.beta);
+    fmpq_poly_set_fmpz_poly(K.mq, F->m);
+    K.quad = C->fac_even[fac];
+    int ok = 0;
+    /* f at k_c over K0, in b for an even factor */
+    slong n = C->fac_deg[fac], step = K.quad ? 2 : 1, nb = n / step;
+    kel *f = kp_new(nb + 1), *df = kp_new(nb + 1), *gg = kp_new(nb + 1);
+    for (slong e = 0; e <= nb; e++)
+    {
+        fmpq_poly_set_fmpz_poly(f[e].u, C->fac_cf[fac] + step * e);
+        fmpq_poly_rem(f[e].u, f[e].u, K.mq);
+    }
+    kp_derivative(df, f, nb + 1);
+    slong dg = kp_gcd(gg, f, df, nb + 1, &K);
+    kel a1, t;
+    kel_init(&a1); kel_init(&t);
+    slong nl = 0;
+    kel *L = NULL, *dL = NULL, *G = NULL, *dG = NULL, *G2 = NULL;
+    arb_t kb, v;
+    arb_init(kb); arb_init(v);
+    if (dg != 1 || !kc_ball(kb, F->m, F->kval, 256))
+        goto out;
+    /* the root -g0 (g monic, linear): a* or a*^2, checked against the point's ball */
+    fmpq_poly_neg(t.u, gg[0].u);
+    k0_eval(v, t.u, kb, 256);
+    if (K.quad)
+    {
+        if (!arb_is_positive(v))
+            goto out;
+        arb_sqrt(v, v, 256);
+        fmpq_poly_swap(K.beta, t.u);
+        fmpq_poly_one(a1.v);   /* a* = s */
+    }
+    else
+        fmpq_poly_swap(a1.u, t.u);
+    if (!arb_overlaps(v, F->pt + g))
+        goto out;
+    /* L5(x, a*, k_c) over K */
+    nl = fmpz_mpoly_degree_si(A->E->L5, ATLAS_VAR_X, ctx) + 1;
+    L = kp_new(nl);
+    dL = kp_new(nl);
+    G = kp_new(nl);
+    dG = kp_new(nl);
+    G2 = kp_new(nl);
+    {
+        ulong e[4];
+        fmpz_t c;
+        fmpz_init(c);
+        for (slong i = 0; i < fmpz_mpoly_length(A->E->L5, ctx); i++)
+        {
+            fmpz_mpoly_get_term_exp_ui(e, A->E->L5, i, ctx);
+            fmpz_mpoly_get_term_coeff_fmpz(c, A->E->L5, i, ctx);
+            /* c a*^ea k^ek */
+            fmpq_poly_one(t.u);
+            fmpq_poly_zero(t.v);
+            for (ulong j = 0; j < e[ATLAS_VAR_A]; j++)
+                kel_mul(&t, &t, &a1, &K);
+            fmpq_poly_t kk;
+            fmpq_poly_init(kk);
+            fmpq_poly_set_coeff_fmpz(kk, (slong) e[ATLAS_VAR_K], c);
+            fmpq_poly_rem(kk, kk, K.mq);
+            k0_mul(t.u, t.u, kk, &K);
+            k0_mul(t.v, t.v, kk, &K);
+            fmpq_poly_clear(kk);
+            fmpq_poly_add(L[e[ATLAS_VAR_X]].u, L[e[ATLAS_VAR_X]].u, t.u);
+            fmpq_poly_add(L[e[ATLAS_VAR_X]].v, L[e[ATLAS_VAR_X]].v, t.v);
+        }
+        fmpz_clear(c);
+    }
+    if (kp_deg(L, nl - 1) != nl - 1)
+        goto out;
+    kp_derivative(dL, L, nl);
+    ok = kp_gcd(G, L, dL, nl, &K) == 2;
+    if (ok)
+    {
+        kp_derivative(dG, G, nl);
+        ok = kp_gcd(G2, G, dG, nl, &K) == 0;
+    }
+out:
+    kel_clear(&a1); kel_clear(&t);
+    kp_free(f, nb + 1);
+    kp_free(df, nb + 1);
+    kp_free(gg, nb + 1);
+    if (L != NULL)
+    {
+        kp_free(L, nl);
+        kp_free(dL, nl);
+        kp_free(G, nl);
+        kp_free(dG, nl);
+        kp_free(G2, nl);
+    }
+    arb_clear(kb); arb_clear(v);
+    fmpq_poly_clear(K.mq);
+    fmpq_poly_clear(K.beta);
+    return ok;
+}
+
 /* the kinds (other than meets-spurious(-axis)) of the curves that factor j lies on */
 static int factor_kinds(const atlas_cad_struct *C, const atlas_t A, slong j)
 {
@@ -708,6 +1016,19 @@ static void count_points(atlas_irr_fibre_struct *F, const atlas_cad_struct *C, c
         /* two factors of kinds that change counts, each on the curves of one kind only, different kinds */
         sc->sep = sc->nfac_x == 2 && ks[0] != ks[1] && ks[0] != 0 && ks[1] != 0 && (ks[0] & (ks[0] - 1)) == 0
                   && (ks[1] & (ks[1] - 1)) == 0;
+        /* a double zero of the fold-axis curve from a double root of its one factor there (exponent 1):
+           whether L5 has two double roots at the point, exactly (a node: two folds on the axis at once) */
+        sc->axis_dbl2 = 0;
+        if (sc->events == ATLAS_EV_FOLD_AXIS && sc->nfac_x == 1 && sc->mult_x == 2)
+            for (slong j = 0; j < nf; j++)
+                if ((F->pt_fac[g] & (UWORD(1) << j)) && (F->pt_dbl[g] & (UWORD(1) << j))
+                    && factor_kinds(C, A, j) == ATLAS_EV_FOLD_AXIS)
+                {
+                    int simple = 1;
+                    for (slong i = 0; i < A->ncurves; i++)
+                        simple = simple && C->curve_fac_exp[i * ATLAS_MAX_FAC + j] <= 1;
+                    sc->axis_dbl2 = simple && two_double_axis(C, F, A, g, j);
+                }
         atlas_irr_point_count_given(sc, C, F, A, g, F->count + g, F->count + g + 1);
         if (sc->count.status != ATLAS_OK && nfac != 1)
         {
