@@ -748,6 +748,14 @@ static slong kp_gcd(kel *G, const kel *A, const kel *B, slong len, const kfield 
             }
             d[ia] = kp_deg(a, da - 1);
         }
+        /* the remainder made monic: keeps the heights of its coefficients those of the subresultants' ratios */
+        if (d[ia] >= 0)
+        {
+            if (!kel_inv(&il, a + d[ia], K))
+                goto out;
+            for (slong i = 0; i <= d[ia]; i++)
+                kel_mul(a + i, a + i, &il, K);
+        }
         ia = 1 - ia;
     }
     res = d[ia];
