@@ -17,7 +17,10 @@
    curve vanishes (each curve at a = a_w, a polynomial in k with rational
    coefficients, enclosed over a ball containing the segment excludes 0),
    so the count there is the core's certified count at the rational point
-   (a_w, k'); k' on both sides of k_c, which must agree. */
+   (a_w, k'); k' on both sides of k_c, which must agree.
+   A double zero of the fold-axis curve from a double root of its factor is
+   decided when L5 there has two distinct double roots, proven exactly in
+   Q(k_c, a*) (two_double_axis: a node, two folds on the axis at once). */
 #include <string.h>
 #include <flint/fmpq_poly.h>
 #include <flint/nmod_poly.h>
