@@ -278,6 +278,20 @@ int atlas_edge_count(atlas_count_struct *c, char *deg, size_t degn, const bif_sy
 int atlas_count_at(atlas_count_struct *c, char *deg, size_t degn, const atlas_t A, const foilx_params_t p,
                    const fmpz_poly_t apoly, const arb_t aball);
 
+/* The certified count at the critical value a* (the one real root of the
+   irreducible apoly in aball) of the one-parameter table of q1, q2, R of p,
+   S its system (cont_atlas_value.c), by every method that applies: q1 = q2
+   exactly on the axes (atlas_edge_count); a rational a* by the table's two
+   enumerations there (bif_count_at); both must agree when both certify;
+   otherwise, when A is given, located in the atlas (atlas_count_at; A is
+   derived here on first use, *A_ready then 1, the caller clears it).
+   *methods: the ATLAS_BY_* the certified count rests on (0 when undecided).
+   Returns c->status (ATLAS_OK or ATLAS_UNDECIDED with the reason). */
+enum { ATLAS_BY_AXES = 1, ATLAS_BY_ENUMERATION = 2, ATLAS_BY_ATLAS = 4 };
+int atlas_value_count(atlas_count_struct *c, char *deg, size_t degn, int *methods, const bif_system_t S,
+                      const foilx_params_t p, const fmpz_poly_t apoly, const arb_t aball, atlas_struct *A,
+                      int *A_ready);
+
 /* one critical value a* of the table of an edge k = +-1 (or 0), counted at the point */
 typedef struct
 {
@@ -286,8 +300,8 @@ typedef struct
     arb_t value;               /* isolating ball (the table's) */
     atlas_count_struct count;  /* ATLAS_OK: certified */
     char degenerate[240];
-    int exact;                 /* 1: counted by atlas_edge_count (k = 1) */
-    int core;                  /* 1: counted by the core's enumeration (a* rational); equal when both */
+    int methods;               /* ATLAS_BY_AXES (k = 1) and / or ATLAS_BY_ENUMERATION (a* rational): what
+                                  the certified count rests on (equal when both) */
 }
 atlas_edge_point_struct;
 

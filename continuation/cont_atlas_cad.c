@@ -72,9 +72,10 @@ static int cmp_kroot(const void *x, const void *y)
    they are rational (the point is its own witness: the core's enumeration
    there), the irrational ones undecided */
 /* The cells of the one-parameter table at k = kc (0 or +-1) and its critical
-   values as points: a rational one by the core's enumeration there, on k = 1
-   every one exactly on the axes (atlas_edge_count); both when both apply,
-   certified only when they agree. The points are kept in C->edge_pts. */
+   values as points, each counted at the point by atlas_value_count (on k = 1
+   exactly on the axes, a rational one also by the table's enumerations
+   there; certified only when they agree). The points are kept in
+   C->edge_pts. */
 static void table_cells(atlas_cad_struct *C, slong *dec, slong *und, const fmpq_t kc)
 {
     foilx_params_t p;
@@ -88,9 +89,7 @@ static void table_cells(atlas_cad_struct *C, slong *dec, slong *und, const fmpq_
     bif_opts_init(o);
     bif_table_init(T);
     int ok = bif_table_compute(T, p, o) == BIF_OK;
-    int edge1 = fmpq_is_one(kc);
-    if (edge1)
-        bif_system_init(S, p);
+    bif_system_init(S, p);
     for (slong i = 0; i < T->ncell; i++)
     {
         if (ok && T->cell[i].count.status == BIF_OK)
@@ -110,67 +109,17 @@ static void table_cells(atlas_cad_struct *C, slong *dec, slong *und, const fmpq_
         arb_init(e->value);
         arb_set(e->value, T->crit[i].value);
         e->count.status = ATLAS_UNDECIDED;
-        snprintf(e->count.reason, sizeof e->count.reason, ok ? "an irrational critical value off k = 1: not counted at the point"
-                                                              : "the table is not certified");
-        if (!ok)
-        {
-            (*und)++;
-            continue;
-        }
-        atlas_count_struct cx, cc;
-        char deg[240] = "";
-        if (edge1)
-        {
-            e->exact = 1;
-            atlas_edge_count(&cx, deg, sizeof deg, S, e->poly, e->value, 128);
-        }
-        if (fmpz_poly_degree(e->poly) == 1)
-        {
-            fmpq_t a;
-            fmpq_init(a);
-            fmpz_neg(fmpq_numref(a), e->poly->coeffs);
-            fmpz_set(fmpq_denref(a), e->poly->coeffs + 1);
-            fmpq_canonicalise(a);
-            e->core = 1;
-            if (fmpq_sgn(a) <= 0 || atlas_core_count(&cc, a, kc) != ATLAS_OK)
-            {
-                cc.status = ATLAS_UNDECIDED;
-                if (fmpq_sgn(a) <= 0)
-                    snprintf(cc.reason, sizeof cc.reason, "a* <= 0");
-            }
-            fmpq_clear(a);
-        }
-        if (e->exact && e->core && cx.status == ATLAS_OK && cc.status == ATLAS_OK)
-        {
-            /* two proofs: they must agree in count and types */
-            int same = cx.n_axis == cc.n_axis && cx.n_off == cc.n_off && cx.n_saddle == cc.n_saddle
-                       && cx.n_max == cc.n_max && cx.n_min == cc.n_min && cx.n_degenerate == cc.n_degenerate;
-            e->count = cx;
-            snprintf(e->degenerate, sizeof e->degenerate, "%s", deg);
-            if (!same)
-            {
-                e->count.status = ATLAS_UNDECIDED;
-                snprintf(e->count.reason, sizeof e->count.reason, "the exact count on the axes and the core's enumeration "
-                                                                  "at the point do not agree");
-            }
-            else
-                snprintf(e->count.reason, sizeof e->count.reason, "counted exactly on the axes and by the core's enumeration "
-                                                                  "at the point, equal");
-        }
-        else if (e->exact && (cx.status == ATLAS_OK || !e->core))
-        {
-            e->count = cx;
-            snprintf(e->degenerate, sizeof e->degenerate, "%s", deg);
-        }
-        else if (e->core)
-            e->count = cc;
+        snprintf(e->count.reason, sizeof e->count.reason, "the table is not certified");
+        /* (the atlas is not passed: on k = 0, +-1 it does not apply) */
+        if (ok)
+            atlas_value_count(&e->count, e->degenerate, sizeof e->degenerate, &e->methods, S, p, e->poly, e->value, NULL,
+                              NULL);
         if (e->count.status == ATLAS_OK)
             (*dec)++;
         else
             (*und)++;
     }
-    if (edge1)
-        bif_system_clear(S);
+    bif_system_clear(S);
     bif_table_clear(T);
     bif_opts_clear(o);
     foilx_params_clear(p);

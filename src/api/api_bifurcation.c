@@ -110,84 +110,27 @@ static foilx_status refuse(foilx_bifurcation_t T, foilx_status st, const char *w
 }
 
 /* the count at the critical value c itself (see foilx_critical_value_struct) */
-typedef struct
+/* the count at the critical value c itself (see foilx_critical_value_struct); 0: out of memory */
+static int count_at_value(foilx_critical_value_struct *c, const bif_system_t S, const foilx_params *p, atlas_struct *A,
+                          int *A_ready)
 {
-    atlas_t A;
-    int init;
-}
-lazy_atlas;
-
-static int count_at_value(foilx_critical_value_struct *c, const bif_system_t S, int edge, const foilx_params *p,
-                          lazy_atlas *L)
-{
-    atlas_count_struct e;
-    bif_count_struct b;
-    char deg[240] = "", why[240] = "";
-    int have_e = 0, have_b = 0;
-    if (edge)
-        have_e = atlas_edge_count(&e, deg, sizeof deg, S, c->poly, c->value, 128) == ATLAS_OK;
-    if (fmpz_poly_degree(c->poly) == 1)
+    atlas_count_struct r;
+    char deg[240], why[240];
+    int methods;
+    atlas_value_count(&r, deg, sizeof deg, &methods, S, p, c->poly, c->value, A, A_ready);
+    c->at_status = r.status == ATLAS_OK ? FOILX_OK : FOILX_UNDECIDED;
+    if (r.status == ATLAS_OK)
     {
-        fmpq_t a;
-        fmpq_init(a);
-        fmpz_neg(fmpq_numref(a), c->poly->coeffs);
-        fmpz_set(fmpq_denref(a), c->poly->coeffs + 1);
-        fmpq_canonicalise(a);
-        have_b = S->ok && fmpq_sgn(a) > 0 && bif_count_at(&b, S, a, p) == BIF_OK;
-        fmpq_clear(a);
-    }
-    /* otherwise the atlas: the point located in the fibre over k = q2/q1 (not on k = 0, +-1) */
-    int have_g = 0;
-    atlas_count_struct g;
-    if (!edge && !have_b && L != NULL)
-    {
-        if (!L->init)
-        {
-            atlas_init(L->A);
-            L->init = 1;
-        }
-        have_g = atlas_count_at(&g, deg, sizeof deg, L->A, p, c->poly, c->value) == ATLAS_OK;
-        if (!have_g)
-            snprintf(why, sizeof why, "not counted: %.200s", g.reason);
-    }
-    c->at_status = FOILX_UNDECIDED;
-    if (have_g)
-    {
-        c->at_status = FOILX_OK;
-        c->at_n_axis = g.n_axis;
-        c->at_n_off = g.n_off;
-        c->at_n_saddle = g.n_saddle;
-        c->at_n_max = g.n_max;
-        c->at_n_min = g.n_min;
-        c->at_n_degenerate = g.n_degenerate;
+        c->at_n_axis = r.n_axis;
+        c->at_n_off = r.n_off;
+        c->at_n_saddle = r.n_saddle;
+        c->at_n_max = r.n_max;
+        c->at_n_min = r.n_min;
+        c->at_n_degenerate = r.n_degenerate;
         snprintf(why, sizeof why, "%s", deg);
     }
-    else if (have_e && have_b
-        && (e.n_axis != b.n_axis || e.n_off != b.n_off || e.n_saddle != b.n_saddle || e.n_max != b.n_max
-            || e.n_min != b.n_min || e.n_degenerate != 0))
-        snprintf(why, sizeof why, "not counted: the exact count on the axes and the enumerations at the point differ");
-    else if (have_e)
-    {
-        c->at_status = FOILX_OK;
-        c->at_n_axis = e.n_axis;
-        c->at_n_off = e.n_off;
-        c->at_n_saddle = e.n_saddle;
-        c->at_n_max = e.n_max;
-        c->at_n_min = e.n_min;
-        c->at_n_degenerate = e.n_degenerate;
-        snprintf(why, sizeof why, "%s", deg);
-    }
-    else if (have_b)
-    {
-        c->at_status = FOILX_OK;
-        c->at_n_axis = b.n_axis;
-        c->at_n_off = b.n_off;
-        c->at_n_saddle = b.n_saddle;
-        c->at_n_max = b.n_max;
-        c->at_n_min = b.n_min;
-    }
-    else if (edge)
-        snprintf(why, sizeof why, "not counted: %.200s", e.reason);
+    else
+        snprintf(why, sizeof why, "not counted: %.200s", r.reason);
     c->at_n = c->at_n_axis + c->at_n_off;
     c->at_text = dup_text(why);
     if (c->at_text == NULL)
@@ -274,14 +217,13 @@ foilx_status foilx_bifurcation_compute(foilx_bifurcation_t T, const foilx_params
     {
         bif_system_t S;
         bif_system_init(S, p);
-        int edge = S->ok && fmpq_equal(p->q1, p->q2);
-        lazy_atlas L;
-        L.init = 0;
+        atlas_t A;
+        int A_ready = 0;
         for (slong i = 0; i < R->ncrit; i++)
-            if (!count_at_value(T->crit + i, S, edge, p, &L))
+            if (!count_at_value(T->crit + i, S, p, A, &A_ready))
                 nomem = 1;
-        if (L.init)
-            atlas_clear(L.A);
+        if (A_ready)
+            atlas_clear(A);
         bif_system_clear(S);
     }
     else

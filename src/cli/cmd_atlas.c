@@ -172,8 +172,9 @@ static int answer(FILE *fp, const char *as, const char *ks, const fmpq_t a, slic
                 else
                     atlas_core_count(&pc, a, s->k);
                 snprintf(cell, sizeof cell, "the critical value c%ld of the table at k = %s (a point cell, its own witness: %s)",
-                         (long) i + 1, ks, ep != NULL && ep->exact ? "exactly on the axes and the core's enumeration there"
-                                                                   : "the core's enumeration there");
+                         (long) i + 1, ks, ep != NULL && (ep->methods & ATLAS_BY_AXES)
+                                               ? "exactly on the axes and the enumerations there"
+                                               : ep != NULL ? "the enumerations there" : "the core's enumeration there");
                 if (pc.status == ATLAS_OK)
                     count_text(cnt, sizeof cnt, &pc);
                 else
@@ -330,9 +331,10 @@ static void edge_points(FILE *fp, const atlas_cad_struct *C, int json)
         const atlas_count_struct *c = &e->count;
         char *m = foilx_arb_mid_str(e->value, 15), *pl = fmpz_poly_get_str_pretty(e->poly, "a");
         char *ks = fmpq_get_str(NULL, 10, e->k);
-        const char *how = e->exact && e->core ? "exact on the axes and the core at the point"
-                          : e->exact          ? "exact on the axes"
-                                              : "the core at the point";
+        const char *how = e->methods == (ATLAS_BY_AXES | ATLAS_BY_ENUMERATION) ? "exact on the axes and the enumerations at the point"
+                          : e->methods == ATLAS_BY_AXES                          ? "exact on the axes"
+                          : e->methods == ATLAS_BY_ENUMERATION                   ? "the enumerations at the point"
+                                                                                 : "not counted";
         if (json)
         {
             fprintf(fp, "%s{\"k\": \"%s\", \"a_approx\": \"%s\", \"polynomial\": \"%s\", \"method\": \"%s\", "
@@ -629,7 +631,7 @@ static void summary(FILE *fp, const atlas_t A, const atlas_cad_t C, slice_struct
                 (long) C->irr_pts_decided, (long) C->irr_pts_undecided, countsp, (long) C->irr_max_count, C->seconds_irr,
                 (long) C->irr_pts_two_decided, (long) C->irr_pts_two_sep_decided, (long) C->irr_pts_two_undecided);
         fprintf(fp, "  the edges k = 1 and k = -1 (one-parameter tables; their critical values counted at the point: on k = 1 "
-                    "exactly on the axes, the rational ones also by the core's enumeration): %ld cells and points certified, "
+                    "exactly on the axes, the rational ones also by the enumerations there): %ld cells and points certified, "
                     "%ld undecided\n", (long) C->ncells_edge_decided, (long) C->ncells_edge_undecided);
         fprintf(fp, "  the critical values of the tables of k = 0, 1, -1 (points of the decomposition):\n");
         edge_points(fp, C, 0);

@@ -10,6 +10,7 @@
      equilibria; the other types by the Hessian over balls of those points;
    - refused inputs: q1 != q2, a reducible polynomial, a ball without the
      root or with two, a* <= 0. */
+#include <string.h>
 #include <calcium/qqbar.h>
 #include "harness.h"
 #include "cont_atlas.h"
@@ -267,6 +268,17 @@ static void check_critical(void)
                    (long) c.n_axis, (long) c.n_off, (long) c.n_saddle, (long) c.n_max, (long) c.n_min, (long) c.n_degenerate,
                    (long) e.n_axis, (long) e.n_off, (long) e.n_saddle, (long) e.n_max, (long) e.n_min, (long) e.n_degenerate);
         TEST_CHECK((c.n_degenerate > 0) == (deg[0] != '\0'), "%s: degenerate text '%s'", fs, deg);
+        /* atlas_value_count: the same count, resting on the axes (and the enumerations when a* is rational) */
+        {
+            atlas_count_struct v;
+            char vdeg[240];
+            int methods;
+            atlas_value_count(&v, vdeg, sizeof vdeg, &methods, S, p, f, T->crit[i].value, NULL, NULL);
+            int want = ATLAS_BY_AXES | (fmpz_poly_degree(f) == 1 ? ATLAS_BY_ENUMERATION : 0);
+            TEST_CHECK(v.status == ATLAS_OK && same(&v, &c) && methods == want && !strcmp(vdeg, deg),
+                       "%s: atlas_value_count %ld+%ld methods %d (%s)", fs, (long) v.n_axis, (long) v.n_off, methods,
+                       v.reason);
+        }
         ndeg += c.n_degenerate;
         /* refused: the conjugate -a* (not positive), a ball with no root */
         arb_neg(t, T->crit[i].value);
