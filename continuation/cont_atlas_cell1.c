@@ -674,10 +674,10 @@ static int rule(atlas_count_struct *c, char *deg, size_t degn, int *types, int e
 static int rules_in_turn_k(slong *n_axis, slong *n_off, slong *ndeg, const int *kinds, const atlas_count_struct *L,
                            const atlas_count_struct *R);
 
-static int rules_in_turn(slong *n_axis, slong *n_off, slong *ndeg, int ev, const atlas_count_struct *L,
-                         const atlas_count_struct *R)
+/* the two kinds of ev in kinds[0..1]; 0 unless exactly two, and not a fold with a pitchfork-y */
+static int two_kinds_of(int *kinds, int ev)
 {
-    int kinds[2], nk = 0;
+    int nk = 0;
     for (int b = 1; b <= ATLAS_EV_OTHER; b <<= 1)
         if (ev & b)
         {
@@ -685,9 +685,7 @@ static int rules_in_turn(slong *n_axis, slong *n_off, slong *ndeg, int ev, const
                 kinds[nk] = b;
             nk++;
         }
-    if (nk != 2 || ev == (ATLAS_EV_FOLD | ATLAS_EV_PITCHFORK_Y))
-        return 0;
-    return rules_in_turn_k(n_axis, n_off, ndeg, kinds, L, R);
+    return nk == 2 && ev != (ATLAS_EV_FOLD | ATLAS_EV_PITCHFORK_Y);
 }
 
 /* the same for the two kinds kinds[0], kinds[1] (possibly equal: two folds on the axis at a node) */
@@ -818,6 +816,31 @@ int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, 
     return atlas_point_count(sc, A, L, R, contact_s, sec_balls, &D);
 }
 
+/* The shared steps of two events at one point: the neighbours certified, the two kinds' rules in turn
+   (kinds[0], kinds[1]; NULL: they do not fit), the recomputation at a* with ndbl double roots, equal to
+   the rules. Returns 0 when done (*dc, ddeg the point's count), else which step failed (1 a neighbour
+   undecided, 2 no fit, 3 not recomputed, 4 they disagree: *n_rule, dc->n_axis + dc->n_off). */
+static int rules_then_recompute(atlas_count_struct *dc, char *ddeg, size_t ddegn, slong *n_rule, const atlas_t A,
+                                const atlas_count_struct *L, const atlas_count_struct *R, const int *kinds, int events,
+                                slong ndbl, const int *contact_s, atlas_ball_fn balls, void *data)
+{
+    slong na, no, nd;
+    if (L->status != ATLAS_OK || R->status != ATLAS_OK)
+        return 1;
+    if (kinds == NULL || !rules_in_turn_k(&na, &no, &nd, kinds, L, R))
+        return 2;
+    int got = 0;
+    memset(dc, 0, sizeof *dc);
+    for (slong prec = 128; prec <= 2048 && !got; prec *= 2)
+        got = direct_prec(dc, ddeg, ddegn, A, balls, data, events, ndbl, contact_s, prec);
+    if (!got)
+        return 3;
+    *n_rule = na + no;
+    if (dc->n_axis != na || dc->n_off != no || (nd >= 0 && dc->n_degenerate != nd))
+        return 4;
+    return 0;
+}
+
 /* two kinds of event on different equilibria, each through its own factor to the first order: the
    count at the point is the recomputation's (each boundary equilibrium identified by its own event, the
    two distinct), which must equal the two rules applied in turn from the neighbours (notes/atlas.md,
@@ -825,36 +848,24 @@ int atlas_section_count_given(atlas_section_count_struct *sc, atlas_fibre_t Fb, 
 static int two_kinds(atlas_section_count_struct *sc, const atlas_t A, const atlas_count_struct *L,
                      const atlas_count_struct *R, int evx, const int *contact_s, atlas_ball_fn balls, void *data)
 {
-    atlas_count_struct *c = &sc->count;
-    slong na, no, nd;
-    if (L->status != ATLAS_OK || R->status != ATLAS_OK)
-    {
+    atlas_count_struct *c = &sc->count, dc;
+    char ddeg[120];
+    int kinds[2];
+    slong nr = 0;
+    int r = rules_then_recompute(&dc, ddeg, sizeof ddeg, &nr, A, L, R, two_kinds_of(kinds, evx) ? kinds : NULL,
+                                 sc->events, 1, contact_s, balls, data);
+    if (r == 1)
         snprintf(c->reason, sizeof c->reason, "a neighbour is undecided");
-        return c->status;
-    }
-    if (!rules_in_turn(&na, &no, &nd, evx, L, R))
-    {
+    else if (r == 2)
         snprintf(c->reason, sizeof c->reason, "%s: the neighbours do not fit the two rules in turn, or not in one way",
                  sc->kind);
-        return c->status;
-    }
-    atlas_count_struct dc;
-    char ddeg[120];
-    int got = 0;
-    memset(&dc, 0, sizeof dc);
-    for (slong prec = 128; prec <= 2048 && !got; prec *= 2)
-        got = direct_prec(&dc, ddeg, sizeof ddeg, A, balls, data, sc->events, 1, contact_s, prec);
-    if (!got)
-    {
+    else if (r == 3)
         snprintf(c->reason, sizeof c->reason, "%s: the recomputation at a* did not decide (two events: needed)", sc->kind);
-        return c->status;
-    }
-    if (dc.n_axis != na || dc.n_off != no || (nd >= 0 && dc.n_degenerate != nd))
-    {
+    else if (r == 4)
         snprintf(c->reason, sizeof c->reason, "%s: the two rules in turn (%ld) and the recomputation at a* (%ld) disagree",
-                 sc->kind, (long) (na + no), (long) (dc.n_axis + dc.n_off));
+                 sc->kind, (long) nr, (long) (dc.n_axis + dc.n_off));
+    if (r != 0)
         return c->status;
-    }
     *c = dc;
     snprintf(sc->degenerate, sizeof sc->degenerate, "%s", ddeg);
     sc->direct = 1;
@@ -876,36 +887,22 @@ static int two_kinds(atlas_section_count_struct *sc, const atlas_t A, const atla
 static int two_folds_axis(atlas_section_count_struct *sc, const atlas_t A, const atlas_count_struct *L,
                           const atlas_count_struct *R, const int *contact_s, atlas_ball_fn balls, void *data)
 {
-    atlas_count_struct *c = &sc->count;
-    const int kinds[2] = { ATLAS_EV_FOLD_AXIS, ATLAS_EV_FOLD_AXIS };
-    slong na, no, nd;
-    if (L->status != ATLAS_OK || R->status != ATLAS_OK)
-    {
-        snprintf(c->reason, sizeof c->reason, "a neighbour is undecided");
-        return c->status;
-    }
-    if (!rules_in_turn_k(&na, &no, &nd, kinds, L, R))
-    {
-        snprintf(c->reason, sizeof c->reason, "%s twice (a node): the neighbours do not fit two folds on the axis", sc->kind);
-        return c->status;
-    }
-    atlas_count_struct dc;
+    atlas_count_struct *c = &sc->count, dc;
     char ddeg[120];
-    int got = 0;
-    memset(&dc, 0, sizeof dc);
-    for (slong prec = 128; prec <= 2048 && !got; prec *= 2)
-        got = direct_prec(&dc, ddeg, sizeof ddeg, A, balls, data, sc->events, 2, contact_s, prec);
-    if (!got)
-    {
+    const int kinds[2] = { ATLAS_EV_FOLD_AXIS, ATLAS_EV_FOLD_AXIS };
+    slong nr = 0;
+    int r = rules_then_recompute(&dc, ddeg, sizeof ddeg, &nr, A, L, R, kinds, sc->events, 2, contact_s, balls, data);
+    if (r == 1)
+        snprintf(c->reason, sizeof c->reason, "a neighbour is undecided");
+    else if (r == 2)
+        snprintf(c->reason, sizeof c->reason, "%s twice (a node): the neighbours do not fit two folds on the axis", sc->kind);
+    else if (r == 3)
         snprintf(c->reason, sizeof c->reason, "%s twice (a node): the recomputation at a* did not decide", sc->kind);
-        return c->status;
-    }
-    if (dc.n_axis != na || dc.n_off != no || (nd >= 0 && dc.n_degenerate != nd))
-    {
+    else if (r == 4)
         snprintf(c->reason, sizeof c->reason, "%s twice (a node): the two rules in turn (%ld) and the recomputation at a* "
-                 "(%ld) disagree", sc->kind, (long) (na + no), (long) (dc.n_axis + dc.n_off));
+                 "(%ld) disagree", sc->kind, (long) nr, (long) (dc.n_axis + dc.n_off));
+    if (r != 0)
         return c->status;
-    }
     *c = dc;
     snprintf(sc->degenerate, sizeof sc->degenerate, "%s", ddeg);
     sc->direct = 1;
