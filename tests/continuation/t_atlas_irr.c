@@ -25,23 +25,7 @@
 #include "harness.h"
 #include "cont_atlas.h"
 #include "atlas_rule.h"
-
-static __attribute__((noinline)) char *qs(const fmpq *q)
-{
-    return fmpq_get_str(NULL, 10, q);
-}
-
-/* k_c at 256 bits: the real root of m overlapping kval */
-static void kc_mid(fmpq_t km, const atlas_irr_fibre_struct *F)
-{
-    slong d = fmpz_poly_degree(F->m);
-    acb_ptr z = _acb_vec_init(d);
-    arb_fmpz_poly_complex_roots(z, F->m, 0, 256);
-    for (slong i = 0; i < d; i++)
-        if (acb_is_real(z + i) && arb_overlaps(acb_realref(z + i), F->kval))
-            arf_get_fmpq(km, arb_midref(acb_realref(z + i)));
-    _acb_vec_clear(z, d);
-}
+#include "atlas_irr_test.h"
 
 /* two kinds on different equilibria, their rules in turn (a table, independent of cont_atlas_cell1.c's):
    the jumps (on the axis, off it) from the left to the right neighbour and the change at the point from
@@ -77,12 +61,6 @@ static int two_rules(slong *n, const char *kind, const atlas_count_struct *L, co
             found = 1;
         }
     return found;
-}
-
-static int same(const atlas_count_struct *a, const atlas_count_struct *b)
-{
-    return a->n_axis == b->n_axis && a->n_off == b->n_off && a->n_saddle == b->n_saddle && a->n_max == b->n_max
-           && a->n_min == b->n_min && a->n_type_undecided == b->n_type_undecided;
 }
 
 int main(void)

@@ -28,29 +28,7 @@
 #include "harness.h"
 #include "cont_atlas.h"
 #include "atlas_rule.h"
-
-static __attribute__((noinline)) char *qs(const fmpq *q)
-{
-    return fmpq_get_str(NULL, 10, q);
-}
-
-/* k_c at 256 bits: the real root of m overlapping kval */
-static void kc_mid(fmpq_t km, const atlas_irr_fibre_struct *F)
-{
-    slong d = fmpz_poly_degree(F->m);
-    acb_ptr z = _acb_vec_init(d);
-    arb_fmpz_poly_complex_roots(z, F->m, 0, 256);
-    for (slong i = 0; i < d; i++)
-        if (acb_is_real(z + i) && arb_overlaps(acb_realref(z + i), F->kval))
-            arf_get_fmpq(km, arb_midref(acb_realref(z + i)));
-    _acb_vec_clear(z, d);
-}
-
-static int same(const atlas_count_struct *a, const atlas_count_struct *b)
-{
-    return a->n_axis == b->n_axis && a->n_off == b->n_off && a->n_saddle == b->n_saddle && a->n_max == b->n_max
-           && a->n_min == b->n_min && a->n_type_undecided == b->n_type_undecided;
-}
+#include "atlas_irr_test.h"
 
 /* d^j f/dx^j at x = x0, a = a0 as a polynomial in k (f free of Y), reduced mod m */
 static void at_xa_mod(fmpq_poly_t r, const fmpz_mpoly_t f, slong j, const fmpq_t x0, const fmpq_t a0, const fmpz_poly_t m,
