@@ -17,6 +17,7 @@
 #include <flint/fmpz_poly.h>
 #include "poly_atlas.h"
 #include "cont_bif.h"
+#include <calcium/qqbar.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -266,6 +267,12 @@ atlas_irr_fibre_struct;
    aball not holding exactly one real root, a* <= 0). a* may be rational. */
 int atlas_edge_count(atlas_count_struct *c, char *deg, size_t degn, const bif_system_t S, const fmpz_poly_t apoly,
                      const arb_t aball, slong prec);
+
+/* The one real root of f in the ball b as an exact algebraic number r: 1, or
+   0 when b does not hold exactly one (each real root's enclosure refined to
+   8192 bits until it lies in b or misses it), -1 when f is not irreducible
+   (cont_atlas_at.c). */
+int atlas_root_in_ball_qqbar(qqbar_t r, const fmpz_poly_t f, const arb_t b);
 
 /* The certified count at a = a* (the one real root of the irreducible apoly in
    aball, a* > 0) for q1, q2, R of p (p->a unused), by the atlas

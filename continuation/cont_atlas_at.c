@@ -11,11 +11,18 @@
 #include <calcium/qqbar.h>
 #include "cont_atlas.h"
 
-/* the real root of f (irreducible) in the isolating ball b as a qqbar: each real root's
-   enclosure refined until it lies in b or misses it; 0 if not exactly one is in b */
-static int root_in_ball(qqbar_t r, const fmpz_poly_t f, const arb_t b)
+int atlas_root_in_ball_qqbar(qqbar_t r, const fmpz_poly_t f, const arb_t b)
 {
     slong n = fmpz_poly_degree(f), hit = 0;
+    if (n < 1 || !arb_is_finite(b))
+        return 0;
+    fmpz_poly_factor_t F;
+    fmpz_poly_factor_init(F);
+    fmpz_poly_factor(F, f);
+    int irred = F->num == 1 && F->exp[0] == 1;
+    fmpz_poly_factor_clear(F);
+    if (!irred)
+        return -1;
     int ok = 1;
     qqbar_ptr z = _qqbar_vec_init(n);
     arb_t t;
@@ -109,10 +116,10 @@ int atlas_count_at(atlas_count_struct *c, char *deg, size_t degn, const atlas_t 
         arb_div(V, aball, rb, 256);
         arb_clear(rb);
     }
-    if (!root_in_ball(as, P, V) || qqbar_sgn_re(as) <= 0)
+    if (atlas_root_in_ball_qqbar(as, P, V) != 1 || qqbar_sgn_re(as) <= 0)
     {
         c->status = ATLAS_ERROR;
-        snprintf(c->reason, sizeof c->reason, "refused: the ball does not hold exactly one positive root");
+        snprintf(c->reason, sizeof c->reason, "refused: the polynomial is not irreducible, or its ball does not hold exactly one positive root");
         goto done;
     }
     if (atlas_fibre_init(F, A, k) != ATLAS_OK)
@@ -141,7 +148,7 @@ int atlas_count_at(atlas_count_struct *c, char *deg, size_t degn, const atlas_t 
         }
         if (!decided)
         {
-            if (!root_in_ball(s, sc->poly, sc->value))
+            if (atlas_root_in_ball_qqbar(s, sc->poly, sc->value) != 1)
             {
                 arb_clear(t);
                 snprintf(c->reason, sizeof c->reason, "section %ld: its root not identified", (long) j);

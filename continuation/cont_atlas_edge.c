@@ -225,9 +225,9 @@ static int vanishes_at(const fmpq_mpoly_t f, const qqbar_t x, const qqbar_t Y, c
 {
     slong dx = fmpq_mpoly_degree_si(f, BIF_VAR_X, ctx), dy = fmpq_mpoly_degree_si(f, BIF_VAR_Y, ctx);
     fmpq_mpoly_t C;
-    qqbar_t s, c, p, q;
+    qqbar_t s, c, q;
     fmpq_mpoly_init(C, ctx);
-    qqbar_init(s); qqbar_init(c); qqbar_init(p); qqbar_init(q);
+    qqbar_init(s); qqbar_init(c); qqbar_init(q);
     /* Horner in x over Horner in Y, the coefficients in a at a* */
     qqbar_zero(s);
     for (slong i = dx; i >= 0; i--)
@@ -247,7 +247,7 @@ static int vanishes_at(const fmpq_mpoly_t f, const qqbar_t x, const qqbar_t Y, c
     }
     int z = qqbar_is_zero(s);
     fmpq_mpoly_clear(C, ctx);
-    qqbar_clear(s); qqbar_clear(c); qqbar_clear(p); qqbar_clear(q);
+    qqbar_clear(s); qqbar_clear(c); qqbar_clear(q);
     return z;
 }
 
@@ -361,15 +361,13 @@ int atlas_edge_count(atlas_count_struct *c, char *deg, size_t degn, const bif_sy
     c->status = ATLAS_UNDECIDED;
     const fmpq_mpoly_ctx_struct *ctx = S->ctx;
     char why[200];
-    qqbar_ptr r = NULL;
-    slong nr = fmpz_poly_degree(apoly);
-    qqbar_t a, x0, Y, zero;
+    qqbar_t a, zero;
     rootlist RL, RG;
     fmpq_mpoly_t xv, Pt, G0;
     edge_eq *eq = NULL;
     slong neq = 0;
     foilx_params_t p;
-    qqbar_init(a); qqbar_init(x0); qqbar_init(Y); qqbar_init(zero);
+    qqbar_init(a); qqbar_init(zero);
     rootlist_init(&RL);
     rootlist_init(&RG);
     fmpq_mpoly_init(xv, ctx); fmpq_mpoly_init(Pt, ctx); fmpq_mpoly_init(G0, ctx);
@@ -385,42 +383,14 @@ int atlas_edge_count(atlas_count_struct *c, char *deg, size_t degn, const bif_sy
         goto done;
     }
     /* a*: the one real root of apoly in aball, positive */
+    int got = atlas_root_in_ball_qqbar(a, apoly, aball);
+    if (got != 1 || qqbar_sgn_re(a) <= 0)
     {
-        fmpz_poly_factor_t F;
-        fmpz_poly_factor_init(F);
-        fmpz_poly_factor(F, apoly);
-        int irred = F->num == 1 && F->exp[0] == 1;
-        fmpz_poly_factor_clear(F);
-        if (!irred)
-        {
-            snprintf(c->reason, sizeof c->reason, "refused: the polynomial of a* is not irreducible");
-            c->status = ATLAS_ERROR;
-            goto done;
-        }
-        r = _qqbar_vec_init(nr);
-        qqbar_roots_fmpz_poly(r, apoly, QQBAR_ROOTS_IRREDUCIBLE);
-        slong hit = 0;
-        arb_t t;
-        arb_init(t);
-        for (slong i = 0; i < nr; i++)
-        {
-            if (!qqbar_is_real(r + i))
-                continue;
-            qqbar_get_arb(t, r + i, prec);
-            if (arb_overlaps(t, aball))
-            {
-                hit++;
-                qqbar_set(a, r + i);
-            }
-        }
-        arb_clear(t);
-        if (hit != 1 || qqbar_sgn_re(a) <= 0)
-        {
-            snprintf(c->reason, sizeof c->reason, "refused: the ball holds %ld real roots of the polynomial of a*, "
-                                                  "one positive is needed", (long) hit);
-            c->status = ATLAS_ERROR;
-            goto done;
-        }
+        snprintf(c->reason, sizeof c->reason, got < 0 ? "refused: the polynomial of a* is not irreducible"
+                                              : "refused: the ball does not hold exactly one real root of the polynomial "
+                                                "of a*, positive");
+        c->status = ATLAS_ERROR;
+        goto done;
     }
     /* on y = 0: the roots of L(x, a*); on x = 0: the roots Y of G(0, Y, a*) */
     if (!all_roots(&RL, why, sizeof why, S->L, BIF_VAR_X, a, ctx))
@@ -538,9 +508,7 @@ done:
         qqbar_clear(eq[i].Y);
     }
     flint_free(eq);
-    if (r != NULL)
-        _qqbar_vec_clear(r, nr);
-    qqbar_clear(a); qqbar_clear(x0); qqbar_clear(Y); qqbar_clear(zero);
+    qqbar_clear(a); qqbar_clear(zero);
     rootlist_clear(&RL);
     rootlist_clear(&RG);
     fmpq_mpoly_clear(xv, ctx); fmpq_mpoly_clear(Pt, ctx); fmpq_mpoly_clear(G0, ctx);
