@@ -6,16 +6,10 @@
 # files. Skipped, with a message, when mpirun is absent or foilx is built
 # without MPI (FOILX_MPI OFF).
 # Usage: cli_mpi.sh FOILX SOURCE_DIR
-set -u
 foilx=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-. "$2/tests/cli/killrun.sh"   # units, killrun (before the cd: $2 may be relative)
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$2/tests/cli/lib.sh"       # set -u, fail, tmp, check (before the cd: $2 may be relative)
+. "$2/tests/cli/killrun.sh"   # units, killrun, same
 cd "$tmp" || exit 1
-check() { _d=$1; shift; if "$@"; then echo "ok: $_d"; else echo "FAIL: $_d" >&2; fail=1; fi; }
-# same DESC REF OUT...: each OUT equal to REF.ext (byte for byte)
-same() { _s=$1; _r=$2; shift 2; for f in "$@"; do cmp -s "$_r.${f##*.}" "$f" || { echo "FAIL: $_s ($f differs from $_r.${f##*.})" >&2; fail=1; return; }; done; echo "ok: $_s"; }
 mpi="mpirun --allow-run-as-root --oversubscribe"
 # Open MPI's own allocations are not freed at MPI_Finalize: LeakSanitizer is
 # off for the MPI runs of a sanitizer build.

@@ -6,15 +6,10 @@
 # every complete line the killed run left; a checkpoint written on one thread
 # serves two and the reverse; every line of a finished checkpoint is whole.
 # Usage: cli_resume.sh FOILX SOURCE_DIR
-set -u
 foilx=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-. "$2/tests/cli/killrun.sh"   # units, killrun (before the cd: $2 may be relative)
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$2/tests/cli/lib.sh"       # set -u, fail, tmp, check (before the cd: $2 may be relative)
+. "$2/tests/cli/killrun.sh"   # units, killrun, same
 cd "$tmp" || exit 1
-check() { _d=$1; shift; if "$@"; then echo "ok: $_d"; else echo "FAIL: $_d" >&2; fail=1; fi; }
-same() { _s=$1; _r=$2; shift 2; for f in "$@"; do cmp -s "$_r.${f##*.}" "$f" || { echo "FAIL: $_s ($f differs from $_r.${f##*.})" >&2; fail=1; return; }; done; echo "ok: $_s"; }
 # the complete chunk lines of a checkpoint (a kill may cut the last one)
 whole() { n=$(grep -c '^c [0-9a-f]\{16\} [0-9a-f]\{16\} [0-9]* [0-9a-f]* end$' "$1" 2> /dev/null); echo "${n:-0}"; }
 taken() { sed -n "s/^checkpoint $2: \([0-9]*\) of \([0-9]*\) chunks.*/\1 \2/p" "$1"; }

@@ -4,15 +4,10 @@
 # against an uninterrupted one, shards merged against the single run; bad
 # inputs exit 2 with one line on stderr.
 # Usage: cli_sweep.sh FOILX SOURCE_DIR
-set -u
 foilx=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-. "$2/tests/cli/killrun.sh"   # units, killrun (before the cd: $2 may be relative)
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$2/tests/cli/lib.sh"       # set -u, fail, tmp, check (before the cd: $2 may be relative)
+. "$2/tests/cli/killrun.sh"   # units, killrun, same
 cd "$tmp" || exit 1
-check() { _d=$1; shift; if "$@"; then echo "ok: $_d"; else echo "FAIL: $_d" >&2; fail=1; fi; }
-same() { _s=$1; shift; for f in "$@"; do cmp -s "ref.${f##*.}" "$f" || { echo "FAIL: $_s ($f differs)" >&2; fail=1; return; }; done; echo "ok: $_s"; }
 
 # A small sweep: Fig. 6 starts (aimed, V = 3/2) across a, where escapes appear.
 A="--param a --range 1:3 --values 5 --init aimed --x -6:6 --y -6:6 --n 16 --blocks 4 --bisect 3 --no-progress"
@@ -28,7 +23,7 @@ awk -F, '/^[0-9]/ { s = $12 + $15 + $18 + $21; if (s < 0.999999 || s > 1.000001)
 check "fractions sum to 1" [ $? = 0 ]
 
 OMP_NUM_THREADS=2 "$foilx" sweep $A --csv t2.csv --json t2.json > /dev/null
-same "2 OpenMP threads = 1 thread" t2.csv t2.json
+same "2 OpenMP threads = 1 thread" ref t2.csv t2.json
 
 # The stacked-fractions figure; no progress line on a short run whose stderr is no terminal.
 # (under the sanitizers, LeakSanitizer's summary of suppressions is not foilx's output)
@@ -44,11 +39,11 @@ if command -v mpirun > /dev/null 2>&1; then
     export ASAN_OPTIONS
     mpirun --allow-run-as-root --oversubscribe -np 2 "$foilx" sweep $A --csv m2.csv --json m2.json > m2.txt 2> m2.err
     check "mpirun -np 2 exit 0" [ $? = 0 ]
-    same "mpirun -np 2 = one process" m2.csv m2.json
+    same "mpirun -np 2 = one process" ref m2.csv m2.json
     if grep -q '^ranks 2' m2.txt; then echo "ok: the 2 ranks shared the units"; else
         echo "note: foilx is built without MPI (FOILX_MPI OFF): mpirun ran two independent processes"; fi
     OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np 3 "$foilx" sweep $A --csv m3.csv --json m3.json > /dev/null 2>&1
-    same "mpirun -np 3 = one process" m3.csv m3.json
+    same "mpirun -np 3 = one process" ref m3.csv m3.json
     ASAN_OPTIONS=${ASAN_OPTIONS%:detect_leaks=0}
 else
     echo "skip: mpirun is absent (apt-get install openmpi-bin libopenmpi-dev): no MPI comparison"
@@ -69,7 +64,7 @@ printf 'u 3/2 1 12 4' >> ck.units
 "$foilx" sweep $B --csv k.csv --json k.json --resume ck.units > k.txt 2> k.err
 check "resumed run exit 0" [ $? = 0 ]
 check "resumed run took units from the checkpoint" grep -q '[1-9][0-9]* taken from files' k.txt
-same "killed and resumed = uninterrupted" k.csv k.json
+same "killed and resumed = uninterrupted" ref k.csv k.json
 "$foilx" sweep $B --csv k2.csv --json k2.json --resume ck.units > k2.txt
 check "a complete checkpoint computes nothing" grep -q '(0 units computed now' k2.txt
 
@@ -77,18 +72,19 @@ check "a complete checkpoint computes nothing" grep -q '(0 units computed now' k
 for s in 0 1 2; do "$foilx" sweep $B --shard $s/3 --part part$s.units > /dev/null || fail=1; done
 "$foilx" merge --csv sh.csv --json sh.json part2.units part0.units part1.units > /dev/null
 check "merge exit 0" [ $? = 0 ]
-same "shards merged = single run" sh.csv sh.json
+same "shards merged = single run" ref sh.csv sh.json
 
 # Monte Carlo with Wilson intervals: deterministic too.
 C="--param V --range 1/2:2 --values 3 --init aimed --a 3/2 --samples 120 --seed 5 --bisect 1 --no-progress"
 OMP_NUM_THREADS=1 "$foilx" sweep $C --csv ref.csv > /dev/null
 OMP_NUM_THREADS=2 "$foilx" sweep $C --csv mc2.csv > /dev/null
-same "Monte Carlo: 2 threads = 1 thread" mc2.csv
+same "Monte Carlo: 2 threads = 1 thread" ref mc2.csv
 check "Monte Carlo rows have intervals" grep -q '^0,grid,1/2,0.5,[0-9]*,[0-9]*,[0-9]*,[0-9]*,[0-9]*,[0-9]*,[0-9]*,[0-9.e-]*,[0-9.e-]*,[0-9.e-]*,' ref.csv
 
 # Bad inputs: exit 2, one line on stderr, no file.
 mkdir bad
-bad() {
+# (not lib.sh's bad: this one runs in ./bad, which may hold a checkpoint, and names no word)
+bad_here() {
     d=$1; shift
     (cd bad && "$foilx" "$@" > out.txt 2> err.txt); st=$?
     check "$d: exit 2 (got $st)" [ $st = 2 ]
@@ -97,20 +93,20 @@ bad() {
     check "$d: no file left ($left)" [ -z "$left" ]
     rm -f bad/out.txt bad/err.txt
 }
-bad "no --param" sweep --range 1:2 --csv s.csv
-bad "E with rest starts" sweep --param E --range 1:2 --csv s.csv
-bad "V with rest starts" sweep --param V --range 1:2 --csv s.csv
-bad "reversed range" sweep --param a --range 2:1 --csv s.csv
-bad "a <= 0 in the range" sweep --param a --range -1:1 --csv s.csv
-bad "bad rational" sweep --param a --range 1:2.x --csv s.csv
-bad "shard out of range" sweep --param a --range 1:2 --shard 3/3 --part p.units
-bad "shard without part" sweep --param a --range 1:2 --shard 0/2
-bad "zero samples" sweep --param a --range 1:2 --samples 0 --csv s.csv
-bad "scatter start in a disc" sweep --param E --init scatter --range 1:2 --b0 1:3 --y0 0 --csv s.csv
-bad "merge without parts" merge --csv s.csv
-bad "merge missing file" merge --csv s.csv nothere.units
-bad "merge with a missing shard" merge --csv s.csv "$tmp/part0.units" "$tmp/part1.units"
+bad_here "no --param" sweep --range 1:2 --csv s.csv
+bad_here "E with rest starts" sweep --param E --range 1:2 --csv s.csv
+bad_here "V with rest starts" sweep --param V --range 1:2 --csv s.csv
+bad_here "reversed range" sweep --param a --range 2:1 --csv s.csv
+bad_here "a <= 0 in the range" sweep --param a --range -1:1 --csv s.csv
+bad_here "bad rational" sweep --param a --range 1:2.x --csv s.csv
+bad_here "shard out of range" sweep --param a --range 1:2 --shard 3/3 --part p.units
+bad_here "shard without part" sweep --param a --range 1:2 --shard 0/2
+bad_here "zero samples" sweep --param a --range 1:2 --samples 0 --csv s.csv
+bad_here "scatter start in a disc" sweep --param E --init scatter --range 1:2 --b0 1:3 --y0 0 --csv s.csv
+bad_here "merge without parts" merge --csv s.csv
+bad_here "merge missing file" merge --csv s.csv nothere.units
+bad_here "merge with a missing shard" merge --csv s.csv "$tmp/part0.units" "$tmp/part1.units"
 cp ck.units bad/ck.units
-bad "resume with other arguments" sweep $B --values 4 --csv s.csv --resume ck.units
+bad_here "resume with other arguments" sweep $B --values 4 --csv s.csv --resume ck.units
 
 exit $fail

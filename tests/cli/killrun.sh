@@ -6,6 +6,9 @@
 # polls of 0.01 s, default 1000). A loaded or fast machine can let the run
 # finish between the poll and the kill (one of the files OUT then exists): it
 # is retried up to twice with a fresh FILE, killed at the first line.
+# same DESC REF OUT...: each OUT equal to REF.ext (byte for byte), else fail=1.
+# (lib.sh, sourced first, gives set -u, fail, tmp and check.)
+same() { _s=$1; _r=$2; shift 2; for f in "$@"; do cmp -s "$_r.${f##*.}" "$f" || { echo "FAIL: $_s ($f differs from $_r.${f##*.})" >&2; fail=1; return; }; done; echo "ok: $_s"; }
 units() { n=$(grep -c "^$2 " "$1" 2> /dev/null); echo "${n:-0}"; }   # grep -c prints 0 and fails on no match
 killrun() {
     _f=$1; _t=$2; _m=$3; _o=$4; shift 4
