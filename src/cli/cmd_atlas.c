@@ -181,9 +181,7 @@ static int answer(FILE *fp, const char *as, const char *ks, const fmpq_t a, slic
                     snprintf(cnt, sizeof cnt, "undecided: %.180s", pc.reason);
                 ok = pc.status == ATLAS_OK;
             }
-            else if (on)
-                snprintf(cell, sizeof cell, "on the critical value c%ld of the table at k = %s (irrational: count not claimed)",
-                         (long) i + 1, ks);
+            /* (a rational a is never a root of an irreducible polynomial of degree > 1: on implies degree 1) */
             else if (amb)
                 snprintf(cell, sizeof cell, "undecided: inside the isolating interval of c%ld", (long) i + 1);
             else
